@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.22)
+project(hexaglide VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+option(HEXAGLIDE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(HEXAGLIDE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# hexaglide::core: the maths. No JSON, no HTTP, no files.
+add_library(hexaglide_core
+  src/core/invalid_input.cpp
+  src/core/pose.cpp
+  src/core/geometry.cpp
+  src/core/kinematics.cpp
+  src/core/geometric_parameters.cpp
+  src/core/jacobians.cpp
+  src/core/workspace.cpp
+  src/core/tolerance_study.cpp
+  src/core/first_order.cpp
+  src/core/paper_reference.cpp)
+target_include_directories(hexaglide_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hexaglide_core PUBLIC Eigen3::Eigen Threads::Threads)
+target_compile_definitions(hexaglide_core PUBLIC HEXAGLIDE_VERSION="${PROJECT_VERSION}")
+add_library(hexaglide::core ALIAS hexaglide_core)
+
+# hexaglide::io: JSON mapping of the public types, with validation.
+add_library(hexaglide_io
+  src/io/json_reader.cpp
+  src/io/geometry_json.cpp
+  src/io/study_json.cpp)
+target_link_libraries(hexaglide_io PUBLIC hexaglide::core nlohmann_json::nlohmann_json)
+add_library(hexaglide::io ALIAS hexaglide_io)
+
+add_executable(hexaglide
+  src/cli/main.cpp
+  src/cli/arguments.cpp
+  src/cli/study_command.cpp
+  src/cli/pose_commands.cpp)
+target_link_libraries(hexaglide PRIVATE hexaglide::io)
+
+if(HEXAGLIDE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HEXAGLIDE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

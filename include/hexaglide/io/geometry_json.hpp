@@ -1,0 +1,28 @@
+// The JSON form of Geometry and Pose (units in the field names), with validation.
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+#include "hexaglide/geometry.hpp"
+
+namespace hexaglide::io {
+
+// {"name": "...", "ik_branch": "platform_above_joints" | "platform_below_joints",
+//  "home": {"position_mm": [x, y, z], "rotation_deg": [rx, ry, rz]},
+//  "legs": [6 × {"base_anchor_mm": [..], "axis": [..], "platform_joint_mm": [..],
+//                "bar_length_mm": L, "stroke_mm": [min, max]}]}
+nlohmann::json geometry_to_json(const Geometry& geometry);
+
+// Reads and validates (validate_geometry). `pointer` prefixes every error pointer, e.g.
+// "/geometry" inside a study request. Throws InvalidInput.
+Geometry geometry_from_json(const nlohmann::json& value, const std::string& pointer = "");
+
+// {"position_mm": [x, y, z], "rotation_deg": [rx, ry, rz]}; rotation_deg defaults to zero.
+nlohmann::json pose_to_json(const Pose& X_BP);
+Pose pose_from_json(const nlohmann::json& value, const std::string& pointer);
+
+// A request's geometry: {"preset": "name"} or {"geometry": {...}}, exactly one of them.
+Geometry geometry_or_preset(const nlohmann::json& request, const std::string& pointer = "");
+
+}  // namespace hexaglide::io

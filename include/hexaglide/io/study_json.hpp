@@ -1,0 +1,40 @@
+// The JSON form of a tolerance study request and of its result (study + first-order).
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "hexaglide/first_order.hpp"
+#include "hexaglide/tolerance_study.hpp"
+
+namespace hexaglide::io {
+
+struct StudyRequest {
+  Geometry geometry;
+  Workspace workspace;
+  StudyOptions options;
+};
+
+// {"preset": "paper-prototype"} or {"geometry": {...}},
+// "tolerances": {"bar_length_mm", "axis_position_mm", "axis_orientation_arcmin",
+//                "platform_joint_mm", "joint_zero_offset_mm"} (absent: 0),
+// "workspace": {"grid": {"x_mm"|"y_mm"|"z_mm": {"min", "max", "step"}, "rotation_deg": [..]}}
+//           or {"poses": [{"position_mm": [..], "rotation_deg": [..]}, ...]},
+// "samples_per_pose" (default 100), "seed" (default 1), "z_reference" ("nominal" default,
+// or "first_sample"), "threads" (default 0: all cores). Throws InvalidInput.
+StudyRequest study_request_from_json(const nlohmann::json& request);
+
+Tolerances tolerances_from_json(const nlohmann::json& value, const std::string& pointer);
+nlohmann::json tolerances_to_json(const Tolerances& tolerances);
+Workspace workspace_from_json(const nlohmann::json& value, const std::string& pointer);
+
+// A 6-component deviation as {"dx_mm", "dy_mm", "dz_mm", "rx_deg", "ry_deg", "rz_deg"}
+// (input in mm and rad, as the core returns it).
+nlohmann::json components_to_json(const Vector6& deviation_mm_rad);
+nlohmann::json statistics_to_json(const std::array<FieldStatistics, 6>& statistics_mm_rad);
+
+// Everything needed to reproduce and read the study: options echoed, statistics, per-pose
+// fields, worst samples, and the first-order bounds when `first_order` is given.
+nlohmann::json study_result_to_json(const StudyRequest& request, const StudyResult& result,
+                                    const FirstOrderResult* first_order);
+
+}  // namespace hexaglide::io

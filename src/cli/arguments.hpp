@@ -1,0 +1,43 @@
+// Command-line options of one subcommand: "--name value" pairs and "--flag" switches.
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace hexaglide::cli {
+
+// Thrown for a usage error; main prints it with the subcommand's help hint and exits 2.
+struct UsageError {
+  std::string message;
+};
+
+class Arguments {
+ public:
+  // valued: options that take a value; flags: options that do not. Anything else is an error.
+  Arguments(const std::vector<std::string>& args, const std::set<std::string>& valued,
+            const std::set<std::string>& flags);
+  bool has(const std::string& name) const { return values_.count(name) > 0 || flags_.count(name) > 0; }
+  std::string get(const std::string& name, const std::string& fallback = "") const;
+  long long get_integer(const std::string& name, long long fallback, long long min, long long max) const;
+  // "a,b,c" → exactly `count` finite numbers.
+  std::vector<double> get_numbers(const std::string& name, size_t count) const;
+
+ private:
+  std::map<std::string, std::string> values_;
+  std::set<std::string> flags_;
+};
+
+std::string read_file(const std::string& path);
+
+}  // namespace hexaglide::cli
+
+#include "hexaglide/geometry.hpp"
+
+namespace hexaglide::cli {
+
+// --geometry FILE (geometry JSON) or --preset NAME; the paper prototype if neither is given.
+Geometry load_geometry(const Arguments& args);  // throws UsageError if it cannot be read
+
+}  // namespace hexaglide::cli

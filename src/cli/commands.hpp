@@ -1,0 +1,14 @@
+// The `hexaglide` subcommands; each returns the process exit code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace hexaglide::cli {
+
+int study_command(const std::vector<std::string>& args);
+int ik_command(const std::vector<std::string>& args);
+int fk_command(const std::vector<std::string>& args);
+
+
+}  // namespace hexaglide::cli

@@ -1,0 +1,55 @@
+// `hexaglide`: command-line entry point; dispatches to the subcommands.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "hexaglide/invalid_input.hpp"
+
+namespace {
+
+const char* kUsage =
+    "hexaglide " HEXAGLIDE_VERSION " - Hexaglide kinematics and tolerance studies\n"
+    "\n"
+    "usage: hexaglide <command> [options]    (hexaglide <command> --help for its options)\n"
+    "\n"
+    "commands:\n"
+    "  study    Monte Carlo tolerance study and first-order bounds; the paper's Tables 3-6\n"
+    "  ik       inverse kinematics of one pose\n"
+    "  fk       forward kinematics of one joint vector\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hexaglide;
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (std::string(argv[1]) == "--version") {
+    std::puts(HEXAGLIDE_VERSION);
+    return 0;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (command == "study") return cli::study_command(args);
+    if (command == "ik") return cli::ik_command(args);
+    if (command == "fk") return cli::fk_command(args);
+    std::fprintf(stderr, "hexaglide: unknown command '%s'\n\n%s", command.c_str(), kUsage);
+    return 2;
+  } catch (const cli::UsageError& e) {
+    std::fprintf(stderr, "hexaglide %s: %s (see hexaglide %s --help)\n", command.c_str(), e.message.c_str(),
+                 command.c_str());
+    return 2;
+  } catch (const InvalidInput& e) {
+    std::fprintf(stderr, "hexaglide %s: invalid input at '%s': %s (value: %s)\n", command.c_str(),
+                 e.pointer().c_str(), e.reason().c_str(), e.value().c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hexaglide %s: internal error: %s\n", command.c_str(), e.what());
+    return 1;
+  }
+}

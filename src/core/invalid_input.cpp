@@ -1,0 +1,13 @@
+#include "hexaglide/invalid_input.hpp"
+
+#include <utility>
+
+namespace hexaglide {
+
+InvalidInput::InvalidInput(std::string pointer, std::string value, std::string reason)
+    : std::runtime_error(pointer + ": " + reason + " (got " + value + ")"),
+      pointer_(std::move(pointer)),
+      value_(std::move(value)),
+      reason_(std::move(reason)) {}
+
+}  // namespace hexaglide

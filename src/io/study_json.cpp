@@ -1,0 +1,176 @@
+#include "hexaglide/io/study_json.hpp"
+
+#include "hexaglide/invalid_input.hpp"
+#include "hexaglide/io/geometry_json.hpp"
+#include "hexaglide/io/json_reader.hpp"
+
+namespace hexaglide::io {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+constexpr const char* kComponentNames[6] = {"dx_mm", "dy_mm", "dz_mm", "rx_deg", "ry_deg", "rz_deg"};
+
+double unit_scale(int component) { return component < 3 ? 1.0 : kDegPerRad; }
+
+GridAxis grid_axis_from_json(const json& value, const std::string& pointer) {
+  require_object(value, pointer);
+  reject_unknown_fields(value, {"min", "max", "step"}, pointer);
+  GridAxis axis;
+  axis.min_mm = read_number(require_field(value, "min", pointer), child(pointer, "min"));
+  axis.max_mm = read_number(require_field(value, "max", pointer), child(pointer, "max"));
+  axis.step_mm = value.contains("step") ? read_number(value["step"], child(pointer, "step")) : 1.0;
+  if (!value.contains("step") && axis.max_mm != axis.min_mm) {
+    throw InvalidInput(child(pointer, "step"), "missing", "step is required when max differs from min");
+  }
+  return axis;
+}
+
+}  // namespace
+
+Tolerances tolerances_from_json(const json& value, const std::string& pointer) {
+  require_object(value, pointer);
+  reject_unknown_fields(value, {"bar_length_mm", "axis_position_mm", "axis_orientation_arcmin",
+                                "platform_joint_mm", "joint_zero_offset_mm"}, pointer);
+  Tolerances t;
+  auto read = [&](const char* key, double& out) {
+    if (value.contains(key)) out = read_number(value[key], child(pointer, key));
+  };
+  read("bar_length_mm", t.bar_length_mm);
+  read("axis_position_mm", t.axis_position_mm);
+  read("axis_orientation_arcmin", t.axis_orientation_arcmin);
+  read("platform_joint_mm", t.platform_joint_mm);
+  read("joint_zero_offset_mm", t.joint_zero_offset_mm);
+  validate_tolerances(t);  // its pointers are /tolerances/<field>
+  return t;
+}
+
+json tolerances_to_json(const Tolerances& t) {
+  return {{"bar_length_mm", t.bar_length_mm},
+          {"axis_position_mm", t.axis_position_mm},
+          {"axis_orientation_arcmin", t.axis_orientation_arcmin},
+          {"platform_joint_mm", t.platform_joint_mm},
+          {"joint_zero_offset_mm", t.joint_zero_offset_mm}};
+}
+
+Workspace workspace_from_json(const json& value, const std::string& pointer) {
+  require_object(value, pointer);
+  reject_unknown_fields(value, {"grid", "poses"}, pointer);
+  if (value.contains("grid") == value.contains("poses")) {
+    throw InvalidInput(pointer, excerpt(value), "give exactly one of grid and poses");
+  }
+  if (value.contains("grid")) {
+    const std::string gp = child(pointer, "grid");
+    const json& g = require_object(value["grid"], gp);
+    reject_unknown_fields(g, {"x_mm", "y_mm", "z_mm", "rotation_deg"}, gp);
+    WorkspaceGrid grid;
+    grid.x = grid_axis_from_json(require_field(g, "x_mm", gp), child(gp, "x_mm"));
+    grid.y = grid_axis_from_json(require_field(g, "y_mm", gp), child(gp, "y_mm"));
+    grid.z = grid_axis_from_json(require_field(g, "z_mm", gp), child(gp, "z_mm"));
+    if (g.contains("rotation_deg")) {
+      grid.rotation_rad = read_vector3(g["rotation_deg"], child(gp, "rotation_deg")) / kDegPerRad;
+    }
+    return workspace_from_grid(grid);
+  }
+  const std::string pp = child(pointer, "poses");
+  const json& list = require_array(value["poses"], pp);
+  if (list.size() > static_cast<size_t>(kMaxWorkspacePoses)) {
+    throw InvalidInput(pp, std::to_string(list.size()) + " poses",
+                       "more than " + std::to_string(kMaxWorkspacePoses) + " poses");
+  }
+  std::vector<Pose> poses;
+  poses.reserve(list.size());
+  for (size_t k = 0; k < list.size(); ++k) poses.push_back(pose_from_json(list[k], child(pp, k)));
+  return workspace_from_poses(std::move(poses));
+}
+
+StudyRequest study_request_from_json(const json& request) {
+  require_object(request, "");
+  reject_unknown_fields(request, {"preset", "geometry", "tolerances", "workspace", "samples_per_pose", "seed",
+                                  "z_reference", "threads"}, "");
+  StudyRequest r;
+  r.geometry = geometry_or_preset(request);
+  r.options.tolerances = tolerances_from_json(require_field(request, "tolerances", ""), "/tolerances");
+  r.workspace = workspace_from_json(require_field(request, "workspace", ""), "/workspace");
+  if (request.contains("samples_per_pose")) {
+    const long long n = read_integer(request["samples_per_pose"], "/samples_per_pose");
+    if (n < 1 || n > 1000000) {
+      throw InvalidInput("/samples_per_pose", std::to_string(n), "samples per pose must be between 1 and 1000000");
+    }
+    r.options.samples_per_pose = static_cast<int>(n);
+  }
+  if (request.contains("seed")) {
+    const long long seed = read_integer(request["seed"], "/seed");
+    if (seed < 0) throw InvalidInput("/seed", std::to_string(seed), "seed must be a non-negative integer");
+    r.options.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (request.contains("z_reference")) {
+    const std::string z = read_string(request["z_reference"], "/z_reference");
+    if (z == "nominal") r.options.z_reference = ZReference::nominal;
+    else if (z == "first_sample") r.options.z_reference = ZReference::first_sample;
+    else throw InvalidInput("/z_reference", z, "expected nominal or first_sample");
+  }
+  if (request.contains("threads")) {
+    const long long t = read_integer(request["threads"], "/threads");
+    if (t < 0 || t > 1024) throw InvalidInput("/threads", std::to_string(t), "threads must be 0 (all cores) to 1024");
+    r.options.threads = static_cast<int>(t);
+  }
+  return r;
+}
+
+json components_to_json(const Vector6& d) {
+  json out = json::object();
+  for (int j = 0; j < 6; ++j) out[kComponentNames[j]] = d[j] * unit_scale(j);
+  return out;
+}
+
+json statistics_to_json(const std::array<FieldStatistics, 6>& statistics) {
+  json out = json::object();
+  for (int j = 0; j < 6; ++j) {
+    const double k = unit_scale(j);
+    out[kComponentNames[j]] = {{"max", statistics[j].max * k}, {"mean", statistics[j].mean * k},
+                               {"s", statistics[j].s * k}};
+  }
+  return out;
+}
+
+json study_result_to_json(const StudyRequest& request, const StudyResult& result,
+                          const FirstOrderResult* first_order) {
+  json poses = json::array();
+  for (size_t k = 0; k < result.poses.size(); ++k) {
+    const PoseStudy& p = result.poses[k];
+    json entry = pose_to_json(p.nominal);
+    entry["max_abs_deviation"] = components_to_json(p.max_abs_deviation);
+    entry["worst_sample"] = p.worst_sample;
+    entry["worst_sample_deviation"] = components_to_json(p.worst_sample_deviation);
+    entry["failed_samples"] = p.failed_samples;
+    if (first_order) {
+      const FirstOrderPose& f = first_order->poses[k];
+      entry["first_order"] = {{"worst_case", components_to_json(f.worst_case)},
+                              {"rms", components_to_json(f.rms)},
+                              {"worst_case_horizontal_mm", f.worst_case_horizontal_mm},
+                              {"horizontal_amplification", f.horizontal_amplification},
+                              {"singular", f.singular}};
+    }
+    poses.push_back(entry);
+  }
+  json out = {
+      {"library_version", HEXAGLIDE_VERSION},
+      {"geometry_name", request.geometry.name},
+      {"seed", request.options.seed},
+      {"samples_per_pose", request.options.samples_per_pose},
+      {"z_reference", request.options.z_reference == ZReference::nominal ? "nominal" : "first_sample"},
+      {"tolerances", tolerances_to_json(request.options.tolerances)},
+      {"grid_shape", json::array({request.workspace.nx, request.workspace.ny, request.workspace.nz})},
+      {"statistics", statistics_to_json(result.statistics)},
+      {"failed_samples", result.total_failed_samples},
+      {"cancelled", result.cancelled},
+      {"poses", poses}};
+  if (first_order) {
+    const FieldStatistics& a = first_order->horizontal_amplification_statistics;
+    out["first_order"] = {{"worst_case_statistics", statistics_to_json(first_order->worst_case_statistics)},
+                          {"horizontal_amplification", {{"max", a.max}, {"mean", a.mean}, {"s", a.s}}}};
+  }
+  return out;
+}
+
+}  // namespace hexaglide::io
