@@ -7,7 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(HEXAGLIDE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HEXAGLIDE_BUILD_BENCH "Build the Google Benchmark programs" ON)
@@ -47,7 +47,8 @@ add_executable(hexaglide
   src/cli/main.cpp
   src/cli/arguments.cpp
   src/cli/study_command.cpp
-  src/cli/pose_commands.cpp)
+  src/cli/pose_commands.cpp
+  src/cli/geometry_command.cpp)
 target_link_libraries(hexaglide PRIVATE hexaglide::io)
 
 if(HEXAGLIDE_BUILD_TESTS)
@@ -57,3 +58,6 @@ endif()
 if(HEXAGLIDE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+add_executable(example_single_pose examples/cpp/single_pose.cpp)
+target_link_libraries(example_single_pose PRIVATE hexaglide::core)

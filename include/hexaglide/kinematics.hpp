@@ -43,7 +43,7 @@ bool inverse_kinematics_unchecked(const Geometry& geometry, const Pose& X_BP, Jo
 struct FkOptions {
   int max_iterations = 30;
   double residual_tolerance_mm = 1e-12;  // max |bar length error| accepted as converged
-  double singular_rcond = 1e-12;         // reciprocal condition below which the step is refused
+  double singular_rcond = 1e-12;  // smallest elimination pivot ÷ largest |A_ij| below which FK stops
 };
 
 // converged: residual within tolerance on the geometry's IK branch. max_iterations: not within

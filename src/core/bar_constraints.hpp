@@ -17,10 +17,10 @@ struct BarConstraints {
   double residual_mm = 0.0;          // max |g_i|; NaN if a bar vector is degenerate
 };
 
-// joint_B_mm[i] = S_i + q_i·s_i, the joint positions in the base frame.
-inline void evaluate_bar_constraints(const Geometry& geometry, const Vector3* joint_B_mm,
-                                     const Vector3& position_B_mm, const Matrix3& R_BP,
-                                     BarConstraints& c) {
+// Bar vectors, lengths' errors and the residual; joint_B_mm[i] = S_i + q_i·s_i.
+inline void evaluate_bar_residuals(const Geometry& geometry, const Vector3* joint_B_mm,
+                                   const Vector3& position_B_mm, const Matrix3& R_BP,
+                                   BarConstraints& c) {
   c.residual_mm = 0.0;
   for (int i = 0; i < kLegCount; ++i) {
     c.r_B[i] = R_BP * geometry.legs[i].platform_joint_P_mm;
@@ -28,11 +28,24 @@ inline void evaluate_bar_constraints(const Geometry& geometry, const Vector3* jo
     const double n = c.d_B[i].norm();
     c.g_mm[i] = n - geometry.legs[i].bar_length_mm;
     c.u_B[i] = c.d_B[i] / n;
-    c.A.row(i).head<3>() = c.u_B[i].transpose();
-    c.A.row(i).tail<3>() = c.r_B[i].cross(c.u_B[i]).transpose();
     const double e = std::abs(c.g_mm[i]);
     c.residual_mm = (e > c.residual_mm || std::isnan(e)) ? e : c.residual_mm;
   }
+}
+
+// The rows of A from the residual evaluation's u_i and r_i.
+inline void fill_constraint_jacobian(BarConstraints& c) {
+  for (int i = 0; i < kLegCount; ++i) {
+    c.A.row(i).head<3>() = c.u_B[i].transpose();
+    c.A.row(i).tail<3>() = c.r_B[i].cross(c.u_B[i]).transpose();
+  }
+}
+
+inline void evaluate_bar_constraints(const Geometry& geometry, const Vector3* joint_B_mm,
+                                     const Vector3& position_B_mm, const Matrix3& R_BP,
+                                     BarConstraints& c) {
+  evaluate_bar_residuals(geometry, joint_B_mm, position_B_mm, R_BP, c);
+  fill_constraint_jacobian(c);
 }
 
 inline void joint_positions(const Geometry& geometry, const Eigen::Matrix<double, 6, 1>& q_mm,

@@ -43,9 +43,10 @@ Matrix3 rotation_from_vector(const Vector3& rotation_vector_rad) {
        rotation_vector_rad.z(), 0.0, -rotation_vector_rad.x(),
        -rotation_vector_rad.y(), rotation_vector_rad.x(), 0.0;
   double a, b;  // sin(θ)/θ and (1 − cos θ)/θ²
-  if (theta2 < 1e-8) {
-    a = 1.0 - theta2 / 6.0;
-    b = 0.5 - theta2 / 24.0;
+  if (theta2 < 2.5e-3) {  // θ < 0.05: Taylor series, truncation error below 1e-20
+    const double t2 = theta2;
+    a = 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)));
+    b = 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0 * (1.0 - t2 / 90.0))));
   } else {
     const double theta = std::sqrt(theta2);
     a = std::sin(theta) / theta;
