@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+
+add_executable(kinematics_bench kinematics_bench.cpp)
+target_link_libraries(kinematics_bench PRIVATE hexaglide::core benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(study_bench study_bench.cpp)
+target_link_libraries(study_bench PRIVATE hexaglide::core benchmark::benchmark benchmark::benchmark_main)
