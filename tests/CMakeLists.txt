@@ -30,3 +30,11 @@ foreach(name
     hexaglide_unit_test(${name})
   endif()
 endforeach()
+
+# The examples must keep working: each runs and exits 0.
+set(examples ${PROJECT_SOURCE_DIR}/examples)
+add_test(NAME example.cpp_single_pose COMMAND example_single_pose)
+add_test(NAME example.study_request COMMAND hexaglide study --request ${examples}/study-request.json --json)
+add_test(NAME example.pose_list_study COMMAND hexaglide study --request ${examples}/pose-list-study.json)
+add_test(NAME example.prototype_geometry COMMAND hexaglide geometry --geometry ${examples}/paper-prototype.geometry.json)
+add_test(NAME example.tilted_geometry COMMAND hexaglide study --geometry ${examples}/tilted-axes.geometry.json --source combined --samples 20)

@@ -9,6 +9,7 @@ namespace hexaglide::cli {
 int study_command(const std::vector<std::string>& args);
 int ik_command(const std::vector<std::string>& args);
 int fk_command(const std::vector<std::string>& args);
+int geometry_command(const std::vector<std::string>& args);
 
 
 }  // namespace hexaglide::cli

@@ -40,6 +40,48 @@ TEST(FirstOrder, WorstCaseBoundsTheMonteCarloMaxima) {
   }
 }
 
+TEST(FirstOrder, TheBoundIsAttainedAtTheWorstVertexUpToTheMargin) {
+  // For bar length and axis position the linear worst case is attained at the box vertex
+  // t·sign(J_jk); solving FK exactly there measures the nonlinearity directly.
+  const Geometry g = paper_prototype();
+  WorkspaceGrid grid = paper_grid(g.home.position_B_mm.z());
+  grid.x.step_mm = grid.y.step_mm = 15.0;  // 25 poses
+  const Workspace ws = workspace_from_grid(grid);
+  double lowest = 2.0, highest = 0.0;
+  for (StudySource source : {StudySource::bar_length, StudySource::axis_position}) {
+    const Tolerances t = paper_tolerances(source);
+    const FirstOrderResult fo = first_order_propagation(g, ws, t);
+    for (size_t k = 0; k < ws.poses.size(); ++k) {
+      const Pose& X = ws.poses[k];
+      const JointVector q = inverse_kinematics(g, X).q_mm;
+      ParameterJacobian J;
+      ASSERT_TRUE(jacobian_x_params(g, X, q, J));
+      for (int j = 0; j < 6; ++j) {
+        ParameterVector delta = ParameterVector::Zero();
+        for (int i = 0; i < kLegCount; ++i) {
+          delta[param::bar_length + i] = t.bar_length_mm * (J(j, param::bar_length + i) > 0 ? 1 : -1);
+          for (int c = 0; c < 3; ++c) {
+            const int n = param::base_anchor + 3 * i + c;
+            delta[n] = t.axis_position_mm * (J(j, n) > 0 ? 1 : -1);
+          }
+        }
+        const FkResult fk = forward_kinematics(perturbed_geometry(g, delta), q, X);
+        ASSERT_TRUE(fk.pose);
+        const double ratio = (fk.pose->components()[j] - X.components()[j]) / fo.poses[k].worst_case[j];
+        lowest = std::min(lowest, ratio);
+        highest = std::max(highest, ratio);
+      }
+    }
+  }
+  RecordProperty("vertex_ratio_min", std::to_string(lowest));
+  RecordProperty("vertex_ratio_max", std::to_string(highest));
+  // Measured on the paper grid: the exact deviation at the worst vertex is 0.943 to 1.011 times
+  // the linear bound. Above 1 is what the margin covers; below 1 the bound is conservative, and
+  // by no more than 10 % (it is not vacuous).
+  EXPECT_GT(lowest, 0.90);
+  EXPECT_LT(highest, 1.0 + kNonlinearityMargin);
+}
+
 TEST(FirstOrder, RmsMatchesSampledRmsAtHome) {
   const Geometry g = paper_prototype();
   const Tolerances t = paper_tolerances(StudySource::combined);
