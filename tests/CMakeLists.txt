@@ -26,10 +26,9 @@ foreach(name
     geometry_json_test
     study_json_test
     cli_test)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${name}.cpp)
-    hexaglide_unit_test(${name})
-  endif()
+  hexaglide_unit_test(${name})
 endforeach()
+add_dependencies(cli_test hexaglide)
 
 # The examples must keep working: each runs and exits 0.
 set(examples ${PROJECT_SOURCE_DIR}/examples)

@@ -1,6 +1,7 @@
 #include "hexaglide/io/json_reader.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include "hexaglide/invalid_input.hpp"
 
@@ -25,10 +26,41 @@ json parse_json_text(const std::string& text, int max_depth) {
       --depth;
     }
   }
+  // Where the parser is, as a JSON pointer: nlohmann refuses a number that overflows a double
+  // (1e400) with out_of_range 406, not parse_error, and the user must be told which field it was.
+  struct Frame {
+    bool array;
+    size_t index;
+    std::string key;
+  };
+  std::vector<Frame> stack;
+  const json::parser_callback_t track = [&stack](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: stack.push_back({false, 0, ""}); break;
+      case json::parse_event_t::array_start: stack.push_back({true, 0, ""}); break;
+      case json::parse_event_t::key: stack.back().key = parsed.get<std::string>(); break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        stack.pop_back();
+        if (!stack.empty() && stack.back().array) ++stack.back().index;
+        break;
+      case json::parse_event_t::value:
+        if (!stack.empty() && stack.back().array) ++stack.back().index;
+        break;
+    }
+    return true;
+  };
   try {
-    return json::parse(text);
+    return json::parse(text, track);
   } catch (const json::parse_error& e) {
     throw InvalidInput("", "byte " + std::to_string(e.byte), std::string("not valid JSON: ") + e.what());
+  } catch (const json::out_of_range& e) {
+    std::string pointer;
+    for (const Frame& f : stack) pointer = f.array ? child(pointer, f.index) : child(pointer, f.key);
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "number";
+    throw InvalidInput(pointer, number, "must be a finite number (" + number + " does not fit a double)");
   }
 }
 
