@@ -29,7 +29,8 @@ add_library(hexaglide_core
   src/core/workspace.cpp
   src/core/tolerance_study.cpp
   src/core/first_order.cpp
-  src/core/paper_reference.cpp)
+  src/core/paper_reference.cpp
+  src/core/candidate_evaluation.cpp)
 target_include_directories(hexaglide_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hexaglide_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_definitions(hexaglide_core PUBLIC HEXAGLIDE_VERSION="${PROJECT_VERSION}")
@@ -39,17 +40,36 @@ add_library(hexaglide::core ALIAS hexaglide_core)
 add_library(hexaglide_io
   src/io/json_reader.cpp
   src/io/geometry_json.cpp
-  src/io/study_json.cpp)
+  src/io/study_json.cpp
+  src/io/kinematics_json.cpp
+  src/io/evaluation_json.cpp)
 target_link_libraries(hexaglide_io PUBLIC hexaglide::core nlohmann_json::nlohmann_json)
 add_library(hexaglide::io ALIAS hexaglide_io)
 
+# hexaglide::service: the HTTP shell over core and io (cpp-httplib, SQLite).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED)
+add_library(hexaglide_service
+  src/service/service.cpp
+  src/service/problem.cpp
+  src/service/request_body.cpp
+  src/service/job_store.cpp
+  src/service/job_runner.cpp
+  src/service/kinematics_routes.cpp
+  src/service/job_routes.cpp)
+target_link_libraries(hexaglide_service PUBLIC hexaglide::io PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto)
+add_library(hexaglide::service ALIAS hexaglide_service)
+
 add_executable(hexaglide
   src/cli/main.cpp
+  src/cli/serve_command.cpp
   src/cli/arguments.cpp
   src/cli/study_command.cpp
   src/cli/pose_commands.cpp
   src/cli/geometry_command.cpp)
-target_link_libraries(hexaglide PRIVATE hexaglide::io)
+target_link_libraries(hexaglide PRIVATE hexaglide::io hexaglide::service)
 
 if(HEXAGLIDE_BUILD_TESTS)
   enable_testing()

@@ -19,7 +19,8 @@ const char* kUsage =
     "  study    Monte Carlo tolerance study and first-order bounds; the paper's Tables 3-6\n"
     "  ik       inverse kinematics of one pose\n"
     "  fk       forward kinematics of one joint vector\n"
-    "  geometry validate a geometry and print its JSON (e.g. the paper-prototype preset)\n";
+    "  geometry validate a geometry and print its JSON (e.g. the paper-prototype preset)\n"
+    "  serve    the HTTP design service: REST API under /api/v1, page at /\n";
 
 }  // namespace
 
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     if (command == "ik") return cli::ik_command(args);
     if (command == "fk") return cli::fk_command(args);
     if (command == "geometry") return cli::geometry_command(args);
+    if (command == "serve") return cli::serve_command(args);
     std::fprintf(stderr, "hexaglide: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const cli::UsageError& e) {

@@ -5,6 +5,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "hexaglide/io/geometry_json.hpp"
+#include "hexaglide/io/kinematics_json.hpp"
 #include "hexaglide/jacobians.hpp"
 #include "hexaglide/kinematics.hpp"
 
@@ -34,12 +35,6 @@ void print_conditioning(const Conditioning& c) {
               c.condition_number, c.horizontal_amplification, c.translational_gain);
 }
 
-nlohmann::json conditioning_json(const Conditioning& c) {
-  return {{"condition_number", c.condition_number},
-          {"horizontal_amplification", c.horizontal_amplification},
-          {"translational_gain", c.translational_gain}};
-}
-
 }  // namespace
 
 int ik_command(const std::vector<std::string>& raw) {
@@ -55,18 +50,9 @@ int ik_command(const std::vector<std::string>& raw) {
   const Pose X = Pose::from_euler(Vector3(p[0], p[1], p[2]), Vector3(r[0], r[1], r[2]) / kDegPerRad);
   const IkResult ik = inverse_kinematics(geometry, X, !args.has("--no-stroke-check"));
   if (args.has("--json")) {
-    nlohmann::json out = {{"pose", io::pose_to_json(X)}, {"reachable", ik.ok()}};
-    if (ik.ok()) {
-      out["q_mm"] = std::vector<double>(ik.q_mm.data(), ik.q_mm.data() + kLegCount);
-      out["conditioning"] = conditioning_json(conditioning(geometry, X, ik.q_mm));
-    } else {
-      const IkFailure& f = *ik.failure;
-      out["failure"] = {{"kind", f.kind == IkFailure::Kind::unreachable ? "unreachable" : "stroke_limit"},
-                        {"leg", f.leg},
-                        {"message", describe(f)}};
-      if (f.kind == IkFailure::Kind::unreachable) out["failure"]["discriminant_mm2"] = f.discriminant_mm2;
-      else out["failure"].update({{"q_mm", f.q_mm}, {"limit_mm", f.limit_mm}});
-    }
+    nlohmann::json out = io::ik_result_to_json(ik);
+    out["pose"] = io::pose_to_json(X);
+    if (ik.ok()) out["conditioning"] = io::conditioning_to_json(conditioning(geometry, X, ik.q_mm));
     std::puts(out.dump(2).c_str());
     return ik.ok() ? 0 : 3;
   }
@@ -106,12 +92,8 @@ int fk_command(const std::vector<std::string>& raw) {
   options.max_iterations = static_cast<int>(args.get_integer("--max-iterations", options.max_iterations, 1, 1000));
   const FkResult fk = forward_kinematics(geometry, q_mm, start, options);
   if (args.has("--json")) {
-    nlohmann::json out = {{"status", to_string(fk.status)}, {"iterations", fk.iterations},
-                          {"residual_mm", fk.residual_mm}};
-    if (fk.pose) {
-      out["pose"] = io::pose_to_json(*fk.pose);
-      out["conditioning"] = conditioning_json(conditioning(geometry, *fk.pose, q_mm));
-    }
+    nlohmann::json out = io::fk_result_to_json(fk);
+    if (fk.pose) out["conditioning"] = io::conditioning_to_json(conditioning(geometry, *fk.pose, q_mm));
     std::puts(out.dump(2).c_str());
     return fk.pose ? 0 : 3;
   }

@@ -1,0 +1,201 @@
+#include <random>
+
+#include "hexaglide/invalid_input.hpp"
+#include "hexaglide/io/evaluation_json.hpp"
+#include "hexaglide/io/study_json.hpp"
+#include "job_runner.hpp"
+#include "problem.hpp"
+#include "request_body.hpp"
+#include "routes.hpp"
+
+namespace hexaglide::service {
+namespace {
+
+using nlohmann::json;
+
+std::string new_job_id() {
+  static std::mutex mutex;
+  static std::mt19937_64 rng{std::random_device{}()};
+  std::lock_guard<std::mutex> lock(mutex);
+  char buf[33];
+  std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(rng()),
+                static_cast<unsigned long long>(rng()));
+  return buf;
+}
+
+// A validated request turned into work: its seed and the function that computes the result.
+struct ParsedJob {
+  std::uint64_t seed = 0;
+  JobFunction work;
+};
+using JobParser = std::function<ParsedJob(const json& body)>;
+
+ParsedJob parse_study(const json& body) {
+  auto request = std::make_shared<const io::StudyRequest>(io::study_request_from_json(body));
+  return {request->options.seed, [request](JobContext& context) -> json {
+            const int total = static_cast<int>(request->workspace.poses.size());
+            context.report(0.0, "Monte Carlo study: pose 0 of " + std::to_string(total));
+            const StudyResult study = run_tolerance_study(
+                request->geometry, request->workspace, request->options, [&](int done, int n) {
+                  return context.report(0.95 * done / n, "Monte Carlo study: pose " + std::to_string(done) + " of " +
+                                                              std::to_string(n));
+                });
+            if (study.cancelled) return nullptr;
+            context.report(0.95, "first-order propagation");
+            const FirstOrderResult first_order =
+                first_order_propagation(request->geometry, request->workspace, request->options.tolerances);
+            return io::study_result_to_json(*request, study, &first_order);
+          }};
+}
+
+ParsedJob parse_evaluation(const json& body) {
+  auto request = std::make_shared<const io::EvaluationRequest>(io::evaluation_request_from_json(body));
+  return {request->options.seed, [request](JobContext& context) -> json {
+            const size_t n = request->candidates.size();
+            std::vector<CandidateEvaluation> evaluations;
+            json best = nullptr;
+            for (size_t k = 0; k < n; ++k) {
+              const std::string stage = "candidate " + std::to_string(k + 1) + " of " + std::to_string(n) + " (" +
+                                        request->names[k] + ")";
+              if (!context.report(static_cast<double>(k) / n, stage + ": reachability")) return nullptr;
+              evaluations.push_back(evaluate_candidate(
+                  request->candidates[k], request->workspace, request->options, [&](int done, int total) {
+                    return context.report((k + static_cast<double>(done) / total) / n,
+                                          stage + ": Monte Carlo study, pose " + std::to_string(done) + " of " +
+                                              std::to_string(total));
+                  }));
+              if (context.stopping()) return nullptr;
+              const CandidateEvaluation& e = evaluations.back();
+              if (e.evaluated && (best.is_null() || e.monte_carlo_max_horizontal_mm <
+                                                        best["monte_carlo_max_horizontal_mm"].get<double>())) {
+                best = {{"index", k},
+                        {"name", request->names[k]},
+                        {"monte_carlo_max_horizontal_mm", e.monte_carlo_max_horizontal_mm}};
+              }
+              context.report(static_cast<double>(k + 1) / n, stage + ": done", best);
+            }
+            return io::evaluation_result_to_json(*request, evaluations);
+          }};
+}
+
+json status_json(const JobRecord& r, const std::optional<LiveJob>& live) {
+  json out = {{"id", r.id},
+              {"kind", r.kind},
+              {"state", live ? live->state : r.state},
+              {"location", "/api/v1/" + r.kind + "/" + r.id},
+              {"created_at", r.created_at},
+              {"updated_at", r.updated_at},
+              {"input_hash", r.input_hash},
+              {"seed", r.seed},
+              {"library_version", HEXAGLIDE_VERSION}};
+  if (live) {
+    out["progress"] = {{"fraction", live->progress.fraction},
+                       {"stage", live->progress.stage},
+                       {"best_so_far", live->progress.best_so_far}};
+  } else if (r.state == "succeeded") {
+    out["progress"] = {{"fraction", 1.0}, {"stage", "done"}, {"best_so_far", nullptr}};
+  }
+  if (!r.result_json.empty()) {
+    json result = json::parse(r.result_json);
+    result["input_hash"] = r.input_hash;
+    out["result"] = std::move(result);
+  }
+  if (!r.error_json.empty()) out["error"] = json::parse(r.error_json);
+  if (r.state == "interrupted") {
+    out["detail"] = "the server stopped while this job was queued or running; resubmit the request to run it";
+  }
+  if (!r.request_json.empty()) out["request"] = json::parse(r.request_json);
+  return out;
+}
+
+void register_kind(httplib::Server& server, const RouteContext& c, const std::string& kind, JobParser parse) {
+  const std::string base = "/api/v1/" + kind;
+  server.Post(base, [&c, kind, parse](const httplib::Request& req, httplib::Response& res) {
+    const std::optional<json> body = json_body(req, res, c.config.max_json_depth);
+    if (!body) return;
+    ParsedJob job;
+    try {
+      job = parse(*body);
+    } catch (const InvalidInput& e) {
+      send_invalid_input(req, res, e);
+      return;
+    }
+    JobRecord record;
+    record.id = new_job_id();
+    record.kind = kind;
+    record.request_json = body->dump();
+    record.input_hash = sha256_hex(record.request_json);
+    record.seed = job.seed;
+    record.created_at = utc_now_rfc3339();
+    if (!c.runner.submit(record, std::move(job.work))) {
+      res.set_header("Retry-After", "10");
+      send_problem(req, res, 503, "Job queue full",
+                   "the server already holds " + std::to_string(c.runner.max_queued()) +
+                       " queued jobs; retry after 10 s");
+      return;
+    }
+    const std::string location = "/api/v1/" + kind + "/" + record.id;
+    res.set_header("Location", location);
+    send_json(res, {{"id", record.id}, {"state", "queued"}, {"location", location}, {"input_hash", record.input_hash},
+                    {"seed", record.seed}},
+              202);
+  });
+
+  server.Get(base, [&c, kind](const httplib::Request&, httplib::Response& res) {
+    json jobs = json::array();
+    for (const JobRecord& r : c.store.list(kind, 100)) {
+      const std::optional<LiveJob> live = c.runner.live(r.id);
+      jobs.push_back({{"id", r.id},
+                      {"state", live ? live->state : r.state},
+                      {"location", "/api/v1/" + kind + "/" + r.id},
+                      {"created_at", r.created_at},
+                      {"updated_at", r.updated_at},
+                      {"input_hash", r.input_hash},
+                      {"seed", r.seed}});
+    }
+    send_json(res, {{"jobs", jobs}});
+  });
+
+  const std::string one = base + "/([0-9a-f]{32})";
+  server.Get(one, [&c, kind](const httplib::Request& req, httplib::Response& res) {
+    const std::string id = req.matches[1];
+    const std::optional<JobRecord> record = c.store.get(id, kind);
+    if (!record) {
+      send_problem(req, res, 404, "Not found", "no job " + id + " among " + kind);
+      return;
+    }
+    std::optional<LiveJob> live;
+    if (record->state == "queued" || record->state == "running") live = c.runner.live(id);
+    send_json(res, status_json(*record, live));
+  });
+
+  server.Delete(one, [&c, kind](const httplib::Request& req, httplib::Response& res) {
+    const std::string id = req.matches[1];
+    const std::optional<JobRecord> record = c.store.get(id, kind);
+    if (!record) {
+      send_problem(req, res, 404, "Not found", "no job " + id + " among " + kind);
+      return;
+    }
+    switch (c.runner.cancel(id)) {
+      case JobRunner::Cancel::cancelled:
+        send_json(res, {{"id", id}, {"state", "cancelled"}});
+        return;
+      case JobRunner::Cancel::cancelling:
+        send_json(res, {{"id", id}, {"state", "cancelling"}}, 202);
+        return;
+      case JobRunner::Cancel::not_active:
+        send_problem(req, res, 409, "Job already finished",
+                     "job " + id + " is " + record->state + " and can no longer be cancelled");
+        return;
+    }
+  });
+}
+
+}  // namespace
+
+void register_job_routes(httplib::Server& server, const RouteContext& c) {
+  register_kind(server, c, "studies", parse_study);
+  register_kind(server, c, "evaluations", parse_evaluation);
+}
+
+}  // namespace hexaglide::service

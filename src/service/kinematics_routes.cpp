@@ -1,0 +1,112 @@
+#include <fstream>
+#include <sstream>
+
+#include "hexaglide/invalid_input.hpp"
+#include "hexaglide/io/geometry_json.hpp"
+#include "hexaglide/io/kinematics_json.hpp"
+#include "job_runner.hpp"
+#include "problem.hpp"
+#include "request_body.hpp"
+#include "routes.hpp"
+
+namespace hexaglide::service {
+namespace {
+
+using nlohmann::json;
+
+// Parses the body and runs `handle`; bad input becomes 422 naming the field.
+template <typename Handler>
+void with_json_body(const RouteContext& c, const httplib::Request& req, httplib::Response& res, Handler handle) {
+  const std::optional<json> body = json_body(req, res, c.config.max_json_depth);
+  if (!body) return;
+  try {
+    handle(*body);
+  } catch (const InvalidInput& e) {
+    send_invalid_input(req, res, e);
+  }
+}
+
+}  // namespace
+
+void register_kinematics_routes(httplib::Server& server, const RouteContext& c) {
+  server.Get("/api/v1/health", [&c](const httplib::Request&, httplib::Response& res) {
+    send_json(res, {{"status", "ok"}, {"queued_jobs", c.runner.queued()}, {"max_queued_jobs", c.runner.max_queued()}});
+  });
+
+  server.Get("/api/v1/version", [](const httplib::Request&, httplib::Response& res) {
+    send_json(res, {{"library_version", HEXAGLIDE_VERSION}, {"api_version", "v1"}});
+  });
+
+  server.Get("/api/v1/presets", [](const httplib::Request&, httplib::Response& res) {
+    send_json(res, {{"presets", json::array({{{"name", "paper-prototype"},
+                                              {"description",
+                                               "Polikarpov et al. 2025, Table 1: vertical ball screws, "
+                                               "bar length 236.5 mm, home z 278.256 mm"}}})}});
+  });
+
+  server.Get(R"(/api/v1/presets/([A-Za-z0-9_.-]+))", [](const httplib::Request& req, httplib::Response& res) {
+    try {
+      send_json(res, io::geometry_to_json(preset_geometry(req.matches[1])));
+    } catch (const InvalidInput& e) {
+      send_problem(req, res, 404, "Not found", e.reason());
+    }
+  });
+
+  server.Post("/api/v1/geometries/validate", [&c](const httplib::Request& req, httplib::Response& res) {
+    with_json_body(c, req, res, [&](const json& body) {
+      const Geometry g = io::geometry_from_json(body);
+      const IkResult home = inverse_kinematics(g, g.home);
+      send_json(res, {{"valid", true},
+                      {"geometry", io::geometry_to_json(g)},
+                      {"home_q_mm", io::ik_result_to_json(home)["q_mm"]},
+                      {"home_conditioning", io::conditioning_to_json(conditioning(g, g.home, home.q_mm))}});
+    });
+  });
+
+  server.Post("/api/v1/ik", [&c](const httplib::Request& req, httplib::Response& res) {
+    with_json_body(c, req, res, [&](const json& body) {
+      const io::IkRequest r = io::ik_request_from_json(body);
+      json results = json::array();
+      for (const Pose& X : r.poses) {
+        const IkResult ik = inverse_kinematics(r.geometry, X, r.check_stroke);
+        json out = io::ik_result_to_json(ik);
+        if (r.include_conditioning && ik.ok()) {
+          out["conditioning"] = io::conditioning_to_json(conditioning(r.geometry, X, ik.q_mm));
+        }
+        results.push_back(std::move(out));
+      }
+      send_json(res, {{"results", std::move(results)}});
+    });
+  });
+
+  server.Post("/api/v1/fk", [&c](const httplib::Request& req, httplib::Response& res) {
+    with_json_body(c, req, res, [&](const json& body) {
+      const io::FkRequest r = io::fk_request_from_json(body);
+      json results = json::array();
+      for (const JointVector& q : r.q_mm) {
+        const FkResult fk = forward_kinematics(r.geometry, q, r.initial_pose, r.options);
+        json out = io::fk_result_to_json(fk);
+        if (r.include_conditioning && fk.pose) {
+          out["conditioning"] = io::conditioning_to_json(conditioning(r.geometry, *fk.pose, q));
+        }
+        results.push_back(std::move(out));
+      }
+      send_json(res, {{"results", std::move(results)}});
+    });
+  });
+
+  if (!c.config.openapi_path.empty()) {
+    server.Get("/api/v1/openapi.yaml", [&c](const httplib::Request& req, httplib::Response& res) {
+      std::ifstream in(c.config.openapi_path);
+      if (!in) {
+        send_problem(req, res, 404, "Not found", "the OpenAPI document is not installed with this server");
+        return;
+      }
+      std::ostringstream text;
+      text << in.rdbuf();
+      res.set_content(text.str(), "application/yaml");
+    });
+  }
+}
+
+}  // namespace hexaglide::service

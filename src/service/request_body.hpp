@@ -1,0 +1,20 @@
+// Reading a request's JSON body, or answering with the problem that says why it cannot be read.
+#pragma once
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+namespace hexaglide::service {
+
+// 415 unless Content-Type is application/json; 400 for malformed JSON or nesting deeper than
+// max_depth. Returns the document, or nullopt after writing the problem to res.
+std::optional<nlohmann::json> json_body(const httplib::Request& req, httplib::Response& res, int max_depth);
+
+void send_json(httplib::Response& res, const nlohmann::json& body, int status = 200);
+
+// SHA-256 of text, lowercase hex.
+std::string sha256_hex(const std::string& text);
+
+}  // namespace hexaglide::service

@@ -1,0 +1,150 @@
+#include "service.hpp"
+
+#include <cstdio>
+#include <dirent.h>
+#include <httplib.h>
+#include <sys/socket.h>
+#include <netinet/in.h>
+
+#include "bounded_thread_pool.hpp"
+#include "job_runner.hpp"
+#include "job_store.hpp"
+#include "problem.hpp"
+#include "routes.hpp"
+
+namespace hexaglide::service {
+namespace {
+
+bool has_header(const httplib::Request& req, const char* name) { return req.has_header(name); }
+
+// cpp-httplib 0.11 listens with a backlog of 5, which makes a burst of connections wait for SYN
+// retransmits. Linux lets listen() be called again on the bound socket to enlarge the backlog.
+void enlarge_listen_backlog(int port) {
+  DIR* dir = opendir("/proc/self/fd");
+  if (!dir) return;
+  while (dirent* entry = readdir(dir)) {
+    const int fd = std::atoi(entry->d_name);
+    if (fd <= 2) continue;
+    sockaddr_storage address{};
+    socklen_t length = sizeof address;
+    if (getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) != 0) continue;
+    int bound_port = -1;
+    if (address.ss_family == AF_INET) bound_port = ntohs(reinterpret_cast<sockaddr_in*>(&address)->sin_port);
+    if (address.ss_family == AF_INET6) bound_port = ntohs(reinterpret_cast<sockaddr_in6*>(&address)->sin6_port);
+    int accepting = 0;
+    socklen_t option_length = sizeof accepting;
+    if (bound_port == port && getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &accepting, &option_length) == 0 &&
+        accepting) {
+      ::listen(fd, 1024);
+    }
+  }
+  closedir(dir);
+}
+
+}  // namespace
+
+Service::Service(ServiceConfig config) : config_(std::move(config)) {
+  store_ = std::make_unique<JobStore>(config_.data_dir);
+  interrupted_at_start_ = store_->mark_interrupted();
+  runner_ = std::make_unique<JobRunner>(*store_, config_.job_workers, config_.max_queued_jobs);
+  server_ = std::make_unique<httplib::Server>();
+  httplib::Server& s = *server_;
+
+  const int threads = config_.http_threads;
+  const int queued = config_.max_queued_connections;
+  s.new_task_queue = [threads, queued] {
+    return new BoundedThreadPool(static_cast<size_t>(threads), static_cast<size_t>(queued));
+  };
+  s.set_payload_max_length(config_.payload_max_bytes);
+  s.set_read_timeout(config_.read_timeout_s, 0);
+  s.set_write_timeout(config_.write_timeout_s, 0);
+  s.set_keep_alive_timeout(config_.keep_alive_timeout_s);
+  s.set_keep_alive_max_count(100);
+
+  const size_t limit = config_.payload_max_bytes;
+  // Refusals that must happen before cpp-httplib reads (and possibly decodes) a body: 0.11.4 has
+  // known weaknesses in chunked and compressed bodies, so neither is accepted at all.
+  s.set_pre_routing_handler([limit](const httplib::Request& req, httplib::Response& res) {
+    using R = httplib::Server::HandlerResponse;
+    if (has_header(req, "Transfer-Encoding")) {
+      send_problem(req, res, 400, "Transfer-Encoding not accepted",
+                   "send the body with a Content-Length header instead of Transfer-Encoding");
+      return R::Handled;
+    }
+    if (has_header(req, "Content-Encoding")) {
+      send_problem(req, res, 415, "Content-Encoding not accepted", "send the body uncompressed");
+      return R::Handled;
+    }
+    const bool has_body_method = req.method == "POST" || req.method == "PUT" || req.method == "PATCH";
+    if (has_body_method && !has_header(req, "Content-Length")) {
+      send_problem(req, res, 411, "Length required", "a " + req.method + " needs a Content-Length header");
+      return R::Handled;
+    }
+    if (has_header(req, "Content-Length")) {
+      const std::string value = req.get_header_value("Content-Length");
+      char* end = nullptr;
+      const unsigned long long n = std::strtoull(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0') {
+        send_problem(req, res, 400, "Bad Content-Length", "Content-Length must be a decimal number");
+        return R::Handled;
+      }
+      if (n > limit) {
+        send_problem(req, res, 413, "Payload too large",
+                     "the body has " + value + " bytes; the limit is " + std::to_string(limit) + " bytes");
+        res.set_header("Connection", "close");
+        return R::Handled;
+      }
+    }
+    return R::Unhandled;
+  });
+
+  s.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+    try {
+      if (ep) std::rethrow_exception(ep);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "hexaglide serve: %s %s: %s\n", req.method.c_str(), req.path.c_str(), e.what());
+    } catch (...) {
+      std::fprintf(stderr, "hexaglide serve: %s %s: unknown exception\n", req.method.c_str(), req.path.c_str());
+    }
+    send_problem(req, res, 500, "Internal error", "the request failed unexpectedly; the server log has the details");
+  });
+
+  // Every error without a body of its own (unknown route, 413 from the library, ...) becomes a problem.
+  s.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    const char* title = res.status == 404   ? "Not found"
+                        : res.status == 405 ? "Method not allowed"
+                        : res.status == 413 ? "Payload too large"
+                        : res.status == 414 ? "URI too long"
+                        : res.status == 400 ? "Bad request"
+                                            : "Error";
+    send_problem(req, res, res.status, title,
+                 res.status == 404 ? "no resource at " + req.path : std::string(title));
+  });
+
+  s.set_default_headers({{"X-Content-Type-Options", "nosniff"}, {"Cache-Control", "no-store"}});
+  if (!config_.web_dir.empty() && !s.set_mount_point("/", config_.web_dir)) {
+    throw std::runtime_error("web directory not found: " + config_.web_dir);
+  }
+
+  // Handlers capture the context by reference: it lives as long as the server.
+  context_ = std::make_unique<RouteContext>(RouteContext{config_, *store_, *runner_});
+  register_kinematics_routes(s, *context_);
+  register_job_routes(s, *context_);
+}
+
+Service::~Service() { stop(); }
+
+int Service::bind() {
+  port_ = config_.port == 0 ? server_->bind_to_any_port(config_.host) : (server_->bind_to_port(config_.host, config_.port) ? config_.port : -1);
+  if (port_ > 0) enlarge_listen_backlog(port_);
+  return port_;
+}
+
+bool Service::listen() { return server_->listen_after_bind(); }
+
+void Service::stop() {
+  if (server_) server_->stop();
+}
+
+}  // namespace hexaglide::service

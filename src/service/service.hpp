@@ -1,0 +1,59 @@
+// The HTTP design service: configuration, set-up of routes and hardening, run and stop.
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace httplib {
+class Server;
+}
+
+namespace hexaglide::service {
+
+class JobStore;
+class JobRunner;
+struct RouteContext;
+
+struct ServiceConfig {
+  std::string host = "127.0.0.1";
+  int port = 8080;              // 0: any free port (see Service::port())
+  int http_threads = 16;        // connection-serving threads
+  int max_queued_connections = 256;
+  std::string data_dir = "hexaglide-data";  // jobs.sqlite3 lives here
+  std::string web_dir;          // static page served at /, empty: none
+  std::string openapi_path;     // api/openapi.yaml served at /api/v1/openapi.yaml, empty: none
+  int job_workers = 1;          // jobs run one at a time by default; each study uses all cores
+  int max_queued_jobs = 16;     // beyond this POST gets 503 with Retry-After
+  size_t payload_max_bytes = 8u << 20;
+  int keep_alive_timeout_s = 1;
+  int read_timeout_s = 5;
+  int write_timeout_s = 5;
+  int max_json_depth = 64;
+};
+
+class Service {
+ public:
+  // Opens the job store (marking jobs left queued or running by a previous process as
+  // interrupted) and registers every route. Throws std::runtime_error if the data dir fails.
+  explicit Service(ServiceConfig config);
+  ~Service();  // only after listen() has returned; running jobs end as interrupted
+
+  // Binds; returns the bound port, or -1 (address in use, permission).
+  int bind();
+  // Serves until stop(); returns false if the server could not listen.
+  bool listen();
+  void stop();
+  int port() const { return port_; }
+  int interrupted_at_start() const { return interrupted_at_start_; }
+
+ private:
+  ServiceConfig config_;
+  std::unique_ptr<JobStore> store_;
+  std::unique_ptr<JobRunner> runner_;
+  std::unique_ptr<RouteContext> context_;
+  std::unique_ptr<httplib::Server> server_;
+  int port_ = -1;
+  int interrupted_at_start_ = 0;
+};
+
+}  // namespace hexaglide::service
