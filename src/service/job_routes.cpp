@@ -108,9 +108,9 @@ json status_json(const JobRecord& r, const std::optional<LiveJob>& live) {
   return out;
 }
 
-void register_kind(httplib::Server& server, const RouteContext& c, const std::string& kind, JobParser parse) {
+void register_kind(const RouteContext& c, const std::string& kind, JobParser parse) {
   const std::string base = "/api/v1/" + kind;
-  server.Post(base, [&c, kind, parse](const httplib::Request& req, httplib::Response& res) {
+  c.routes.add("POST", base, [&c, kind, parse](const httplib::Request& req, httplib::Response& res) {
     const std::optional<json> body = json_body(req, res, c.config.max_json_depth);
     if (!body) return;
     ParsedJob job;
@@ -141,7 +141,7 @@ void register_kind(httplib::Server& server, const RouteContext& c, const std::st
               202);
   });
 
-  server.Get(base, [&c, kind](const httplib::Request&, httplib::Response& res) {
+  c.routes.add("GET", base, [&c, kind](const httplib::Request&, httplib::Response& res) {
     json jobs = json::array();
     for (const JobRecord& r : c.store.list(kind, 100)) {
       const std::optional<LiveJob> live = c.runner.live(r.id);
@@ -156,8 +156,8 @@ void register_kind(httplib::Server& server, const RouteContext& c, const std::st
     send_json(res, {{"jobs", jobs}});
   });
 
-  const std::string one = base + "/([0-9a-f]{32})";
-  server.Get(one, [&c, kind](const httplib::Request& req, httplib::Response& res) {
+  const std::string one = base + "/{id}";
+  c.routes.add("GET", one, [&c, kind](const httplib::Request& req, httplib::Response& res) {
     const std::string id = req.matches[1];
     const std::optional<JobRecord> record = c.store.get(id, kind);
     if (!record) {
@@ -169,7 +169,7 @@ void register_kind(httplib::Server& server, const RouteContext& c, const std::st
     send_json(res, status_json(*record, live));
   });
 
-  server.Delete(one, [&c, kind](const httplib::Request& req, httplib::Response& res) {
+  c.routes.add("DELETE", one, [&c, kind](const httplib::Request& req, httplib::Response& res) {
     const std::string id = req.matches[1];
     const std::optional<JobRecord> record = c.store.get(id, kind);
     if (!record) {
@@ -183,19 +183,20 @@ void register_kind(httplib::Server& server, const RouteContext& c, const std::st
       case JobRunner::Cancel::cancelling:
         send_json(res, {{"id", id}, {"state", "cancelling"}}, 202);
         return;
-      case JobRunner::Cancel::not_active:
-        send_problem(req, res, 409, "Job already finished",
-                     "job " + id + " is " + record->state + " and can no longer be cancelled");
+      case JobRunner::Cancel::not_active: {
+        const std::string state = c.store.get(id, kind).value_or(*record).state;  // it may just have finished
+        send_problem(req, res, 409, "Job already finished", "job " + id + " is " + state + " and can no longer be cancelled");
         return;
+      }
     }
   });
 }
 
 }  // namespace
 
-void register_job_routes(httplib::Server& server, const RouteContext& c) {
-  register_kind(server, c, "studies", parse_study);
-  register_kind(server, c, "evaluations", parse_evaluation);
+void register_job_routes(const RouteContext& c) {
+  register_kind(c, "studies", parse_study);
+  register_kind(c, "evaluations", parse_evaluation);
 }
 
 }  // namespace hexaglide::service

@@ -28,23 +28,24 @@ void with_json_body(const RouteContext& c, const httplib::Request& req, httplib:
 
 }  // namespace
 
-void register_kinematics_routes(httplib::Server& server, const RouteContext& c) {
-  server.Get("/api/v1/health", [&c](const httplib::Request&, httplib::Response& res) {
+void register_kinematics_routes(const RouteContext& c) {
+  RouteTable& routes = c.routes;
+  routes.add("GET", "/api/v1/health", [&c](const httplib::Request&, httplib::Response& res) {
     send_json(res, {{"status", "ok"}, {"queued_jobs", c.runner.queued()}, {"max_queued_jobs", c.runner.max_queued()}});
   });
 
-  server.Get("/api/v1/version", [](const httplib::Request&, httplib::Response& res) {
+  routes.add("GET", "/api/v1/version", [](const httplib::Request&, httplib::Response& res) {
     send_json(res, {{"library_version", HEXAGLIDE_VERSION}, {"api_version", "v1"}});
   });
 
-  server.Get("/api/v1/presets", [](const httplib::Request&, httplib::Response& res) {
+  routes.add("GET", "/api/v1/presets", [](const httplib::Request&, httplib::Response& res) {
     send_json(res, {{"presets", json::array({{{"name", "paper-prototype"},
                                               {"description",
                                                "Polikarpov et al. 2025, Table 1: vertical ball screws, "
                                                "bar length 236.5 mm, home z 278.256 mm"}}})}});
   });
 
-  server.Get(R"(/api/v1/presets/([A-Za-z0-9_.-]+))", [](const httplib::Request& req, httplib::Response& res) {
+  routes.add("GET", "/api/v1/presets/{name}", [](const httplib::Request& req, httplib::Response& res) {
     try {
       send_json(res, io::geometry_to_json(preset_geometry(req.matches[1])));
     } catch (const InvalidInput& e) {
@@ -52,7 +53,7 @@ void register_kinematics_routes(httplib::Server& server, const RouteContext& c) 
     }
   });
 
-  server.Post("/api/v1/geometries/validate", [&c](const httplib::Request& req, httplib::Response& res) {
+  routes.add("POST", "/api/v1/geometries/validate", [&c](const httplib::Request& req, httplib::Response& res) {
     with_json_body(c, req, res, [&](const json& body) {
       const Geometry g = io::geometry_from_json(body);
       const IkResult home = inverse_kinematics(g, g.home);
@@ -63,7 +64,7 @@ void register_kinematics_routes(httplib::Server& server, const RouteContext& c) 
     });
   });
 
-  server.Post("/api/v1/ik", [&c](const httplib::Request& req, httplib::Response& res) {
+  routes.add("POST", "/api/v1/ik", [&c](const httplib::Request& req, httplib::Response& res) {
     with_json_body(c, req, res, [&](const json& body) {
       const io::IkRequest r = io::ik_request_from_json(body);
       json results = json::array();
@@ -79,7 +80,7 @@ void register_kinematics_routes(httplib::Server& server, const RouteContext& c) 
     });
   });
 
-  server.Post("/api/v1/fk", [&c](const httplib::Request& req, httplib::Response& res) {
+  routes.add("POST", "/api/v1/fk", [&c](const httplib::Request& req, httplib::Response& res) {
     with_json_body(c, req, res, [&](const json& body) {
       const io::FkRequest r = io::fk_request_from_json(body);
       json results = json::array();
@@ -96,7 +97,7 @@ void register_kinematics_routes(httplib::Server& server, const RouteContext& c) 
   });
 
   if (!c.config.openapi_path.empty()) {
-    server.Get("/api/v1/openapi.yaml", [&c](const httplib::Request& req, httplib::Response& res) {
+    routes.add("GET", "/api/v1/openapi.yaml", [&c](const httplib::Request& req, httplib::Response& res) {
       std::ifstream in(c.config.openapi_path);
       if (!in) {
         send_problem(req, res, 404, "Not found", "the OpenAPI document is not installed with this server");

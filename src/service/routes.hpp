@@ -2,20 +2,38 @@
 #pragma once
 
 #include <httplib.h>
+#include <string>
+#include <vector>
 
 #include "service.hpp"
 
 namespace hexaglide::service {
 
+// Every route is registered through here with its OpenAPI path ("/api/v1/studies/{id}"), so
+// the list the server serves is the list a test compares with api/openapi.yaml.
+class RouteTable {
+ public:
+  explicit RouteTable(httplib::Server& server) : server_(server) {}
+  // method: GET, POST or DELETE. Path parameters {name} match one non-empty segment, available
+  // to the handler as req.matches[1], [2], ...
+  void add(const std::string& method, const std::string& openapi_path, httplib::Server::Handler handler);
+  const std::vector<RouteEntry>& entries() const { return entries_; }
+
+ private:
+  httplib::Server& server_;
+  std::vector<RouteEntry> entries_;
+};
+
 struct RouteContext {
   const ServiceConfig& config;
   JobStore& store;
   JobRunner& runner;
+  RouteTable& routes;
 };
 
 // health, version, presets, geometry validation, batched IK and FK, the OpenAPI document.
-void register_kinematics_routes(httplib::Server& server, const RouteContext& context);
+void register_kinematics_routes(const RouteContext& context);
 // studies and evaluations: POST (202 + Location), GET one or the list, DELETE to cancel.
-void register_job_routes(httplib::Server& server, const RouteContext& context);
+void register_job_routes(const RouteContext& context);
 
 }  // namespace hexaglide::service

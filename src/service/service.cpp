@@ -128,9 +128,10 @@ Service::Service(ServiceConfig config) : config_(std::move(config)) {
   }
 
   // Handlers capture the context by reference: it lives as long as the server.
-  context_ = std::make_unique<RouteContext>(RouteContext{config_, *store_, *runner_});
-  register_kinematics_routes(s, *context_);
-  register_job_routes(s, *context_);
+  routes_ = std::make_unique<RouteTable>(s);
+  context_ = std::make_unique<RouteContext>(RouteContext{config_, *store_, *runner_, *routes_});
+  register_kinematics_routes(*context_);
+  register_job_routes(*context_);
 }
 
 Service::~Service() { stop(); }
@@ -139,6 +140,26 @@ int Service::bind() {
   port_ = config_.port == 0 ? server_->bind_to_any_port(config_.host) : (server_->bind_to_port(config_.host, config_.port) ? config_.port : -1);
   if (port_ > 0) enlarge_listen_backlog(port_);
   return port_;
+}
+
+const std::vector<RouteEntry>& Service::routes() const { return routes_->entries(); }
+
+void RouteTable::add(const std::string& method, const std::string& openapi_path, httplib::Server::Handler handler) {
+  std::string pattern;
+  for (size_t i = 0; i < openapi_path.size(); ++i) {
+    if (openapi_path[i] == '{') {
+      i = openapi_path.find('}', i);
+      pattern += "([^/]+)";
+    } else {
+      if (std::string(".+*?()[]^$|\\").find(openapi_path[i]) != std::string::npos) pattern += '\\';
+      pattern += openapi_path[i];
+    }
+  }
+  if (method == "GET") server_.Get(pattern, std::move(handler));
+  else if (method == "POST") server_.Post(pattern, std::move(handler));
+  else if (method == "DELETE") server_.Delete(pattern, std::move(handler));
+  else throw std::logic_error("unsupported method " + method);
+  entries_.push_back({method, openapi_path});
 }
 
 bool Service::listen() { return server_->listen_after_bind(); }

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace httplib {
 class Server;
@@ -13,6 +14,12 @@ namespace hexaglide::service {
 class JobStore;
 class JobRunner;
 struct RouteContext;
+class RouteTable;
+
+struct RouteEntry {
+  std::string method;
+  std::string openapi_path;
+};
 
 struct ServiceConfig {
   std::string host = "127.0.0.1";
@@ -45,11 +52,14 @@ class Service {
   void stop();
   int port() const { return port_; }
   int interrupted_at_start() const { return interrupted_at_start_; }
+  // Every API route, as (method, OpenAPI path).
+  const std::vector<RouteEntry>& routes() const;
 
  private:
   ServiceConfig config_;
   std::unique_ptr<JobStore> store_;
   std::unique_ptr<JobRunner> runner_;
+  std::unique_ptr<RouteTable> routes_;
   std::unique_ptr<RouteContext> context_;
   std::unique_ptr<httplib::Server> server_;
   int port_ = -1;
