@@ -37,3 +37,21 @@ add_test(NAME example.study_request COMMAND hexaglide study --request ${examples
 add_test(NAME example.pose_list_study COMMAND hexaglide study --request ${examples}/pose-list-study.json)
 add_test(NAME example.prototype_geometry COMMAND hexaglide geometry --geometry ${examples}/paper-prototype.geometry.json)
 add_test(NAME example.tilted_geometry COMMAND hexaglide study --geometry ${examples}/tilted-axes.geometry.json --source combined --samples 20)
+
+# API tests: a real server on a free port (in-process, or the CLI as a child process).
+function(hexaglide_api_test name)
+  add_executable(${name} api/${name}.cpp)
+  target_link_libraries(${name} PRIVATE hexaglide::service GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${name} PRIVATE
+    HEXAGLIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    HEXAGLIDE_OPENAPI_PATH="${PROJECT_SOURCE_DIR}/api/openapi.yaml"
+    HEXAGLIDE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+    HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
+  add_dependencies(${name} hexaglide)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+endfunction()
+
+hexaglide_api_test(service_api_test)
+hexaglide_api_test(hardening_test)
+hexaglide_api_test(restart_test)

@@ -24,8 +24,8 @@ struct RouteEntry {
 struct ServiceConfig {
   std::string host = "127.0.0.1";
   int port = 8080;              // 0: any free port (see Service::port())
-  int http_threads = 16;        // connection-serving threads
-  int max_queued_connections = 256;
+  int http_threads = 32;        // connection-serving threads (an idle connection holds one ~1 s)
+  int max_queued_connections = 512;  // accepted, waiting for a thread; beyond: kernel backlog
   std::string data_dir = "hexaglide-data";  // jobs.sqlite3 lives here
   std::string web_dir;          // static page served at /, empty: none
   std::string openapi_path;     // api/openapi.yaml served at /api/v1/openapi.yaml, empty: none
