@@ -65,6 +65,7 @@ add_library(hexaglide::service ALIAS hexaglide_service)
 add_executable(hexaglide
   src/cli/main.cpp
   src/cli/serve_command.cpp
+  src/cli/health_command.cpp
   src/cli/arguments.cpp
   src/cli/study_command.cpp
   src/cli/pose_commands.cpp
@@ -81,3 +82,7 @@ endif()
 
 add_executable(example_single_pose examples/cpp/single_pose.cpp)
 target_link_libraries(example_single_pose PRIVATE hexaglide::core)
+
+install(TARGETS hexaglide RUNTIME DESTINATION bin)
+install(DIRECTORY web/ DESTINATION web)
+install(FILES api/openapi.yaml DESTINATION api)

@@ -11,6 +11,7 @@ int ik_command(const std::vector<std::string>& args);
 int fk_command(const std::vector<std::string>& args);
 int geometry_command(const std::vector<std::string>& args);
 int serve_command(const std::vector<std::string>& args);
+int health_command(const std::vector<std::string>& args);
 
 
 }  // namespace hexaglide::cli

@@ -20,7 +20,8 @@ const char* kUsage =
     "  ik       inverse kinematics of one pose\n"
     "  fk       forward kinematics of one joint vector\n"
     "  geometry validate a geometry and print its JSON (e.g. the paper-prototype preset)\n"
-    "  serve    the HTTP design service: REST API under /api/v1, page at /\n";
+    "  serve    the HTTP design service: REST API under /api/v1, page at /\n"
+    "  health   ask a running service whether it is healthy (exit code 0 if so)\n";
 
 }  // namespace
 
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     if (command == "fk") return cli::fk_command(args);
     if (command == "geometry") return cli::geometry_command(args);
     if (command == "serve") return cli::serve_command(args);
+    if (command == "health") return cli::health_command(args);
     std::fprintf(stderr, "hexaglide: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const cli::UsageError& e) {

@@ -60,6 +60,7 @@ Service::Service(ServiceConfig config) : config_(std::move(config)) {
   s.set_write_timeout(config_.write_timeout_s, 0);
   s.set_keep_alive_timeout(config_.keep_alive_timeout_s);
   s.set_keep_alive_max_count(100);
+  s.set_tcp_nodelay(true);  // without it, small responses wait ~40 ms for delayed ACKs
 
   const size_t limit = config_.payload_max_bytes;
   // Refusals that must happen before cpp-httplib reads (and possibly decodes) a body: 0.11.4 has

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Builds the Dockerfile with ../shared/tools/container-check (podman; no Docker engine needed),
+# then runs the image's server (as the image's CMD does, on a spare port) and checks from outside:
+# the HEALTHCHECK command, GET /api/v1/health, and a small study job to completion.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+check="${CONTAINER_CHECK:-../shared/tools/container-check}"
+tag="${1:-localhost/hexaglide:smoke}"
+port="${SMOKE_PORT:-18480}"
+command -v curl >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq curl >/dev/null; }
+
+"$check" build . "$tag"
+
+"$check" run "$tag" "/opt/hexaglide/bin/hexaglide serve --host 0.0.0.0 --port $port --data-dir /tmp/smoke-data" \
+  > /tmp/hexaglide-smoke-server.log 2>&1 &
+runner=$!
+stop_server() {
+  pkill -TERM -f "hexaglide serve --host 0.0.0.0 --port $port " 2>/dev/null || true
+  wait "$runner" 2>/dev/null || true
+}
+trap stop_server EXIT
+
+base="http://127.0.0.1:$port"
+for _ in $(seq 1 100); do curl -fsS "$base/api/v1/health" >/dev/null 2>&1 && break; sleep 0.2; done
+echo "smoke: health: $(curl -fsS "$base/api/v1/health")"
+"$check" run "$tag" "/opt/hexaglide/bin/hexaglide health --port $port" >/dev/null
+echo "smoke: HEALTHCHECK command passes"
+
+location=$(curl -fsS -D - -o /dev/null -H 'Content-Type: application/json' --data @examples/study-request.json \
+  "$base/api/v1/studies" | tr -d '\r' | awk -F': ' 'tolower($1)=="location"{print $2}')
+[ -n "$location" ] || { echo "smoke: POST /api/v1/studies gave no Location" >&2; exit 1; }
+for _ in $(seq 1 300); do
+  state=$(curl -fsS "$base$location" | grep -o '"state":"[a-z]*"' | head -1 | cut -d'"' -f4)
+  [ "$state" = queued ] || [ "$state" = running ] || break
+  sleep 0.2
+done
+[ "$state" = succeeded ] || { echo "smoke: study ended $state" >&2; exit 1; }
+echo "smoke: study $location succeeded"
+echo "smoke: passed"
