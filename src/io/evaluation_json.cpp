@@ -29,7 +29,8 @@ EvaluationRequest evaluation_request_from_json(const json& request) {
   json study = request;
   study.erase("candidates");
   study["preset"] = "paper-prototype";
-  const StudyRequest s = study_request_from_json(study);
+  // Reachability is each candidate's own result, not a request error.
+  const StudyRequest s = study_request_from_json(study, false);
   r.workspace = s.workspace;
   r.options = s.options;
   return r;
@@ -64,10 +65,13 @@ json evaluation_result_to_json(const EvaluationRequest& request, const std::vect
     candidates.push_back(candidate_evaluation_to_json(request, k, evaluations[k]));
   }
   const std::vector<int> ranking = rank_by_horizontal_error(evaluations);
-  for (size_t r = 0; r < ranking.size(); ++r) candidates[ranking[r]]["rank"] = r + 1;
+  for (size_t r = 0; r < ranking.size(); ++r) {
+    candidates[ranking[r]]["rank"] = evaluations[ranking[r]].evaluated ? json(r + 1) : json(nullptr);
+  }
   return {{"library_version", HEXAGLIDE_VERSION},
           {"seed", request.options.seed},
           {"samples_per_pose", request.options.samples_per_pose},
+          {"z_reference", request.options.z_reference == ZReference::nominal ? "nominal" : "first_sample"},
           {"tolerances", tolerances_to_json(request.options.tolerances)},
           {"ranking", ranking},
           {"ranked_by", "monte_carlo_max_horizontal_mm"},

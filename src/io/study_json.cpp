@@ -27,6 +27,16 @@ GridAxis grid_axis_from_json(const json& value, const std::string& pointer) {
 
 }  // namespace
 
+void require_reachable(const Geometry& geometry, const Workspace& workspace, const json& workspace_json) {
+  try {
+    commanded_joints(geometry, workspace);
+  } catch (const InvalidInput& e) {
+    if (!workspace_json.contains("grid")) throw;  // the pointer names the pose in the list
+    // A grid pose has no pointer of its own: name the grid and the pose's position.
+    throw InvalidInput("/workspace/grid", e.value(), e.reason());
+  }
+}
+
 Tolerances tolerances_from_json(const json& value, const std::string& pointer) {
   require_object(value, pointer);
   reject_unknown_fields(value, {"bar_length_mm", "axis_position_mm", "axis_orientation_arcmin",
@@ -83,7 +93,7 @@ Workspace workspace_from_json(const json& value, const std::string& pointer) {
   return workspace_from_poses(std::move(poses));
 }
 
-StudyRequest study_request_from_json(const json& request) {
+StudyRequest study_request_from_json(const json& request, bool check_reachability) {
   require_object(request, "");
   reject_unknown_fields(request, {"preset", "geometry", "tolerances", "workspace", "samples_per_pose", "seed",
                                   "z_reference", "threads"}, "");
@@ -114,6 +124,13 @@ StudyRequest study_request_from_json(const json& request) {
     if (t < 0 || t > 1024) throw InvalidInput("/threads", std::to_string(t), "threads must be 0 (all cores) to 1024");
     r.options.threads = static_cast<int>(t);
   }
+  const double solves = static_cast<double>(r.workspace.poses.size()) * r.options.samples_per_pose;
+  if (solves > kMaxStudySolves) {
+    throw InvalidInput("/samples_per_pose", std::to_string(r.options.samples_per_pose),
+                       "poses x samples = " + std::to_string(static_cast<long long>(solves)) +
+                           " FK solves; a study may hold at most 1e9");
+  }
+  if (check_reachability) require_reachable(r.geometry, r.workspace, request["workspace"]);
   return r;
 }
 

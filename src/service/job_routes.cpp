@@ -159,13 +159,16 @@ void register_kind(const RouteContext& c, const std::string& kind, JobParser par
   const std::string one = base + "/{id}";
   c.routes.add("GET", one, [&c, kind](const httplib::Request& req, httplib::Response& res) {
     const std::string id = req.matches[1];
-    const std::optional<JobRecord> record = c.store.get(id, kind);
+    std::optional<JobRecord> record = c.store.get(id, kind);
     if (!record) {
       send_problem(req, res, 404, "Not found", "no job " + id + " among " + kind);
       return;
     }
     std::optional<LiveJob> live;
-    if (record->state == "queued" || record->state == "running") live = c.runner.live(id);
+    if (record->state == "queued" || record->state == "running") {
+      live = c.runner.live(id);
+      if (!live) record = c.store.get(id, kind);  // it finished between the two reads
+    }
     send_json(res, status_json(*record, live));
   });
 

@@ -3,6 +3,7 @@
 #include "hexaglide/invalid_input.hpp"
 #include "hexaglide/io/json_reader.hpp"
 
+#include <cctype>
 #include <openssl/evp.h>
 
 #include "problem.hpp"
@@ -12,7 +13,9 @@ namespace hexaglide::service {
 
 std::optional<nlohmann::json> json_body(const httplib::Request& req, httplib::Response& res, int max_depth) {
   const std::string type = req.get_header_value("Content-Type");
-  const std::string media = type.substr(0, type.find(';'));
+  std::string media = type.substr(0, type.find(';'));
+  while (!media.empty() && media.back() == ' ') media.pop_back();
+  for (char& ch : media) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (media != "application/json") {
     send_problem(req, res, 415, "Unsupported media type",
                  "send the request body as application/json (got '" + type + "')");

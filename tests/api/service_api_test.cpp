@@ -113,6 +113,14 @@ TEST(ServiceApi, BatchedIkAndFkRoundTrip) {
   expect_problem(s.post("/api/v1/ik", {{"preset", "paper-prototype"}, {"poses", json::array()}}), 422, "/poses");
 }
 
+TEST(ServiceApi, MediaTypeIsCaseInsensitive) {
+  TestServer s;
+  auto r = s.client().Post("/api/v1/ik", R"({"preset":"paper-prototype","poses":[{"position_mm":[0,0,278.256]}]})",
+                           "Application/JSON; charset=utf-8");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200) << r->body;
+}
+
 TEST(ServiceApi, NonConvergedFkIsReportedWithoutAPose) {
   TestServer s;
   auto fk = s.post("/api/v1/fk", {{"preset", "paper-prototype"}, {"joints_mm", {{5, -3, 2, 7, -1, 4}}}, {"max_iterations", 1}});
@@ -165,6 +173,9 @@ TEST(ServiceApi, StudyRequestErrorsNameTheField) {
   bad["geometry"] = prototype();
   bad["geometry"]["legs"][0]["bar_length_mm"] = -1;
   expect_problem(s.post("/api/v1/studies", bad), 422, "/geometry/legs/0/bar_length_mm");
+  bad = small_study();
+  bad["workspace"]["grid"]["x_mm"] = {{"min", 0}, {"max", 300}, {"step", 300}};
+  expect_problem(s.post("/api/v1/studies", bad), 422, "/workspace/grid");  // unreachable: refused at once
   EXPECT_EQ(s.get_json("/api/v1/studies")["jobs"].size(), 0u);  // nothing was queued
 }
 

@@ -351,8 +351,8 @@ TEST(StudyRequestBadInput, GridWithAbsurdlyFineStepIsRefused) {
 
 TEST(StudyRequestBadInput, GridOfExactlyOneMillionPosesIsAccepted) {
   json j = valid_request();
-  j["workspace"]["grid"]["x_mm"] = axis(0, 999, 1);
-  j["workspace"]["grid"]["y_mm"] = axis(0, 999, 1);
+  j["workspace"]["grid"]["x_mm"] = axis(-29.97, 29.97, 0.06);  // 1000 values, all reachable
+  j["workspace"]["grid"]["y_mm"] = axis(-29.97, 29.97, 0.06);
   g_largest_allocation = 0;
   g_track_allocations = true;
   const size_t pose_count = io::study_request_from_json(j).workspace.poses.size();
@@ -405,16 +405,43 @@ TEST(StudyRequestBadInput, MissingWorkspace) {
   EXPECT_EQ(e.value(), "missing");
 }
 
-TEST(StudyRequestBadInput, UnreachableWorkspacePoseIsReportedByTheStudy) {
+TEST(StudyRequestBadInput, UnreachableWorkspacePoseIsRefusedByThePoseListPointer) {
   json j = valid_request();
   j["samples_per_pose"] = 1;
   j["workspace"] = {{"poses", {pose_json(0, 0, kHomeZ), pose_json(1, 1, kHomeZ), pose_json(0, 0, 500)}}};
-  io::StudyRequest r;
-  ASSERT_NO_THROW(r = io::study_request_from_json(j));  // reachability is the study's to check
-  const InvalidInput e = expect_invalid([&] { run_tolerance_study(r.geometry, r.workspace, r.options); });
+  const InvalidInput e = request_error(j);
   EXPECT_EQ(e.pointer(), "/workspace/poses/2");
   EXPECT_TRUE(contains(e.value(), "500")) << e.value();
   EXPECT_TRUE(contains(e.reason(), "not reachable")) << e.reason();
+  // The study itself says the same when called directly with such a workspace.
+  const Geometry g = paper_prototype();
+  Pose far = g.home;
+  far.position_B_mm.z() = 500;
+  const InvalidInput direct = expect_invalid([&] {
+    StudyOptions o;
+    o.samples_per_pose = 1;
+    run_tolerance_study(g, workspace_from_poses({g.home, far}), o);
+  });
+  EXPECT_EQ(direct.pointer(), "/workspace/poses/1");
+}
+
+TEST(StudyRequestBadInput, UnreachableGridPoseNamesTheGridAndThePosition) {
+  json j = valid_request();
+  j["workspace"]["grid"]["x_mm"] = axis(0, 400, 200);  // x = 200 mm is already out of reach
+  const InvalidInput e = request_error(j);
+  EXPECT_EQ(e.pointer(), "/workspace/grid");
+  EXPECT_TRUE(contains(e.value(), "[200,")) << e.value();
+  EXPECT_TRUE(contains(e.reason(), "not reachable")) << e.reason();
+}
+
+TEST(StudyRequestBadInput, MoreThanABillionSolvesIsRefused) {
+  json j = valid_request();
+  j["workspace"]["grid"]["x_mm"] = axis(-29.97, 29.97, 0.06);  // 1000 × 1000 poses
+  j["workspace"]["grid"]["y_mm"] = axis(-29.97, 29.97, 0.06);
+  j["samples_per_pose"] = 1001;
+  const InvalidInput e = request_error(j);
+  EXPECT_EQ(e.pointer(), "/samples_per_pose");
+  EXPECT_TRUE(contains(e.reason(), "at most 1e9")) << e.reason();
 }
 
 // --- samples, seed, z_reference, threads -------------------------------------------------------------

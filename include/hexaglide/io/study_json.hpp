@@ -20,8 +20,16 @@ struct StudyRequest {
 // "workspace": {"grid": {"x_mm"|"y_mm"|"z_mm": {"min", "max", "step"}, "rotation_deg": [..]}}
 //           or {"poses": [{"position_mm": [..], "rotation_deg": [..]}, ...]},
 // "samples_per_pose" (default 100), "seed" (default 1), "z_reference" ("nominal" default,
-// or "first_sample"), "threads" (default 0: all cores). Throws InvalidInput.
-StudyRequest study_request_from_json(const nlohmann::json& request);
+// or "first_sample"), "threads" (default 0: all cores). Throws InvalidInput, also when poses ×
+// samples exceeds kMaxStudySolves or (check_reachability) a workspace pose is unreachable or
+// beyond a stroke.
+StudyRequest study_request_from_json(const nlohmann::json& request, bool check_reachability = true);
+
+constexpr double kMaxStudySolves = 1e9;
+
+// Throws InvalidInput if the nominal geometry cannot reach a workspace pose: pointer
+// "/workspace/poses/<k>" for a pose list, "/workspace/grid" (value: the position) for a grid.
+void require_reachable(const Geometry& geometry, const Workspace& workspace, const nlohmann::json& workspace_json);
 
 Tolerances tolerances_from_json(const nlohmann::json& value, const std::string& pointer);
 nlohmann::json tolerances_to_json(const Tolerances& tolerances);

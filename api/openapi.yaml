@@ -1,0 +1,1751 @@
+openapi: 3.1.0
+jsonSchemaDialect: https://spec.openapis.org/oas/3.1/dialect/base
+info:
+  title: Hexaglide design service
+  version: 0.1.0
+  summary: Kinematics, tolerance studies and candidate evaluations for a Hexaglide parallel platform.
+  description: |
+    HTTP shell over the hexaglide library (`hexaglide serve`). Nothing numeric lives in the
+    service: every route is a plain call into the same functions the CLI uses.
+
+    **Units and frames.** Units are in every field name: `_mm` millimetres, `_deg` degrees,
+    `_arcmin` arc minutes, `_mm2` square millimetres. The base frame B is fixed with z up; the
+    platform frame P moves. A pose is the platform origin in B (`position_mm`) and the rotation
+    R_BP = Rz(rz)·Ry(ry)·Rx(rx) given as extrinsic x-y-z Euler angles `rotation_deg` = [rx, ry, rz].
+    Joint travels `q_mm` are six numbers, leg 0 first. JSON has no infinity or NaN: where a
+    value can be infinite or undefined (a singular Jacobian) the service writes `null`.
+
+    **Request bodies.** Every POST takes `application/json` (a `; charset=...` suffix is
+    accepted; the media type itself is compared exactly, in lower case). Request objects reject
+    unknown fields (`additionalProperties: false` below) so that a typo is never ignored.
+    Documents nested deeper than 64 levels are refused as malformed.
+
+    **Errors** are RFC 9457 problem details (`application/problem+json`, schema `Problem`).
+    Input that parses as JSON but is refused (missing or unknown field, wrong type, value out of
+    range, unit axis not of length 1, unreachable home pose, ...) is 422 with `errors`:
+    `[{pointer, value, reason}]` (schema `InvalidInputProblem`), `pointer` being the RFC 6901
+    JSON pointer of the field in the submitted document. Text that is not JSON, or a number that
+    overflows a double (`1e400`), is 400 with the same `errors` form.
+
+    **Refusals before routing.** Before any route is looked up, and for every method and path:
+    - a request with a `Transfer-Encoding` header (chunked bodies) is refused with **400**
+      ("Transfer-Encoding not accepted"): send a `Content-Length` instead;
+    - a request with a `Content-Encoding` header (compressed bodies) is refused with **415**
+      ("Content-Encoding not accepted");
+    - a POST, PUT or PATCH without `Content-Length` is refused with **411** ("Length required");
+    - a `Content-Length` that is not a decimal number is refused with **400** ("Bad Content-Length");
+    - a `Content-Length` above the payload limit (8 MiB = 8388608 bytes by default) is refused with
+      **413** ("Payload too large") and `Connection: close`, before the body is read.
+
+    A path that is not listed here, or a listed path with a method not listed for it, is 404
+    (problem+json; the server does not answer 405), except that the static web page is served
+    under / when the server has a web directory. HEAD is answered like GET; OPTIONS is 404.
+    A request URI longer than 8192 bytes is 414.
+    Every response carries `X-Content-Type-Options: nosniff` and `Cache-Control: no-store`.
+
+    **Jobs.** Studies and evaluations can take minutes, so POST answers 202 with a `Location` of
+    the job; poll it with GET until `state` is `succeeded`, `failed`, `cancelled` or
+    `interrupted`. Jobs are durable (SQLite in the data directory): finished results survive a
+    restart; jobs that were queued or running when the server stopped are `interrupted` and keep
+    their request, so they can be resubmitted. At most 16 jobs wait in the queue by default;
+    beyond that POST answers 503 with `Retry-After`.
+servers:
+  - url: /
+    description: The server that serves this document.
+tags:
+  - name: service
+    description: Health, version and this document.
+  - name: geometry
+    description: Preset geometries and validation of user geometries.
+  - name: kinematics
+    description: Batched inverse and forward kinematics.
+  - name: studies
+    description: Monte Carlo tolerance studies with first-order bounds, run as jobs.
+  - name: evaluations
+    description: Several candidate geometries studied and ranked, run as a job.
+paths:
+  /api/v1/health:
+    get:
+      tags: [service]
+      operationId: getHealth
+      summary: Liveness and job queue occupancy
+      description: Always 200 while the server is serving; reports how many jobs wait in the queue.
+      responses:
+        '200':
+          description: The server is up.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Health'
+              example:
+                status: ok
+                queued_jobs: 0
+                max_queued_jobs: 16
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/version:
+    get:
+      tags: [service]
+      operationId: getVersion
+      summary: Library and API version
+      description: The library version (the CMake project version) and the API version of the paths.
+      responses:
+        '200':
+          description: The versions.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Version'
+              example:
+                library_version: 0.1.0
+                api_version: v1
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/presets:
+    get:
+      tags: [geometry]
+      operationId: listPresets
+      summary: Names of the preset geometries
+      description: Every name accepted as `preset` in a request, with a one-line description.
+      responses:
+        '200':
+          description: The presets.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PresetList'
+              example:
+                presets:
+                  - name: paper-prototype
+                    description: 'Polikarpov et al. 2025, Table 1: vertical ball screws, bar length 236.5 mm, home z 278.256 mm'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/presets/{name}:
+    get:
+      tags: [geometry]
+      operationId: getPreset
+      summary: One preset geometry
+      description: The preset as a full geometry document (the form a request's `geometry` takes).
+      parameters:
+        - name: name
+          in: path
+          required: true
+          description: A preset name from GET /api/v1/presets.
+          schema:
+            type: string
+          example: paper-prototype
+      responses:
+        '200':
+          description: The geometry.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Geometry'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/geometries/validate:
+    post:
+      tags: [geometry]
+      operationId: validateGeometry
+      summary: Validate a geometry and report its home pose
+      description: |
+        Reads and validates a geometry: finite numbers, unit axes (length 1 within 1e-6), positive
+        bar lengths, strokes with min < max, no two coincident base anchors or platform joints
+        (within 1e-6 mm), and a home pose that is reachable inside every stroke. Answers with the
+        geometry as the service reads it (defaults filled in), the joint travels at home and the
+        conditioning there. A geometry that fails is 422 naming the field.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/Geometry'
+            examples:
+              vertical-axes:
+                summary: The paper prototype with a shorter name
+                value:
+                  name: prototype
+                  ik_branch: platform_above_joints
+                  home:
+                    position_mm: [0, 0, 278.256]
+                    rotation_deg: [0, 0, 0]
+                  legs:
+                    - {base_anchor_mm: [47.04, 104.524, 43.5], axis: [0, 0, 1], platform_joint_mm: [20, 95, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+                    - {base_anchor_mm: [114.04, -11.524, 43.5], axis: [0, 0, 1], platform_joint_mm: [92.272, -30.179, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+                    - {base_anchor_mm: [67, -93, 43.5], axis: [0, 0, 1], platform_joint_mm: [72.272, -64.821, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+                    - {base_anchor_mm: [-67, -93, 43.5], axis: [0, 0, 1], platform_joint_mm: [-72.272, -64.821, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+                    - {base_anchor_mm: [-114.04, -11.524, 43.5], axis: [0, 0, 1], platform_joint_mm: [-92.272, -30.179, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+                    - {base_anchor_mm: [-47.04, 104.524, 43.5], axis: [0, 0, 1], platform_joint_mm: [-20, 95, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+      responses:
+        '200':
+          description: The geometry is valid.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/GeometryValidation'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/InvalidInput'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/ik:
+    post:
+      tags: [kinematics]
+      operationId: inverseKinematics
+      summary: Batched inverse kinematics
+      description: |
+        For each pose, the joint travels q_mm in closed form on the geometry's IK branch. A pose
+        that no bar can reach, or (with `check_stroke`) that needs a travel outside a stroke, is
+        reported in its result as `reachable: false` with the first failing leg; the batch still
+        answers 200. Results are in the order of `poses`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/IkRequest'
+            examples:
+              two-poses:
+                summary: Home and a shifted, rotated pose on the preset
+                value:
+                  preset: paper-prototype
+                  poses:
+                    - position_mm: [0, 0, 278.256]
+                    - position_mm: [10, -5, 275]
+                      rotation_deg: [1, -0.5, 2]
+                  check_stroke: true
+                  include_conditioning: true
+      responses:
+        '200':
+          description: One result per pose.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/IkResponse'
+              example:
+                results:
+                  - reachable: true
+                    q_mm: [-0.25600487, -0.25603326, -0.25604353, -0.25604353, -0.25603326, -0.25600487]
+                  - reachable: false
+                    failure:
+                      kind: stroke_limit
+                      leg: 0
+                      message: leg 0 needs q = 221.744 mm, beyond the stroke limit 100 mm
+                      q_mm: 221.74399512685514
+                      limit_mm: 100.0
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/InvalidInput'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/fk:
+    post:
+      tags: [kinematics]
+      operationId: forwardKinematics
+      summary: Batched forward kinematics
+      description: |
+        For each joint vector, Newton's method on the six bar-length residuals, started from
+        `initial_pose` (default: the geometry's home). Each result says why the solver stopped
+        (`status`) and its residual; the pose is given only when `status` is `converged`. The
+        batch answers 200 whatever the statuses. Results are in the order of `joints_mm`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/FkRequest'
+            examples:
+              two-joint-vectors:
+                summary: Two joint vectors on the preset, with conditioning
+                value:
+                  preset: paper-prototype
+                  joints_mm:
+                    - [0, 0, 0, 0, 0, 0]
+                    - [1, 2, 3, 4, 5, 6]
+                  max_iterations: 30
+                  include_conditioning: true
+      responses:
+        '200':
+          description: One result per joint vector.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/FkResponse'
+              example:
+                results:
+                  - status: converged
+                    iterations: 4
+                    residual_mm: 8.526512829121202e-14
+                    pose:
+                      position_mm: [16.41003901196154, -0.002653837945266902, 281.1207305244495]
+                      rotation_deg: [-0.20175036389311204, 0.2891455655650519, -2.814704816483083]
+                  - status: singular
+                    iterations: 27
+                    residual_mm: 3893660505883.2246
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/InvalidInput'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/openapi.yaml:
+    get:
+      tags: [service]
+      operationId: getOpenApiDocument
+      summary: This document
+      description: |
+        The HTTP contract as YAML. The route exists only when the server was started with the
+        document installed beside it (`hexaglide serve` looks for api/openapi.yaml next to the
+        executable); if the file disappears afterwards the route answers 404.
+      responses:
+        '200':
+          description: The OpenAPI document.
+          content:
+            application/yaml:
+              schema:
+                type: string
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/studies:
+    post:
+      tags: [studies]
+      operationId: createStudy
+      summary: Start a tolerance study
+      description: |
+        Validates the request (422 naming the field) and queues a job that runs the Monte Carlo
+        tolerance study over the workspace, then the first-order propagation. Answers 202 with
+        the job's `Location`. Reachability of the workspace poses is checked when the job runs:
+        a pose the nominal geometry cannot reach makes the job `failed` with a 422 problem in its
+        `error` (pointer `/workspace/poses/<k>`, k the pose index in workspace order, also for a
+        grid). `input_hash` is the SHA-256 of the request as re-serialised by the server (keys
+        sorted), so equal requests have equal hashes; with the same seed the result is identical
+        whatever the thread count.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/StudyRequest'
+            examples:
+              grid:
+                summary: examples/study-request.json (a 7 × 7 × 3 grid, 50 samples per pose)
+                value:
+                  preset: paper-prototype
+                  tolerances:
+                    bar_length_mm: 0.2
+                    axis_position_mm: 0.1
+                    axis_orientation_arcmin: 20
+                    platform_joint_mm: 0.02
+                  workspace:
+                    grid:
+                      x_mm: {min: -30, max: 30, step: 10}
+                      y_mm: {min: -30, max: 30, step: 10}
+                      z_mm: {min: 270, max: 285, step: 7.5}
+                      rotation_deg: [0, 0, 1.0]
+                  samples_per_pose: 50
+                  seed: 7
+                  z_reference: nominal
+              pose-list:
+                summary: examples/pose-list-study.json (two explicit poses)
+                value:
+                  preset: paper-prototype
+                  tolerances:
+                    bar_length_mm: 0.2
+                  workspace:
+                    poses:
+                      - position_mm: [0, 0, 278.256]
+                      - position_mm: [10, -5, 275]
+                        rotation_deg: [1, -0.5, 2]
+                  samples_per_pose: 200
+                  seed: 3
+      responses:
+        '202':
+          $ref: '#/components/responses/JobAccepted'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/InvalidInput'
+        '503':
+          $ref: '#/components/responses/QueueFull'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    get:
+      tags: [studies]
+      operationId: listStudies
+      summary: The latest study jobs
+      description: The 100 most recently created study jobs, newest first, without requests or results.
+      responses:
+        '200':
+          description: The jobs.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JobList'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/studies/{id}:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [studies]
+      operationId: getStudy
+      summary: A study job's state, progress and result
+      description: |
+        While queued or running: `progress`. When succeeded: `progress` (fraction 1, stage
+        "done") and `result` (a StudyResult with `input_hash`). When failed: `error`. When
+        interrupted: `detail`. Always: the submitted `request`.
+      responses:
+        '200':
+          description: The job.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/StudyJobStatus'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    delete:
+      tags: [studies]
+      operationId: cancelStudy
+      summary: Cancel a study job
+      description: |
+        A queued job is removed from the queue and is `cancelled` at once (200). A running job is
+        asked to stop (202, state `cancelling`); it becomes `cancelled` when its current pose
+        finishes. A job that has already ended is 409.
+      responses:
+        '200':
+          $ref: '#/components/responses/JobCancelled'
+        '202':
+          $ref: '#/components/responses/JobCancelling'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/JobFinished'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/evaluations:
+    post:
+      tags: [evaluations]
+      operationId: createEvaluation
+      summary: Start an evaluation of candidate geometries
+      description: |
+        Validates the request (422 naming the field, e.g. `/candidates/2/geometry/legs/0/bar_length_mm`)
+        and queues a job that, for each candidate in turn, checks reachability of the workspace,
+        and if every pose is reachable computes the conditioning, the Monte Carlo study and the
+        first-order bounds; the candidates are then ranked by the Monte Carlo maximum horizontal
+        deviation. The study fields have the same meaning, defaults and limits as in a study
+        request. Answers 202 with the job's `Location`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/EvaluationRequest'
+            examples:
+              preset-and-named:
+                summary: The preset against itself under another name, on the paper's grid
+                value:
+                  candidates:
+                    - preset: paper-prototype
+                    - name: prototype again
+                      preset: paper-prototype
+                  tolerances:
+                    bar_length_mm: 0.1
+                    axis_orientation_arcmin: 10
+                  workspace:
+                    grid:
+                      x_mm: {min: -30, max: 30, step: 5}
+                      y_mm: {min: -30, max: 30, step: 5}
+                      z_mm: {min: 278.256, max: 278.256}
+                  samples_per_pose: 20
+                  seed: 1
+      responses:
+        '202':
+          $ref: '#/components/responses/JobAccepted'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/InvalidInput'
+        '503':
+          $ref: '#/components/responses/QueueFull'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    get:
+      tags: [evaluations]
+      operationId: listEvaluations
+      summary: The latest evaluation jobs
+      description: The 100 most recently created evaluation jobs, newest first, without requests or results.
+      responses:
+        '200':
+          description: The jobs.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JobList'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/evaluations/{id}:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [evaluations]
+      operationId: getEvaluation
+      summary: An evaluation job's state, progress and result
+      description: |
+        As for a study job. While running, `progress.best_so_far` names the best candidate
+        evaluated so far (null until one has been evaluated).
+      responses:
+        '200':
+          description: The job.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/EvaluationJobStatus'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    delete:
+      tags: [evaluations]
+      operationId: cancelEvaluation
+      summary: Cancel an evaluation job
+      description: |
+        A queued job is `cancelled` at once (200); a running one is asked to stop (202, state
+        `cancelling`); a job that has already ended is 409.
+      responses:
+        '200':
+          $ref: '#/components/responses/JobCancelled'
+        '202':
+          $ref: '#/components/responses/JobCancelling'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/JobFinished'
+        '500':
+          $ref: '#/components/responses/InternalError'
+components:
+  parameters:
+    JobId:
+      name: id
+      in: path
+      required: true
+      description: |
+        The job id as issued by POST (32 lowercase hex digits). Any other segment, or the id of
+        a job of the other kind, is 404.
+      schema:
+        type: string
+      example: ea3561673c4cbe97e602a4f3a90acd9d
+  headers:
+    Location:
+      description: Path of the job, /api/v1/<kind>/<id>.
+      schema:
+        type: string
+    RetryAfter:
+      description: Seconds to wait before submitting again (always 10).
+      schema:
+        type: integer
+        minimum: 0
+    ConnectionClose:
+      description: The server closes the connection after a refused oversized body.
+      schema:
+        type: string
+        const: close
+  responses:
+    BadRequest:
+      description: |
+        The body is not valid JSON, is nested deeper than 64 levels, or holds a number that
+        overflows a double (InvalidInputProblem, pointer "" or the overflowing field); or the
+        request was refused before routing for a `Transfer-Encoding` header or a non-numeric
+        `Content-Length` (Problem).
+      content:
+        application/problem+json:
+          schema:
+            anyOf:
+              - $ref: '#/components/schemas/InvalidInputProblem'
+              - $ref: '#/components/schemas/Problem'
+          example:
+            type: /problems/invalid-input
+            title: Invalid input
+            status: 400
+            detail: "the document: not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 6: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal (got byte 6)"
+            instance: /api/v1/ik
+            errors:
+              - pointer: ''
+                value: byte 6
+                reason: "not valid JSON: [json.exception.parse_error.101] parse error at line 1, column 6: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"
+    NotFound:
+      description: No such resource (unknown preset, unknown job id, or no route at the path).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: /problems/not-found
+            title: Not found
+            status: 404
+            detail: no job 0123 among studies
+            instance: /api/v1/studies/0123
+    LengthRequired:
+      description: A POST without a Content-Length header (refused before routing).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: /problems/length-required
+            title: Length required
+            status: 411
+            detail: a POST needs a Content-Length header
+            instance: /api/v1/ik
+    PayloadTooLarge:
+      description: Content-Length above the payload limit (refused before the body is read).
+      headers:
+        Connection:
+          $ref: '#/components/headers/ConnectionClose'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: /problems/payload-too-large
+            title: Payload too large
+            status: 413
+            detail: the body has 99999999999 bytes; the limit is 8388608 bytes
+            instance: /api/v1/ik
+    UnsupportedMediaType:
+      description: |
+        The Content-Type is not application/json ("Unsupported media type"), or the request has a
+        Content-Encoding header ("Content-Encoding not accepted", refused before routing).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: /problems/unsupported-media-type
+            title: Unsupported media type
+            status: 415
+            detail: send the request body as application/json (got 'text/plain')
+            instance: /api/v1/ik
+    InvalidInput:
+      description: The body is JSON but is refused; `errors` names the field.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/InvalidInputProblem'
+          example:
+            type: /problems/invalid-input
+            title: Invalid input
+            status: 422
+            detail: '/poses/0/x: unknown field; expected one of: position_mm, rotation_deg (got 1)'
+            instance: /api/v1/ik
+            errors:
+              - pointer: /poses/0/x
+                value: '1'
+                reason: 'unknown field; expected one of: position_mm, rotation_deg'
+    QueueFull:
+      description: The job queue is full; nothing was recorded. Retry after the given delay.
+      headers:
+        Retry-After:
+          $ref: '#/components/headers/RetryAfter'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: /problems/job-queue-full
+            title: Job queue full
+            status: 503
+            detail: the server already holds 16 queued jobs; retry after 10 s
+            instance: /api/v1/studies
+    InternalError:
+      description: An unexpected failure; the server log has the details, the body never does.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: /problems/internal-error
+            title: Internal error
+            status: 500
+            detail: the request failed unexpectedly; the server log has the details
+            instance: /api/v1/ik
+    JobAccepted:
+      description: The job is recorded (durably) and queued.
+      headers:
+        Location:
+          $ref: '#/components/headers/Location'
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/JobAccepted'
+          example:
+            id: ea3561673c4cbe97e602a4f3a90acd9d
+            state: queued
+            location: /api/v1/studies/ea3561673c4cbe97e602a4f3a90acd9d
+            input_hash: c6082e89311faf6ca5200684d8e9fa47ee95b7bfb88437ecf5fa72b3c027b343
+            seed: 1
+    JobCancelled:
+      description: The job was queued and is now cancelled.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/JobCancellation'
+          example:
+            id: 70ae6c35831e1d1f7149cbf405f0bd26
+            state: cancelled
+    JobCancelling:
+      description: The job is running and has been asked to stop; poll it until it is cancelled.
+      content:
+        application/json:
+          schema:
+            $ref: '#/components/schemas/JobCancellation'
+          example:
+            id: 2e04c1af8b7e45c482a33ed052878d62
+            state: cancelling
+    JobFinished:
+      description: The job has already ended (succeeded, failed, cancelled or interrupted).
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: /problems/job-already-finished
+            title: Job already finished
+            status: 409
+            detail: job ea3561673c4cbe97e602a4f3a90acd9d is succeeded and can no longer be cancelled
+            instance: /api/v1/studies/ea3561673c4cbe97e602a4f3a90acd9d
+  schemas:
+    # ---- service ----
+    Health:
+      type: object
+      required: [status, queued_jobs, max_queued_jobs]
+      properties:
+        status:
+          const: ok
+        queued_jobs:
+          type: integer
+          minimum: 0
+          description: Jobs waiting in the queue (running jobs not counted).
+        max_queued_jobs:
+          type: integer
+          minimum: 0
+          description: Queue capacity; a POST beyond it is 503.
+    Version:
+      type: object
+      required: [library_version, api_version]
+      properties:
+        library_version:
+          type: string
+          description: The hexaglide library version (semantic version).
+          examples: [0.1.0]
+        api_version:
+          const: v1
+    PresetList:
+      type: object
+      required: [presets]
+      properties:
+        presets:
+          type: array
+          items:
+            $ref: '#/components/schemas/Preset'
+    Preset:
+      type: object
+      required: [name, description]
+      properties:
+        name:
+          type: string
+          examples: [paper-prototype]
+        description:
+          type: string
+    # ---- vectors ----
+    PositionMm:
+      description: A point (x, y, z) in mm.
+      type: array
+      prefixItems:
+        - {type: number, title: x_mm}
+        - {type: number, title: y_mm}
+        - {type: number, title: z_mm}
+      minItems: 3
+      maxItems: 3
+    RotationDeg:
+      description: Extrinsic x-y-z Euler angles (rx, ry, rz) in degrees; R_BP = Rz(rz)·Ry(ry)·Rx(rx).
+      type: array
+      prefixItems:
+        - {type: number, title: rx_deg}
+        - {type: number, title: ry_deg}
+        - {type: number, title: rz_deg}
+      minItems: 3
+      maxItems: 3
+    UnitVector:
+      description: A direction (x, y, z) in the base frame B, of length 1 within 1e-6 (422 otherwise).
+      type: array
+      prefixItems:
+        - {type: number, title: x}
+        - {type: number, title: y}
+        - {type: number, title: z}
+      minItems: 3
+      maxItems: 3
+    JointVectorMm:
+      description: Joint travels q (mm along each leg's axis), legs 0 to 5.
+      type: array
+      prefixItems:
+        - {type: number, title: q0_mm}
+        - {type: number, title: q1_mm}
+        - {type: number, title: q2_mm}
+        - {type: number, title: q3_mm}
+        - {type: number, title: q4_mm}
+        - {type: number, title: q5_mm}
+      minItems: 6
+      maxItems: 6
+    # ---- geometry ----
+    Pose:
+      description: |
+        A platform pose X_BP. In requests `rotation_deg` defaults to [0, 0, 0]; in responses both
+        fields are always present (angles recovered with ry in [-90, 90] deg).
+      type: object
+      additionalProperties: false
+      required: [position_mm]
+      properties:
+        position_mm:
+          $ref: '#/components/schemas/PositionMm'
+          description: The platform origin in the base frame B (mm).
+        rotation_deg:
+          $ref: '#/components/schemas/RotationDeg'
+          default: [0, 0, 0]
+    Leg:
+      description: |
+        One leg: a joint slides along the line through `base_anchor_mm` with unit direction
+        `axis`; at travel q the joint is at base_anchor_mm + q·axis. A bar of length
+        `bar_length_mm` links it to `platform_joint_mm` on the platform.
+      type: object
+      additionalProperties: false
+      required: [base_anchor_mm, axis, platform_joint_mm, bar_length_mm, stroke_mm]
+      properties:
+        base_anchor_mm:
+          $ref: '#/components/schemas/PositionMm'
+          description: S_i, the joint's position at q = 0, in the base frame B (mm). No two legs may share it.
+        axis:
+          $ref: '#/components/schemas/UnitVector'
+          description: s_i, the unit direction of positive travel, in B.
+        platform_joint_mm:
+          $ref: '#/components/schemas/PositionMm'
+          description: P_i, the bar's platform joint in the platform frame P (mm). No two legs may share it.
+        bar_length_mm:
+          type: number
+          exclusiveMinimum: 0
+          description: L_i, the constant bar length (mm).
+        stroke_mm:
+          description: Allowed joint travel [min, max] in mm, min < max.
+          type: array
+          prefixItems:
+            - {type: number, title: stroke_min_mm}
+            - {type: number, title: stroke_max_mm}
+          minItems: 2
+          maxItems: 2
+    Geometry:
+      description: |
+        A Hexaglide geometry: six legs, the home pose (its z is the elevation) and the IK branch.
+        Beyond the schema the service checks that base anchors and platform joints are pairwise
+        distinct (1e-6 mm) and that the home pose is reachable inside every stroke (422,
+        pointer /home/position_mm). In responses `name` and `ik_branch` are always present.
+      type: object
+      additionalProperties: false
+      required: [home, legs]
+      properties:
+        name:
+          type: string
+          default: ''
+        ik_branch:
+          description: |
+            Which root of each leg's quadratic IK takes: platform_above_joints, q = s·a − sqrt(disc)
+            (the joint below the platform, as in the prototype); platform_below_joints, q = s·a + sqrt(disc).
+          type: string
+          enum: [platform_above_joints, platform_below_joints]
+          default: platform_above_joints
+        home:
+          $ref: '#/components/schemas/Pose'
+        legs:
+          type: array
+          items:
+            $ref: '#/components/schemas/Leg'
+          minItems: 6
+          maxItems: 6
+    GeometryValidation:
+      type: object
+      required: [valid, geometry, home_q_mm, home_conditioning]
+      properties:
+        valid:
+          const: true
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        home_q_mm:
+          $ref: '#/components/schemas/JointVectorMm'
+          description: Joint travels at the home pose (mm).
+        home_conditioning:
+          $ref: '#/components/schemas/Conditioning'
+    Conditioning:
+      description: Conditioning of the joint-to-platform map at one pose. `null` stands for infinite (singular).
+      type: object
+      required: [condition_number, horizontal_amplification, translational_gain]
+      properties:
+        condition_number:
+          type: [number, 'null']
+          description: σmax/σmin of J_q_x with its angular columns scaled by the mean platform-joint radius (dimensionless).
+        horizontal_amplification:
+          type: [number, 'null']
+          description: Largest horizontal platform displacement per mm of a single joint error, max over legs (mm/mm).
+        translational_gain:
+          type: [number, 'null']
+          description: Largest platform displacement per mm of joint error vector (spectral norm of the position rows of J_x_q, mm/mm).
+    # ---- kinematics ----
+    IkRequest:
+      type: object
+      additionalProperties: false
+      description: Exactly one of `preset` and `geometry`.
+      required: [poses]
+      oneOf:
+        - required: [preset]
+        - required: [geometry]
+      properties:
+        preset:
+          type: string
+          description: A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        poses:
+          type: array
+          items:
+            $ref: '#/components/schemas/Pose'
+          minItems: 1
+          maxItems: 100000
+        check_stroke:
+          type: boolean
+          default: true
+          description: Also report a joint travel outside [stroke min, stroke max] as not reachable.
+        include_conditioning:
+          type: boolean
+          default: false
+          description: Add `conditioning` to every reachable result.
+    IkResponse:
+      type: object
+      required: [results]
+      properties:
+        results:
+          type: array
+          description: One per request pose, in order.
+          items:
+            $ref: '#/components/schemas/IkResult'
+    IkResult:
+      type: object
+      required: [reachable]
+      properties:
+        reachable:
+          type: boolean
+        q_mm:
+          $ref: '#/components/schemas/JointVectorMm'
+          description: The joint travels (mm); only when reachable.
+        failure:
+          $ref: '#/components/schemas/IkFailure'
+          description: Only when not reachable.
+        conditioning:
+          $ref: '#/components/schemas/Conditioning'
+          description: Only when reachable and `include_conditioning` was true.
+      oneOf:
+        - properties:
+            reachable: {const: true}
+          required: [q_mm]
+          not: {required: [failure]}
+        - properties:
+            reachable: {const: false}
+          required: [failure]
+          not:
+            anyOf:
+              - required: [q_mm]
+              - required: [conditioning]
+    IkFailure:
+      description: The first leg (0-based) that fails, and by how much.
+      type: object
+      required: [kind, leg, message]
+      properties:
+        kind:
+          type: string
+          enum: [unreachable, stroke_limit]
+          description: 'unreachable: the bar cannot reach the pose; stroke_limit: the travel is outside the stroke.'
+        leg:
+          type: integer
+          minimum: 0
+          maximum: 5
+        message:
+          type: string
+          examples: ['leg 2 has discriminant -12.5 mm^2 < 0 (bar too short to reach)']
+        discriminant_mm2:
+          type: number
+          exclusiveMaximum: 0
+          description: Only for unreachable, the negative discriminant (s·a)² − |a|² + L² (mm²).
+        q_mm:
+          type: number
+          description: Only for stroke_limit, the travel the pose needs (mm).
+        limit_mm:
+          type: number
+          description: Only for stroke_limit, the stroke limit it passes (mm).
+      oneOf:
+        - properties:
+            kind: {const: unreachable}
+          required: [discriminant_mm2]
+        - properties:
+            kind: {const: stroke_limit}
+          required: [q_mm, limit_mm]
+    FkRequest:
+      type: object
+      additionalProperties: false
+      description: Exactly one of `preset` and `geometry`.
+      required: [joints_mm]
+      oneOf:
+        - required: [preset]
+        - required: [geometry]
+      properties:
+        preset:
+          type: string
+          description: A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        joints_mm:
+          type: array
+          items:
+            $ref: '#/components/schemas/JointVectorMm'
+          minItems: 1
+          maxItems: 100000
+        initial_pose:
+          $ref: '#/components/schemas/Pose'
+          description: Newton's start pose for every joint vector; default the geometry's home.
+        max_iterations:
+          type: integer
+          minimum: 1
+          maximum: 1000
+          default: 30
+        include_conditioning:
+          type: boolean
+          default: false
+          description: Add `conditioning` to every converged result.
+    FkResponse:
+      type: object
+      required: [results]
+      properties:
+        results:
+          type: array
+          description: One per request joint vector, in order.
+          items:
+            $ref: '#/components/schemas/FkResult'
+    FkResult:
+      type: object
+      required: [status, iterations, residual_mm]
+      properties:
+        status:
+          type: string
+          enum: [converged, max_iterations, singular, other_branch]
+          description: |
+            converged: residual within 1e-12 mm on the geometry's IK branch. max_iterations: not
+            within tolerance after max_iterations steps. singular: the constraint Jacobian lost
+            rank or the iterate became non-finite. other_branch: converged onto the assembly mode
+            the geometry's ik_branch excludes (no pose given).
+        iterations:
+          type: integer
+          minimum: 0
+          description: Newton steps taken.
+        residual_mm:
+          type: [number, 'null']
+          minimum: 0
+          description: Max over legs of | |bar vector| − L_i | at the last iterate (mm); null if it was not finite.
+        pose:
+          $ref: '#/components/schemas/Pose'
+          description: Only when converged.
+        conditioning:
+          $ref: '#/components/schemas/Conditioning'
+          description: Only when converged and `include_conditioning` was true.
+      oneOf:
+        - properties:
+            status: {const: converged}
+          required: [pose]
+        - properties:
+            status: {enum: [max_iterations, singular, other_branch]}
+          not:
+            anyOf:
+              - required: [pose]
+              - required: [conditioning]
+    # ---- studies ----
+    Tolerances:
+      description: |
+        Half-widths of the manufacturing tolerances; an absent field is 0 (that source disabled).
+        In results every field is present.
+      type: object
+      additionalProperties: false
+      properties:
+        bar_length_mm:
+          type: number
+          minimum: 0
+          default: 0
+          description: Each bar length L_i ~ U(L − t, L + t).
+        axis_position_mm:
+          type: number
+          minimum: 0
+          default: 0
+          description: Each base anchor coordinate + U(−t, t).
+        axis_orientation_arcmin:
+          type: number
+          minimum: 0
+          maximum: 5400
+          default: 0
+          description: Axis tilt ψ ~ U(0, t) with azimuth U(0, 360°); at most 90 deg.
+        platform_joint_mm:
+          type: number
+          minimum: 0
+          default: 0
+          description: Each platform joint coordinate + U(−t, t).
+        joint_zero_offset_mm:
+          type: number
+          minimum: 0
+          default: 0
+          description: Each joint's zero + U(−t, t).
+    GridAxis:
+      description: |
+        Values min, min + step, ... up to max (within 1e-9·step), in the unit of the axis name
+        (mm). `step` may be left out only when max equals min. max < min is 422.
+      type: object
+      additionalProperties: false
+      required: [min, max]
+      properties:
+        min:
+          type: number
+        max:
+          type: number
+        step:
+          type: number
+          exclusiveMinimum: 0
+    WorkspaceGrid:
+      description: A Cartesian grid of platform positions at one rotation; x fastest, then y, then z. At most 1000000 poses.
+      type: object
+      additionalProperties: false
+      required: [x_mm, y_mm, z_mm]
+      properties:
+        x_mm:
+          $ref: '#/components/schemas/GridAxis'
+        y_mm:
+          $ref: '#/components/schemas/GridAxis'
+        z_mm:
+          $ref: '#/components/schemas/GridAxis'
+        rotation_deg:
+          $ref: '#/components/schemas/RotationDeg'
+          default: [0, 0, 0]
+          description: The rotation of every grid pose.
+    Workspace:
+      description: The poses a study covers; exactly one of `grid` and `poses`.
+      type: object
+      additionalProperties: false
+      oneOf:
+        - required: [grid]
+        - required: [poses]
+      properties:
+        grid:
+          $ref: '#/components/schemas/WorkspaceGrid'
+        poses:
+          type: array
+          items:
+            $ref: '#/components/schemas/Pose'
+          minItems: 1
+          maxItems: 1000000
+    StudyRequest:
+      type: object
+      additionalProperties: false
+      description: Exactly one of `preset` and `geometry`.
+      required: [tolerances, workspace]
+      oneOf:
+        - required: [preset]
+        - required: [geometry]
+      properties:
+        preset:
+          type: string
+          description: A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        tolerances:
+          $ref: '#/components/schemas/Tolerances'
+        workspace:
+          $ref: '#/components/schemas/Workspace'
+        samples_per_pose:
+          $ref: '#/components/schemas/SamplesPerPose'
+        seed:
+          $ref: '#/components/schemas/Seed'
+        z_reference:
+          $ref: '#/components/schemas/ZReference'
+        threads:
+          $ref: '#/components/schemas/Threads'
+    SamplesPerPose:
+      description: Monte Carlo samples (sampled geometries) per workspace pose.
+      type: integer
+      minimum: 1
+      maximum: 1000000
+      default: 100
+    Seed:
+      description: |
+        Seed of the random streams (one per pose and sample index, so the result does not depend
+        on the thread count). Integers up to 2^53; a float with an integral value is accepted.
+      type: integer
+      minimum: 0
+      maximum: 9007199254740992
+      default: 1
+    ZReference:
+      description: |
+        What the z deviation is measured from: nominal, |z − z_nominal| (correct); first_sample,
+        |z − z of sample 0 at the pose| (the paper authors' notebook).
+      type: string
+      enum: [nominal, first_sample]
+      default: nominal
+    Threads:
+      description: Worker threads for the study; 0 uses all cores. Results do not depend on it.
+      type: integer
+      minimum: 0
+      maximum: 1024
+      default: 0
+    Components6:
+      description: |
+        A six-component pose deviation: dx, dy, dz of the platform origin in mm and the extrinsic
+        Euler angle deviations rx, ry, rz in degrees.
+      type: object
+      required: [dx_mm, dy_mm, dz_mm, rx_deg, ry_deg, rz_deg]
+      properties:
+        dx_mm: {type: number}
+        dy_mm: {type: number}
+        dz_mm: {type: number}
+        rx_deg: {type: number}
+        ry_deg: {type: number}
+        rz_deg: {type: number}
+    Statistics:
+      description: Statistics of a field over the workspace poses (sample standard deviation, N − 1; 0 for one pose).
+      type: object
+      required: [max, mean, s]
+      properties:
+        max: {type: number}
+        mean: {type: number}
+        s: {type: number}
+    ComponentStatistics:
+      description: Statistics per pose component, units as the component names (mm, deg).
+      type: object
+      required: [dx_mm, dy_mm, dz_mm, rx_deg, ry_deg, rz_deg]
+      properties:
+        dx_mm:
+          $ref: '#/components/schemas/Statistics'
+        dy_mm:
+          $ref: '#/components/schemas/Statistics'
+        dz_mm:
+          $ref: '#/components/schemas/Statistics'
+        rx_deg:
+          $ref: '#/components/schemas/Statistics'
+        ry_deg:
+          $ref: '#/components/schemas/Statistics'
+        rz_deg:
+          $ref: '#/components/schemas/Statistics'
+    FirstOrderPose:
+      description: First-order propagation of the tolerances through J_x_params at one pose.
+      type: object
+      required: [worst_case, rms, worst_case_horizontal_mm, horizontal_amplification, singular]
+      properties:
+        worst_case:
+          $ref: '#/components/schemas/Components6'
+          description: Interval bound per component over the tolerance set (non-negative).
+        rms:
+          $ref: '#/components/schemas/Components6'
+          description: RMS per component for the study's distributions.
+        worst_case_horizontal_mm:
+          type: number
+          minimum: 0
+          description: Worst-case horizontal deviation max |(dx, dy)| over the tolerance set (mm).
+        horizontal_amplification:
+          type: number
+          minimum: 0
+          description: worst_case_horizontal_mm ÷ the largest enabled length tolerance (mm/mm); 0 if none.
+        singular:
+          type: boolean
+          description: The constraint Jacobian is singular here; the other fields are then 0.
+    FirstOrderSummary:
+      description: First-order results over the workspace.
+      type: object
+      required: [worst_case_statistics, horizontal_amplification]
+      properties:
+        worst_case_statistics:
+          $ref: '#/components/schemas/ComponentStatistics'
+        horizontal_amplification:
+          $ref: '#/components/schemas/Statistics'
+          description: Statistics of the per-pose horizontal_amplification (mm/mm).
+    PoseStudy:
+      description: One workspace pose of a study (the nominal pose's fields, then its results).
+      type: object
+      required: [position_mm, rotation_deg, max_abs_deviation, worst_sample, worst_sample_deviation, failed_samples,
+                 first_order]
+      properties:
+        position_mm:
+          $ref: '#/components/schemas/PositionMm'
+          description: The nominal platform origin in B (mm).
+        rotation_deg:
+          $ref: '#/components/schemas/RotationDeg'
+        max_abs_deviation:
+          $ref: '#/components/schemas/Components6'
+          description: Max over the converged samples of |deviation| per component.
+        worst_sample:
+          type: integer
+          minimum: -1
+          description: Index of the sample with the largest horizontal deviation sqrt(dx² + dy²); −1 if no sample converged.
+        worst_sample_deviation:
+          $ref: '#/components/schemas/Components6'
+          description: That sample's signed deviation.
+        failed_samples:
+          type: integer
+          minimum: 0
+          description: Samples whose FK did not converge (left out of the maxima).
+        first_order:
+          $ref: '#/components/schemas/FirstOrderPose'
+    StudyResult:
+      description: |
+        Everything needed to reproduce and read a study: the options echoed, statistics over the
+        workspace, per-pose fields and worst samples, and the first-order bounds. `input_hash`
+        is added in a job's `result` (not inside an evaluation's candidates).
+      type: object
+      required: [library_version, geometry_name, seed, samples_per_pose, z_reference, tolerances, grid_shape,
+                 statistics, failed_samples, cancelled, poses, first_order]
+      properties:
+        library_version:
+          type: string
+        geometry_name:
+          type: string
+        seed:
+          $ref: '#/components/schemas/Seed'
+        samples_per_pose:
+          $ref: '#/components/schemas/SamplesPerPose'
+        z_reference:
+          $ref: '#/components/schemas/ZReference'
+        tolerances:
+          $ref: '#/components/schemas/Tolerances'
+        grid_shape:
+          description: (nx, ny, nz) for a grid workspace (x fastest); (number of poses, 1, 1) for a pose list.
+          type: array
+          prefixItems:
+            - {type: integer, minimum: 1, title: nx}
+            - {type: integer, minimum: 1, title: ny}
+            - {type: integer, minimum: 1, title: nz}
+          minItems: 3
+          maxItems: 3
+        statistics:
+          $ref: '#/components/schemas/ComponentStatistics'
+          description: Statistics over the poses of max_abs_deviation.
+        failed_samples:
+          type: integer
+          minimum: 0
+          description: Sum of the poses' failed_samples.
+        cancelled:
+          type: boolean
+          description: Always false in a delivered result (a cancelled job has no result).
+        poses:
+          type: array
+          description: In workspace order.
+          items:
+            $ref: '#/components/schemas/PoseStudy'
+        first_order:
+          $ref: '#/components/schemas/FirstOrderSummary'
+        input_hash:
+          $ref: '#/components/schemas/InputHash'
+    # ---- evaluations ----
+    Candidate:
+      type: object
+      additionalProperties: false
+      description: |
+        One candidate geometry, exactly one of `preset` and `geometry`. `name` defaults to the
+        geometry's name, or "candidate <index>" if that is empty.
+      oneOf:
+        - required: [preset]
+        - required: [geometry]
+      properties:
+        name:
+          type: string
+        preset:
+          type: string
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+    EvaluationRequest:
+      type: object
+      additionalProperties: false
+      required: [candidates, tolerances, workspace]
+      properties:
+        candidates:
+          type: array
+          items:
+            $ref: '#/components/schemas/Candidate'
+          minItems: 1
+          maxItems: 64
+        tolerances:
+          $ref: '#/components/schemas/Tolerances'
+        workspace:
+          $ref: '#/components/schemas/Workspace'
+        samples_per_pose:
+          $ref: '#/components/schemas/SamplesPerPose'
+        seed:
+          $ref: '#/components/schemas/Seed'
+        z_reference:
+          $ref: '#/components/schemas/ZReference'
+        threads:
+          $ref: '#/components/schemas/Threads'
+    CandidateEvaluation:
+      description: |
+        One candidate's evaluation. When some workspace pose is unreachable: first_unreachable_pose
+        and first_failure, no study. When all are reachable: min_stroke_margin_mm, the
+        conditioning maxima, the horizontal maxima and the full study.
+      type: object
+      required: [index, name, geometry, reachable, unreachable_poses, evaluated, rank]
+      properties:
+        index:
+          type: integer
+          minimum: 0
+          description: Position in the request's candidates.
+        name:
+          type: string
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        reachable:
+          type: boolean
+          description: Every workspace pose is reachable inside the strokes.
+        unreachable_poses:
+          type: integer
+          minimum: 0
+        evaluated:
+          type: boolean
+          description: The study was run.
+        rank:
+          type: integer
+          minimum: 1
+          description: 1 for the best; unreachable candidates rank after all evaluated ones, in input order.
+        first_unreachable_pose:
+          type: integer
+          minimum: 0
+          description: Index of the first unreachable workspace pose (only when not reachable).
+        first_failure:
+          type: string
+          description: Why that pose is unreachable (only when not reachable).
+        min_stroke_margin_mm:
+          type: number
+          minimum: 0
+          description: Smallest distance of any joint travel to its stroke limits over the workspace (mm; only when reachable).
+        max_condition_number:
+          type: [number, 'null']
+          description: Max over the workspace of Conditioning.condition_number; null for infinite (only when evaluated).
+        max_joint_error_amplification:
+          type: [number, 'null']
+          description: Max over the workspace of Conditioning.horizontal_amplification (mm/mm); null for infinite (only when evaluated).
+        monte_carlo_max_horizontal_mm:
+          type: number
+          minimum: 0
+          description: Max over the poses of the worst sample's |(dx, dy)| (mm; only when evaluated). The ranking key.
+        first_order_max_horizontal_mm:
+          type: number
+          minimum: 0
+          description: Max over the poses of the first-order worst-case horizontal bound (mm; only when evaluated). The tie-break.
+        study:
+          $ref: '#/components/schemas/StudyResult'
+          description: The full study of this candidate (only when evaluated).
+    EvaluationResult:
+      type: object
+      required: [library_version, seed, samples_per_pose, tolerances, ranking, ranked_by, candidates]
+      properties:
+        library_version:
+          type: string
+        seed:
+          $ref: '#/components/schemas/Seed'
+        samples_per_pose:
+          $ref: '#/components/schemas/SamplesPerPose'
+        tolerances:
+          $ref: '#/components/schemas/Tolerances'
+        ranking:
+          description: Candidate indices, best first.
+          type: array
+          items:
+            type: integer
+            minimum: 0
+        ranked_by:
+          const: monte_carlo_max_horizontal_mm
+        candidates:
+          type: array
+          description: In request order.
+          items:
+            $ref: '#/components/schemas/CandidateEvaluation'
+        input_hash:
+          $ref: '#/components/schemas/InputHash'
+    # ---- jobs ----
+    JobId:
+      type: string
+      description: 32 lowercase hex digits.
+      pattern: '^[0-9a-f]{32}$'
+    InputHash:
+      type: string
+      description: SHA-256 (lowercase hex) of the request JSON as re-serialised by the server (keys sorted, no spaces).
+      pattern: '^[0-9a-f]{64}$'
+    JobState:
+      type: string
+      enum: [queued, running, succeeded, failed, cancelled, interrupted]
+      description: interrupted, the server stopped while the job was queued or running; resubmit its request.
+    JobKind:
+      type: string
+      enum: [studies, evaluations]
+    JobAccepted:
+      type: object
+      required: [id, state, location, input_hash, seed]
+      properties:
+        id:
+          $ref: '#/components/schemas/JobId'
+        state:
+          const: queued
+        location:
+          type: string
+          description: Path of the job (also in the Location header).
+        input_hash:
+          $ref: '#/components/schemas/InputHash'
+        seed:
+          $ref: '#/components/schemas/Seed'
+    JobProgress:
+      type: object
+      required: [fraction, stage, best_so_far]
+      properties:
+        fraction:
+          type: number
+          minimum: 0
+          maximum: 1
+        stage:
+          type: string
+          description: 'What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "done", ...).'
+        best_so_far:
+          description: Evaluations only, the best candidate evaluated so far; null otherwise.
+          oneOf:
+            - type: 'null'
+            - type: object
+              required: [index, name, monte_carlo_max_horizontal_mm]
+              properties:
+                index:
+                  type: integer
+                  minimum: 0
+                name:
+                  type: string
+                monte_carlo_max_horizontal_mm:
+                  type: number
+                  minimum: 0
+    JobError:
+      description: A failed job's problem (as Problem but without instance); 422 with errors for refused input, or 500.
+      type: object
+      required: [type, title, status, detail]
+      properties:
+        type:
+          type: string
+          enum: [/problems/invalid-input, /problems/internal-error]
+        title:
+          type: string
+        status:
+          type: integer
+          enum: [422, 500]
+        detail:
+          type: string
+        errors:
+          type: array
+          items:
+            $ref: '#/components/schemas/FieldError'
+    JobStatus:
+      type: object
+      required: [id, kind, state, location, created_at, updated_at, input_hash, seed, library_version, request]
+      properties:
+        id:
+          $ref: '#/components/schemas/JobId'
+        kind:
+          $ref: '#/components/schemas/JobKind'
+        state:
+          $ref: '#/components/schemas/JobState'
+        location:
+          type: string
+        created_at:
+          type: string
+          format: date-time
+          description: RFC 3339, UTC, millisecond precision.
+        updated_at:
+          type: string
+          format: date-time
+        input_hash:
+          $ref: '#/components/schemas/InputHash'
+        seed:
+          $ref: '#/components/schemas/Seed'
+        library_version:
+          type: string
+          description: Version of the library serving this answer.
+        progress:
+          $ref: '#/components/schemas/JobProgress'
+          description: While queued or running, and when succeeded (fraction 1, stage "done").
+        result:
+          description: Only when succeeded.
+          oneOf:
+            - $ref: '#/components/schemas/StudyResult'
+            - $ref: '#/components/schemas/EvaluationResult'
+        error:
+          $ref: '#/components/schemas/JobError'
+          description: Only when failed.
+        detail:
+          type: string
+          description: Only when interrupted, says to resubmit.
+        request:
+          description: The request as submitted (re-serialised, keys sorted).
+          oneOf:
+            - $ref: '#/components/schemas/StudyRequest'
+            - $ref: '#/components/schemas/EvaluationRequest'
+    StudyJobStatus:
+      allOf:
+        - $ref: '#/components/schemas/JobStatus'
+        - type: object
+          properties:
+            kind:
+              const: studies
+            result:
+              $ref: '#/components/schemas/StudyResult'
+            request:
+              $ref: '#/components/schemas/StudyRequest'
+    EvaluationJobStatus:
+      allOf:
+        - $ref: '#/components/schemas/JobStatus'
+        - type: object
+          properties:
+            kind:
+              const: evaluations
+            result:
+              $ref: '#/components/schemas/EvaluationResult'
+            request:
+              $ref: '#/components/schemas/EvaluationRequest'
+    JobSummary:
+      type: object
+      required: [id, state, location, created_at, updated_at, input_hash, seed]
+      properties:
+        id:
+          $ref: '#/components/schemas/JobId'
+        state:
+          $ref: '#/components/schemas/JobState'
+        location:
+          type: string
+        created_at:
+          type: string
+          format: date-time
+        updated_at:
+          type: string
+          format: date-time
+        input_hash:
+          $ref: '#/components/schemas/InputHash'
+        seed:
+          $ref: '#/components/schemas/Seed'
+    JobList:
+      type: object
+      required: [jobs]
+      properties:
+        jobs:
+          type: array
+          description: Newest first, at most 100.
+          maxItems: 100
+          items:
+            $ref: '#/components/schemas/JobSummary'
+    JobCancellation:
+      type: object
+      required: [id, state]
+      properties:
+        id:
+          type: string
+        state:
+          type: string
+          enum: [cancelled, cancelling]
+    # ---- problems ----
+    Problem:
+      description: RFC 9457 problem details.
+      type: object
+      required: [type, title, status, detail, instance]
+      properties:
+        type:
+          type: string
+          format: uri-reference
+          description: /problems/<title in lower case, non-alphanumerics as '-'>, e.g. /problems/not-found.
+        title:
+          type: string
+        status:
+          type: integer
+          minimum: 400
+          maximum: 599
+        detail:
+          type: string
+        instance:
+          type: string
+          description: The request path.
+    FieldError:
+      type: object
+      required: [pointer, value, reason]
+      properties:
+        pointer:
+          type: string
+          description: RFC 6901 JSON pointer into the submitted document ("" for the whole document).
+        value:
+          type: string
+          description: The refused value as short text (at most about 80 characters), or "missing".
+        reason:
+          type: string
+    InvalidInputProblem:
+      allOf:
+        - $ref: '#/components/schemas/Problem'
+        - type: object
+          required: [errors]
+          properties:
+            type:
+              const: /problems/invalid-input
+            title:
+              const: Invalid input
+            status:
+              enum: [400, 422]
+            errors:
+              type: array
+              minItems: 1
+              items:
+                $ref: '#/components/schemas/FieldError'
