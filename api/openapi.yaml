@@ -338,10 +338,11 @@ paths:
       description: |
         Validates the request (422 naming the field) and queues a job that runs the Monte Carlo
         tolerance study over the workspace, then the first-order propagation. Answers 202 with
-        the job's `Location`. Reachability of the workspace poses is checked when the job runs:
-        a pose the nominal geometry cannot reach makes the job `failed` with a 422 problem in its
-        `error` (pointer `/workspace/poses/<k>`, k the pose index in workspace order, also for a
-        grid). `input_hash` is the SHA-256 of the request as re-serialised by the server (keys
+        the job's `Location`. Validation includes reachability: a workspace pose the nominal
+        geometry cannot reach (or only beyond a stroke) is 422 at once, with pointer
+        `/workspace/poses/<k>` for a pose list and `/workspace/grid` (value: the position) for a
+        grid; so is a study of more than 1e9 FK solves (poses × samples, pointer
+        `/samples_per_pose`). `input_hash` is the SHA-256 of the request as re-serialised by the server (keys
         sorted), so equal requests have equal hashes; with the same seed the result is identical
         whatever the thread count.
       requestBody:
@@ -1459,9 +1460,9 @@ components:
           type: boolean
           description: The study was run.
         rank:
-          type: integer
+          type: [integer, "null"]
           minimum: 1
-          description: 1 for the best; unreachable candidates rank after all evaluated ones, in input order.
+          description: 1 for the best evaluated candidate; null for candidates that were not evaluated (unreachable), which come last in `ranking`, in input order.
         first_unreachable_pose:
           type: integer
           minimum: 0
@@ -1492,7 +1493,7 @@ components:
           description: The full study of this candidate (only when evaluated).
     EvaluationResult:
       type: object
-      required: [library_version, seed, samples_per_pose, tolerances, ranking, ranked_by, candidates]
+      required: [library_version, seed, samples_per_pose, z_reference, tolerances, ranking, ranked_by, candidates]
       properties:
         library_version:
           type: string
@@ -1500,6 +1501,8 @@ components:
           $ref: '#/components/schemas/Seed'
         samples_per_pose:
           $ref: '#/components/schemas/SamplesPerPose'
+        z_reference:
+          $ref: '#/components/schemas/ZReference'
         tolerances:
           $ref: '#/components/schemas/Tolerances'
         ranking:
