@@ -1,11 +1,22 @@
 # The Hexaglide design service: `hexaglide serve` on 0.0.0.0:8080 as a non-root user.
 # Build here with ../shared/tools/container-check build . TAG (podman), anywhere with docker build.
 
+FROM debian:bookworm-slim AS web
+RUN apt-get update \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends nodejs npm ca-certificates \
+ && rm -rf /var/lib/apt/lists/*
+WORKDIR /web
+COPY package.json package-lock.json .npmrc ./
+RUN npm ci --omit=dev --no-audit --no-fund --loglevel=error \
+ && mkdir vendor \
+ && cp node_modules/plotly.js-cartesian-dist-min/plotly-cartesian.min.js vendor/plotly.min.js \
+ && cp node_modules/plotly.js-cartesian-dist-min/LICENSE vendor/plotly.LICENSE
+
 FROM debian:bookworm-slim AS build
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       build-essential cmake ninja-build pkg-config \
-      libeigen3-dev nlohmann-json3-dev libcpp-httplib-dev libsqlite3-dev libssl-dev \
+      libeigen3-dev nlohmann-json3-dev libcpp-httplib-dev libsqlite3-dev libssl-dev libnlopt-cxx-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY CMakeLists.txt ./
@@ -13,6 +24,7 @@ COPY include include
 COPY src src
 COPY examples examples
 COPY web web
+COPY --from=web /web/vendor web/vendor
 COPY api api
 RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DHEXAGLIDE_BUILD_TESTS=OFF -DHEXAGLIDE_BUILD_BENCH=OFF -DCMAKE_INSTALL_PREFIX=/opt/hexaglide \
@@ -22,7 +34,7 @@ RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
 FROM debian:bookworm-slim
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      libcpp-httplib0.11 libsqlite3-0 libssl3 \
+      libcpp-httplib0.11 libsqlite3-0 libssl3 libnlopt-cxx0 \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --home-dir /var/lib/hexaglide --create-home --shell /usr/sbin/nologin hexaglide
 COPY --from=build /opt/hexaglide /opt/hexaglide

@@ -101,6 +101,24 @@ paths:
                 api_version: v1
         '500':
           $ref: '#/components/responses/InternalError'
+  /api/v1/reference/paper-tables:
+    get:
+      tags: [service]
+      operationId: getPaperTables
+      summary: The seed paper's Tables 3-6
+      description: |
+        The published statistics (max, mean, s of the per-pose maximum |deviation|) for the four
+        tolerance sources, with the tolerances, grid, samples and z reference the authors used,
+        so that a client can show a study of the prototype beside them.
+      responses:
+        '200':
+          description: The reference tables.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PaperTables'
+        '500':
+          $ref: '#/components/responses/InternalError'
   /api/v1/presets:
     get:
       tags: [geometry]
@@ -910,8 +928,20 @@ components:
           maxItems: 6
     GeometryValidation:
       type: object
-      required: [valid, geometry, home_q_mm, home_conditioning]
+      required: [valid, geometry, home_q_mm, home_joints_B_mm, home_platform_joints_B_mm, home_conditioning]
       properties:
+        home_joints_B_mm:
+          description: The six joints (S_i + q_i·s_i) at the home pose, base frame (mm).
+          type: array
+          items: {$ref: '#/components/schemas/PositionMm'}
+          minItems: 6
+          maxItems: 6
+        home_platform_joints_B_mm:
+          description: The six platform joints at the home pose, base frame (mm).
+          type: array
+          items: {$ref: '#/components/schemas/PositionMm'}
+          minItems: 6
+          maxItems: 6
         valid:
           const: true
         geometry:
@@ -1268,6 +1298,34 @@ components:
         max: {type: number}
         mean: {type: number}
         s: {type: number}
+    PaperTables:
+      type: object
+      required: [source, preset, samples_per_pose, z_reference, workspace, tables]
+      properties:
+        source: {type: string, description: The paper.}
+        preset: {const: paper-prototype}
+        samples_per_pose: {type: integer}
+        z_reference: {const: first_sample}
+        workspace:
+          $ref: '#/components/schemas/Workspace'
+        tables:
+          type: object
+          required: [bar_length, axis_position, axis_orientation, combined]
+          additionalProperties:
+            $ref: '#/components/schemas/PaperTable'
+    PaperTable:
+      type: object
+      required: [title, tolerances, dx_mm, dy_mm, dz_mm, rx_deg, ry_deg, rz_deg]
+      properties:
+        title: {type: string}
+        tolerances:
+          $ref: '#/components/schemas/Tolerances'
+        dx_mm: {$ref: '#/components/schemas/Statistics'}
+        dy_mm: {$ref: '#/components/schemas/Statistics'}
+        dz_mm: {$ref: '#/components/schemas/Statistics'}
+        rx_deg: {$ref: '#/components/schemas/Statistics'}
+        ry_deg: {$ref: '#/components/schemas/Statistics'}
+        rz_deg: {$ref: '#/components/schemas/Statistics'}
     ComponentStatistics:
       description: Statistics per pose component, units as the component names (mm, deg).
       type: object

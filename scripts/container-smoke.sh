@@ -9,20 +9,24 @@ tag="${1:-localhost/hexaglide:smoke}"
 port="${SMOKE_PORT:-18480}"
 command -v curl >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq curl >/dev/null; }
 
-"$check" build . "$tag"
+"$check" build . "$tag" -- --format docker   # docker format keeps the HEALTHCHECK
 
-"$check" run "$tag" "/opt/hexaglide/bin/hexaglide serve --host 0.0.0.0 --port $port --data-dir /tmp/smoke-data" \
+# container-check runs the image read-only, with the host's /dev bound in: keep the data in /dev/shm.
+data="/dev/shm/hexaglide-smoke-$$"
+"$check" run "$tag" "/opt/hexaglide/bin/hexaglide serve --host 0.0.0.0 --port $port --data-dir $data" \
   > /tmp/hexaglide-smoke-server.log 2>&1 &
 runner=$!
 stop_server() {
   pkill -TERM -f "hexaglide serve --host 0.0.0.0 --port $port " 2>/dev/null || true
   wait "$runner" 2>/dev/null || true
+  rm -rf "$data"
 }
 trap stop_server EXIT
 
 base="http://127.0.0.1:$port"
 for _ in $(seq 1 100); do curl -fsS "$base/api/v1/health" >/dev/null 2>&1 && break; sleep 0.2; done
-echo "smoke: health: $(curl -fsS "$base/api/v1/health")"
+health=$(curl -fsS "$base/api/v1/health") || { cat /tmp/hexaglide-smoke-server.log >&2; exit 1; }
+echo "smoke: health: $health"
 "$check" run "$tag" "/opt/hexaglide/bin/hexaglide health --port $port" >/dev/null
 echo "smoke: HEALTHCHECK command passes"
 

@@ -1,7 +1,15 @@
 #!/usr/bin/env bash
-# Installs the Debian packages (if missing), builds, and runs every test (ctest).
+# Installs what the tests need (if missing), builds, and runs every test: the GoogleTest suites
+# and examples (ctest), then the browser and contract tests in Debian's Chromium (node --test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
-cd build
-ctest --output-on-failure -j "${HEXAGLIDE_JOBS:-2}" --timeout 600
+if [ ! -x /usr/bin/chromium ]; then
+  echo "run-tests: installing Debian's chromium for the browser tests"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium
+fi
+(cd build && ctest --output-on-failure -j "${HEXAGLIDE_JOBS:-2}" --timeout 600)
+node --test --test-concurrency=1 tests/e2e/

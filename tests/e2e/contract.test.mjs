@@ -1,0 +1,94 @@
+// The server's answers to the repository's examples and to the spec's own request examples
+// conform to api/openapi.yaml (ajv, JSON Schema 2020-12).
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+import { OpenApiValidator } from './openapi-validator.mjs';
+import { repo, startServer } from './server.mjs';
+
+let server;
+const validator = new OpenApiValidator();
+
+before(async () => { server = await startServer(); });
+after(async () => { await server?.stop(); });
+
+async function call(method, path, body) {
+  const r = await fetch(server.url + path, {
+    method, headers: body === undefined ? {} : { 'Content-Type': 'application/json' },
+    body: body === undefined ? undefined : JSON.stringify(body),
+  });
+  const contentType = r.headers.get('content-type') || '';
+  const text = await r.text();
+  const parsed = contentType.includes('json') && text ? JSON.parse(text) : null;
+  return { method, path, status: r.status, contentType, body: parsed, location: r.headers.get('location') };
+}
+
+async function finished(location) {
+  for (let i = 0; i < 600; ++i) {
+    const r = await call('GET', location);
+    if (!['queued', 'running'].includes(r.body.state)) return r;
+    await new Promise((ok) => setTimeout(ok, 100));
+  }
+  throw new Error(`${location} did not finish`);
+}
+
+function expectConforms(response) {
+  assert.deepEqual(validator.check(response), [], `${response.method} ${response.path} ${response.status}`);
+}
+
+test('the validator rejects a response that breaks the spec (it can fail)', () => {
+  const problems = validator.check({ method: 'GET', path: '/api/v1/health', status: 200,
+    contentType: 'application/json', body: { status: 42 } });
+  assert.ok(problems.length > 0);
+});
+
+test('examples/: geometries validate, study requests run, every answer conforms', async () => {
+  for (const name of ['paper-prototype.geometry.json', 'tilted-axes.geometry.json']) {
+    const geometry = JSON.parse(readFileSync(join(repo, 'examples', name), 'utf8'));
+    const r = await call('POST', '/api/v1/geometries/validate', geometry);
+    assert.equal(r.status, 200, name);
+    expectConforms(r);
+  }
+  for (const name of ['study-request.json', 'pose-list-study.json']) {
+    const request = JSON.parse(readFileSync(join(repo, 'examples', name), 'utf8'));
+    const accepted = await call('POST', '/api/v1/studies', request);
+    assert.equal(accepted.status, 202, name);
+    expectConforms(accepted);
+    const done = await finished(accepted.location);
+    assert.equal(done.body.state, 'succeeded', name);
+    expectConforms(done);
+  }
+  expectConforms(await call('GET', '/api/v1/studies'));
+});
+
+test('the spec\'s request examples give conforming answers', async () => {
+  let exercised = 0;
+  for (const [path, item] of Object.entries(validator.spec.paths)) {
+    for (const [method, operation] of Object.entries(item)) {
+      const media = operation.requestBody?.content?.['application/json'];
+      const examples = media ? [media.example, ...Object.values(media.examples || {}).map((e) => e.value)].filter(Boolean) : [];
+      for (const example of examples) {
+        const r = await call(method.toUpperCase(), path, example);
+        assert.ok(r.status < 500, `${method} ${path}: ${r.status}`);
+        expectConforms(r);
+        if (r.status === 202) expectConforms(await finished(r.location));
+        ++exercised;
+      }
+    }
+  }
+  assert.ok(exercised >= 4, `request examples exercised: ${exercised}`);
+});
+
+test('the GET routes and the error answers conform', async () => {
+  for (const path of ['/api/v1/health', '/api/v1/version', '/api/v1/presets', '/api/v1/presets/paper-prototype',
+    '/api/v1/presets/nope', '/api/v1/reference/paper-tables', '/api/v1/evaluations',
+    '/api/v1/studies/0123456789abcdef0123456789abcdef']) {
+    expectConforms(await call('GET', path));
+  }
+  expectConforms(await call('POST', '/api/v1/ik', { preset: 'paper-prototype', poses: [] }));
+  expectConforms(await call('DELETE', '/api/v1/evaluations/0123456789abcdef0123456789abcdef'));
+  const raw = await fetch(`${server.url}/api/v1/ik`, { method: 'POST', headers: { 'Content-Type': 'text/plain' }, body: '{}' });
+  expectConforms({ method: 'POST', path: '/api/v1/ik', status: raw.status, contentType: raw.headers.get('content-type'),
+    body: await raw.json() });
+});

@@ -1,0 +1,68 @@
+// Test support: validates a response (method, path, status, body) against api/openapi.yaml.
+import Ajv2020 from 'ajv/dist/2020.js';
+import addFormats from 'ajv-formats';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import YAML from 'yaml';
+import { repo } from './server.mjs';
+
+const SPEC_ID = 'openapi.json';
+
+function rewriteRefs(node) {
+  if (Array.isArray(node)) return node.map(rewriteRefs);
+  if (node && typeof node === 'object') {
+    const out = {};
+    for (const [k, v] of Object.entries(node)) {
+      out[k] = k === '$ref' && typeof v === 'string' && v.startsWith('#/') ? SPEC_ID + v : rewriteRefs(v);
+    }
+    return out;
+  }
+  return node;
+}
+
+export class OpenApiValidator {
+  constructor() {
+    this.spec = YAML.parse(readFileSync(join(repo, 'api', 'openapi.yaml'), 'utf8'));
+    this.ajv = new Ajv2020({ strict: false, allErrors: true });
+    addFormats(this.ajv);
+    this.ajv.addSchema({ ...rewriteRefs(this.spec), $id: SPEC_ID });
+    this.compiled = new Map();
+  }
+
+  // The spec's path template matching a concrete path ("/api/v1/studies/{id}").
+  template(path) {
+    for (const t of Object.keys(this.spec.paths)) {
+      const pattern = new RegExp(`^${t.replace(/[.]/g, '\\.').replace(/\{[^}]+\}/g, '[^/]+')}$`);
+      if (pattern.test(path)) return t;
+    }
+    return null;
+  }
+
+  resolve(node) {
+    while (node && node.$ref && node.$ref.startsWith('#/')) {
+      node = node.$ref.slice(2).split('/').reduce((o, k) => o[k.replace(/~1/g, '/').replace(/~0/g, '~')], this.spec);
+    }
+    return node;
+  }
+
+  // Returns a list of problems (empty when the response conforms).
+  check({ method, path, status, contentType, body }) {
+    const t = this.template(path);
+    if (!t) return [`${method} ${path}: no such path in the spec`];
+    const operation = this.spec.paths[t][method.toLowerCase()];
+    if (!operation) return [`${method} ${t}: no such operation in the spec`];
+    const response = this.resolve(operation.responses[String(status)] || operation.responses.default);
+    if (!response) return [`${method} ${t}: status ${status} is not in the spec`];
+    if (!response.content) return body ? [`${method} ${t} ${status}: the spec has no body, got one`] : [];
+    const type = (contentType || '').split(';')[0].trim();
+    const media = response.content[type];
+    if (!media) return [`${method} ${t} ${status}: content type ${type} not in the spec (${Object.keys(response.content)})`];
+    const key = `${method} ${t} ${status} ${type}`;
+    if (!this.compiled.has(key)) this.compiled.set(key, this.ajv.compile(rewriteRefs(media.schema)));
+    const validate = this.compiled.get(key);
+    if (type.includes('json') && !validate(body)) {
+      return validate.errors.slice(0, 5).map((e) => `${key}: ${e.instancePath} ${e.message} ${JSON.stringify(e.params)}`);
+    }
+    return [];
+  }
+}

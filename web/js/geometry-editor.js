@@ -1,0 +1,137 @@
+// The geometry as an editable table of six legs plus the home pose; validated by the server.
+import { apiPost, ProblemError } from './api.js';
+import { clearFieldErrors, showFieldErrors } from './field-errors.js';
+import { readNumber } from './number-field.js';
+import { drawLegs } from './leg-drawing.js';
+
+const LEG_COLUMNS = [
+  { key: 'base_anchor_mm', labels: ['S x', 'S y', 'S z'], unit: 'mm' },
+  { key: 'axis', labels: ['s x', 's y', 's z'], unit: '' },
+  { key: 'platform_joint_mm', labels: ['P x', 'P y', 'P z'], unit: 'mm' },
+  { key: 'bar_length_mm', labels: ['L'], unit: 'mm' },
+  { key: 'stroke_mm', labels: ['stroke min', 'stroke max'], unit: 'mm' },
+];
+
+export class GeometryEditor {
+  constructor({ onChange }) {
+    this.table = document.getElementById('legs-table');
+    this.section = document.getElementById('geometry-section');
+    this.status = document.getElementById('geometry-status');
+    this.onChange = onChange;
+    this.validation = null;  // the last successful validation answer
+    this.timer = null;
+    this.buildTable();
+    this.buildHome();
+    this.section.addEventListener('input', () => this.scheduleValidation());
+    this.section.addEventListener('change', () => this.scheduleValidation());
+  }
+
+  buildTable() {
+    const head = this.table.tHead;
+    const row = head.insertRow();
+    row.insertCell().outerHTML = '<th scope="col">leg</th>';
+    for (const c of LEG_COLUMNS) {
+      for (const l of c.labels) row.insertCell().outerHTML = `<th scope="col">${l}${c.unit ? ` (${c.unit})` : ''}</th>`;
+    }
+    const body = this.table.tBodies[0];
+    this.legInputs = [];
+    for (let i = 0; i < 6; ++i) {
+      const tr = body.insertRow();
+      tr.insertCell().outerHTML = `<th scope="row">${i + 1}</th>`;
+      const inputs = {};
+      for (const c of LEG_COLUMNS) {
+        inputs[c.key] = c.labels.map((l, k) => {
+          const td = tr.insertCell();
+          const input = document.createElement('input');
+          input.type = 'number';
+          input.step = 'any';
+          const pointer = `/geometry/legs/${i}/${c.key}`;
+          input.dataset.pointer = c.labels.length > 1 ? `${pointer}/${k}` : pointer;
+          input.setAttribute('aria-label', `Leg ${i + 1} ${l}${c.unit ? ` (${c.unit})` : ''}`);
+          td.append(input);
+          return input;
+        });
+      }
+      this.legInputs.push(inputs);
+    }
+  }
+
+  buildHome() {
+    const box = document.getElementById('home-fields');
+    box.className = 'field-grid';
+    const make = (key, labels) => labels.map((l, k) => {
+      const wrap = document.createElement('label');
+      wrap.className = 'field';
+      wrap.textContent = l;
+      const input = document.createElement('input');
+      input.type = 'number';
+      input.step = 'any';
+      input.dataset.pointer = `/geometry/home/${key}/${k}`;
+      if (key === 'position_mm' && k === 2) input.id = 'home-z';
+      wrap.append(input);
+      box.append(wrap);
+      return input;
+    });
+    this.homePosition = make('position_mm', ['x (mm)', 'y (mm)', 'elevation z (mm)']);
+    this.homeRotation = make('rotation_deg', ['rx (deg)', 'ry (deg)', 'rz (deg)']);
+  }
+
+  setGeometry(g) {
+    document.getElementById('geometry-name').value = g.name || '';
+    document.getElementById('geometry-branch').value = g.ik_branch || 'platform_above_joints';
+    g.home.position_mm.forEach((v, k) => { this.homePosition[k].value = v; });
+    (g.home.rotation_deg || [0, 0, 0]).forEach((v, k) => { this.homeRotation[k].value = v; });
+    g.legs.forEach((leg, i) => {
+      for (const c of LEG_COLUMNS) {
+        const values = Array.isArray(leg[c.key]) ? leg[c.key] : [leg[c.key]];
+        values.forEach((v, k) => { this.legInputs[i][c.key][k].value = v; });
+      }
+    });
+    this.scheduleValidation(0);
+  }
+
+  geometry() {
+    const legs = this.legInputs.map((inputs) => {
+      const leg = {};
+      for (const c of LEG_COLUMNS) {
+        const values = inputs[c.key].map(readNumber);
+        leg[c.key] = c.labels.length > 1 ? values : values[0];
+      }
+      return leg;
+    });
+    return {
+      name: document.getElementById('geometry-name').value,
+      ik_branch: document.getElementById('geometry-branch').value,
+      home: { position_mm: this.homePosition.map(readNumber), rotation_deg: this.homeRotation.map(readNumber) },
+      legs,
+    };
+  }
+
+  scheduleValidation(delay_ms = 300) {
+    clearTimeout(this.timer);
+    this.timer = setTimeout(() => this.validate(), delay_ms);
+  }
+
+  async validate() {
+    const geometry = this.geometry();
+    clearFieldErrors(this.section);
+    try {
+      const { body } = await apiPost('/api/v1/geometries/validate', geometry);
+      this.validation = body;
+      const c = body.home_conditioning;
+      this.status.textContent = `Valid. At home: condition number ${c.condition_number?.toFixed(2) ?? '∞'}, ` +
+        `horizontal amplification ${c.horizontal_amplification?.toFixed(2) ?? '∞'} mm/mm per joint.`;
+      this.status.className = '';
+      drawLegs(geometry, body);
+      this.onChange?.(geometry, true);
+      return true;
+    } catch (e) {
+      if (!(e instanceof ProblemError)) throw e;
+      const unplaced = showFieldErrors(this.section, e.problem, '/geometry');
+      this.status.textContent = `Invalid geometry: ${e.problem.detail}${unplaced.length ? '' : ''}`;
+      this.status.className = 'form-error';
+      this.onChange?.(geometry, false);
+      return false;
+    }
+  }
+}

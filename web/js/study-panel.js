@@ -1,0 +1,259 @@
+// The tolerance study: inputs, the job (progress, cancel), statistics, heatmaps, downloads.
+import { apiDelete, apiGet, apiPost, ProblemError } from './api.js';
+import { clearFieldErrors, showFieldErrors } from './field-errors.js';
+import { download, fixed, percent } from './format.js';
+import { numberField, readNumber } from './number-field.js';
+
+const COMPONENTS = [
+  { key: 'dx_mm', title: 'Δx', unit: 'mm' }, { key: 'dy_mm', title: 'Δy', unit: 'mm' },
+  { key: 'dz_mm', title: 'Δz', unit: 'mm' }, { key: 'rx_deg', title: 'Δθx', unit: '°' },
+  { key: 'ry_deg', title: 'Δθy', unit: '°' }, { key: 'rz_deg', title: 'Δθz', unit: '°' },
+];
+const TOLERANCES = [
+  ['bar_length_mm', 'bar length ± (mm)'], ['axis_position_mm', 'axis position ± (mm)'],
+  ['axis_orientation_arcmin', 'axis cone (arcmin)'], ['platform_joint_mm', 'platform joint ± (mm)'],
+  ['joint_zero_offset_mm', 'joint zero offset ± (mm)'],
+];
+
+export class StudyPanel {
+  constructor({ editor, paperTables, prototype }) {
+    this.editor = editor;
+    this.paper = paperTables;
+    this.prototype = prototype;
+    this.form = document.getElementById('study-form');
+    this.section = document.getElementById('study-section');
+    this.progress = document.getElementById('study-progress');
+    this.stage = document.getElementById('study-stage');
+    this.error = document.getElementById('study-error');
+    this.runButton = document.getElementById('study-run');
+    this.cancelButton = document.getElementById('study-cancel');
+    this.buildFields();
+    this.form.addEventListener('submit', (e) => { e.preventDefault(); this.run(); });
+    this.cancelButton.addEventListener('click', () => this.cancel());
+    document.getElementById('paper-source').addEventListener('change', (e) => this.applyPaperSource(e.target.value));
+    document.getElementById('download-json').addEventListener('click', () => this.downloadJson());
+    document.getElementById('download-csv').addEventListener('click', () => this.downloadCsv());
+    document.getElementById('z-layer').addEventListener('change', () => this.drawMaps());
+    this.applyPaperSource('combined');
+  }
+
+  buildFields() {
+    const t = document.getElementById('tolerance-fields');
+    this.tolerance = Object.fromEntries(TOLERANCES.map(([key, label]) =>
+      [key, numberField(t, { label, pointer: `/tolerances/${key}`, value: 0, id: `tol-${key}` })]));
+    const g = document.getElementById('grid-fields');
+    const paperGrid = this.paper.workspace.grid;
+    this.grid = {};
+    for (const axis of ['x_mm', 'y_mm', 'z_mm']) {
+      const name = axis[0];
+      this.grid[axis] = Object.fromEntries(['min', 'max', 'step'].map((k) =>
+        [k, numberField(g, { label: `${name} ${k} (mm)`, pointer: `/workspace/grid/${axis}/${k}`,
+          value: paperGrid[axis][k], id: `grid-${name}-${k}` })]));
+    }
+    this.rotation = ['rx', 'ry', 'rz'].map((r, k) =>
+      numberField(g, { label: `${r} (deg)`, pointer: `/workspace/grid/rotation_deg/${k}`, value: 0 }));
+    const s = document.getElementById('sampling-fields');
+    this.samples = numberField(s, { label: 'samples per pose', pointer: '/samples_per_pose', value: 100, step: 1, id: 'samples' });
+    this.seed = numberField(s, { label: 'seed', pointer: '/seed', value: 1, step: 1, id: 'seed' });
+    const label = document.createElement('label');
+    label.className = 'field';
+    label.textContent = 'z reference';
+    this.zReference = document.createElement('select');
+    this.zReference.dataset.pointer = '/z_reference';
+    this.zReference.id = 'z-reference';
+    this.zReference.innerHTML = '<option value="nominal">nominal (correct)</option>' +
+      '<option value="first_sample">first sample (as the authors\' notebook)</option>';
+    label.append(this.zReference);
+    s.append(label);
+  }
+
+  applyPaperSource(source) {
+    if (!source) return;
+    const t = this.paper.tables[source].tolerances;
+    for (const [key] of TOLERANCES) this.tolerance[key].value = t[key];
+  }
+
+  request() {
+    const axis = (a) => Object.fromEntries(Object.entries(this.grid[a]).map(([k, input]) => [k, readNumber(input)]));
+    return {
+      geometry: this.editor.geometry(),
+      tolerances: Object.fromEntries(TOLERANCES.map(([key]) => [key, readNumber(this.tolerance[key])])),
+      workspace: { grid: { x_mm: axis('x_mm'), y_mm: axis('y_mm'), z_mm: axis('z_mm'), rotation_deg: this.rotation.map(readNumber) } },
+      samples_per_pose: readNumber(this.samples),
+      seed: readNumber(this.seed),
+      z_reference: this.zReference.value,
+    };
+  }
+
+  setRequest(r) {
+    this.editor.setGeometry(r.geometry);
+    for (const [key] of TOLERANCES) this.tolerance[key].value = r.tolerances?.[key] ?? 0;
+    for (const a of ['x_mm', 'y_mm', 'z_mm']) {
+      for (const k of ['min', 'max', 'step']) this.grid[a][k].value = r.workspace.grid[a][k] ?? '';
+    }
+    (r.workspace.grid.rotation_deg || [0, 0, 0]).forEach((v, k) => { this.rotation[k].value = v; });
+    this.samples.value = r.samples_per_pose ?? 100;
+    this.seed.value = r.seed ?? 1;
+    this.zReference.value = r.z_reference || 'nominal';
+    document.getElementById('paper-source').value = '';
+  }
+
+  setBusy(busy) {
+    this.runButton.disabled = busy;
+    this.cancelButton.disabled = !busy;
+  }
+
+  async run() {
+    clearFieldErrors(this.section);
+    clearFieldErrors(this.editor.section);
+    this.error.textContent = '';
+    const request = this.request();
+    let accepted;
+    try {
+      accepted = await apiPost('/api/v1/studies', request);
+    } catch (e) {
+      if (!(e instanceof ProblemError)) throw e;
+      const geometryErrors = (e.problem.errors || []).filter((x) => x.pointer.startsWith('/geometry'));
+      const unplaced = [
+        ...showFieldErrors(this.editor.section, { ...e.problem, errors: geometryErrors }),
+        ...showFieldErrors(this.section, { ...e.problem, errors: (e.problem.errors || []).filter((x) => !x.pointer.startsWith('/geometry')) }),
+      ].filter(Boolean);
+      this.error.textContent = `${e.problem.title}: ${e.problem.detail}`;
+      if (!e.problem.errors && unplaced.length) this.error.textContent = unplaced.join('; ');
+      return;
+    }
+    this.location = accepted.location || accepted.body.location;
+    this.setBusy(true);
+    await this.follow(this.location);
+  }
+
+  async follow(location) {
+    for (;;) {
+      let status;
+      try {
+        ({ body: status } = await apiGet(location));
+      } catch (e) {
+        this.error.textContent = e.message;
+        break;
+      }
+      const p = status.progress || { fraction: 0, stage: status.state };
+      this.progress.value = p.fraction;
+      this.stage.textContent = `${status.state}: ${p.stage}`;
+      if (status.state === 'succeeded') {
+        this.show(status);
+        history.replaceState(null, '', `#study=${status.id}`);
+        break;
+      }
+      if (!['queued', 'running'].includes(status.state)) {
+        this.error.textContent = status.state === 'failed' ? `Study failed: ${status.error?.detail}` :
+          status.state === 'interrupted' ? 'The server stopped while this study ran; run it again.' : `Study ${status.state}.`;
+        break;
+      }
+      await new Promise((r) => setTimeout(r, 200));
+    }
+    this.setBusy(false);
+  }
+
+  async cancel() {
+    if (!this.location) return;
+    try { await apiDelete(this.location); } catch (e) { this.error.textContent = e.message; }
+  }
+
+  async load(id) {
+    const { body } = await apiGet(`/api/v1/studies/${id}`);
+    this.location = body.location;
+    this.setRequest(body.request);
+    if (body.state === 'succeeded') this.show(body);
+    else if (['queued', 'running'].includes(body.state)) { this.setBusy(true); await this.follow(body.location); }
+  }
+
+  // The paper's table when the study is the paper's set-up for one of its sources.
+  paperTable(status) {
+    const r = status.request;
+    if (!r.geometry || JSON.stringify(r.geometry.legs) !== JSON.stringify(this.prototype.legs)) return null;
+    const g = r.workspace.grid, p = this.paper.workspace.grid;
+    if (!g || ['x_mm', 'y_mm'].some((a) => ['min', 'max', 'step'].some((k) => g[a][k] !== p[a][k]))) return null;
+    for (const [source, table] of Object.entries(this.paper.tables)) {
+      if (TOLERANCES.every(([key]) => (r.tolerances[key] ?? 0) === table.tolerances[key])) return { source, table };
+    }
+    return null;
+  }
+
+  show(status) {
+    this.status = status;
+    const result = status.result;
+    document.getElementById('study-results').hidden = false;
+    const paper = this.paperTable(status);
+    document.getElementById('study-summary').textContent =
+      `${result.poses.length} poses × ${result.samples_per_pose} samples, seed ${result.seed}, z reference ` +
+      `${result.z_reference}, ${result.failed_samples} samples not converged. Library ${result.library_version}, input ` +
+      `${result.input_hash.slice(0, 12)}…` + (paper ? ` Compared with the paper's ${paper.table.title}.` : '');
+    const head = '<tr><th scope="col">component</th><th scope="col">max</th><th scope="col">mean</th><th scope="col">s</th>' +
+      (paper ? '<th scope="col">paper max</th><th scope="col">paper mean</th><th scope="col">paper s</th><th scope="col">mean diff</th>' : '') +
+      '<th scope="col">first-order bound (max)</th></tr>';
+    const rows = COMPONENTS.map((c) => {
+      const s = result.statistics[c.key];
+      const fo = result.first_order?.worst_case_statistics[c.key];
+      let cells = `<th scope="row">${c.title} (${c.unit})</th><td>${fixed(s.max)}</td><td>${fixed(s.mean)}</td><td>${fixed(s.s)}</td>`;
+      if (paper) {
+        const t = paper.table[c.key];
+        cells += `<td>${fixed(t.max)}</td><td>${fixed(t.mean)}</td><td>${fixed(t.s)}</td><td>${percent(s.mean / t.mean - 1)}</td>`;
+      }
+      return `<tr>${cells}<td>${fo ? fixed(fo.max) : '–'}</td></tr>`;
+    });
+    document.getElementById('stats-table').innerHTML = `<thead>${head}</thead><tbody>${rows.join('')}</tbody>`;
+    const [nx, ny, nz] = result.grid_shape;
+    const layer = document.getElementById('z-layer');
+    layer.innerHTML = Array.from({ length: nz }, (_, k) =>
+      `<option value="${k}">z = ${fixed(result.poses[k * nx * ny].position_mm[2])} mm</option>`).join('');
+    this.drawMaps();
+  }
+
+  drawMaps() {
+    const result = this.status.result;
+    const [nx, ny] = result.grid_shape;
+    const layer = Number(document.getElementById('z-layer').value || 0);
+    const base = layer * nx * ny;
+    const xs = Array.from({ length: nx }, (_, i) => result.poses[base + i].position_mm[0]);
+    const ys = Array.from({ length: ny }, (_, j) => result.poses[base + j * nx].position_mm[1]);
+    const field = (value) => ys.map((_, j) => xs.map((_, i) => value(result.poses[base + j * nx + i])));
+    const box = document.getElementById('heatmaps');
+    box.replaceChildren();
+    const layout = (title, unit) => ({
+      title: { text: title, font: { size: 14 } }, margin: { l: 55, r: 10, t: 36, b: 45 }, height: 340,
+      xaxis: { title: { text: 'x (mm)' } }, yaxis: { title: { text: 'y (mm)' }, scaleanchor: 'x' },
+    });
+    const config = { displaylogo: false, responsive: true };
+    for (const c of COMPONENTS) {
+      const div = document.createElement('div');
+      div.className = 'heatmap';
+      div.dataset.component = c.key;
+      box.append(div);
+      Plotly.newPlot(div, [{
+        type: 'heatmap', x: xs, y: ys, z: field((p) => p.max_abs_deviation[c.key]), colorscale: 'Viridis',
+        colorbar: { title: { text: c.unit } }, hovertemplate: `x %{x} mm, y %{y} mm: %{z:.3f} ${c.unit}<extra></extra>`,
+      }], layout(`max |${c.title}| (${c.unit})`, c.unit), config);
+    }
+    const amp = document.getElementById('amplification-map');
+    if (result.poses[0].first_order) {
+      Plotly.newPlot(amp, [{
+        type: 'heatmap', x: xs, y: ys, z: field((p) => p.first_order.horizontal_amplification), colorscale: 'Magma',
+        colorbar: { title: { text: 'mm/mm' } }, hovertemplate: 'x %{x} mm, y %{y} mm: %{z:.2f}<extra></extra>',
+      }], layout('first-order horizontal amplification (mm/mm)'), config);
+    }
+  }
+
+  downloadJson() {
+    download(`hexaglide-study-${this.status.id}.json`, JSON.stringify(this.status.result, null, 2), 'application/json');
+  }
+
+  downloadCsv() {
+    const header = ['x_mm', 'y_mm', 'z_mm', ...COMPONENTS.map((c) => `max_abs_${c.key}`), 'worst_sample',
+      ...COMPONENTS.map((c) => `first_order_worst_${c.key}`), 'first_order_horizontal_amplification'];
+    const lines = this.status.result.poses.map((p) => [
+      ...p.position_mm, ...COMPONENTS.map((c) => p.max_abs_deviation[c.key]), p.worst_sample,
+      ...COMPONENTS.map((c) => p.first_order?.worst_case[c.key] ?? ''), p.first_order?.horizontal_amplification ?? '',
+    ].join(','));
+    download(`hexaglide-study-${this.status.id}.csv`, [header.join(','), ...lines].join('\n') + '\n', 'text/csv');
+  }
+}
