@@ -1,16 +1,7 @@
 # The Hexaglide design service: `hexaglide serve` on 0.0.0.0:8080 as a non-root user.
 # Build here with ../shared/tools/container-check build . TAG (podman), anywhere with docker build.
-
-FROM debian:bookworm-slim AS web
-RUN apt-get update \
- && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends nodejs npm ca-certificates \
- && rm -rf /var/lib/apt/lists/*
-WORKDIR /web
-COPY package.json package-lock.json .npmrc ./
-RUN npm ci --omit=dev --no-audit --no-fund --loglevel=error \
- && mkdir vendor \
- && cp node_modules/plotly.js-cartesian-dist-min/plotly-cartesian.min.js vendor/plotly.min.js \
- && cp node_modules/plotly.js-cartesian-dist-min/LICENSE vendor/plotly.LICENSE
+# The page's plotting library is vendored from npm into web/vendor/ by scripts/vendor-web.sh
+# (scripts/build.sh and scripts/container-smoke.sh run it): run that before `docker build`.
 
 FROM debian:bookworm-slim AS build
 RUN apt-get update \
@@ -24,7 +15,8 @@ COPY include include
 COPY src src
 COPY examples examples
 COPY web web
-COPY --from=web /web/vendor web/vendor
+RUN test -f web/vendor/plotly.min.js \
+ || { echo "web/vendor/plotly.min.js is missing: run scripts/vendor-web.sh before building the image" >&2; exit 1; }
 COPY api api
 RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DHEXAGLIDE_BUILD_TESTS=OFF -DHEXAGLIDE_BUILD_BENCH=OFF -DCMAKE_INSTALL_PREFIX=/opt/hexaglide \

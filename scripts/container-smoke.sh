@@ -9,6 +9,7 @@ tag="${1:-localhost/hexaglide:smoke}"
 port="${SMOKE_PORT:-18480}"
 command -v curl >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq curl >/dev/null; }
 
+./scripts/vendor-web.sh
 "$check" build . "$tag" -- --format docker   # docker format keeps the HEALTHCHECK
 
 # container-check runs the image read-only, with the host's /dev bound in: keep the data in /dev/shm.
@@ -29,6 +30,9 @@ health=$(curl -fsS "$base/api/v1/health") || { cat /tmp/hexaglide-smoke-server.l
 echo "smoke: health: $health"
 "$check" run "$tag" "/opt/hexaglide/bin/hexaglide health --port $port" >/dev/null
 echo "smoke: HEALTHCHECK command passes"
+curl -fsS "$base/" | grep -q "Hexaglide design service"
+curl -fsS -o /dev/null "$base/vendor/plotly.min.js"
+echo "smoke: page and vendored plotting library served"
 
 location=$(curl -fsS -D - -o /dev/null -H 'Content-Type: application/json' --data @examples/study-request.json \
   "$base/api/v1/studies" | tr -d '\r' | awk -F': ' 'tolower($1)=="location"{print $2}')

@@ -147,6 +147,19 @@ test('keyboard: the form is reachable and Enter in a field runs the study', asyn
     { timeout: 60000 });
 });
 
+test('a long study shows its progress and can be cancelled', async () => {
+  await page.fill('#samples', '200000');
+  await page.click('#study-run');
+  await page.waitForFunction(() => document.getElementById('study-stage').textContent.includes('Monte Carlo study: pose'),
+    null, { timeout: 20000 });
+  assert.equal(await page.isDisabled('#study-cancel'), false);
+  await page.click('#study-cancel');
+  await page.waitForFunction(() => document.getElementById('study-error').textContent.includes('cancelled'), null,
+    { timeout: 20000 });
+  assert.equal(await page.isDisabled('#study-run'), false);
+  assert.equal(await page.inputValue('#samples'), '200000');
+});
+
 test('every API response the page received conforms to api/openapi.yaml', () => {
   const validator = new OpenApiValidator();
   assert.ok(responses.length > 10, `responses recorded: ${responses.length}`);
@@ -155,7 +168,7 @@ test('every API response the page received conforms to api/openapi.yaml', () => 
   const seen = new Set(responses.map((r) => `${r.method} ${validator.template(r.path)} ${r.status}`));
   for (const expected of ['GET /api/v1/presets/{name} 200', 'POST /api/v1/geometries/validate 200',
     'POST /api/v1/geometries/validate 422', 'POST /api/v1/studies 202', 'POST /api/v1/studies 422',
-    'GET /api/v1/studies/{id} 200', 'GET /api/v1/reference/paper-tables 200']) {
+    'GET /api/v1/studies/{id} 200', 'GET /api/v1/reference/paper-tables 200', 'DELETE /api/v1/studies/{id} 202']) {
     assert.ok(seen.has(expected), `the page exercised ${expected}`);
   }
 });

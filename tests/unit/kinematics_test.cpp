@@ -71,7 +71,9 @@ TEST(Kinematics, ReferenceVectorsIkAndFk) {
 
 TEST(Kinematics, RoundTripIsExactAcrossTheWorkspace) {
   // |IK(FK(q)) − q| < 1e-9 mm (the paper's own FK reached about 1e-2 mm).
-  EXPECT_LT(max_round_trip_error_mm(paper_prototype(), 2000, 11), 1e-9);
+  const double worst_mm = max_round_trip_error_mm(paper_prototype(), 2000, 11);
+  RecordProperty("max_round_trip_error_mm", std::to_string(worst_mm * 1e12) + "e-12");
+  EXPECT_LT(worst_mm, 1e-9);
 }
 
 TEST(Kinematics, RoundTripWithTiltedAxes) {
