@@ -187,7 +187,8 @@ export class StudyPanel {
     document.getElementById('study-summary').textContent =
       `${result.poses.length} poses × ${result.samples_per_pose} samples, seed ${result.seed}, z reference ` +
       `${result.z_reference}, ${result.failed_samples} samples not converged. Library ${result.library_version}, input ` +
-      `${result.input_hash.slice(0, 12)}…` + (paper ? ` Compared with the paper's ${paper.table.title}.` : '');
+      `${result.input_hash.slice(0, 12)}…` + (paper ? ` Compared with the paper's ${paper.table.title} (the authors used ${this.paper.samples_per_pose} samples ` +
+        `per pose and z reference ${this.paper.z_reference}).` : '');
     const head = '<tr><th scope="col">component</th><th scope="col">max</th><th scope="col">mean</th><th scope="col">s</th>' +
       (paper ? '<th scope="col">paper max</th><th scope="col">paper mean</th><th scope="col">paper s</th><th scope="col">mean diff</th>' : '') +
       '<th scope="col">first-order bound (max)</th></tr>';
