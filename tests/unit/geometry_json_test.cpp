@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "invalid_input_check.hpp"
+
 #include <cmath>
 #include <exception>
 #include <nlohmann/json.hpp>
@@ -17,21 +19,8 @@ using io::json;
 
 namespace {
 
-template <class F>
-InvalidInput expect_invalid(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected InvalidInput, got another exception: " << e.what();
-    return InvalidInput("<other exception>", "", "");
-  }
-  ADD_FAILURE() << "expected InvalidInput, nothing was thrown";
-  return InvalidInput("<no exception>", "", "");
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::contains;
+using test::expect_invalid;
 
 json preset_json() { return io::geometry_to_json(paper_prototype()); }
 

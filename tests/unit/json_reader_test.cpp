@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "invalid_input_check.hpp"
+
 #include <chrono>
 #include <exception>
 #include <cmath>
@@ -15,23 +17,8 @@ using io::json;
 
 namespace {
 
-// Runs f, which must throw InvalidInput, and returns the exception. If it does not throw, the
-// test fails and the returned error has pointer "<no exception>" so later checks fail too.
-template <class F>
-InvalidInput expect_invalid(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected InvalidInput, got another exception: " << e.what();
-    return InvalidInput("<other exception>", "", "");
-  }
-  ADD_FAILURE() << "expected InvalidInput, nothing was thrown";
-  return InvalidInput("<no exception>", "", "");
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::contains;
+using test::expect_invalid;
 
 }  // namespace
 

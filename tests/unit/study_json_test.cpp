@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "invalid_input_check.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -55,21 +57,8 @@ using io::json;
 
 namespace {
 
-template <class F>
-InvalidInput expect_invalid(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected InvalidInput, got another exception: " << e.what();
-    return InvalidInput("<other exception>", "", "");
-  }
-  ADD_FAILURE() << "expected InvalidInput, nothing was thrown";
-  return InvalidInput("<no exception>", "", "");
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::contains;
+using test::expect_invalid;
 
 constexpr double kHomeZ = 278.256;
 
