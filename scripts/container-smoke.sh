@@ -30,7 +30,8 @@ health=$(curl -fsS "$base/api/v1/health") || { cat /tmp/hexaglide-smoke-server.l
 echo "smoke: health: $health"
 "$check" run "$tag" "/opt/hexaglide/bin/hexaglide health --port $port" >/dev/null
 echo "smoke: HEALTHCHECK command passes"
-curl -fsS "$base/" | grep -q "Hexaglide design service"
+page=$(curl -fsS "$base/")
+grep -q "Hexaglide design service" <<<"$page"
 curl -fsS -o /dev/null "$base/vendor/plotly.min.js"
 echo "smoke: page and vendored plotting library served"
 
