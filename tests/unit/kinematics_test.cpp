@@ -1,6 +1,7 @@
 #include "hexaglide/kinematics.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -72,7 +73,9 @@ TEST(Kinematics, ReferenceVectorsIkAndFk) {
 TEST(Kinematics, RoundTripIsExactAcrossTheWorkspace) {
   // |IK(FK(q)) − q| < 1e-9 mm (the paper's own FK reached about 1e-2 mm).
   const double worst_mm = max_round_trip_error_mm(paper_prototype(), 2000, 11);
-  RecordProperty("max_round_trip_error_mm", std::to_string(worst_mm * 1e12) + "e-12");
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", worst_mm);
+  RecordProperty("max_round_trip_error_mm", text);
   EXPECT_LT(worst_mm, 1e-9);
 }
 
