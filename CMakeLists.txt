@@ -30,7 +30,11 @@ add_library(hexaglide_core
   src/core/tolerance_study.cpp
   src/core/first_order.cpp
   src/core/paper_reference.cpp
-  src/core/candidate_evaluation.cpp)
+  src/core/candidate_evaluation.cpp
+  src/core/trajectory.cpp
+  src/core/path_deviation.cpp
+  src/core/spiral_search.cpp
+  src/core/workspace_maps.cpp)
 target_include_directories(hexaglide_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hexaglide_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_definitions(hexaglide_core PUBLIC HEXAGLIDE_VERSION="${PROJECT_VERSION}")
@@ -42,7 +46,8 @@ add_library(hexaglide_io
   src/io/geometry_json.cpp
   src/io/study_json.cpp
   src/io/kinematics_json.cpp
-  src/io/evaluation_json.cpp)
+  src/io/evaluation_json.cpp
+  src/io/motion_json.cpp)
 target_link_libraries(hexaglide_io PUBLIC hexaglide::core nlohmann_json::nlohmann_json)
 add_library(hexaglide::io ALIAS hexaglide_io)
 
@@ -69,7 +74,8 @@ add_executable(hexaglide
   src/cli/arguments.cpp
   src/cli/study_command.cpp
   src/cli/pose_commands.cpp
-  src/cli/geometry_command.cpp)
+  src/cli/geometry_command.cpp
+  src/cli/motion_command.cpp)
 target_link_libraries(hexaglide PRIVATE hexaglide::io hexaglide::service)
 
 if(HEXAGLIDE_BUILD_TESTS)

@@ -5,3 +5,6 @@ target_link_libraries(kinematics_bench PRIVATE hexaglide::core benchmark::benchm
 
 add_executable(study_bench study_bench.cpp)
 target_link_libraries(study_bench PRIVATE hexaglide::core benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(motion_bench motion_bench.cpp)
+target_link_libraries(motion_bench PRIVATE hexaglide::core benchmark::benchmark benchmark::benchmark_main)

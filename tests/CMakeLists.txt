@@ -25,10 +25,17 @@ foreach(name
     json_reader_test
     geometry_json_test
     study_json_test
-    cli_test)
+    cli_test
+    trajectory_test
+    path_deviation_test
+    spiral_search_test
+    workspace_maps_test
+    motion_json_test
+    motion_command_test)
   hexaglide_unit_test(${name})
 endforeach()
 add_dependencies(cli_test hexaglide)
+add_dependencies(motion_command_test hexaglide)
 
 # The examples must keep working: each runs and exits 0.
 set(examples ${PROJECT_SOURCE_DIR}/examples)

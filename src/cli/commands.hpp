@@ -12,6 +12,9 @@ int fk_command(const std::vector<std::string>& args);
 int geometry_command(const std::vector<std::string>& args);
 int serve_command(const std::vector<std::string>& args);
 int health_command(const std::vector<std::string>& args);
+int motion_command(const std::vector<std::string>& args);
+int spiral_command(const std::vector<std::string>& args);
+int map_command(const std::vector<std::string>& args);
 
 
 }  // namespace hexaglide::cli

@@ -21,7 +21,10 @@ const char* kUsage =
     "  fk       forward kinematics of one joint vector\n"
     "  geometry validate a geometry and print its JSON (e.g. the paper-prototype preset)\n"
     "  serve    the HTTP design service: REST API under /api/v1, page at /\n"
-    "  health   ask a running service whether it is healthy (exit code 0 if so)\n";
+    "  health   ask a running service whether it is healthy (exit code 0 if so)\n"
+    "  motion   one move (joint-interpolated or straight line) and its deviation from the line\n"
+    "  spiral   a rectangular spiral search path executed as joint-space moves\n"
+    "  map      deviation or conditioning map over a horizontal grid\n";
 
 }  // namespace
 
@@ -44,6 +47,9 @@ int main(int argc, char** argv) {
     if (command == "geometry") return cli::geometry_command(args);
     if (command == "serve") return cli::serve_command(args);
     if (command == "health") return cli::health_command(args);
+    if (command == "motion") return cli::motion_command(args);
+    if (command == "spiral") return cli::spiral_command(args);
+    if (command == "map") return cli::map_command(args);
     std::fprintf(stderr, "hexaglide: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const cli::UsageError& e) {

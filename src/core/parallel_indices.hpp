@@ -1,0 +1,51 @@
+// Internal: run fn(index, worker) for indices 0..count-1 on std::threads, with progress and cancel.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace hexaglide::detail {
+
+// The number of workers for `requested` (0: all cores) and `count` work items (at least 1).
+inline int worker_count(int requested, int count) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(requested > 0 ? requested : cores, count));
+}
+
+// Hands out indices in chunks of `chunk` to `workers` threads (the caller's thread is worker 0).
+// fn(index, worker) must write only to storage owned by its index or its worker, so that the
+// result does not depend on the scheduling. progress(done, count), if set, is called under a
+// mutex after every chunk; returning false stops handing out work. Returns false if cancelled.
+template <class Fn>
+bool for_each_index(int count, int workers, int chunk, Fn&& fn,
+                    const std::function<bool(int, int)>& progress = nullptr) {
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::atomic<bool> cancel{false};
+  std::mutex progress_mutex;
+  auto work = [&](int worker) {
+    while (!cancel.load(std::memory_order_relaxed)) {
+      const int begin = next.fetch_add(chunk);
+      if (begin >= count) return;
+      const int end = std::min(count, begin + chunk);
+      for (int k = begin; k < end; ++k) fn(k, worker);
+      const int finished = done.fetch_add(end - begin) + (end - begin);
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        if (!progress(finished, count)) cancel = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(workers > 1 ? workers - 1 : 0);
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+  return !cancel.load();
+}
+
+}  // namespace hexaglide::detail
