@@ -1,5 +1,6 @@
 #include "hexaglide/kinematics.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -126,6 +127,11 @@ FkResult forward_kinematics(const Geometry& geometry, const JointVector& q_mm,
   Vector3 joint_B_mm[kLegCount];
   detail::joint_positions(geometry, q_mm, joint_B_mm);
   Pose X = initial_guess ? *initial_guess : geometry.home;
+  // The bar residuals cannot tell a rotation from a slightly skewed matrix: start from a true
+  // rotation, or Newton "converges" to a non-rotation that fits the bars.
+  if ((X.R_BP.transpose() * X.R_BP - Matrix3::Identity()).cwiseAbs().maxCoeff() > 1e-12) {
+    X.R_BP = Eigen::Quaterniond(X.R_BP).normalized().toRotationMatrix();
+  }
   detail::BarConstraints c;
   for (int iteration = 0;; ++iteration) {
     detail::evaluate_bar_residuals(geometry, joint_B_mm, X.position_B_mm, X.R_BP, c);

@@ -131,6 +131,20 @@ TEST(Kinematics, StrokeViolationNamesLegAndLimit) {
   EXPECT_TRUE(inverse_kinematics(g, low, false).ok());
 }
 
+TEST(Kinematics, SkewedInitialGuessStillGivesARotation) {
+  const Geometry g = paper_prototype();
+  Pose X = g.home;
+  X.position_B_mm += Vector3(5.0, -3.0, 1.0);
+  const JointVector q = inverse_kinematics(g, X).q_mm;
+  Pose skewed = g.home;
+  skewed.R_BP(0, 1) += 1e-3;  // not a rotation any more
+  skewed.R_BP(2, 2) *= 1.002;
+  const FkResult fk = forward_kinematics(g, q, skewed);
+  ASSERT_EQ(fk.status, FkStatus::converged);
+  EXPECT_LT((fk.pose->R_BP.transpose() * fk.pose->R_BP - Matrix3::Identity()).norm(), 1e-12);
+  EXPECT_LT((fk.pose->position_B_mm - X.position_B_mm).norm(), 1e-9);
+}
+
 TEST(Kinematics, NonConvergedFkReturnsNoPose) {
   const Geometry g = paper_prototype();
   JointVector q;
