@@ -3,7 +3,7 @@ jsonSchemaDialect: https://spec.openapis.org/oas/3.1/dialect/base
 info:
   title: Hexaglide design service
   version: 0.1.0
-  summary: Kinematics, tolerance studies and candidate evaluations for a Hexaglide parallel platform.
+  summary: Kinematics, motions, workspace maps, tolerance studies and candidate evaluations for a Hexaglide parallel platform.
   description: |
     HTTP shell over the hexaglide library (`hexaglide serve`). Nothing numeric lives in the
     service: every route is a plain call into the same functions the CLI uses.
@@ -43,7 +43,7 @@ info:
     A request URI longer than 8192 bytes is 414.
     Every response carries `X-Content-Type-Options: nosniff` and `Cache-Control: no-store`.
 
-    **Jobs.** Studies and evaluations can take minutes, so POST answers 202 with a `Location` of
+    **Jobs.** Studies, evaluations and maps can take minutes, so POST answers 202 with a `Location` of
     the job; poll it with GET until `state` is `succeeded`, `failed`, `cancelled` or
     `interrupted`. Jobs are durable (SQLite in the data directory): finished results survive a
     restart; jobs that were queued or running when the server stopped are `interrupted` and keep
@@ -59,6 +59,10 @@ tags:
     description: Preset geometries and validation of user geometries.
   - name: kinematics
     description: Batched inverse and forward kinematics.
+  - name: motions
+    description: Single moves and spiral searches with their deviation from the ideal path, answered at once.
+  - name: maps
+    description: Path-deviation and conditioning maps over a workspace, run as jobs.
   - name: studies
     description: Monte Carlo tolerance studies with first-order bounds, run as jobs.
   - name: evaluations
@@ -579,6 +583,269 @@ paths:
           $ref: '#/components/responses/JobFinished'
         '500':
           $ref: '#/components/responses/InternalError'
+  /api/v1/motions:
+    post:
+      tags: [motions]
+      operationId: evaluateMove
+      summary: Plan one move and measure how far it strays from the straight line
+      description: |
+        Plans one move from `start` (default: the geometry's home) to `goal`, answered at once.
+        `space: joint` (default) blends the joint travels from IK(start) to IK(goal) and solves
+        each sample's platform pose by FK (what a point-to-point controller does); `space: task`
+        follows the straight segment and the rotation geodesic with the joints by IK (the
+        `equal_velocity` blend is refused there, 422 at /blend). Every sample carries its
+        deviation from the start–goal segment; when the move succeeds, `deviation` summarises
+        the largest one. A move that cannot be carried out is still 200, with a `status` other
+        than `ok`, the `reason`, the `failure` and the samples before it.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/MotionRequest'
+            examples:
+              joint-move:
+                summary: A 10-step joint-interpolated move 5 mm along x from home
+                value:
+                  preset: paper-prototype
+                  goal:
+                    position_mm: [5, 0, 278.256]
+                  steps: 10
+              task-line:
+                summary: A 10-step straight line by IK to a shifted, rotated pose, smoothstep timing
+                value:
+                  preset: paper-prototype
+                  start:
+                    position_mm: [0, 0, 278.256]
+                  goal:
+                    position_mm: [10, -5, 275]
+                    rotation_deg: [1, -0.5, 2]
+                  space: task
+                  blend: smoothstep
+                  steps: 10
+              unreachable-goal:
+                summary: A goal no bar reaches (200 with status goal_unreachable)
+                value:
+                  preset: paper-prototype
+                  goal:
+                    position_mm: [500, 0, 278.256]
+                  steps: 10
+      responses:
+        '200':
+          description: The move, its samples and (when ok) its deviation.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/MotionResult'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/InvalidInput'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/motions/spirals:
+    post:
+      tags: [motions]
+      operationId: spiralSearch
+      summary: Run a rectangular spiral search as joint-space moves between its corners
+      description: |
+        The square spiral of a search (e.g. for a through-hole insertion) around `center`
+        (default: home) in the plane z = center z, answered at once. With m = floor(max_radius_mm
+        / step_mm) rings the spiral has 4m + 1 legs and 4m + 2 corners (the center first); leg k
+        has length (floor(k/2) + 1)·step_mm, the last one 2m·step_mm, so the outer ring closes the
+        square |u|, |v| ≤ m·step_mm of the spiral frame (B's x, y turned by `yaw_deg` about z).
+        The platform keeps the center's rotation. IK of every corner comes first; then each leg
+        runs as a joint-space move (as POST /api/v1/motions with `space: joint`) and its
+        deviation is measured from its own ideal segment. At most 10000 legs and 1e6 samples
+        (legs × (steps_per_leg + 1)), 422 at /max_radius_mm or /steps_per_leg. A spiral that
+        cannot be completed is still 200, with the legs that ran and a `status` other than `ok`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/SpiralRequest'
+            examples:
+              two-rings:
+                summary: Two rings of 1 mm around home (9 legs of 5 steps)
+                value:
+                  preset: paper-prototype
+                  step_mm: 1
+                  max_radius_mm: 2
+                  steps_per_leg: 5
+              clockwise-turned:
+                summary: One clockwise ring starting along −y, the frame turned by 30°, smoothstep
+                value:
+                  preset: paper-prototype
+                  center:
+                    position_mm: [5, 5, 275]
+                  step_mm: 1
+                  max_radius_mm: 1
+                  direction: cw
+                  start_direction: '-y'
+                  yaw_deg: 30
+                  blend: smoothstep
+                  steps_per_leg: 4
+      responses:
+        '200':
+          description: The spiral, its legs and the largest deviation.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SpiralResult'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/InvalidInput'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/maps:
+    post:
+      tags: [maps]
+      operationId: createMap
+      summary: Start a workspace map (path deviation or conditioning)
+      description: |
+        Validates the request (422 naming the field) and queues a job that computes, over the
+        workspace's points:
+        - `kind: deviation`: for every goal and blend, the joint-space move from `start`
+          (default: home) to the goal and its largest deviation from the straight segment; at
+          most 1e6 moves (goals × blends) and 1e8 FK solves (× steps), 422 at /workspace;
+        - `kind: conditioning`: the local motion quality (condition number, manipulability, error
+          amplification, nonlinearity, curvature) at every pose and the global conditioning
+          index; the deviation-only fields are refused (422 at the field).
+        Unreachable points (and an unreachable deviation start) are results, not request errors.
+        Answers 202 with the job's `Location`. Maps are deterministic: `seed` is always 0, and the
+        result does not depend on `threads`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/MapRequest'
+            examples:
+              conditioning-grid:
+                summary: Conditioning over a 3 × 3 grid at the home elevation
+                value:
+                  preset: paper-prototype
+                  kind: conditioning
+                  workspace:
+                    grid:
+                      x_mm: {min: -10, max: 10, step: 10}
+                      y_mm: {min: -10, max: 10, step: 10}
+                      z_mm: {min: 278.256, max: 278.256}
+              deviation-grid:
+                summary: Deviation of 10-step moves from home to a 3 × 3 grid of goals, two blends
+                value:
+                  preset: paper-prototype
+                  kind: deviation
+                  workspace:
+                    grid:
+                      x_mm: {min: -10, max: 10, step: 10}
+                      y_mm: {min: -10, max: 10, step: 10}
+                      z_mm: {min: 278.256, max: 278.256}
+                  blends: [linear, equal_velocity]
+                  steps: 10
+              deviation-pose-list:
+                summary: Deviation to two explicit goals, one of them unreachable
+                value:
+                  preset: paper-prototype
+                  kind: deviation
+                  start:
+                    position_mm: [0, 0, 278]
+                  workspace:
+                    poses:
+                      - position_mm: [10, -5, 275]
+                        rotation_deg: [1, -0.5, 2]
+                      - position_mm: [500, 0, 278]
+                  blends: [smoothstep]
+                  steps: 10
+                  threads: 1
+      responses:
+        '202':
+          $ref: '#/components/responses/JobAccepted'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/InvalidInput'
+        '503':
+          $ref: '#/components/responses/QueueFull'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    get:
+      tags: [maps]
+      operationId: listMaps
+      summary: The latest map jobs
+      description: The 100 most recently created map jobs, newest first, without requests or results.
+      responses:
+        '200':
+          description: The jobs.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JobList'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/maps/{id}:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [maps]
+      operationId: getMap
+      summary: A map job's state, progress and result
+      description: |
+        As for a study job. When succeeded, `result` is a DeviationMapResult or a
+        ConditioningMapResult (by the request's `kind`) with `input_hash`; a deviation map whose
+        start is unreachable also succeeds, with status `start_unreachable` and no blends.
+        While running, `progress.stage` reads "deviation map: point <done> of <total>" (or
+        "conditioning map: ...").
+      responses:
+        '200':
+          description: The job.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/MapJobStatus'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    delete:
+      tags: [maps]
+      operationId: cancelMap
+      summary: Cancel a map job
+      description: |
+        A queued job is `cancelled` at once (200); a running one is asked to stop (202, state
+        `cancelling`) and becomes `cancelled`, without a result, when its current chunk of
+        points finishes; a job that has already ended is 409.
+      responses:
+        '200':
+          $ref: '#/components/responses/JobCancelled'
+        '202':
+          $ref: '#/components/responses/JobCancelling'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/JobFinished'
+        '500':
+          $ref: '#/components/responses/InternalError'
 components:
   parameters:
     JobId:
@@ -587,7 +854,7 @@ components:
       required: true
       description: |
         The job id as issued by POST (32 lowercase hex digits). Any other segment, or the id of
-        a job of the other kind, is 404.
+        a job of another kind, is 404.
       schema:
         type: string
       example: ea3561673c4cbe97e602a4f3a90acd9d
@@ -1578,6 +1845,716 @@ components:
             $ref: '#/components/schemas/CandidateEvaluation'
         input_hash:
           $ref: '#/components/schemas/InputHash'
+    # ---- motions ----
+    MoveSpace:
+      description: |
+        joint: the joints are blended from IK(start) to IK(goal) and each sample's pose is solved
+        by FK (the platform path may bend); task: the pose follows the straight segment and the
+        rotation geodesic, the joints by IK.
+      type: string
+      enum: [joint, task]
+      default: joint
+    JointBlend:
+      description: |
+        How the joints (joint space) or the line parameter (task space) run over the time
+        fraction s ∈ [0, 1]. linear: q(s) = (1 − s)·q0 + s·q1. smoothstep: s replaced by
+        3s² − 2s³ (zero velocity at both ends). equal_velocity: every joint runs at the same
+        speed and stops when it arrives (the longest travel sets the duration); joint space only.
+      type: string
+      enum: [linear, smoothstep, equal_velocity]
+      default: linear
+    MotionSteps:
+      description: Intervals of a move; its samples are at s = k/steps, k = 0..steps.
+      type: integer
+      minimum: 1
+      maximum: 100000
+    FkMaxIterations:
+      description: Newton steps allowed per FK solve.
+      type: integer
+      minimum: 1
+      maximum: 1000
+      default: 30
+    MotionStatus:
+      description: |
+        ok: every sample was computed. start_unreachable, goal_unreachable: IK of the start or
+        goal pose failed (`failure.ik` says which leg and by how much). pose_unreachable (task
+        space): IK of an intermediate sample failed. fk_failed (joint space): FK of a sample did
+        not converge (`failure.fk_status`, `failure.residual_mm`).
+      type: string
+      enum: [ok, start_unreachable, goal_unreachable, pose_unreachable, fk_failed]
+    MotionFailure:
+      description: Where and why a move stopped; `ik` for the *_unreachable statuses, `fk_status` and `residual_mm` for fk_failed.
+      type: object
+      required: [sample]
+      properties:
+        sample:
+          type: integer
+          minimum: 0
+          description: Index k of the failing sample (0 for the start, steps for the goal).
+        ik:
+          $ref: '#/components/schemas/IkFailure'
+        fk_status:
+          type: string
+          enum: [max_iterations, singular, other_branch]
+          description: Why Newton stopped (see FkResult.status).
+        residual_mm:
+          type: [number, 'null']
+          minimum: 0
+          description: FK residual at the last iterate (mm); null if it was not finite.
+      oneOf:
+        - required: [ik]
+          not:
+            anyOf:
+              - required: [fk_status]
+              - required: [residual_mm]
+        - required: [fk_status, residual_mm]
+          not: {required: [ik]}
+    DeviationVectorMm:
+      description: A deviation vector (dx, dy, dz) in the base frame B, in mm.
+      type: array
+      prefixItems:
+        - {type: number, title: dx_mm}
+        - {type: number, title: dy_mm}
+        - {type: number, title: dz_mm}
+      minItems: 3
+      maxItems: 3
+    PathDeviation:
+      description: |
+        How far a sampled path strays from the straight segment [p0, p1] between its ends. For a
+        sample at p, the nearest point of the segment is p0 + τ·(p1 − p0), τ clamped to [0, 1]
+        (τ = 0 when p0 = p1); the deviation vector is p minus that point. The rotation deviation
+        is the angle between the sample's rotation and the rotation geodesic at the same τ (at
+        the time fraction s for a pure rotation).
+      type: object
+      required: [max_mm, vector_mm, sample, time_fraction, segment_fraction, position_mm, max_horizontal_mm,
+                 max_vertical_mm, max_rotation_deg]
+      properties:
+        max_mm:
+          type: number
+          minimum: 0
+          description: Largest |deviation vector| over the samples (mm).
+        vector_mm:
+          $ref: '#/components/schemas/DeviationVectorMm'
+          description: The deviation vector at that sample.
+        sample:
+          type: integer
+          minimum: 0
+          description: Its index (the first, if several are equally far).
+        time_fraction:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: Its time fraction s.
+        segment_fraction:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: Its τ, where along the segment it is closest.
+        position_mm:
+          $ref: '#/components/schemas/PositionMm'
+          description: Its platform position in B.
+        max_horizontal_mm:
+          type: number
+          minimum: 0
+          description: Largest |(dx, dy)| over the samples (mm).
+        max_vertical_mm:
+          type: number
+          minimum: 0
+          description: Largest |dz| over the samples (mm).
+        max_rotation_deg:
+          type: number
+          minimum: 0
+          description: Largest rotation deviation over the samples (deg).
+    MotionSample:
+      description: One sample of a move.
+      type: object
+      required: [time_fraction, q_mm, position_mm, rotation_deg, fk_iterations]
+      properties:
+        time_fraction:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: s = k/steps.
+        q_mm:
+          $ref: '#/components/schemas/JointVectorMm'
+        position_mm:
+          $ref: '#/components/schemas/PositionMm'
+          description: The platform origin in B (mm).
+        rotation_deg:
+          $ref: '#/components/schemas/RotationDeg'
+        fk_iterations:
+          type: integer
+          minimum: 0
+          description: Newton steps of this sample's FK (0 for the start and for IK samples).
+    MotionRequest:
+      type: object
+      additionalProperties: false
+      description: Exactly one of `preset` and `geometry`. The `equal_velocity` blend is refused with `space` task (422 at /blend).
+      required: [goal]
+      oneOf:
+        - required: [preset]
+        - required: [geometry]
+      properties:
+        preset:
+          type: string
+          description: A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        start:
+          $ref: '#/components/schemas/Pose'
+          description: The pose the move starts from; default the geometry's home.
+        goal:
+          $ref: '#/components/schemas/Pose'
+        space:
+          $ref: '#/components/schemas/MoveSpace'
+        blend:
+          $ref: '#/components/schemas/JointBlend'
+        steps:
+          $ref: '#/components/schemas/MotionSteps'
+          default: 50
+        check_stroke:
+          type: boolean
+          default: true
+          description: Joint space, start and goal must lie inside the strokes (every blended joint vector then does); task space, every sample.
+        max_iterations:
+          $ref: '#/components/schemas/FkMaxIterations'
+      if:
+        required: [space]
+        properties:
+          space: {const: task}
+      then:
+        properties:
+          blend:
+            enum: [linear, smoothstep]
+    MotionResult:
+      description: |
+        The request echoed (`start` defaulted, poses as the service reads them), the status and,
+        when not ok, `reason` and `failure`; the samples: all steps + 1 when ok, those before the
+        failing sample for fk_failed and pose_unreachable, none when the start or the goal is
+        unreachable (both are checked before any sample); `deviation` only when ok.
+      type: object
+      required: [library_version, geometry_name, space, blend, steps, start, goal, status, samples]
+      properties:
+        library_version:
+          type: string
+        geometry_name:
+          type: string
+        space:
+          $ref: '#/components/schemas/MoveSpace'
+        blend:
+          $ref: '#/components/schemas/JointBlend'
+        steps:
+          $ref: '#/components/schemas/MotionSteps'
+        start:
+          $ref: '#/components/schemas/Pose'
+        goal:
+          $ref: '#/components/schemas/Pose'
+        status:
+          $ref: '#/components/schemas/MotionStatus'
+        reason:
+          type: string
+          description: 'Only when not ok, e.g. "goal pose unreachable: leg 0 has discriminant -167850 mm^2 < 0 (bar too short to reach)".'
+        failure:
+          $ref: '#/components/schemas/MotionFailure'
+          description: Only when not ok.
+        samples:
+          type: array
+          items:
+            allOf:
+              - $ref: '#/components/schemas/MotionSample'
+              - type: object
+                required: [deviation_mm]
+                properties:
+                  deviation_mm:
+                    $ref: '#/components/schemas/DeviationVectorMm'
+                    description: The sample's deviation vector from the start–goal segment.
+        deviation:
+          $ref: '#/components/schemas/PathDeviation'
+          description: Only when ok, against the start–goal segment.
+      oneOf:
+        - properties:
+            status: {const: ok}
+          required: [deviation]
+          not:
+            anyOf:
+              - required: [reason]
+              - required: [failure]
+        - properties:
+            status: {enum: [start_unreachable, goal_unreachable, pose_unreachable, fk_failed]}
+          required: [reason, failure]
+          not: {required: [deviation]}
+    SpiralRequest:
+      type: object
+      additionalProperties: false
+      description: |
+        Exactly one of `preset` and `geometry`. max_radius_mm must be at least step_mm (within
+        1e-9 relative, 422 at /max_radius_mm).
+      required: [step_mm, max_radius_mm]
+      oneOf:
+        - required: [preset]
+        - required: [geometry]
+      properties:
+        preset:
+          type: string
+          description: A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        center:
+          $ref: '#/components/schemas/Pose'
+          description: The spiral's center (its position) and the platform's rotation throughout; default the geometry's home.
+        step_mm:
+          type: number
+          exclusiveMinimum: 0
+          description: The spacing of the spiral's rings (mm).
+        max_radius_mm:
+          type: number
+          exclusiveMinimum: 0
+          description: The half-width of the square the spiral covers (mm), at least step_mm.
+        direction:
+          type: string
+          enum: [ccw, cw]
+          default: ccw
+          description: The turn seen from above (looking down −z of B); ccw turns left after each leg.
+        start_direction:
+          type: string
+          enum: ['+x', '+y', '-x', '-y']
+          default: '+x'
+          description: The first leg's direction, along an axis of the spiral frame.
+        yaw_deg:
+          type: number
+          default: 0
+          description: The spiral frame's rotation about B's z (deg).
+        blend:
+          $ref: '#/components/schemas/JointBlend'
+        steps_per_leg:
+          $ref: '#/components/schemas/MotionSteps'
+          default: 20
+        check_stroke:
+          type: boolean
+          default: true
+          description: Every corner must lie inside the strokes.
+        max_iterations:
+          $ref: '#/components/schemas/FkMaxIterations'
+    SpiralLeg:
+      description: One executed leg, a joint-space move from corner `leg` to corner `leg` + 1.
+      type: object
+      required: [leg, from_mm, to_mm, length_mm, deviation, samples]
+      properties:
+        leg:
+          type: integer
+          minimum: 0
+        from_mm:
+          $ref: '#/components/schemas/PositionMm'
+        to_mm:
+          $ref: '#/components/schemas/PositionMm'
+        length_mm:
+          type: number
+          minimum: 0
+        deviation:
+          $ref: '#/components/schemas/PathDeviation'
+          description: Against this leg's ideal segment (over the samples that ran, for a failed leg).
+        samples:
+          type: array
+          description: steps_per_leg + 1, or those before the failure on a failed leg.
+          items:
+            $ref: '#/components/schemas/MotionSample'
+    SpiralResult:
+      description: |
+        The request echoed, the ideal corners, the legs that ran and the largest deviation.
+        When not ok: `reason`, `failure` and `failed_leg`: −1 for start_unreachable (the center),
+        k for goal_unreachable (corner k + 1; the legs before it ran) and for fk_failed (the last
+        entry of `legs`, with the samples before the failure).
+      type: object
+      required: [library_version, geometry_name, center, step_mm, max_radius_mm, direction, start_direction, yaw_deg,
+                 blend, steps_per_leg, status, corners_mm, legs, max_deviation]
+      properties:
+        library_version:
+          type: string
+        geometry_name:
+          type: string
+        center:
+          $ref: '#/components/schemas/Pose'
+        step_mm:
+          type: number
+          exclusiveMinimum: 0
+        max_radius_mm:
+          type: number
+          exclusiveMinimum: 0
+        direction:
+          type: string
+          enum: [ccw, cw]
+        start_direction:
+          type: string
+          enum: ['+x', '+y', '-x', '-y']
+        yaw_deg:
+          type: number
+        blend:
+          $ref: '#/components/schemas/JointBlend'
+        steps_per_leg:
+          $ref: '#/components/schemas/MotionSteps'
+        status:
+          type: string
+          enum: [ok, start_unreachable, goal_unreachable, fk_failed]
+          description: As a move's (MotionStatus); a spiral has no pose_unreachable.
+        reason:
+          type: string
+          description: Only when not ok, prefixed "corner <k>:" (goal_unreachable) or "leg <k>:" (fk_failed).
+        failed_leg:
+          type: integer
+          minimum: -1
+          description: Only when not ok.
+        failure:
+          $ref: '#/components/schemas/MotionFailure'
+          description: Only when not ok.
+        corners_mm:
+          type: array
+          description: The ideal spiral's corners in B (mm), the center first (4m + 2 of them).
+          minItems: 2
+          items:
+            $ref: '#/components/schemas/PositionMm'
+        legs:
+          type: array
+          items:
+            $ref: '#/components/schemas/SpiralLeg'
+        max_deviation:
+          description: The largest deviation over the legs that ran, with its leg; null if no leg ran.
+          oneOf:
+            - type: 'null'
+            - allOf:
+                - $ref: '#/components/schemas/PathDeviation'
+                - type: object
+                  required: [leg]
+                  properties:
+                    leg:
+                      type: integer
+                      minimum: 0
+      oneOf:
+        - properties:
+            status: {const: ok}
+          not:
+            anyOf:
+              - required: [reason]
+              - required: [failure]
+              - required: [failed_leg]
+        - properties:
+            status: {enum: [start_unreachable, goal_unreachable, fk_failed]}
+          required: [reason, failure, failed_leg]
+    # ---- maps ----
+    MapRequest:
+      type: object
+      additionalProperties: false
+      description: |
+        Exactly one of `preset` and `geometry`. `start`, `blends`, `steps` and `max_iterations`
+        belong to a deviation map only; a conditioning request with any of them is 422 at the
+        field.
+      required: [kind, workspace]
+      oneOf:
+        - required: [preset]
+        - required: [geometry]
+      properties:
+        preset:
+          type: string
+          description: A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        kind:
+          type: string
+          enum: [deviation, conditioning]
+        workspace:
+          $ref: '#/components/schemas/Workspace'
+          description: The goals (deviation) or the evaluated poses (conditioning); not required to be reachable.
+        check_stroke:
+          type: boolean
+          default: true
+          description: Points (and the deviation start) beyond a stroke count as unreachable.
+        threads:
+          $ref: '#/components/schemas/Threads'
+        start:
+          $ref: '#/components/schemas/Pose'
+          description: Deviation only, the start of every move; default the geometry's home.
+        blends:
+          description: Deviation only, the blends mapped, each at most once; default all three.
+          type: array
+          items:
+            $ref: '#/components/schemas/JointBlend'
+          minItems: 1
+          maxItems: 3
+          uniqueItems: true
+          default: [linear, smoothstep, equal_velocity]
+        steps:
+          $ref: '#/components/schemas/MotionSteps'
+          default: 50
+          description: Deviation only, the intervals of every move.
+        max_iterations:
+          $ref: '#/components/schemas/FkMaxIterations'
+          description: Deviation only.
+      if:
+        required: [kind]
+        properties:
+          kind: {const: conditioning}
+      then:
+        not:
+          anyOf:
+            - required: [start]
+            - required: [blends]
+            - required: [steps]
+            - required: [max_iterations]
+    GridShape:
+      description: (nx, ny, nz) for a grid workspace (x fastest); (number of poses, 1, 1) for a pose list.
+      type: array
+      prefixItems:
+        - {type: integer, minimum: 1, title: nx}
+        - {type: integer, minimum: 1, title: ny}
+        - {type: integer, minimum: 1, title: nz}
+      minItems: 3
+      maxItems: 3
+    DeviationMapSummary:
+      description: Over the goals whose move succeeded, for one blend.
+      type: object
+      required: [ok_points, failed_points, max_mm, max_index, max_goal_mm, mean_mm, max_horizontal_mm, max_vertical_mm]
+      properties:
+        ok_points:
+          type: integer
+          minimum: 0
+        failed_points:
+          type: integer
+          minimum: 0
+        max_mm:
+          type: number
+          minimum: 0
+          description: The largest per-goal max_mm (0 if no goal succeeded).
+        max_index:
+          type: integer
+          minimum: -1
+          description: Its goal index (the first if tied); −1 if no goal succeeded.
+        max_goal_mm:
+          description: That goal's position; null if no goal succeeded.
+          oneOf:
+            - $ref: '#/components/schemas/PositionMm'
+            - type: 'null'
+        mean_mm:
+          type: number
+          minimum: 0
+          description: Mean of the per-goal max_mm (0 if no goal succeeded).
+        max_horizontal_mm:
+          type: number
+          minimum: 0
+        max_vertical_mm:
+          type: number
+          minimum: 0
+    DeviationMapBlend:
+      description: |
+        One blend's map: the summary, then per goal (in workspace order) the fields of its move's
+        PathDeviation, each null where the move failed (those goals are listed in `failures`).
+      type: object
+      required: [summary, max_mm, vector_mm, max_horizontal_mm, max_vertical_mm, max_rotation_deg, time_fraction,
+                 sample, failures]
+      properties:
+        summary:
+          $ref: '#/components/schemas/DeviationMapSummary'
+        max_mm:
+          type: array
+          items: {type: [number, 'null'], minimum: 0}
+        vector_mm:
+          type: array
+          items:
+            oneOf:
+              - $ref: '#/components/schemas/DeviationVectorMm'
+              - type: 'null'
+        max_horizontal_mm:
+          type: array
+          items: {type: [number, 'null'], minimum: 0}
+        max_vertical_mm:
+          type: array
+          items: {type: [number, 'null'], minimum: 0}
+        max_rotation_deg:
+          type: array
+          items: {type: [number, 'null'], minimum: 0}
+        time_fraction:
+          type: array
+          items: {type: [number, 'null'], minimum: 0, maximum: 1}
+        sample:
+          type: array
+          items: {type: [integer, 'null'], minimum: 0}
+        failures:
+          type: array
+          items:
+            type: object
+            required: [index, status, reason]
+            properties:
+              index:
+                type: integer
+                minimum: 0
+                description: The goal index.
+              status:
+                type: string
+                enum: [goal_unreachable, fk_failed]
+              reason:
+                type: string
+    DeviationMapResult:
+      description: |
+        A deviation map as delivered in a job's `result` (a cancelled job has none). status ok:
+        `by_blend` has one entry per requested blend. status start_unreachable: `reason` says why,
+        `by_blend` is empty.
+      type: object
+      required: [library_version, geometry_name, kind, status, start, steps, grid_shape, positions_mm, rotations_deg,
+                 by_blend]
+      properties:
+        library_version:
+          type: string
+        geometry_name:
+          type: string
+        kind:
+          const: deviation
+        status:
+          type: string
+          enum: [ok, start_unreachable]
+        reason:
+          type: string
+          description: Only when not ok.
+        start:
+          $ref: '#/components/schemas/Pose'
+        steps:
+          $ref: '#/components/schemas/MotionSteps'
+        grid_shape:
+          $ref: '#/components/schemas/GridShape'
+        positions_mm:
+          type: array
+          description: The goals' positions, in workspace order.
+          items:
+            $ref: '#/components/schemas/PositionMm'
+        rotations_deg:
+          type: array
+          description: The goals' rotations, in workspace order.
+          items:
+            $ref: '#/components/schemas/RotationDeg'
+        by_blend:
+          type: object
+          propertyNames:
+            enum: [linear, smoothstep, equal_velocity]
+          additionalProperties:
+            $ref: '#/components/schemas/DeviationMapBlend'
+        input_hash:
+          $ref: '#/components/schemas/InputHash'
+      oneOf:
+        - properties:
+            status: {const: ok}
+            by_blend: {minProperties: 1}
+          not: {required: [reason]}
+        - properties:
+            status: {const: start_unreachable}
+            by_blend: {maxProperties: 0}
+          required: [reason]
+    ConditioningMapColumn:
+      description: One value per workspace point, in workspace order; null where the point is unreachable or the value is not finite (a singularity).
+      type: array
+      items:
+        type: [number, 'null']
+    FieldRange:
+      description: |
+        A field's range over the reachable points (the first index if tied); null for a value
+        that is not finite. With no reachable point: min, max and mean 0 and both indices −1.
+      type: object
+      required: [min, max, mean, min_index, max_index]
+      properties:
+        min: {type: [number, 'null']}
+        max: {type: [number, 'null']}
+        mean: {type: [number, 'null']}
+        min_index: {type: integer, minimum: -1}
+        max_index: {type: integer, minimum: -1}
+    ConditioningMapResult:
+      description: |
+        A conditioning map as delivered in a job's `result` (a cancelled job has none). J_x_q maps
+        joint displacements (mm) to the platform twist; ρ is the mean platform-joint radius.
+      type: object
+      required: [library_version, geometry_name, kind, status, grid_shape, positions_mm, rotations_deg,
+                 reachable_points, global_conditioning_index, fields, statistics, failures]
+      properties:
+        library_version:
+          type: string
+        geometry_name:
+          type: string
+        kind:
+          const: conditioning
+        status:
+          const: ok
+        grid_shape:
+          $ref: '#/components/schemas/GridShape'
+        positions_mm:
+          type: array
+          items:
+            $ref: '#/components/schemas/PositionMm'
+        rotations_deg:
+          type: array
+          items:
+            $ref: '#/components/schemas/RotationDeg'
+        reachable_points:
+          type: integer
+          minimum: 0
+        global_conditioning_index:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: Gosselin & Angeles' GCI, the mean of 1/κ over the reachable points (0 if none).
+        fields:
+          type: object
+          required: [condition_number, inverse_condition_number, manipulability, horizontal_amplification,
+                     vertical_amplification, horizontal_worst_case, vertical_worst_case, nonlinearity_index,
+                     curvature_per_mm]
+          properties:
+            condition_number:
+              $ref: '#/components/schemas/ConditioningMapColumn'
+              description: κ = σmax/σmin of diag(I, ρ·I)·J_x_q (≥ 1; null at a singularity).
+            inverse_condition_number:
+              $ref: '#/components/schemas/ConditioningMapColumn'
+              description: 1/κ ∈ [0, 1], 0 at a singularity.
+            manipulability:
+              $ref: '#/components/schemas/ConditioningMapColumn'
+              description: Yoshikawa's |det| of the scaled J_x_q (dimensionless), 0 at a singularity.
+            horizontal_amplification:
+              $ref: '#/components/schemas/ConditioningMapColumn'
+              description: max_i |∂p_xy/∂q_i| (mm/mm), the worst single joint error.
+            vertical_amplification:
+              $ref: '#/components/schemas/ConditioningMapColumn'
+              description: max_i |∂p_z/∂q_i| (mm/mm).
+            horizontal_worst_case:
+              $ref: '#/components/schemas/ConditioningMapColumn'
+              description: max over δq ∈ [−1, 1]⁶ mm of |(J_x_q·δq)_xy| (mm/mm).
+            vertical_worst_case:
+              $ref: '#/components/schemas/ConditioningMapColumn'
+              description: Σ_i |∂p_z/∂q_i| (mm/mm).
+            nonlinearity_index:
+              $ref: '#/components/schemas/ConditioningMapColumn'
+              description: max_i |½·∂²p/∂q_i²| / |∂p/∂q_i| (per mm of joint step).
+            curvature_per_mm:
+              $ref: '#/components/schemas/ConditioningMapColumn'
+              description: Curvature (1/mm) of the platform path of a joint-space line starting along x, y or z, the largest.
+        statistics:
+          type: object
+          required: [condition_number, inverse_condition_number, manipulability, horizontal_amplification,
+                     vertical_amplification, horizontal_worst_case, vertical_worst_case, nonlinearity_index,
+                     curvature_per_mm]
+          additionalProperties:
+            $ref: '#/components/schemas/FieldRange'
+        failures:
+          type: array
+          description: The unreachable points.
+          items:
+            type: object
+            required: [index, reason, ik]
+            properties:
+              index:
+                type: integer
+                minimum: 0
+              reason:
+                type: string
+              ik:
+                $ref: '#/components/schemas/IkFailure'
+        input_hash:
+          $ref: '#/components/schemas/InputHash'
     # ---- jobs ----
     JobId:
       type: string
@@ -1593,7 +2570,7 @@ components:
       description: interrupted, the server stopped while the job was queued or running; resubmit its request.
     JobKind:
       type: string
-      enum: [studies, evaluations]
+      enum: [studies, evaluations, maps]
     JobAccepted:
       type: object
       required: [id, state, location, input_hash, seed]
@@ -1609,6 +2586,7 @@ components:
           $ref: '#/components/schemas/InputHash'
         seed:
           $ref: '#/components/schemas/Seed'
+          description: The request's seed (its default if absent); always 0 for a map, which draws no random numbers.
     JobProgress:
       type: object
       required: [fraction, stage, best_so_far]
@@ -1619,7 +2597,7 @@ components:
           maximum: 1
         stage:
           type: string
-          description: 'What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "done", ...).'
+          description: 'What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "deviation map: point 16 of 27", "done", ...).'
         best_so_far:
           description: Evaluations only, the best candidate evaluated so far; null otherwise.
           oneOf:
@@ -1688,6 +2666,8 @@ components:
           oneOf:
             - $ref: '#/components/schemas/StudyResult'
             - $ref: '#/components/schemas/EvaluationResult'
+            - $ref: '#/components/schemas/DeviationMapResult'
+            - $ref: '#/components/schemas/ConditioningMapResult'
         error:
           $ref: '#/components/schemas/JobError'
           description: Only when failed.
@@ -1699,6 +2679,7 @@ components:
           oneOf:
             - $ref: '#/components/schemas/StudyRequest'
             - $ref: '#/components/schemas/EvaluationRequest'
+            - $ref: '#/components/schemas/MapRequest'
     StudyJobStatus:
       allOf:
         - $ref: '#/components/schemas/JobStatus'
@@ -1721,6 +2702,19 @@ components:
               $ref: '#/components/schemas/EvaluationResult'
             request:
               $ref: '#/components/schemas/EvaluationRequest'
+    MapJobStatus:
+      allOf:
+        - $ref: '#/components/schemas/JobStatus'
+        - type: object
+          properties:
+            kind:
+              const: maps
+            result:
+              oneOf:
+                - $ref: '#/components/schemas/DeviationMapResult'
+                - $ref: '#/components/schemas/ConditioningMapResult'
+            request:
+              $ref: '#/components/schemas/MapRequest'
     JobSummary:
       type: object
       required: [id, state, location, created_at, updated_at, input_hash, seed]

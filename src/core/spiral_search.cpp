@@ -48,7 +48,8 @@ void validate_spiral_options(const SpiralOptions& options) {
                        "steps per leg must be an integer from 1 to " + std::to_string(kMaxMotionSteps));
   }
   validate_motion_options(options.motion, MoveSpace::joint);
-  const double legs = 4.0 * static_cast<double>(ring_count(options)) + 1.0;
+  // In double first: the ratio may be far beyond what a long long holds.
+  const double legs = 4.0 * std::floor(options.max_radius_mm / options.step_mm + 1e-9) + 1.0;
   if (legs > kMaxSpiralLegs) {
     throw InvalidInput("/max_radius_mm", text(options.max_radius_mm),
                        "max_radius_mm / step_mm gives " + text(legs) + " legs; at most " +

@@ -2,6 +2,9 @@
 
 #include "hexaglide/invalid_input.hpp"
 #include "hexaglide/io/evaluation_json.hpp"
+#include "hexaglide/io/motion_json.hpp"
+#include "hexaglide/path_deviation.hpp"
+#include "hexaglide/workspace_maps.hpp"
 #include "hexaglide/io/study_json.hpp"
 #include "job_runner.hpp"
 #include "problem.hpp"
@@ -75,6 +78,26 @@ ParsedJob parse_evaluation(const json& body) {
               context.report(static_cast<double>(k + 1) / n, stage + ": done", best);
             }
             return io::evaluation_result_to_json(*request, evaluations);
+          }};
+}
+
+ParsedJob parse_map(const json& body) {
+  auto parsed = std::make_shared<const io::MapRequest>(io::map_request_from_json(body));
+  return {0, [parsed](JobContext& context) -> json {
+            auto request = std::make_unique<io::MapRequest>(*parsed);  // this run's copy holds the callback
+            const std::string what = std::string(to_string(request->kind)) + " map: point ";
+            const MapProgress progress = [&](int done, int total) {
+              return context.report(static_cast<double>(done) / total,
+                                    what + std::to_string(done) + " of " + std::to_string(total));
+            };
+            if (request->kind == io::MapKind::deviation) {
+              request->deviation.progress = progress;
+              const DeviationMap map = deviation_map(request->geometry, request->start, request->workspace, request->deviation);
+              return map.cancelled ? json(nullptr) : io::deviation_map_to_json(*request, map);
+            }
+            request->conditioning.progress = progress;
+            const ConditioningMap map = conditioning_map(request->geometry, request->workspace, request->conditioning);
+            return map.cancelled ? json(nullptr) : io::conditioning_map_to_json(*request, map);
           }};
 }
 
@@ -200,6 +223,7 @@ void register_kind(const RouteContext& c, const std::string& kind, JobParser par
 void register_job_routes(const RouteContext& c) {
   register_kind(c, "studies", parse_study);
   register_kind(c, "evaluations", parse_evaluation);
+  register_kind(c, "maps", parse_map);
 }
 
 }  // namespace hexaglide::service

@@ -33,7 +33,9 @@ struct RouteContext {
 
 // health, version, presets, geometry validation, batched IK and FK, the OpenAPI document.
 void register_kinematics_routes(const RouteContext& context);
-// studies and evaluations: POST (202 + Location), GET one or the list, DELETE to cancel.
+// studies, evaluations and maps: POST (202 + Location), GET one or the list, DELETE to cancel.
 void register_job_routes(const RouteContext& context);
+// moves and spiral searches (synchronous).
+void register_motion_routes(const RouteContext& context);
 
 }  // namespace hexaglide::service

@@ -133,6 +133,7 @@ Service::Service(ServiceConfig config) : config_(std::move(config)) {
   context_ = std::make_unique<RouteContext>(RouteContext{config_, *store_, *runner_, *routes_});
   register_kinematics_routes(*context_);
   register_job_routes(*context_);
+  register_motion_routes(*context_);
 }
 
 Service::~Service() { stop(); }

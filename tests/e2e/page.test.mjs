@@ -160,6 +160,30 @@ test('a long study shows its progress and can be cancelled', async () => {
   assert.equal(await page.inputValue('#samples'), '200000');
 });
 
+test('motion: a joint-space move is plotted against the straight line; a deviation map is drawn', async () => {
+  await page.click('#geometry-reset');
+  await page.fill('#move-goal-x', '20');
+  await page.fill('#move-goal-y', '10');
+  await page.selectOption('#move-blend', 'equal_velocity');
+  await page.click('#move-run');
+  await page.waitForFunction(() => document.getElementById('move-summary').textContent.startsWith('Largest deviation'),
+    null, { timeout: 20000 });
+  const deviation = Number((await page.textContent('#move-summary')).match(/line ([\d.]+) mm/)[1]);
+  assert.ok(deviation > 0.1, `an equal-velocity move bends away from the line (${deviation} mm)`);
+  assert.equal(await page.locator('#move-plots .motion-plot .main-svg').count() >= 3, true);
+  await page.fill('#map-x-step', '15');
+  await page.fill('#map-y-step', '15');
+  await page.click('#map-run');
+  await page.waitForFunction(() => document.querySelector('#map-plot .main-svg'), null, { timeout: 30000 });
+  assert.match(await page.textContent('#map-stage'), /succeeded/);
+  // A bad step is named beside its field.
+  await page.fill('#map-x-step', '0');
+  await page.click('#map-run');
+  await page.locator('.field-error[data-pointer="/workspace/grid/x_mm/step"]').waitFor({ timeout: 10000 });
+  await page.fill('#map-x-step', '15');
+  await page.screenshot({ path: join(output, 'motion.png'), fullPage: true });
+});
+
 test('every API response the page received conforms to api/openapi.yaml', () => {
   const validator = new OpenApiValidator();
   assert.ok(responses.length > 10, `responses recorded: ${responses.length}`);
@@ -168,7 +192,8 @@ test('every API response the page received conforms to api/openapi.yaml', () => 
   const seen = new Set(responses.map((r) => `${r.method} ${validator.template(r.path)} ${r.status}`));
   for (const expected of ['GET /api/v1/presets/{name} 200', 'POST /api/v1/geometries/validate 200',
     'POST /api/v1/geometries/validate 422', 'POST /api/v1/studies 202', 'POST /api/v1/studies 422',
-    'GET /api/v1/studies/{id} 200', 'GET /api/v1/reference/paper-tables 200', 'DELETE /api/v1/studies/{id} 202']) {
+    'GET /api/v1/studies/{id} 200', 'GET /api/v1/reference/paper-tables 200', 'DELETE /api/v1/studies/{id} 202', 'POST /api/v1/motions 200', 'POST /api/v1/maps 202',
+    'GET /api/v1/maps/{id} 200']) {
     assert.ok(seen.has(expected), `the page exercised ${expected}`);
   }
 });

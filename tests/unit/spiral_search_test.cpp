@@ -179,3 +179,11 @@ TEST(SpiralOptions, BadOptionsNameTheField) {
   o.motion.fk.max_iterations = 0;
   EXPECT_EQ(pointer_of(o), "/max_iterations");
 }
+
+TEST(SpiralOptions, HugeRadiusOverStepIsRefusedNotWrapped) {
+  // 1e19 rings do not fit a long long: the limit must be checked before converting.
+  SpiralOptions o;
+  o.step_mm = 1.0;
+  o.max_radius_mm = 1e19;
+  EXPECT_EQ(pointer_of(o), "/max_radius_mm");
+}

@@ -2,6 +2,7 @@
 import { apiGet } from './api.js';
 import { download } from './format.js';
 import { GeometryEditor } from './geometry-editor.js';
+import { MotionPanel } from './motion-panel.js';
 import { StudyPanel } from './study-panel.js';
 
 async function start() {
@@ -9,6 +10,7 @@ async function start() {
     apiGet('/api/v1/presets/paper-prototype'), apiGet('/api/v1/reference/paper-tables')]);
   const editor = new GeometryEditor({});
   const study = new StudyPanel({ editor, paperTables, prototype });
+  new MotionPanel({ editor });
   editor.setGeometry(prototype);
 
   document.getElementById('geometry-reset').addEventListener('click', () => editor.setGeometry(prototype));

@@ -2,6 +2,7 @@
 import { apiDelete, apiGet, apiPost, ProblemError } from './api.js';
 import { clearFieldErrors, showFieldErrors } from './field-errors.js';
 import { download, fixed, percent } from './format.js';
+import { followJob, describeEnd } from './job.js';
 import { numberField, readNumber } from './number-field.js';
 
 const COMPONENTS = [
@@ -128,28 +129,20 @@ export class StudyPanel {
   }
 
   async follow(location) {
-    for (;;) {
-      let status;
-      try {
-        ({ body: status } = await apiGet(location));
-      } catch (e) {
-        this.error.textContent = e.message;
-        break;
-      }
-      const p = status.progress || { fraction: 0, stage: status.state };
-      this.progress.value = p.fraction;
-      this.stage.textContent = `${status.state}: ${p.stage}`;
+    try {
+      const status = await followJob(location, (st) => {
+        const p = st.progress || { fraction: 0, stage: st.state };
+        this.progress.value = p.fraction;
+        this.stage.textContent = `${st.state}: ${p.stage}`;
+      });
       if (status.state === 'succeeded') {
         this.show(status);
         history.replaceState(null, '', `#study=${status.id}`);
-        break;
+      } else {
+        this.error.textContent = `Study ${describeEnd(status)}.`;
       }
-      if (!['queued', 'running'].includes(status.state)) {
-        this.error.textContent = status.state === 'failed' ? `Study failed: ${status.error?.detail}` :
-          status.state === 'interrupted' ? 'The server stopped while this study ran; run it again.' : `Study ${status.state}.`;
-        break;
-      }
-      await new Promise((r) => setTimeout(r, 200));
+    } catch (e) {
+      this.error.textContent = e.message;
     }
     this.setBusy(false);
   }
