@@ -15,5 +15,5 @@ if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.j
   npm ci --no-audit --no-fund --loglevel=error
 fi
 mkdir -p web/vendor
-cp node_modules/plotly.js-cartesian-dist-min/plotly-cartesian.min.js web/vendor/plotly.min.js
-cp node_modules/plotly.js-cartesian-dist-min/LICENSE web/vendor/plotly.LICENSE
+cp node_modules/plotly.js-dist-min/plotly.min.js web/vendor/plotly.min.js
+cp node_modules/plotly.js-dist-min/LICENSE web/vendor/plotly.LICENSE

@@ -171,6 +171,7 @@ test('motion: a joint-space move is plotted against the straight line; a deviati
   const deviation = Number((await page.textContent('#move-summary')).match(/line ([\d.]+) mm/)[1]);
   assert.ok(deviation > 0.1, `an equal-velocity move bends away from the line (${deviation} mm)`);
   assert.equal(await page.locator('#move-plots .motion-plot .main-svg').count() >= 3, true);
+  await page.waitForSelector('#move-path-3d canvas', { timeout: 10000 });  // the 3-D path (WebGL)
   await page.fill('#map-x-step', '15');
   await page.fill('#map-y-step', '15');
   await page.click('#map-run');

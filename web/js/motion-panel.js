@@ -98,6 +98,17 @@ export class MotionPanel {
         yaxis: { title: { text: yTitle }, ...(square ? { scaleanchor: 'x' } : {}) } }, { displaylogo: false, responsive: true });
     };
     const line = (k) => [s[0].position_mm[k], s[s.length - 1].position_mm[k]];
+    const path3d = document.createElement('div');
+    path3d.className = 'heatmap motion-plot';
+    path3d.id = 'move-path-3d';
+    box.append(path3d);
+    Plotly.newPlot(path3d, [
+      { type: 'scatter3d', mode: 'lines', name: 'path', x: s.map((p) => p.position_mm[0]), y: s.map((p) => p.position_mm[1]),
+        z: s.map((p) => p.position_mm[2]), line: { width: 5 } },
+      { type: 'scatter3d', mode: 'lines', name: 'straight line', x: line(0), y: line(1), z: line(2), line: { dash: 'dash', width: 3 } }],
+    { title: { text: 'Platform path (3-D, mm)', font: { size: 14 } }, height: 340, margin: { l: 0, r: 0, t: 36, b: 0 },
+      scene: { xaxis: { title: { text: 'x (mm)' } }, yaxis: { title: { text: 'y (mm)' } }, zaxis: { title: { text: 'z (mm)' } } } },
+    { displaylogo: false, responsive: true });
     plot('Platform path, top view', [
       { x: s.map((p) => p.position_mm[0]), y: s.map((p) => p.position_mm[1]), mode: 'lines+markers', name: 'path', marker: { size: 3 } },
       { x: line(0), y: line(1), mode: 'lines', name: 'straight line', line: { dash: 'dash' } }], 'x (mm)', 'y (mm)', true);
