@@ -1,6 +1,8 @@
 // Tests of the `hexaglide` command-line program: runs the built binary (HEXAGLIDE_CLI_PATH) and
 // checks its exit status, stdout and stderr.
 #include <gtest/gtest.h>
+
+#include "cli_runner.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,51 +24,13 @@ using nlohmann::json;
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string temp_path(const std::string& stem) {
-  static int counter = 0;
-  return ::testing::TempDir() + "hexaglide_cli_test_" + std::to_string(::getpid()) + "_" +
-         std::to_string(counter++) + "_" + stem;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-// Runs `hexaglide <args>` (args are passed through the shell; keep them free of quotes).
-CliRun run_cli(const std::string& args) {
-  const std::string out_path = temp_path("stdout"), err_path = temp_path("stderr");
-  const std::string command = std::string("'") + HEXAGLIDE_CLI_PATH + "' " + args + " >'" + out_path + "' 2>'" +
-                              err_path + "' </dev/null";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  else if (status != -1 && WIFSIGNALED(status)) run.exit_code = 128 + WTERMSIG(status);
-  run.out = slurp(out_path);
-  run.err = slurp(err_path);
-  std::remove(out_path.c_str());
-  std::remove(err_path.c_str());
-  return run;
-}
+using test::CliRun;
+using test::describe;
+using test::run_cli;
+using test::temp_path;
+using test::write_file;
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-std::string describe(const CliRun& r) {
-  return "exit " + std::to_string(r.exit_code) + "\n--- stdout:\n" + r.out + "\n--- stderr:\n" + r.err;
-}
 
 // A geometry file: the preset with one change applied to its JSON.
 template <class Edit>
