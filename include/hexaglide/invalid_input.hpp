@@ -23,4 +23,7 @@ class InvalidInput : public std::runtime_error {
   std::string reason_;
 };
 
+// A number as text that reads back to the same double ("%.17g"): the `value` of an error.
+std::string value_text(double v);
+
 }  // namespace hexaglide

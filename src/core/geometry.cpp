@@ -13,12 +13,7 @@ std::string leg_pointer(int leg, const char* field) {
   return "/legs/" + std::to_string(leg) + "/" + field;
 }
 
-std::string text(double v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << v;
-  return out.str();
-}
+std::string text(double v) { return value_text(v); }
 
 std::string text(const Vector3& v) {
   return "[" + text(v.x()) + ", " + text(v.y()) + ", " + text(v.z()) + "]";

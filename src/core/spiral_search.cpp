@@ -9,12 +9,6 @@
 namespace hexaglide {
 namespace {
 
-std::string text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 // Rings m = floor(max_radius / step), tolerant of a ratio that is an integer up to rounding.
 long long ring_count(const SpiralOptions& options) {
   return static_cast<long long>(std::floor(options.max_radius_mm / options.step_mm + 1e-9));
@@ -36,13 +30,13 @@ const char* to_string(SpiralStart start) {
 
 void validate_spiral_options(const SpiralOptions& options) {
   if (!std::isfinite(options.step_mm) || !(options.step_mm > 0.0)) {
-    throw InvalidInput("/step_mm", text(options.step_mm), "step must be a positive finite number");
+    throw InvalidInput("/step_mm", value_text(options.step_mm), "step must be a positive finite number");
   }
   if (!std::isfinite(options.max_radius_mm) || options.max_radius_mm < options.step_mm * (1.0 - 1e-9)) {
-    throw InvalidInput("/max_radius_mm", text(options.max_radius_mm),
-                       "max radius must be a finite number of at least step_mm (" + text(options.step_mm) + ")");
+    throw InvalidInput("/max_radius_mm", value_text(options.max_radius_mm),
+                       "max radius must be a finite number of at least step_mm (" + value_text(options.step_mm) + ")");
   }
-  if (!std::isfinite(options.yaw_rad)) throw InvalidInput("/yaw_deg", text(options.yaw_rad), "must be a finite number");
+  if (!std::isfinite(options.yaw_rad)) throw InvalidInput("/yaw_deg", value_text(options.yaw_rad), "must be a finite number");
   if (options.motion.steps < 1 || options.motion.steps > kMaxMotionSteps) {
     throw InvalidInput("/steps_per_leg", std::to_string(options.motion.steps),
                        "steps per leg must be an integer from 1 to " + std::to_string(kMaxMotionSteps));
@@ -51,14 +45,14 @@ void validate_spiral_options(const SpiralOptions& options) {
   // In double first: the ratio may be far beyond what a long long holds.
   const double legs = 4.0 * std::floor(options.max_radius_mm / options.step_mm + 1e-9) + 1.0;
   if (legs > kMaxSpiralLegs) {
-    throw InvalidInput("/max_radius_mm", text(options.max_radius_mm),
-                       "max_radius_mm / step_mm gives " + text(legs) + " legs; at most " +
+    throw InvalidInput("/max_radius_mm", value_text(options.max_radius_mm),
+                       "max_radius_mm / step_mm gives " + value_text(legs) + " legs; at most " +
                            std::to_string(kMaxSpiralLegs) + " are allowed");
   }
   const double samples = legs * (options.motion.steps + 1.0);
   if (samples > static_cast<double>(kMaxSpiralSamples)) {
     throw InvalidInput("/steps_per_leg", std::to_string(options.motion.steps),
-                       "legs x (steps per leg + 1) = " + text(samples) + " samples; at most 1e6 are allowed");
+                       "legs x (steps per leg + 1) = " + value_text(samples) + " samples; at most 1e6 are allowed");
   }
 }
 

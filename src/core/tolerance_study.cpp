@@ -52,14 +52,6 @@ void validate_options(const StudyOptions& options) {
 
 }  // namespace
 
-namespace {
-std::string text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-}  // namespace
-
 void validate_tolerances(const Tolerances& t) {
   const std::pair<const char*, double> fields[] = {
       {"/tolerances/bar_length_mm", t.bar_length_mm},
@@ -69,11 +61,11 @@ void validate_tolerances(const Tolerances& t) {
       {"/tolerances/joint_zero_offset_mm", t.joint_zero_offset_mm}};
   for (const auto& [pointer, value] : fields) {
     if (!std::isfinite(value) || value < 0.0) {
-      throw InvalidInput(pointer, text(value), "tolerance must be a finite number >= 0");
+      throw InvalidInput(pointer, value_text(value), "tolerance must be a finite number >= 0");
     }
   }
   if (t.axis_orientation_arcmin > 90.0 * 60.0) {
-    throw InvalidInput("/tolerances/axis_orientation_arcmin", text(t.axis_orientation_arcmin),
+    throw InvalidInput("/tolerances/axis_orientation_arcmin", value_text(t.axis_orientation_arcmin),
                        "axis cone half-angle must not exceed 5400 arcmin (90 deg)");
   }
 }

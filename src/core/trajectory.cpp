@@ -9,12 +9,6 @@
 namespace hexaglide {
 namespace {
 
-std::string text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 double smoothstep(double s) { return s * s * (3.0 - 2.0 * s); }
 
 // The line pose at λ, with the relative rotation's log precomputed.
@@ -96,11 +90,11 @@ void validate_motion_options(const MotionOptions& options, MoveSpace space) {
     throw InvalidInput("/max_iterations", std::to_string(options.fk.max_iterations), "must be 1 to 1000");
   }
   if (!std::isfinite(options.fk.residual_tolerance_mm) || !(options.fk.residual_tolerance_mm > 0.0)) {
-    throw InvalidInput("/residual_tolerance_mm", text(options.fk.residual_tolerance_mm),
+    throw InvalidInput("/residual_tolerance_mm", value_text(options.fk.residual_tolerance_mm),
                        "must be a positive finite number");
   }
   if (!std::isfinite(options.fk.singular_rcond) || !(options.fk.singular_rcond > 0.0)) {
-    throw InvalidInput("/singular_rcond", text(options.fk.singular_rcond), "must be a positive finite number");
+    throw InvalidInput("/singular_rcond", value_text(options.fk.singular_rcond), "must be a positive finite number");
   }
 }
 

@@ -8,21 +8,15 @@
 namespace hexaglide {
 namespace {
 
-std::string text(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 // Number of grid values along one axis, after validating it.
 double axis_count(const GridAxis& axis, const std::string& pointer) {
-  if (!std::isfinite(axis.min_mm)) throw InvalidInput(pointer + "/min", text(axis.min_mm), "must be a finite number");
-  if (!std::isfinite(axis.max_mm)) throw InvalidInput(pointer + "/max", text(axis.max_mm), "must be a finite number");
+  if (!std::isfinite(axis.min_mm)) throw InvalidInput(pointer + "/min", value_text(axis.min_mm), "must be a finite number");
+  if (!std::isfinite(axis.max_mm)) throw InvalidInput(pointer + "/max", value_text(axis.max_mm), "must be a finite number");
   if (!std::isfinite(axis.step_mm) || !(axis.step_mm > 0.0)) {
-    throw InvalidInput(pointer + "/step", text(axis.step_mm), "step must be a positive finite number");
+    throw InvalidInput(pointer + "/step", value_text(axis.step_mm), "step must be a positive finite number");
   }
   if (axis.max_mm < axis.min_mm) {
-    throw InvalidInput(pointer + "/max", text(axis.max_mm), "max must not be less than min (" + text(axis.min_mm) + ")");
+    throw InvalidInput(pointer + "/max", value_text(axis.max_mm), "max must not be less than min (" + value_text(axis.min_mm) + ")");
   }
   return std::floor((axis.max_mm - axis.min_mm) / axis.step_mm + 1e-9) + 1.0;
 }
@@ -36,12 +30,12 @@ Workspace workspace_from_grid(const WorkspaceGrid& grid) {
   const double nz = axis_count(grid.z, base + "z_mm");
   for (int k = 0; k < 3; ++k) {
     if (!std::isfinite(grid.rotation_rad[k])) {
-      throw InvalidInput(base + "rotation_deg/" + std::to_string(k), text(grid.rotation_rad[k]), "must be a finite number");
+      throw InvalidInput(base + "rotation_deg/" + std::to_string(k), value_text(grid.rotation_rad[k]), "must be a finite number");
     }
   }
   const double total = nx * ny * nz;
   if (total > static_cast<double>(kMaxWorkspacePoses)) {
-    throw InvalidInput("/workspace/grid", text(total) + " poses",
+    throw InvalidInput("/workspace/grid", value_text(total) + " poses",
                        "grid has more than " + std::to_string(kMaxWorkspacePoses) + " poses");
   }
   Workspace ws;
