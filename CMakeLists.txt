@@ -15,6 +15,8 @@ option(HEXAGLIDE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# Debian ships two NLopt configs (C and C++); take the C++ one: the runtime image has libnlopt-cxx0.
+find_package(NLopt REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -31,12 +33,16 @@ add_library(hexaglide_core
   src/core/first_order.cpp
   src/core/paper_reference.cpp
   src/core/candidate_evaluation.cpp
+  src/core/design_space.cpp
+  src/core/design_criteria.cpp
+  src/core/optimizer.cpp
   src/core/trajectory.cpp
   src/core/path_deviation.cpp
   src/core/spiral_search.cpp
   src/core/workspace_maps.cpp)
 target_include_directories(hexaglide_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hexaglide_core PUBLIC Eigen3::Eigen Threads::Threads)
+target_link_libraries(hexaglide_core PRIVATE NLopt::nlopt_cxx)
 target_compile_definitions(hexaglide_core PUBLIC HEXAGLIDE_VERSION="${PROJECT_VERSION}")
 add_library(hexaglide::core ALIAS hexaglide_core)
 
@@ -47,6 +53,7 @@ add_library(hexaglide_io
   src/io/study_json.cpp
   src/io/kinematics_json.cpp
   src/io/evaluation_json.cpp
+  src/io/optimization_json.cpp
   src/io/motion_json.cpp)
 target_link_libraries(hexaglide_io PUBLIC hexaglide::core nlohmann_json::nlohmann_json)
 add_library(hexaglide::io ALIAS hexaglide_io)
@@ -76,6 +83,7 @@ add_executable(hexaglide
   src/cli/study_command.cpp
   src/cli/pose_commands.cpp
   src/cli/geometry_command.cpp
+  src/cli/optimize_command.cpp
   src/cli/motion_command.cpp)
 target_link_libraries(hexaglide PRIVATE hexaglide::io hexaglide::service)
 

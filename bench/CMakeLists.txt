@@ -8,3 +8,6 @@ target_link_libraries(study_bench PRIVATE hexaglide::core benchmark::benchmark b
 
 add_executable(motion_bench motion_bench.cpp)
 target_link_libraries(motion_bench PRIVATE hexaglide::core benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(optimizer_bench optimizer_bench.cpp)
+target_link_libraries(optimizer_bench PRIVATE hexaglide::core benchmark::benchmark benchmark::benchmark_main)

@@ -25,6 +25,10 @@ foreach(name
     json_reader_test
     geometry_json_test
     study_json_test
+    design_space_test
+    design_criteria_test
+    optimizer_test
+    optimization_json_test
     cli_test
     trajectory_test
     path_deviation_test
@@ -43,6 +47,7 @@ add_test(NAME example.cpp_single_pose COMMAND example_single_pose)
 add_test(NAME example.study_request COMMAND hexaglide study --request ${examples}/study-request.json --json)
 add_test(NAME example.pose_list_study COMMAND hexaglide study --request ${examples}/pose-list-study.json)
 add_test(NAME example.prototype_geometry COMMAND hexaglide geometry --geometry ${examples}/paper-prototype.geometry.json)
+add_test(NAME example.optimization_acceptance COMMAND hexaglide optimize --request ${examples}/optimization/acceptance.json)
 add_test(NAME example.tilted_geometry COMMAND hexaglide study --geometry ${examples}/tilted-axes.geometry.json --source combined --samples 20)
 
 # API tests: a real server on a free port (in-process, or the CLI as a child process).

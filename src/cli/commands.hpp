@@ -10,6 +10,7 @@ int study_command(const std::vector<std::string>& args);
 int ik_command(const std::vector<std::string>& args);
 int fk_command(const std::vector<std::string>& args);
 int geometry_command(const std::vector<std::string>& args);
+int optimize_command(const std::vector<std::string>& args);
 int serve_command(const std::vector<std::string>& args);
 int health_command(const std::vector<std::string>& args);
 int motion_command(const std::vector<std::string>& args);

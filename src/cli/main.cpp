@@ -20,6 +20,7 @@ const char* kUsage =
     "  ik       inverse kinematics of one pose\n"
     "  fk       forward kinematics of one joint vector\n"
     "  geometry validate a geometry and print its JSON (e.g. the paper-prototype preset)\n"
+    "  optimize search a design space for the geometry with the least horizontal error\n"
     "  serve    the HTTP design service: REST API under /api/v1, page at /\n"
     "  health   ask a running service whether it is healthy (exit code 0 if so)\n"
     "  motion   one move (joint-interpolated or straight line) and its deviation from the line\n"
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (command == "ik") return cli::ik_command(args);
     if (command == "fk") return cli::fk_command(args);
     if (command == "geometry") return cli::geometry_command(args);
+    if (command == "optimize") return cli::optimize_command(args);
     if (command == "serve") return cli::serve_command(args);
     if (command == "health") return cli::health_command(args);
     if (command == "motion") return cli::motion_command(args);
