@@ -3,7 +3,7 @@ jsonSchemaDialect: https://spec.openapis.org/oas/3.1/dialect/base
 info:
   title: Hexaglide design service
   version: 0.1.0
-  summary: Kinematics, motions, workspace maps, tolerance studies and candidate evaluations for a Hexaglide parallel platform.
+  summary: Kinematics, motions, workspace maps, tolerance studies, candidate evaluations and geometry optimizations for a Hexaglide parallel platform.
   description: |
     HTTP shell over the hexaglide library (`hexaglide serve`). Nothing numeric lives in the
     service: every route is a plain call into the same functions the CLI uses.
@@ -43,11 +43,11 @@ info:
     A request URI longer than 8192 bytes is 414.
     Every response carries `X-Content-Type-Options: nosniff` and `Cache-Control: no-store`.
 
-    **Jobs.** Studies, evaluations and maps can take minutes, so POST answers 202 with a `Location` of
-    the job; poll it with GET until `state` is `succeeded`, `failed`, `cancelled` or
-    `interrupted`. Jobs are durable (SQLite in the data directory): finished results survive a
-    restart; jobs that were queued or running when the server stopped are `interrupted` and keep
-    their request, so they can be resubmitted. At most 16 jobs wait in the queue by default;
+    **Jobs.** Studies, evaluations, maps and optimizations can take minutes, so POST answers
+    202 with a `Location` of the job; poll it with GET until `state` is `succeeded`, `failed`,
+    `cancelled` or `interrupted`. Jobs are durable (SQLite in the data directory): finished
+    results survive a restart; jobs that were queued or running when the server stopped are
+    `interrupted` and keep their request, so they can be resubmitted. At most 16 jobs wait in the queue by default;
     beyond that POST answers 503 with `Retry-After`.
 servers:
   - url: /
@@ -67,6 +67,8 @@ tags:
     description: Monte Carlo tolerance studies with first-order bounds, run as jobs.
   - name: evaluations
     description: Several candidate geometries studied and ranked, run as a job.
+  - name: optimizations
+    description: Geometry optimizations (NLopt) of the worst-case pose error under the tolerances, run as jobs.
 paths:
   /api/v1/health:
     get:
@@ -835,6 +837,145 @@ paths:
         A queued job is `cancelled` at once (200); a running one is asked to stop (202, state
         `cancelling`) and becomes `cancelled`, without a result, when its current chunk of
         points finishes; a job that has already ended is 409.
+      responses:
+        '200':
+          $ref: '#/components/responses/JobCancelled'
+        '202':
+          $ref: '#/components/responses/JobCancelling'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '409':
+          $ref: '#/components/responses/JobFinished'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/optimizations:
+    post:
+      tags: [optimizations]
+      operationId: createOptimization
+      summary: Start a geometry optimization
+      description: |
+        Validates the request (422 naming the field, e.g. `/design_space/variables/base_radius_mm/min`,
+        `/constraints/footprint/max_radius_mm`, `/search/starts`) and queues a job that searches
+        the design space (NLopt SLSQP or COBYLA, multi-start) for the geometry with the least
+        worst-case pose error over the workspace under the tolerances, subject to the enabled
+        constraints; then runs the Monte Carlo studies of the start and of the optimum and, when
+        an optimum was found, the footprint trade-off sweep (`pareto`). Every field but the start
+        geometry (exactly one of `preset` and `geometry`) is optional. Workspace positions are
+        offsets from the home position. The workspace need not be reachable by the start
+        geometry: that is a result (status `infeasible` or a design that is not `computable`),
+        not a request error. Answers 202 with the job's `Location`; the job's `seed` is
+        `search.seed`. With the same request and seed the result is identical whatever the
+        thread count, unless `search.time_limit_s` stops the search (`wall_s` is never
+        reproducible).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/OptimizationRequest'
+            examples:
+              small-symmetric:
+                summary: The preset's symmetric design space on a 3 × 3 grid, one start of 300 evaluations, no sweep
+                value:
+                  preset: paper-prototype
+                  design_space:
+                    parameterization: symmetric
+                    variables:
+                      bar_length_mm: {max_change: 60}
+                      platform_half_angle_deg: {min: -30, max: 30}
+                  tolerances:
+                    bar_length_mm: 0.2
+                    axis_position_mm: 0.1
+                    axis_orientation_arcmin: 20
+                  workspace:
+                    grid:
+                      x_mm: {min: -10, max: 10, step: 10}
+                      y_mm: {min: -10, max: 10, step: 10}
+                      z_mm: {min: 0, max: 0}
+                  objective:
+                    kind: first_order
+                    horizontal_weight: 1
+                  constraints:
+                    ball_joint: {max_angle_deg: 30}
+                    footprint: {max_radius_mm: 120}
+                  search:
+                    method: slsqp
+                    starts: 1
+                    max_evaluations: 300
+                    seed: 1
+                  study:
+                    samples_per_pose: 20
+                    seed: 1
+                  pareto:
+                    footprint_radii_mm: []
+      responses:
+        '202':
+          $ref: '#/components/responses/JobAccepted'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '411':
+          $ref: '#/components/responses/LengthRequired'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/InvalidInput'
+        '503':
+          $ref: '#/components/responses/QueueFull'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    get:
+      tags: [optimizations]
+      operationId: listOptimizations
+      summary: The latest optimization jobs
+      description: The 100 most recently created optimization jobs, newest first, without requests or results.
+      responses:
+        '200':
+          description: The jobs.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JobList'
+        '500':
+          $ref: '#/components/responses/InternalError'
+  /api/v1/optimizations/{id}:
+    parameters:
+      - $ref: '#/components/parameters/JobId'
+    get:
+      tags: [optimizations]
+      operationId: getOptimization
+      summary: An optimization job's state, progress and result
+      description: |
+        As for a study job. When succeeded, `result` is an OptimizationResult with `input_hash`
+        (status `optimized`, or `infeasible` when no feasible design was found: that job still
+        succeeds). While running, `progress.stage` reads "geometry search: <n> evaluations",
+        `progress.fraction` is the share of `search.max_evaluations` spent (at most 0.99; the
+        studies and the sweep come after), and `progress.best_so_far` is
+        `{evaluations, best_objective_mm, feasible}`: the best feasible objective so far, or
+        while none is feasible the least infeasible candidate's (null if that is not computable).
+      responses:
+        '200':
+          description: The job.
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/OptimizationJobStatus'
+        '404':
+          $ref: '#/components/responses/NotFound'
+        '500':
+          $ref: '#/components/responses/InternalError'
+    delete:
+      tags: [optimizations]
+      operationId: cancelOptimization
+      summary: Cancel an optimization job
+      description: |
+        A queued job is `cancelled` at once (200); a running one is asked to stop (202, state
+        `cancelling`) and becomes `cancelled`, without a result: the search stops at its next
+        candidate evaluation, but the Monte Carlo studies are not interrupted (the start's, which
+        runs before the search, and the best design's, which still runs after a cancelled
+        search), so with a large `study` this can take a while; a job that has already ended is
+        409.
       responses:
         '200':
           $ref: '#/components/responses/JobCancelled'
@@ -2555,6 +2696,695 @@ components:
                 $ref: '#/components/schemas/IkFailure'
         input_hash:
           $ref: '#/components/schemas/InputHash'
+    # ---- optimizations ----
+    DesignVariableName:
+      description: |
+        A design variable (units as the name). symmetric (7): base_radius_mm,
+        base_half_angle_deg, base_height_mm (fixed by default), platform_radius_mm,
+        platform_half_angle_deg, bar_length_mm (all six bars), home_elevation_mm. free (43):
+        leg<i>.base_anchor_<x|y|z>_mm, leg<i>.platform_joint_<x|y|z>_mm, leg<i>.bar_length_mm
+        (i = 0..5) and home_elevation_mm.
+      type: string
+      pattern: '^(base_radius_mm|base_half_angle_deg|base_height_mm|platform_radius_mm|platform_half_angle_deg|bar_length_mm|home_elevation_mm|leg[0-5]\.(base_anchor|platform_joint)_[xyz]_mm|leg[0-5]\.bar_length_mm)$'
+    DesignVariableSpec:
+      description: |
+        Overrides of one variable's defaults: `free` (false holds it at its start value), and
+        its bounds as `min` and/or `max` (the other bound keeps its default) or as `max_change`
+        (bounds start ± max_change), not both (422 at /max_change). Default bounds (symmetric):
+        radii and bar length 0.25..2 × start, base half-angle 0..60°, platform half-angle
+        −60..60°, elevation start ± the start bar length; (free): coordinates start ± 50 mm,
+        bar lengths 0.25..2 × start. A free variable needs min < max (422 at the variable), and
+        at least one variable must be free (422 at /design_space/variables).
+      type: object
+      additionalProperties: false
+      properties:
+        free:
+          type: boolean
+        min:
+          type: number
+        max:
+          type: number
+        max_change:
+          type: number
+          exclusiveMinimum: 0
+      not:
+        anyOf:
+          - required: [min, max_change]
+          - required: [max, max_change]
+    DesignSpaceRequest:
+      description: |
+        Which geometric quantities the search may change. `symmetric` needs a start geometry that
+        is three-fold symmetric in the prototype's leg order within 0.01 mm (422 at
+        /design_space/parameterization otherwise; use `free`).
+      type: object
+      additionalProperties: false
+      properties:
+        parameterization:
+          $ref: '#/components/schemas/Parameterization'
+        variables:
+          description: |
+            Per-variable overrides, keyed by variable name (an unknown name for the
+            parameterization is 422 at /design_space/variables/<name>). With `free`, a name
+            without its `leg<i>.` prefix (`base_anchor_z_mm`, `bar_length_mm`, ...) sets that
+            variable of all six legs; a per-leg name given as well overrides it.
+          type: object
+          propertyNames:
+            pattern: '^(base_radius_mm|base_half_angle_deg|base_height_mm|platform_radius_mm|platform_half_angle_deg|bar_length_mm|home_elevation_mm|(leg[0-5]\.)?(base_anchor|platform_joint)_[xyz]_mm|leg[0-5]\.bar_length_mm)$'
+          additionalProperties:
+            $ref: '#/components/schemas/DesignVariableSpec'
+    Parameterization:
+      description: 'symmetric: seven variables of a three-fold symmetric layout; free: every anchor, joint and bar length and the elevation (43 variables).'
+      type: string
+      enum: [symmetric, free]
+      default: symmetric
+    ObjectiveKind:
+      description: |
+        first_order: per pose, the first-order worst case over the tolerance set;
+        monte_carlo: per pose and sample, the deviation of a fixed set of sampled geometries
+        (common random numbers, so the objective is deterministic).
+      type: string
+      enum: [first_order, monte_carlo]
+      default: first_order
+    ObjectiveOptions:
+      description: |
+        The objective is the maximum over the workspace poses (and samples) of
+        horizontal_weight·|(dx, dy)| + vertical_weight·|dz| + yaw_weight_mm_per_deg·|rz| (mm).
+        At least one weight must be positive (422 at /objective). `samples_per_pose` and `seed`
+        are used by the monte_carlo kind only (poses × samples_per_pose ≤ 100000, 422 at
+        /objective/samples_per_pose); the first_order kind accepts and ignores them.
+      type: object
+      additionalProperties: false
+      properties:
+        kind:
+          $ref: '#/components/schemas/ObjectiveKind'
+        horizontal_weight:
+          type: number
+          minimum: 0
+          default: 1
+        vertical_weight:
+          type: number
+          minimum: 0
+          default: 0
+        yaw_weight_mm_per_deg:
+          type: number
+          minimum: 0
+          default: 0
+          description: mm of objective per degree of yaw deviation.
+        samples_per_pose:
+          type: integer
+          minimum: 1
+          maximum: 1000
+          default: 16
+        seed:
+          $ref: '#/components/schemas/Seed'
+    ObjectiveEcho:
+      description: The objective as used (defaults filled in); `samples_per_pose` and `seed` only for monte_carlo.
+      type: object
+      required: [kind, horizontal_weight, vertical_weight, yaw_weight_mm_per_deg]
+      properties:
+        kind:
+          $ref: '#/components/schemas/ObjectiveKind'
+        horizontal_weight:
+          type: number
+          minimum: 0
+        vertical_weight:
+          type: number
+          minimum: 0
+        yaw_weight_mm_per_deg:
+          type: number
+          minimum: 0
+        samples_per_pose:
+          type: integer
+          minimum: 1
+          maximum: 1000
+        seed:
+          $ref: '#/components/schemas/Seed'
+      oneOf:
+        - properties:
+            kind: {const: first_order}
+          not:
+            anyOf:
+              - required: [samples_per_pose]
+              - required: [seed]
+        - properties:
+            kind: {const: monte_carlo}
+          required: [samples_per_pose, seed]
+    ConstraintName:
+      type: string
+      enum: [reach, stroke, ball_joint, bar_clearance, condition_number, vertical_deviation, footprint, platform_size,
+             actuator_spacing, platform_joint_spacing]
+    ConstraintLimitName:
+      description: The limit's field name, by constraint in the order of ConstraintName.
+      type: string
+      enum: [min_bar_angle_deg, margin_mm, max_angle_deg, bar_diameter_mm, max, max_mm, max_radius_mm, min_radius_mm,
+             min_mm]
+    DesignConstraintsRequest:
+      description: |
+        Per constraint, `enabled` (default true) and its limit (default in brackets). Values are
+        worst cases over the workspace poses (the home pose added for reach and stroke), legs and
+        pairs. Every limit, even of a disabled constraint, must be finite; the upper limits must
+        be positive and the others (but reach and stroke) not negative (422 at
+        /constraints/<name>/<limit>). An unknown constraint or limit name is 422.
+      type: object
+      additionalProperties: false
+      properties:
+        reach:
+          description: 'Min bar angle to the plane ⊥ its axis ≥ min_bar_angle_deg [10]; 0° is the reach limit.'
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: {type: boolean, default: true}
+            min_bar_angle_deg: {type: number, exclusiveMinimum: -90, exclusiveMaximum: 90, default: 10}
+        stroke:
+          description: Min distance of each joint travel to either stroke end ≥ margin_mm [0].
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: {type: boolean, default: true}
+            margin_mm: {type: number, default: 0}
+        ball_joint:
+          description: Max swivel of a bar at either ball joint from its home direction ≤ max_angle_deg [25].
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: {type: boolean, default: true}
+            max_angle_deg: {type: number, exclusiveMinimum: 0, default: 25}
+        bar_clearance:
+          description: Min distance between two bars' centre lines ≥ bar_diameter_mm [10].
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: {type: boolean, default: true}
+            bar_diameter_mm: {type: number, minimum: 0, default: 10}
+        condition_number:
+          description: Max condition number ≤ max [2 × the start geometry's, at least 10; 100 if the start does not reach the workspace].
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: {type: boolean, default: true}
+            max: {type: number, exclusiveMinimum: 0}
+        vertical_deviation:
+          description: Max first-order worst-case |dz| ≤ max_mm [the start geometry's; 1 mm if the start does not reach the workspace].
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: {type: boolean, default: true}
+            max_mm: {type: number, exclusiveMinimum: 0}
+        footprint:
+          description: Max horizontal distance of a base anchor from the base z axis ≤ max_radius_mm [the start geometry's largest].
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: {type: boolean, default: true}
+            max_radius_mm: {type: number, exclusiveMinimum: 0}
+        platform_size:
+          description: Min horizontal distance of a platform joint from the platform z axis ≥ min_radius_mm [40].
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: {type: boolean, default: true}
+            min_radius_mm: {type: number, minimum: 0, default: 40}
+        actuator_spacing:
+          description: Min distance between two actuator axes (over the strokes) ≥ min_mm [60].
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: {type: boolean, default: true}
+            min_mm: {type: number, minimum: 0, default: 60}
+        platform_joint_spacing:
+          description: Min distance between two platform joints ≥ min_mm [20].
+          type: object
+          additionalProperties: false
+          properties:
+            enabled: {type: boolean, default: true}
+            min_mm: {type: number, minimum: 0, default: 20}
+    SearchOptions:
+      description: |
+        The multi-start local search: one start from the start geometry, the others from the best
+        of 24 random points in the bounds (drawn from `seed`). `max_evaluations` counts candidate
+        evaluations (finite differences included) and is shared by the starts; the Pareto sweep
+        has its own budget. `time_limit_s` is a wall-clock safety net for the search and the sweep.
+      type: object
+      additionalProperties: false
+      properties:
+        method:
+          description: 'slsqp: NLopt LD_SLSQP with central-difference gradients; cobyla: NLopt LN_COBYLA, derivative-free.'
+          type: string
+          enum: [slsqp, cobyla]
+          default: slsqp
+        starts:
+          type: integer
+          minimum: 1
+          maximum: 1000
+          default: 8
+        seed:
+          $ref: '#/components/schemas/Seed'
+        max_evaluations:
+          type: integer
+          minimum: 1
+          maximum: 100000000
+          default: 20000
+        time_limit_s:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 86400
+          default: 120
+        relative_tolerance:
+          description: ftol_rel and xtol_rel of each local search.
+          type: number
+          exclusiveMinimum: 0
+          exclusiveMaximum: 1
+          default: 0.000001
+        threads:
+          $ref: '#/components/schemas/Threads'
+    OptimizationRequest:
+      type: object
+      additionalProperties: false
+      description: |
+        Exactly one of `preset` and `geometry` (the start geometry); every other field is
+        optional. The defaults are the paper-prototype set-up: the symmetric design space, the
+        paper's combined tolerances (bar_length_mm 0.2, axis_position_mm 0.1,
+        axis_orientation_arcmin 20), the x, y −30..30 mm grid in 5 mm steps about home (169
+        poses), the first-order horizontal objective, the default constraints and a footprint
+        sweep at 1, 1.25, 1.5 and 2 × the footprint limit.
+      oneOf:
+        - required: [preset]
+        - required: [geometry]
+      properties:
+        preset:
+          type: string
+          description: A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        design_space:
+          $ref: '#/components/schemas/DesignSpaceRequest'
+        tolerances:
+          $ref: '#/components/schemas/Tolerances'
+          description: As in a study (an absent field is 0); without the object, the paper's combined tolerances.
+        workspace:
+          description: |
+            As in a study, but every position is an OFFSET (mm, base frame) from the home
+            position, whose z is a design variable; rotations are absolute. At most 10000 poses
+            (422 at /workspace).
+          allOf:
+            - $ref: '#/components/schemas/Workspace'
+            - type: object
+              properties:
+                poses:
+                  maxItems: 10000
+        objective:
+          $ref: '#/components/schemas/ObjectiveOptions'
+        constraints:
+          $ref: '#/components/schemas/DesignConstraintsRequest'
+        search:
+          $ref: '#/components/schemas/SearchOptions'
+        study:
+          description: |
+            The Monte Carlo studies in the result (of the start, the optimum and each Pareto
+            point); poses × samples_per_pose ≤ 2000000 (422 at /study/samples_per_pose).
+          type: object
+          additionalProperties: false
+          properties:
+            samples_per_pose:
+              type: integer
+              minimum: 1
+              maximum: 100000
+              default: 100
+            seed:
+              $ref: '#/components/schemas/Seed'
+        pareto:
+          description: |
+            The trade-off sweep, run only when an optimum was found: the search repeated (one
+            local search from the previous point) with the footprint limit set to each radius,
+            ascending.
+          type: object
+          additionalProperties: false
+          properties:
+            footprint_radii_mm:
+              description: Default 1, 1.25, 1.5 and 2 × the footprint limit; [] for no sweep.
+              type: array
+              maxItems: 20
+              items:
+                type: number
+                exclusiveMinimum: 0
+            max_evaluations_per_point:
+              type: integer
+              minimum: 1
+              maximum: 100000000
+              default: 2000
+    ConstraintEvaluation:
+      description: |
+        One constraint at one design. `value` is the design's worst case in the limit's unit
+        (null when it cannot be computed, e.g. an unreachable pose or a singular Jacobian: see
+        `where`), `violation` how far it is beyond the limit (negative: the margin; null when not
+        computable). satisfied: violation ≤ 1e-6 × max(|limit|, unit); active: satisfied and
+        within 1e-3 × that of the limit.
+      type: object
+      required: [name, enabled, limit_name, limit, value, violation, satisfied, active, where]
+      properties:
+        name:
+          $ref: '#/components/schemas/ConstraintName'
+        enabled:
+          type: boolean
+        limit_name:
+          $ref: '#/components/schemas/ConstraintLimitName'
+        limit:
+          type: number
+        value:
+          type: [number, 'null']
+        violation:
+          type: [number, 'null']
+        satisfied:
+          type: boolean
+        active:
+          type: boolean
+        where:
+          type: string
+          description: Where the worst case is, e.g. "pose 12, leg 3", "bars 0 and 5 at pose 0", "axes 0 and 5", or why it is undefined.
+          examples: ['pose 0, leg 1, base joint']
+    OptimizationDesign:
+      description: |
+        One design judged (the start, or the optimum): its geometry and variable values, the
+        criteria over the workspace and, when every pose is reachable, its Monte Carlo study.
+      type: object
+      required: [geometry, values, computable, feasible, objective_mm, worst_violation, first_order, constraints,
+                 active_constraints, monte_carlo]
+      properties:
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+          description: Loadable as a request's geometry.
+        values:
+          description: Every design variable's value, by name (units as the names).
+          type: object
+          propertyNames:
+            $ref: '#/components/schemas/DesignVariableName'
+          additionalProperties:
+            type: number
+        computable:
+          type: boolean
+          description: Every pose reachable and every Jacobian regular (and, monte_carlo, every sample's FK converged).
+        feasible:
+          type: boolean
+          description: Computable and worst_violation ≤ 1e-6.
+        objective_mm:
+          type: [number, 'null']
+          minimum: 0
+          description: The objective (mm); null when not computable.
+        worst_violation:
+          type: [number, 'null']
+          description: Max over the enabled constraints of the normalized violation (≤ 1e-6 feasible; negative, the smallest margin); null when one cannot be computed.
+        first_order:
+          description: First-order worst cases, max over the poses (whatever the objective kind).
+          type: object
+          required: [max_horizontal_mm, max_vertical_mm, max_yaw_deg]
+          properties:
+            max_horizontal_mm: {type: number, minimum: 0}
+            max_vertical_mm: {type: number, minimum: 0}
+            max_yaw_deg: {type: number, minimum: 0}
+        constraints:
+          description: All ten constraints, in the order of ConstraintName.
+          type: array
+          minItems: 10
+          maxItems: 10
+          items:
+            $ref: '#/components/schemas/ConstraintEvaluation'
+        active_constraints:
+          description: The enabled constraints that are active (at their limit).
+          type: array
+          items:
+            $ref: '#/components/schemas/ConstraintName'
+        monte_carlo:
+          description: |
+            The Monte Carlo study of the request's tolerances (`study` settings) over the
+            workspace about this design's home (absolute poses), with its first-order bounds;
+            null when the design is not computable or a pose needs a travel beyond a stroke (the
+            stroke constraint says where).
+          oneOf:
+            - type: 'null'
+            - type: object
+              required: [max_horizontal_mm, study]
+              properties:
+                max_horizontal_mm:
+                  type: number
+                  minimum: 0
+                  description: Max over the poses of the worst sample's |(dx, dy)| (mm).
+                study:
+                  $ref: '#/components/schemas/StudyResult'
+    OptimizationStatistics:
+      description: A component's statistics over the poses of a study; null when that side was not studied.
+      oneOf:
+        - $ref: '#/components/schemas/Statistics'
+        - type: 'null'
+    OptimizationStart:
+      description: One local search of the multi-start.
+      type: object
+      required: [origin, initial_values, nlopt_result, evaluations, returned_objective_mm, returned_worst_violation,
+                 returned_feasible, best_feasible_objective_mm]
+      properties:
+        origin:
+          description: |
+            start_geometry (the first), random; when no start found a feasible point,
+            feasibility_search (the largest violation minimized from the least infeasible
+            candidate) and, if that succeeded, after_feasibility_search.
+          type: string
+          enum: [start_geometry, random, feasibility_search, after_feasibility_search]
+        initial_values:
+          description: Every design variable's value where the search began.
+          type: object
+          propertyNames:
+            $ref: '#/components/schemas/DesignVariableName'
+          additionalProperties:
+            type: number
+        nlopt_result:
+          description: Why the local search stopped.
+          type: string
+          enum: [success, stopval_reached, ftol_reached, xtol_reached, maxeval_reached, maxtime_reached, failure,
+                 invalid_args, out_of_memory, roundoff_limited, forced_stop, unknown]
+        evaluations:
+          type: integer
+          minimum: 0
+        returned_objective_mm:
+          type: [number, 'null']
+          description: At the point NLopt returned, evaluated again; null when not computable.
+        returned_worst_violation:
+          type: [number, 'null']
+        returned_feasible:
+          type: boolean
+        best_feasible_objective_mm:
+          type: [number, 'null']
+          description: The best feasible point this start visited; null if none.
+    OptimizationHistoryPoint:
+      description: One search iterate (thinned by 2 whenever the history passes 4096 points).
+      type: object
+      required: [evaluations, start, objective_mm, worst_violation, best_feasible_objective_mm]
+      properties:
+        evaluations:
+          type: integer
+          minimum: 0
+          description: Candidate evaluations so far.
+        start:
+          type: integer
+          minimum: 0
+          description: Index into `starts`.
+        objective_mm:
+          type: [number, 'null']
+          description: At this iterate; null when not computable.
+        worst_violation:
+          type: [number, 'null']
+        best_feasible_objective_mm:
+          type: [number, 'null']
+          description: So far; null before the first feasible point.
+    ParetoPoint:
+      description: |
+        The search with the footprint limit set to `footprint_radius_mm`. Where it found no
+        feasible design, `objective_mm`, `base_radius_mm`, `monte_carlo_max_horizontal_mm` and
+        `geometry` are null and `active_constraints` is empty; `monte_carlo_max_horizontal_mm` is
+        also null for a feasible design that could not be studied.
+      type: object
+      required: [footprint_radius_mm, feasible, objective_mm, monte_carlo_max_horizontal_mm, base_radius_mm,
+                 active_constraints, evaluations, geometry]
+      properties:
+        footprint_radius_mm:
+          type: number
+          exclusiveMinimum: 0
+        feasible:
+          type: boolean
+        objective_mm:
+          type: [number, 'null']
+          minimum: 0
+        monte_carlo_max_horizontal_mm:
+          type: [number, 'null']
+          minimum: 0
+        base_radius_mm:
+          type: [number, 'null']
+          minimum: 0
+          description: The largest base anchor radius the design uses.
+        active_constraints:
+          type: array
+          items:
+            $ref: '#/components/schemas/ConstraintName'
+        evaluations:
+          type: integer
+          minimum: 0
+          description: Candidate evaluations of this point's search (0 for the radius equal to the footprint limit, which reuses the optimum).
+        geometry:
+          oneOf:
+            - $ref: '#/components/schemas/Geometry'
+            - type: 'null'
+    OptimizationResult:
+      description: |
+        A geometry optimization as delivered in a job's `result` (a cancelled job has none).
+        status optimized: `optimum` is the best feasible design found, `worst_violation` its
+        worst (≤ 1e-6) and `worst_constraint` "". status infeasible: `optimum` is null,
+        `message` lists what the least infeasible candidate violates, `worst_violation` and
+        `worst_constraint` are its worst (null and "" when no candidate could be evaluated).
+        Non-finite numbers are null.
+      type: object
+      required: [library_version, status, stop_reason, message, evaluations, wall_s, worst_violation, worst_constraint,
+                 parameterization, method, seed, objective, tolerances, variables, start, optimum, comparison, starts,
+                 history, pareto]
+      properties:
+        library_version:
+          type: string
+        status:
+          type: string
+          enum: [optimized, infeasible, cancelled]
+          description: cancelled only where the search was stopped by its caller (a cancelled job has no result).
+        stop_reason:
+          type: string
+          enum: [completed, evaluation_budget, time_limit, cancelled]
+          description: |
+            completed: every start ran to its own stopping test; evaluation_budget: at least one
+            local search was cut short by its share of the budget; time_limit: search.time_limit_s
+            stopped it.
+        message:
+          type: string
+          examples: ['best feasible design: objective 2.139 mm (start 4.011 mm) after 298 search evaluations']
+        evaluations:
+          type: integer
+          minimum: 0
+          description: Candidate evaluations in all (the Pareto sweep's included).
+        wall_s:
+          type: number
+          minimum: 0
+          description: Wall-clock time of the search (not reproducible).
+        worst_violation:
+          type: [number, 'null']
+        worst_constraint:
+          description: The constraint of worst_violation when infeasible; "" otherwise.
+          anyOf:
+            - $ref: '#/components/schemas/ConstraintName'
+            - const: ''
+        parameterization:
+          $ref: '#/components/schemas/Parameterization'
+        method:
+          type: string
+          enum: [slsqp, cobyla]
+        seed:
+          $ref: '#/components/schemas/Seed'
+          description: search.seed.
+        objective:
+          $ref: '#/components/schemas/ObjectiveEcho'
+        tolerances:
+          $ref: '#/components/schemas/Tolerances'
+        variables:
+          description: Every variable of the parameterization, in order, with its bounds as used.
+          type: array
+          items:
+            type: object
+            required: [name, free, min, max, start, optimum]
+            properties:
+              name:
+                $ref: '#/components/schemas/DesignVariableName'
+              free:
+                type: boolean
+              min:
+                type: number
+              max:
+                type: number
+              start:
+                type: number
+              optimum:
+                type: [number, 'null']
+                description: Null without an optimum.
+        start:
+          $ref: '#/components/schemas/OptimizationDesign'
+          description: The start geometry as given.
+        optimum:
+          description: The best feasible design; null without one.
+          oneOf:
+            - $ref: '#/components/schemas/OptimizationDesign'
+            - type: 'null'
+        comparison:
+          description: Start against optimum; null fields where a side has no value or was not studied.
+          type: object
+          required: [objective_mm, monte_carlo_max_horizontal_mm, table]
+          properties:
+            objective_mm:
+              type: object
+              required: [start, optimum]
+              properties:
+                start: {type: [number, 'null'], minimum: 0}
+                optimum: {type: [number, 'null'], minimum: 0}
+            monte_carlo_max_horizontal_mm:
+              type: object
+              required: [start, optimum, improvement]
+              properties:
+                start: {type: [number, 'null'], minimum: 0}
+                optimum: {type: [number, 'null'], minimum: 0}
+                improvement:
+                  type: [number, 'null']
+                  minimum: 0
+                  description: start ÷ optimum.
+            table:
+              description: Per pose component, the statistics over the poses of max |deviation| of both studies (mm, deg).
+              type: array
+              minItems: 6
+              maxItems: 6
+              items:
+                type: object
+                required: [component, start, optimum]
+                properties:
+                  component:
+                    type: string
+                    enum: [dx_mm, dy_mm, dz_mm, rx_deg, ry_deg, rz_deg]
+                  start:
+                    $ref: '#/components/schemas/OptimizationStatistics'
+                  optimum:
+                    $ref: '#/components/schemas/OptimizationStatistics'
+        starts:
+          type: array
+          items:
+            $ref: '#/components/schemas/OptimizationStart'
+        history:
+          type: array
+          items:
+            $ref: '#/components/schemas/OptimizationHistoryPoint'
+        pareto:
+          description: One point per requested radius, ascending; empty without an optimum or for `footprint_radii_mm` [].
+          type: array
+          maxItems: 20
+          items:
+            $ref: '#/components/schemas/ParetoPoint'
+        input_hash:
+          $ref: '#/components/schemas/InputHash'
+    OptimizationBestSoFar:
+      description: An optimization's best so far.
+      type: object
+      required: [evaluations, best_objective_mm, feasible]
+      properties:
+        evaluations:
+          type: integer
+          minimum: 0
+          description: Candidate evaluations so far.
+        best_objective_mm:
+          type: [number, 'null']
+          minimum: 0
+          description: The best feasible point's objective, or while none is feasible the least infeasible one's (mm); null if not computable.
+        feasible:
+          type: boolean
+          description: Whether a feasible point has been found.
     # ---- jobs ----
     JobId:
       type: string
@@ -2570,7 +3400,7 @@ components:
       description: interrupted, the server stopped while the job was queued or running; resubmit its request.
     JobKind:
       type: string
-      enum: [studies, evaluations, maps]
+      enum: [studies, evaluations, maps, optimizations]
     JobAccepted:
       type: object
       required: [id, state, location, input_hash, seed]
@@ -2586,7 +3416,7 @@ components:
           $ref: '#/components/schemas/InputHash'
         seed:
           $ref: '#/components/schemas/Seed'
-          description: The request's seed (its default if absent); always 0 for a map, which draws no random numbers.
+          description: The request's seed (its default if absent; `search.seed` for an optimization); always 0 for a map, which draws no random numbers.
     JobProgress:
       type: object
       required: [fraction, stage, best_so_far]
@@ -2597,9 +3427,12 @@ components:
           maximum: 1
         stage:
           type: string
-          description: 'What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "deviation map: point 16 of 27", "done", ...).'
+          description: 'What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "deviation map: point 16 of 27", "geometry search: 120 evaluations", "done", ...).'
         best_so_far:
-          description: Evaluations only, the best candidate evaluated so far; null otherwise.
+          description: |
+            Evaluations: the best candidate evaluated so far; optimizations: the search's best so
+            far (OptimizationBestSoFar); null otherwise, before there is one, and once the job has
+            succeeded.
           oneOf:
             - type: 'null'
             - type: object
@@ -2613,6 +3446,7 @@ components:
                 monte_carlo_max_horizontal_mm:
                   type: number
                   minimum: 0
+            - $ref: '#/components/schemas/OptimizationBestSoFar'
     JobError:
       description: A failed job's problem (as Problem but without instance); 422 with errors for refused input, or 500.
       type: object
@@ -2668,6 +3502,7 @@ components:
             - $ref: '#/components/schemas/EvaluationResult'
             - $ref: '#/components/schemas/DeviationMapResult'
             - $ref: '#/components/schemas/ConditioningMapResult'
+            - $ref: '#/components/schemas/OptimizationResult'
         error:
           $ref: '#/components/schemas/JobError'
           description: Only when failed.
@@ -2675,11 +3510,15 @@ components:
           type: string
           description: Only when interrupted, says to resubmit.
         request:
-          description: The request as submitted (re-serialised, keys sorted).
-          oneOf:
+          description: |
+            The request as submitted (re-serialised, keys sorted). anyOf, not oneOf: a study
+            request with only `preset` (or `geometry`), `tolerances` and `workspace` is also a
+            valid optimization request; the per-kind status schemas pin the request's schema.
+          anyOf:
             - $ref: '#/components/schemas/StudyRequest'
             - $ref: '#/components/schemas/EvaluationRequest'
             - $ref: '#/components/schemas/MapRequest'
+            - $ref: '#/components/schemas/OptimizationRequest'
     StudyJobStatus:
       allOf:
         - $ref: '#/components/schemas/JobStatus'
@@ -2715,6 +3554,24 @@ components:
                 - $ref: '#/components/schemas/ConditioningMapResult'
             request:
               $ref: '#/components/schemas/MapRequest'
+    OptimizationJobStatus:
+      allOf:
+        - $ref: '#/components/schemas/JobStatus'
+        - type: object
+          properties:
+            kind:
+              const: optimizations
+            progress:
+              type: object
+              properties:
+                best_so_far:
+                  oneOf:
+                    - type: 'null'
+                    - $ref: '#/components/schemas/OptimizationBestSoFar'
+            result:
+              $ref: '#/components/schemas/OptimizationResult'
+            request:
+              $ref: '#/components/schemas/OptimizationRequest'
     JobSummary:
       type: object
       required: [id, state, location, created_at, updated_at, input_hash, seed]

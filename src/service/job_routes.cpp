@@ -3,6 +3,8 @@
 #include "hexaglide/invalid_input.hpp"
 #include "hexaglide/io/evaluation_json.hpp"
 #include "hexaglide/io/motion_json.hpp"
+#include "hexaglide/io/optimization_json.hpp"
+#include "hexaglide/optimizer.hpp"
 #include "hexaglide/path_deviation.hpp"
 #include "hexaglide/workspace_maps.hpp"
 #include "hexaglide/io/study_json.hpp"
@@ -78,6 +80,23 @@ ParsedJob parse_evaluation(const json& body) {
               context.report(static_cast<double>(k + 1) / n, stage + ": done", best);
             }
             return io::evaluation_result_to_json(*request, evaluations);
+          }};
+}
+
+ParsedJob parse_optimization(const json& body) {
+  auto request = std::make_shared<const OptimizationRequest>(io::optimization_request_from_json(body));
+  return {request->search.seed, [request](JobContext& context) -> json {
+            const double budget = static_cast<double>(request->search.max_evaluations);
+            context.report(0.0, "geometry search: starting");
+            const OptimizationResult result = optimize_geometry(*request, [&](long evaluations, double best_mm, bool feasible) {
+              return context.report(std::min(0.99, evaluations / budget),
+                                    "geometry search: " + std::to_string(evaluations) + " evaluations",
+                                    json{{"evaluations", evaluations},
+                                         {"best_objective_mm", best_mm},
+                                         {"feasible", feasible}});
+            });
+            if (context.stopping()) return nullptr;
+            return io::optimization_result_to_json(*request, result);
           }};
 }
 
@@ -224,6 +243,7 @@ void register_job_routes(const RouteContext& c) {
   register_kind(c, "studies", parse_study);
   register_kind(c, "evaluations", parse_evaluation);
   register_kind(c, "maps", parse_map);
+  register_kind(c, "optimizations", parse_optimization);
 }
 
 }  // namespace hexaglide::service

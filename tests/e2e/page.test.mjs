@@ -185,6 +185,28 @@ test('motion: a joint-space move is plotted against the straight line; a deviati
   await page.screenshot({ path: join(output, 'motion.png'), fullPage: true });
 });
 
+test('optimization: a short search shows before/after drawings, convergence and the tables', async () => {
+  await page.click('#geometry-reset');
+  await page.fill('#opt-starts', '1');
+  await page.fill('#opt-budget', '600');
+  await page.fill('#opt-samples', '10');
+  await page.click('#optimization-run');
+  await page.waitForFunction(() => !document.getElementById('optimization-results').hidden, null, { timeout: 120000 });
+  const summary = await page.textContent('#optimization-summary');
+  const [, before, after] = summary.match(/horizontal: ([\d.]+) → ([\d.]+) mm;/);
+  assert.ok(Number(after) < Number(before), summary);
+  assert.equal(await page.locator('#opt-best-top .bar').count(), 6);
+  assert.equal(await page.locator('#opt-start-side .bar').count(), 6);
+  assert.equal(await page.locator('#optimization-convergence .main-svg').count() > 0, true);
+  assert.equal(await page.locator('#optimization-table tbody tr').count(), 6);
+  assert.equal(await page.locator('#optimization-constraints tbody tr').count(), 10);
+  await page.screenshot({ path: join(output, 'optimization.png'), fullPage: true });
+  await page.click('#optimization-load');
+  await page.waitForFunction(() =>
+    document.querySelector('[data-pointer="/geometry/legs/0/bar_length_mm"]').value !== '236.5');
+  await page.click('#geometry-reset');
+});
+
 test('every API response the page received conforms to api/openapi.yaml', () => {
   const validator = new OpenApiValidator();
   assert.ok(responses.length > 10, `responses recorded: ${responses.length}`);
@@ -194,7 +216,7 @@ test('every API response the page received conforms to api/openapi.yaml', () => 
   for (const expected of ['GET /api/v1/presets/{name} 200', 'POST /api/v1/geometries/validate 200',
     'POST /api/v1/geometries/validate 422', 'POST /api/v1/studies 202', 'POST /api/v1/studies 422',
     'GET /api/v1/studies/{id} 200', 'GET /api/v1/reference/paper-tables 200', 'DELETE /api/v1/studies/{id} 202', 'POST /api/v1/motions 200', 'POST /api/v1/maps 202',
-    'GET /api/v1/maps/{id} 200']) {
+    'GET /api/v1/maps/{id} 200', 'POST /api/v1/optimizations 202', 'GET /api/v1/optimizations/{id} 200']) {
     assert.ok(seen.has(expected), `the page exercised ${expected}`);
   }
 });

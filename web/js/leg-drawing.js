@@ -46,7 +46,8 @@ function drawView(svg, geometry, validation, [a, b], labels) {
   svg.append(axes);
 }
 
-export function drawLegs(geometry, validation) {
-  drawView(document.getElementById('top-view'), geometry, validation, [0, 1], ['x', 'y']);
-  drawView(document.getElementById('side-view'), geometry, validation, [0, 2], ['x', 'z']);
+// ids: the two SVG elements (top view x–y, side view x–z).
+export function drawLegs(geometry, validation, ids = { top: 'top-view', side: 'side-view' }) {
+  drawView(document.getElementById(ids.top), geometry, validation, [0, 1], ['x', 'y']);
+  drawView(document.getElementById(ids.side), geometry, validation, [0, 2], ['x', 'z']);
 }

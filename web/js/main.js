@@ -3,6 +3,7 @@ import { apiGet } from './api.js';
 import { download } from './format.js';
 import { GeometryEditor } from './geometry-editor.js';
 import { MotionPanel } from './motion-panel.js';
+import { OptimizationPanel } from './optimization-panel.js';
 import { StudyPanel } from './study-panel.js';
 
 async function start() {
@@ -11,6 +12,7 @@ async function start() {
   const editor = new GeometryEditor({});
   const study = new StudyPanel({ editor, paperTables, prototype });
   new MotionPanel({ editor });
+  new OptimizationPanel({ editor });
   editor.setGeometry(prototype);
 
   document.getElementById('geometry-reset').addEventListener('click', () => editor.setGeometry(prototype));
