@@ -39,7 +39,14 @@ add_library(hexaglide_core
   src/core/trajectory.cpp
   src/core/path_deviation.cpp
   src/core/spiral_search.cpp
-  src/core/workspace_maps.cpp)
+  src/core/workspace_maps.cpp
+  src/core/recording.cpp
+  src/core/physics_effects.cpp
+  src/core/calibration.cpp
+  src/core/residual_analysis.cpp
+  src/core/effect_selection.cpp
+  src/core/diagnosis.cpp
+  src/core/recording_synthesis.cpp)
 target_include_directories(hexaglide_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hexaglide_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_link_libraries(hexaglide_core PRIVATE NLopt::nlopt_cxx)
@@ -54,7 +61,9 @@ add_library(hexaglide_io
   src/io/kinematics_json.cpp
   src/io/evaluation_json.cpp
   src/io/optimization_json.cpp
-  src/io/motion_json.cpp)
+  src/io/motion_json.cpp
+  src/io/recording_csv.cpp
+  src/io/diagnosis_json.cpp)
 target_link_libraries(hexaglide_io PUBLIC hexaglide::core nlohmann_json::nlohmann_json)
 add_library(hexaglide::io ALIAS hexaglide_io)
 
@@ -84,7 +93,9 @@ add_executable(hexaglide
   src/cli/pose_commands.cpp
   src/cli/geometry_command.cpp
   src/cli/optimize_command.cpp
-  src/cli/motion_command.cpp)
+  src/cli/motion_command.cpp
+  src/cli/diagnose_command.cpp
+  src/cli/synth_command.cpp)
 target_link_libraries(hexaglide PRIVATE hexaglide::io hexaglide::service)
 
 if(HEXAGLIDE_BUILD_TESTS)

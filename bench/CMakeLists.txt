@@ -6,8 +6,11 @@ target_link_libraries(kinematics_bench PRIVATE hexaglide::core benchmark::benchm
 add_executable(study_bench study_bench.cpp)
 target_link_libraries(study_bench PRIVATE hexaglide::core benchmark::benchmark benchmark::benchmark_main)
 
+add_executable(optimizer_bench optimizer_bench.cpp)
+target_link_libraries(optimizer_bench PRIVATE hexaglide::core benchmark::benchmark benchmark::benchmark_main)
+
 add_executable(motion_bench motion_bench.cpp)
 target_link_libraries(motion_bench PRIVATE hexaglide::core benchmark::benchmark benchmark::benchmark_main)
 
-add_executable(optimizer_bench optimizer_bench.cpp)
-target_link_libraries(optimizer_bench PRIVATE hexaglide::core benchmark::benchmark benchmark::benchmark_main)
+add_executable(diagnosis_bench diagnosis_bench.cpp)
+target_link_libraries(diagnosis_bench PRIVATE hexaglide::io benchmark::benchmark benchmark::benchmark_main)

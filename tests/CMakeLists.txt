@@ -35,9 +35,21 @@ foreach(name
     spiral_search_test
     workspace_maps_test
     motion_json_test
-    motion_command_test)
+    motion_command_test
+    recording_test
+    physics_effects_test
+    calibration_test
+    residual_analysis_test
+    effect_selection_test
+    diagnosis_test
+    recording_synthesis_test
+    recording_csv_test
+    diagnosis_json_test
+    diagnosis_proof_test
+    diagnose_command_test)
   hexaglide_unit_test(${name})
 endforeach()
+add_dependencies(diagnose_command_test hexaglide)
 add_dependencies(cli_test hexaglide)
 add_dependencies(motion_command_test hexaglide)
 
@@ -47,8 +59,9 @@ add_test(NAME example.cpp_single_pose COMMAND example_single_pose)
 add_test(NAME example.study_request COMMAND hexaglide study --request ${examples}/study-request.json --json)
 add_test(NAME example.pose_list_study COMMAND hexaglide study --request ${examples}/pose-list-study.json)
 add_test(NAME example.prototype_geometry COMMAND hexaglide geometry --geometry ${examples}/paper-prototype.geometry.json)
-add_test(NAME example.optimization_acceptance COMMAND hexaglide optimize --request ${examples}/optimization/acceptance.json)
 add_test(NAME example.tilted_geometry COMMAND hexaglide study --geometry ${examples}/tilted-axes.geometry.json --source combined --samples 20)
+add_test(NAME example.recording_diagnosis COMMAND hexaglide diagnose --recording ${examples}/recordings/recording-c.csv)
+add_test(NAME example.optimization_acceptance COMMAND hexaglide optimize --request ${examples}/optimization/acceptance.json)
 
 # API tests: a real server on a free port (in-process, or the CLI as a child process).
 function(hexaglide_api_test name)

@@ -16,6 +16,8 @@ int health_command(const std::vector<std::string>& args);
 int motion_command(const std::vector<std::string>& args);
 int spiral_command(const std::vector<std::string>& args);
 int map_command(const std::vector<std::string>& args);
+int diagnose_command(const std::vector<std::string>& args);
+int synth_command(const std::vector<std::string>& args);
 
 
 }  // namespace hexaglide::cli

@@ -25,7 +25,9 @@ const char* kUsage =
     "  health   ask a running service whether it is healthy (exit code 0 if so)\n"
     "  motion   one move (joint-interpolated or straight line) and its deviation from the line\n"
     "  spiral   a rectangular spiral search path executed as joint-space moves\n"
-    "  map      deviation or conditioning map over a horizontal grid\n";
+    "  map      deviation or conditioning map over a horizontal grid\n"
+    "  diagnose a recording against the simulation: calibration and the missing physics\n"
+    "  synth    a synthetic recording with hidden geometric errors and effects, and its truth\n";
 
 }  // namespace
 
@@ -52,6 +54,8 @@ int main(int argc, char** argv) {
     if (command == "motion") return cli::motion_command(args);
     if (command == "spiral") return cli::spiral_command(args);
     if (command == "map") return cli::map_command(args);
+    if (command == "diagnose") return cli::diagnose_command(args);
+    if (command == "synth") return cli::synth_command(args);
     std::fprintf(stderr, "hexaglide: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const cli::UsageError& e) {

@@ -2,7 +2,12 @@
 
 #include "hexaglide/invalid_input.hpp"
 #include "hexaglide/io/evaluation_json.hpp"
+#include "hexaglide/diagnosis.hpp"
+#include "hexaglide/io/diagnosis_json.hpp"
+#include "hexaglide/io/geometry_json.hpp"
+#include "hexaglide/io/json_reader.hpp"
 #include "hexaglide/io/motion_json.hpp"
+#include "hexaglide/io/recording_csv.hpp"
 #include "hexaglide/io/optimization_json.hpp"
 #include "hexaglide/optimizer.hpp"
 #include "hexaglide/path_deviation.hpp"
@@ -97,6 +102,43 @@ ParsedJob parse_optimization(const json& body) {
             });
             if (context.stopping()) return nullptr;
             return io::optimization_result_to_json(*request, result);
+          }};
+}
+
+// {"preset" | "geometry", "recording_csv": "<the recording, CSV text>", "heldout_fraction": 0.3,
+//  "screw_lead_mm": 10}. A CSV error keeps its line and column in the reason.
+ParsedJob parse_diagnosis(const json& body) {
+  io::require_object(body, "");
+  io::reject_unknown_fields(body, {"preset", "geometry", "recording_csv", "heldout_fraction", "screw_lead_mm"}, "");
+  const Geometry nominal = io::geometry_or_preset(body);
+  const std::string csv = io::read_string(io::require_field(body, "recording_csv", ""), "/recording_csv");
+  Recording recording;
+  try {
+    recording = io::recording_from_csv(csv);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput("/recording_csv", e.value(), e.pointer() + ": " + e.reason());
+  }
+  DiagnosisOptions options;
+  if (body.contains("heldout_fraction")) {
+    options.heldout_fraction = io::read_number(body["heldout_fraction"], "/heldout_fraction");
+    if (!(options.heldout_fraction >= 0.1 && options.heldout_fraction <= 0.5)) {
+      throw InvalidInput("/heldout_fraction", value_text(options.heldout_fraction), "must be between 0.1 and 0.5");
+    }
+  }
+  if (body.contains("screw_lead_mm")) {
+    options.screw_lead_mm = io::read_number(body["screw_lead_mm"], "/screw_lead_mm");
+    if (!(options.screw_lead_mm > 0.0)) {
+      throw InvalidInput("/screw_lead_mm", value_text(options.screw_lead_mm), "screw lead must be positive");
+    }
+  }
+  auto job = std::make_shared<const std::tuple<Geometry, Recording, DiagnosisOptions>>(nominal, std::move(recording), options);
+  return {0, [job](JobContext& context) -> json {
+            const auto& [geometry, rec, opts] = *job;
+            const Diagnosis d = diagnose(rec, geometry, opts, [&](double fraction, const std::string& stage) {
+              return context.report(fraction, stage);
+            });
+            if (context.stopping()) return nullptr;
+            return io::diagnosis_to_json(d, geometry);
           }};
 }
 
@@ -244,6 +286,7 @@ void register_job_routes(const RouteContext& c) {
   register_kind(c, "evaluations", parse_evaluation);
   register_kind(c, "maps", parse_map);
   register_kind(c, "optimizations", parse_optimization);
+  register_kind(c, "diagnoses", parse_diagnosis);
 }
 
 }  // namespace hexaglide::service

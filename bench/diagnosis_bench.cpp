@@ -1,0 +1,54 @@
+// Recording diagnosis: the whole pipeline (baseline, identifiability, calibration, effect
+// selection, findings) on 1,000 stops, and reading a 1,000-stop CSV.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <string>
+
+#include "hexaglide/diagnosis.hpp"
+#include "hexaglide/io/recording_csv.hpp"
+#include "hexaglide/paper_reference.hpp"
+#include "hexaglide/recording_synthesis.hpp"
+
+namespace {
+
+using namespace hexaglide;
+
+const Recording& recording(const char* effect) {
+  static std::map<std::string, Recording> cache;
+  auto it = cache.find(effect);
+  if (it == cache.end()) {
+    SynthesisOptions o;
+    o.stops = 1000;
+    o.seed = 1;
+    o.geometric_errors = paper_tolerances(StudySource::combined);
+    if (std::string(effect) == "backlash") o.effects = {{"backlash", {1, 4}, 0.02}};
+    it = cache.emplace(effect, synthesize_recording(paper_prototype(), o).recording).first;
+  }
+  return it->second;
+}
+
+// Arg: threads (1 or 2).
+void BM_Diagnose1000Stops_NothingHidden(benchmark::State& state) {
+  const Recording& r = recording("none");
+  DiagnosisOptions o;
+  o.calibration.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(diagnose(r, paper_prototype(), o));
+}
+BENCHMARK(BM_Diagnose1000Stops_NothingHidden)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Diagnose1000Stops_BacklashOnTwoLegs(benchmark::State& state) {
+  const Recording& r = recording("backlash");
+  DiagnosisOptions o;
+  o.calibration.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(diagnose(r, paper_prototype(), o));
+}
+BENCHMARK(BM_Diagnose1000Stops_BacklashOnTwoLegs)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RecordingFromCsv1000Stops(benchmark::State& state) {
+  const std::string text = io::recording_to_csv(recording("none"));
+  for (auto _ : state) benchmark::DoNotOptimize(io::recording_from_csv(text));
+}
+BENCHMARK(BM_RecordingFromCsv1000Stops)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,308 @@
+#include "hexaglide/io/diagnosis_json.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "hexaglide/invalid_input.hpp"
+#include "hexaglide/io/geometry_json.hpp"
+#include "hexaglide/io/json_reader.hpp"
+
+namespace hexaglide::io {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+const char* const kComponentNames[6] = {"x_mm", "y_mm", "z_mm", "rx_deg", "ry_deg", "rz_deg"};
+
+// A finite number, or null (JSON has no NaN or infinity).
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json components(const Vector6& v) {
+  json out = json::object();
+  for (int c = 0; c < 6; ++c) out[kComponentNames[c]] = number(c < 3 ? v[c] : v[c] * kDegPerRad);
+  return out;
+}
+
+json analysis_to_json(const ResidualAnalysis& a, const DiagnosisJsonOptions& options) {
+  json legs = json::array();
+  for (int i = 0; i < kLegCount; ++i) {
+    legs.push_back({{"leg", i + 1}, {"rms_mm", number(a.leg_rms_mm[i])}, {"max_abs_mm", number(a.leg_max_abs_mm[i])}});
+  }
+  json correlations = json::array();
+  for (const SignalCorrelation& c : a.correlations) {
+    correlations.push_back({{"leg", c.leg + 1}, {"signal", c.signal}, {"r", number(c.correlation)}});
+  }
+  json cells = json::array();
+  for (const WorkspaceMapCell& c : a.map.cells) {
+    cells.push_back({{"x_mm", c.x_mm}, {"y_mm", c.y_mm}, {"stops", c.stops}, {"rms_mm", number(c.position_rms_mm)}});
+  }
+  json out = {{"rms_mm", number(a.statistics.position_rms_mm)},
+              {"max_mm", number(a.statistics.position_max_mm)},
+              {"stops", a.statistics.stops},
+              {"components", {{"rms", components(a.statistics.rms)}, {"max_abs", components(a.statistics.max_abs)}}},
+              {"legs", legs},
+              {"correlations", correlations},
+              {"map",
+               {{"nx", a.map.nx},
+                {"ny", a.map.ny},
+                {"x_range_mm", {a.map.x_min_mm, a.map.x_max_mm}},
+                {"y_range_mm", {a.map.y_min_mm, a.map.y_max_mm}},
+                {"cells", cells}}}};
+  if (options.include_per_stop) {
+    json joint = json::array();
+    for (size_t j = 0; j < a.joint_residual_mm.size(); ++j) {
+      if (!a.joint_residual_valid[j]) {
+        joint.push_back(nullptr);
+        continue;
+      }
+      json q = json::array();
+      for (int i = 0; i < kLegCount; ++i) q.push_back(number(a.joint_residual_mm[j][i]));
+      joint.push_back(q);
+    }
+    json pose = json::array();
+    for (size_t j = 0; j < a.pose_residual.size(); ++j) {
+      if (!a.prediction_ok[j]) {
+        pose.push_back(nullptr);
+        continue;
+      }
+      pose.push_back({number(a.pose_residual[j][0]), number(a.pose_residual[j][1]), number(a.pose_residual[j][2])});
+    }
+    out["per_stop"] = {{"position_residual_mm", pose}, {"joint_residual_mm", joint}};
+  }
+  return out;
+}
+
+json legs_json(const std::vector<int>& legs) {
+  json out = json::array();
+  for (int leg : legs) out.push_back(leg + 1);
+  return out;
+}
+
+json parameter_entry(int index, double value, double uncertainty) {
+  return {{"leg", geometric_parameter_leg(index) + 1},
+          {"parameter", geometric_parameter_name(index)},
+          {"value", number(value)},
+          {"uncertainty", number(uncertainty)}};
+}
+
+json series_values(const std::vector<double>& v, const std::vector<bool>& valid) {
+  json out = json::array();
+  for (size_t k = 0; k < v.size(); ++k) out.push_back(valid[k] ? number(v[k]) : json(nullptr));
+  return out;
+}
+
+}  // namespace
+
+json calibrated_model_to_json(const Diagnosis& d, const Geometry& nominal) {
+  (void)nominal;
+  json offsets = json::array();
+  for (int i = 0; i < kLegCount; ++i) offsets.push_back(d.model.geometry_delta[param::joint_offset + i]);
+  json effects = json::array();
+  for (size_t t = 0; t < d.model.terms.size(); ++t) {
+    const EffectTerm& term = d.model.terms[t];
+    const int first = d.model.first_coefficient(t);
+    json values = json::array(), names = json::array();
+    for (int q = 0; q < term.effect->parameters_per_leg(); ++q) {
+      values.push_back(d.model.coefficients[first + q]);
+      names.push_back(first + q < static_cast<int>(d.coefficient_names.size()) ? d.coefficient_names[first + q] : "");
+    }
+    effects.push_back(
+        {{"effect", term.effect->name()}, {"leg", term.leg + 1}, {"coefficients", values}, {"coefficient_names", names}});
+  }
+  return {{"geometry", geometry_to_json(d.calibrated_geometry)},
+          {"joint_zero_offset_mm", offsets},
+          {"screw_lead_mm", d.screw_lead_mm},
+          {"effects", effects},
+          {"predicted_accuracy_mm", number(d.predicted_accuracy_mm)},
+          {"commanding",
+           "q = IK(geometry, pose) - joint_zero_offset_mm - sum of the effects' joint corrections "
+           "(coefficients in the order of each effect's basis)"}};
+}
+
+CalibratedModel calibrated_model_from_json(const json& value, const Geometry& nominal, const std::string& pointer) {
+  require_object(value, pointer);
+  reject_unknown_fields(value, {"geometry", "joint_zero_offset_mm", "screw_lead_mm", "effects", "predicted_accuracy_mm",
+                                "commanding"},
+                        pointer);
+  const Geometry geometry = geometry_from_json(require_field(value, "geometry", pointer), child(pointer, "geometry"));
+  const std::string offsets_pointer = child(pointer, "joint_zero_offset_mm");
+  const json& offsets = require_array(require_field(value, "joint_zero_offset_mm", pointer), offsets_pointer, kLegCount);
+  JointVector offset_mm;
+  for (int i = 0; i < kLegCount; ++i) offset_mm[i] = read_number(offsets[i], child(offsets_pointer, i));
+  CalibratedModel model;
+  model.geometry_delta = geometry_delta_between(nominal, geometry, offset_mm);
+  std::vector<double> coefficients;
+  if (value.contains("effects")) {
+    const std::string effects_pointer = child(pointer, "effects");
+    const json& effects = require_array(value["effects"], effects_pointer);
+    for (size_t e = 0; e < effects.size(); ++e) {
+      const std::string ep = child(effects_pointer, e);
+      require_object(effects[e], ep);
+      reject_unknown_fields(effects[e], {"effect", "leg", "coefficients", "coefficient_names"}, ep);
+      const std::string name = read_string(require_field(effects[e], "effect", ep), child(ep, "effect"));
+      const PhysicsEffect* effect = find_physics_effect(name);
+      if (!effect) throw InvalidInput(child(ep, "effect"), name, "unknown effect");
+      const long long leg = read_integer(require_field(effects[e], "leg", ep), child(ep, "leg"));
+      if (leg < 1 || leg > kLegCount) throw InvalidInput(child(ep, "leg"), std::to_string(leg), "legs are 1 to 6");
+      const int k = effect->parameters_per_leg();
+      const json& c = require_array(require_field(effects[e], "coefficients", ep), child(ep, "coefficients"), k);
+      for (int q = 0; q < k; ++q) coefficients.push_back(read_number(c[q], child(child(ep, "coefficients"), q)));
+      model.terms.push_back({effect, static_cast<int>(leg - 1)});
+    }
+  }
+  model.coefficients = Eigen::Map<const Eigen::VectorXd>(coefficients.data(), coefficients.size());
+  return model;
+}
+
+json diagnosis_to_json(const Diagnosis& d, const Geometry& nominal, const DiagnosisJsonOptions& options) {
+  json out = {{"library_version", HEXAGLIDE_VERSION},
+              {"stops", d.stops},
+              {"training_stops", d.training_stops},
+              {"heldout_stops", d.heldout_stops},
+              {"rotation_measured", d.rotation_measured},
+              {"rotation_weight_mm_per_rad", number(d.rotation_weight_mm_per_rad)},
+              {"screw_lead_mm", d.screw_lead_mm},
+              {"cancelled", d.cancelled}};
+  out["baseline"] = analysis_to_json(d.baseline, options);
+  out["heldout_rms_mm"] = {{"nominal", number(d.heldout_rms_mm.nominal)},
+                           {"geometry", number(d.heldout_rms_mm.geometry)},
+                           {"final", number(d.heldout_rms_mm.final_model)}};
+  if (d.cancelled) return out;
+  out["geometry"] = analysis_to_json(d.geometry, options);
+  out["final"] = analysis_to_json(d.final_model, options);
+
+  const Identifiability& id = d.identifiability;
+  json singular = json::array();
+  for (Eigen::Index k = 0; k < id.singular_values.size(); ++k) singular.push_back(number(id.singular_values[k]));
+  json unidentifiable = json::array();
+  for (const ParameterCombination& c : id.unidentifiable) {
+    json coefficients = json::array();
+    for (const auto& [index, coefficient] : c.coefficients) {
+      coefficients.push_back({{"leg", geometric_parameter_leg(index) + 1},
+                              {"parameter", geometric_parameter_name(index)},
+                              {"coefficient", coefficient}});
+    }
+    unidentifiable.push_back({{"combination", c.description}, {"coefficients", coefficients}});
+  }
+  out["identifiability"] = {{"parameter_count", id.parameter_count},
+                            {"identifiable_count", id.identifiable_count},
+                            {"condition_number", number(id.condition_number)},
+                            {"observability_index", number(id.observability_index)},
+                            {"singular_values", singular},
+                            {"unidentifiable", unidentifiable},
+                            {"note",
+                             "singular values of the Jacobian of the measurements (rotations weighted by "
+                             "rotation_weight_mm_per_rad) with each parameter scaled by its tolerance; "
+                             "each unidentifiable combination moves no measurement and is not fitted"}};
+  json parameters = json::array();
+  for (int i = 0; i < param::count; ++i) parameters.push_back(parameter_entry(i, d.model.geometry_delta[i], d.geometry_std[i]));
+  out["calibration"] = {{"parameters", parameters},
+                        {"residual_sigma_mm", number(d.residual_sigma_mm)},
+                        {"note",
+                         "deviations from the nominal geometry (mm, rad), fitted on every stop with the kept "
+                         "effects; uncertainties are 1 sigma within the identifiable directions"}};
+
+  json findings = json::array();
+  for (const EffectFinding& f : d.findings) {
+    json values = json::object(), uncertainty = json::object();
+    for (size_t l = 0; l < f.legs.size(); ++l) {
+      for (const NamedValue& v : f.parameters[l]) {
+        values[v.name].push_back(number(v.value));
+        uncertainty[v.name].push_back(number(v.uncertainty));
+      }
+    }
+    json correlation = json::array();
+    for (double r : f.evidence_correlation) correlation.push_back(number(r));
+    json finding = {{"effect", f.effect},
+                    {"legs", legs_json(f.legs)},
+                    {"parameters", values},
+                    {"uncertainty", uncertainty},
+                    {"size_parameter", f.parameters.empty() ? "" : f.parameters.front().front().name},
+                    {"evidence", f.evidence},
+                    {"physics", f.physics},
+                    {"signal", f.signal_name},
+                    {"evidence_correlation", correlation},
+                    {"heldout_rms_mm", {{"without", number(f.heldout_rms_without_mm)}, {"with", number(f.heldout_rms_with_mm)}}}};
+    if (options.include_per_stop) {
+      json series = json::array();
+      for (const FindingSeries& s : f.series) {
+        series.push_back({{"leg", s.leg + 1},
+                          {"signal", series_values(s.signal, std::vector<bool>(s.signal.size(), true))},
+                          {"residual_before_mm", series_values(s.residual_before_mm, s.valid)},
+                          {"residual_after_mm", series_values(s.residual_after_mm, s.valid)}});
+      }
+      finding["series"] = series;
+    }
+    findings.push_back(finding);
+  }
+  out["findings"] = findings;
+  json selection = json::array();
+  for (const SelectionStep& s : d.selection) {
+    selection.push_back({{"effect", s.effect ? s.effect->name() : ""},
+                         {"legs", legs_json(s.legs)},
+                         {"screening_bic_change", number(s.screening_bic_change)},
+                         {"bic_change", number(s.bic_change)},
+                         {"heldout_rms_before_mm", number(s.heldout_rms_before_mm)},
+                         {"heldout_rms_after_mm", number(s.heldout_rms_after_mm)},
+                         {"heldout_z", number(s.heldout_z)},
+                         {"accepted", s.accepted},
+                         {"reason", s.reason}});
+  }
+  out["selection"] = selection;
+  out["skipped_effects"] = d.skipped_effects;
+  out["calibrated_model"] = calibrated_model_to_json(d, nominal);
+  return out;
+}
+
+json synthesis_truth_to_json(const SynthesisTruth& truth) {
+  const SynthesisOptions& o = truth.options;
+  const ParameterVector& t = truth.geometry_delta;
+  json bars = json::array(), anchors = json::array(), tilts = json::array(), joints = json::array(),
+       offsets = json::array();
+  for (int i = 0; i < kLegCount; ++i) {
+    bars.push_back(t[param::bar_length + i]);
+    anchors.push_back({t[param::base_anchor + 3 * i], t[param::base_anchor + 3 * i + 1], t[param::base_anchor + 3 * i + 2]});
+    tilts.push_back({t[param::axis_tilt + 2 * i], t[param::axis_tilt + 2 * i + 1]});
+    joints.push_back({t[param::platform_joint + 3 * i], t[param::platform_joint + 3 * i + 1],
+                      t[param::platform_joint + 3 * i + 2]});
+    offsets.push_back(t[param::joint_offset + i]);
+  }
+  json effects = json::array();
+  for (const HiddenEffect& h : truth.effects) {
+    const char* unit = h.effect == "backlash"         ? "dead_band_mm"
+                       : h.effect == "lead_scale"     ? "scale_error_mm_per_mm"
+                       : h.effect == "lead_periodic"  ? "amplitude_mm"
+                       : h.effect == "thermal_growth" ? (o.record_temperature ? "growth_mm_per_K" : "growth_mm_per_h")
+                                                      : "compliance_mm_per_N";
+    json e = {{"effect", h.effect}, {"legs", legs_json(h.legs)}, {"size", h.size}, {"size_unit", unit}};
+    if (h.effect == "lead_periodic") {
+      json phases = json::array();
+      for (int leg : h.legs) phases.push_back(truth.periodic_phase_rad[leg] * kDegPerRad);
+      e["phase_deg"] = phases;
+    }
+    effects.push_back(e);
+  }
+  const Tolerances& tol = o.geometric_errors;
+  return {{"library_version", HEXAGLIDE_VERSION},
+          {"seed", o.seed},
+          {"stops", o.stops},
+          {"pattern", to_string(o.pattern)},
+          {"noise", {{"position_mm", o.position_noise_mm}, {"rotation_deg", o.rotation_noise_rad * kDegPerRad}}},
+          {"screw_lead_mm", o.screw_lead_mm},
+          {"recorded", {{"rotation", o.record_rotation}, {"temperature", o.record_temperature}, {"load", o.record_load}}},
+          {"geometric_errors",
+           {{"tolerances",
+             {{"bar_length_mm", tol.bar_length_mm},
+              {"axis_position_mm", tol.axis_position_mm},
+              {"axis_orientation_arcmin", tol.axis_orientation_arcmin},
+              {"platform_joint_mm", tol.platform_joint_mm},
+              {"joint_zero_offset_mm", tol.joint_zero_offset_mm}}},
+            {"bar_length_mm", bars},
+            {"base_anchor_mm", anchors},
+            {"axis_tilt_rad", tilts},
+            {"platform_joint_mm", joints},
+            {"joint_zero_offset_mm", offsets}}},
+          {"geometry", geometry_to_json(truth.geometry)},
+          {"effects", effects}};
+}
+
+}  // namespace hexaglide::io
