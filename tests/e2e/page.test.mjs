@@ -207,6 +207,20 @@ test('optimization: a short search shows before/after drawings, convergence and 
   await page.click('#geometry-reset');
 });
 
+test('diagnosis: a recording is diagnosed, the finding and its plots are shown', async () => {
+  await page.click('#geometry-reset');
+  await page.setInputFiles('#diagnosis-file', join(repo, 'examples', 'recordings', 'recording-a.csv'));
+  await page.click('#diagnosis-run');
+  await page.waitForFunction(() => !document.getElementById('diagnosis-results').hidden, null, { timeout: 60000 });
+  const truth = JSON.parse(readFileSync(join(repo, 'examples', 'recordings', 'truth', 'recording-a.truth.json'), 'utf8'));
+  const heading = await page.textContent('#diagnosis-findings h4');
+  assert.ok(heading.includes(JSON.stringify(truth).match(/"effect":\s*"(\w+)"/)[1]), `${heading} names the hidden effect`);
+  assert.ok(await page.locator('#diagnosis-plots .diagnosis-plot .main-svg').count() >= 3);
+  const rows = await page.$$eval('#diagnosis-rms tbody tr', (trs) => trs.map((tr) => Number(tr.cells[2].textContent)));
+  assert.ok(rows[2] < rows[0] / 5, `held-out RMS falls from ${rows[0]} to ${rows[2]} mm`);
+  await page.screenshot({ path: join(output, 'diagnosis.png'), fullPage: true });
+});
+
 test('every API response the page received conforms to api/openapi.yaml', () => {
   const validator = new OpenApiValidator();
   assert.ok(responses.length > 10, `responses recorded: ${responses.length}`);
@@ -216,7 +230,8 @@ test('every API response the page received conforms to api/openapi.yaml', () => 
   for (const expected of ['GET /api/v1/presets/{name} 200', 'POST /api/v1/geometries/validate 200',
     'POST /api/v1/geometries/validate 422', 'POST /api/v1/studies 202', 'POST /api/v1/studies 422',
     'GET /api/v1/studies/{id} 200', 'GET /api/v1/reference/paper-tables 200', 'DELETE /api/v1/studies/{id} 202', 'POST /api/v1/motions 200', 'POST /api/v1/maps 202',
-    'GET /api/v1/maps/{id} 200', 'POST /api/v1/optimizations 202', 'GET /api/v1/optimizations/{id} 200']) {
+    'GET /api/v1/maps/{id} 200', 'POST /api/v1/optimizations 202', 'GET /api/v1/optimizations/{id} 200',
+    'POST /api/v1/diagnoses 202', 'GET /api/v1/diagnoses/{id} 200']) {
     assert.ok(seen.has(expected), `the page exercised ${expected}`);
   }
 });

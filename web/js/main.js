@@ -1,6 +1,7 @@
 // The page: loads the prototype and the paper's tables, then wires the geometry and the study.
 import { apiGet } from './api.js';
 import { download } from './format.js';
+import { DiagnosisPanel } from './diagnosis-panel.js';
 import { GeometryEditor } from './geometry-editor.js';
 import { MotionPanel } from './motion-panel.js';
 import { OptimizationPanel } from './optimization-panel.js';
@@ -13,6 +14,7 @@ async function start() {
   const study = new StudyPanel({ editor, paperTables, prototype });
   new MotionPanel({ editor });
   new OptimizationPanel({ editor });
+  new DiagnosisPanel({ editor });
   editor.setGeometry(prototype);
 
   document.getElementById('geometry-reset').addEventListener('click', () => editor.setGeometry(prototype));

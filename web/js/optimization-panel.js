@@ -67,7 +67,6 @@ export class OptimizationPanel {
 
   async show(result) {
     this.result = result;
-    document.getElementById('optimization-results').hidden = false;
     const c = result.comparison;
     document.getElementById('optimization-summary').textContent = `${result.status} (${result.stop_reason}) after ` +
       `${result.evaluations} evaluations in ${fixed(result.wall_s, 1)} s. ${result.message} ` +
@@ -79,6 +78,7 @@ export class OptimizationPanel {
       const { body } = await apiPost('/api/v1/geometries/validate', design.geometry);
       drawLegs(design.geometry, body, { top: `${prefix}-top`, side: `${prefix}-side` });
     }
+    document.getElementById('optimization-results').hidden = false;  // drawings done; plots need a visible box
     const h = result.history;
     Plotly.newPlot(document.getElementById('optimization-convergence'), [
       { x: h.map((p) => p.evaluations), y: h.map((p) => p.objective_mm), mode: 'markers', name: 'evaluated', marker: { size: 3 } },
