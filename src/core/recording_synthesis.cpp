@@ -8,35 +8,18 @@
 #include "hexaglide/calibration.hpp"
 #include "hexaglide/invalid_input.hpp"
 #include "hexaglide/jacobians.hpp"
+#include "splitmix_stream.hpp"
 
 namespace hexaglide {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::uint64_t mix64(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-// SplitMix64 stream keyed by (seed, purpose): each purpose (trajectory, noise, ...) has its own,
-// so that changing one option does not reshuffle the others.
-class Stream {
+// One stream per purpose (trajectory, noise, ...), so that changing one option does not
+// reshuffle the others.
+class Stream : public detail::SplitMixStream {
  public:
-  Stream(std::uint64_t seed, std::uint64_t purpose) : state_(mix64(mix64(seed) + purpose)) {}
-  double uniform() {
-    state_ += 0x9e3779b97f4a7c15ULL;
-    return static_cast<double>(mix64(state_) >> 11) * 0x1.0p-53;
-  }
-  double symmetric(double half_width) { return half_width * (2.0 * uniform() - 1.0); }
-  double gaussian() {  // Box–Muller
-    const double u1 = 1.0 - uniform(), u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
-  }
-
- private:
-  std::uint64_t state_;
+  Stream(std::uint64_t seed, std::uint64_t purpose) : SplitMixStream(seed, {purpose}) {}
 };
 
 enum Purpose : std::uint64_t { kTrajectory = 11, kNoise = 12, kTiming = 13, kCovariates = 14, kPhases = 15 };

@@ -10,34 +10,12 @@
 
 #include "hexaglide/geometric_parameters.hpp"
 #include "hexaglide/invalid_input.hpp"
+#include "splitmix_stream.hpp"
 
 namespace hexaglide {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::uint64_t mix64(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-// SplitMix64 stream keyed by (seed, pose, sample): independent of thread scheduling.
-class SampleStream {
- public:
-  SampleStream(std::uint64_t seed, int pose_index, int sample_index)
-      : state_(mix64(mix64(mix64(seed) + static_cast<std::uint64_t>(pose_index)) +
-                     static_cast<std::uint64_t>(sample_index))) {}
-  // Uniform in [0, 1) with 53 random bits.
-  double uniform() {
-    state_ += 0x9e3779b97f4a7c15ULL;
-    return static_cast<double>(mix64(state_) >> 11) * 0x1.0p-53;
-  }
-  double symmetric(double half_width) { return half_width * (2.0 * uniform() - 1.0); }
-
- private:
-  std::uint64_t state_;
-};
 
 void validate_options(const StudyOptions& options) {
   if (options.samples_per_pose < 1 || options.samples_per_pose > 1000000) {
@@ -88,7 +66,7 @@ std::vector<JointVector> commanded_joints(const Geometry& geometry, const Worksp
 
 Geometry sampled_geometry(const Geometry& nominal, const Tolerances& t, std::uint64_t seed,
                           int pose_index, int sample_index, JointVector* joint_offset_mm) {
-  SampleStream rng(seed, pose_index, sample_index);
+  detail::SplitMixStream rng(seed, {static_cast<std::uint64_t>(pose_index), static_cast<std::uint64_t>(sample_index)});
   Geometry g = nominal;
   const double psi_max_rad = t.axis_orientation_arcmin / 60.0 * kPi / 180.0;
   // Every variate is drawn whether or not its source is enabled, so that a source's sample is
