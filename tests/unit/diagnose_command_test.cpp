@@ -2,6 +2,8 @@
 // and checks exit status, stdout and stderr; and that every example recording is diagnosed as its
 // truth file (kept apart) says.
 #include <gtest/gtest.h>
+
+#include "cli_runner.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,44 +22,14 @@ using nlohmann::json;
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string temp_path(const std::string& stem) {
-  static int counter = 0;
-  return ::testing::TempDir() + "hexaglide_diagnose_cli_" + std::to_string(::getpid()) + "_" +
-         std::to_string(counter++) + "_" + stem;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs `hexaglide <args>` through the shell (keep args free of quotes).
-CliRun run_cli(const std::string& args) {
-  const std::string out_path = temp_path("stdout"), err_path = temp_path("stderr");
-  const std::string command = std::string("'") + HEXAGLIDE_CLI_PATH + "' " + args + " >'" + out_path + "' 2>'" +
-                              err_path + "' </dev/null";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  run.out = slurp(out_path);
-  run.err = slurp(err_path);
-  std::remove(out_path.c_str());
-  std::remove(err_path.c_str());
-  return run;
-}
+using hexaglide::test::CliRun;
+using hexaglide::test::describe;
+using hexaglide::test::run_cli;
+using hexaglide::test::slurp;
+using hexaglide::test::temp_path;
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-std::string describe(const CliRun& r) {
-  return "exit " + std::to_string(r.exit_code) + "\n--- stdout:\n" + r.out.substr(0, 3000) + "\n--- stderr:\n" + r.err;
-}
 
 }  // namespace
 
