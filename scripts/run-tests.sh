@@ -12,4 +12,7 @@ if [ ! -x /usr/bin/chromium ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium
 fi
 (cd build && ctest --output-on-failure -j "${HEXAGLIDE_JOBS:-2}" --timeout 600)
-node --test --test-concurrency=1 tests/e2e/
+# One file at a time: each starts its own server and browser (works with Debian's Node 18 too).
+for test_file in tests/e2e/*.test.mjs; do
+  node --test "$test_file"
+done
