@@ -43,6 +43,23 @@ struct LocalMotionQuality {
   bool singular = false;  // J_q_x is (numerically) singular; the other fields are then inf/0
 };
 
+// Every LocalMotionQuality measure with its name, for tables and JSON columns.
+struct MotionQualityField {
+  const char* name;
+  double LocalMotionQuality::*member;
+};
+inline constexpr MotionQualityField kMotionQualityFields[] = {
+    {"condition_number", &LocalMotionQuality::condition_number},
+    {"inverse_condition_number", &LocalMotionQuality::inverse_condition_number},
+    {"manipulability", &LocalMotionQuality::manipulability},
+    {"horizontal_amplification", &LocalMotionQuality::horizontal_amplification},
+    {"vertical_amplification", &LocalMotionQuality::vertical_amplification},
+    {"horizontal_worst_case", &LocalMotionQuality::horizontal_worst_case},
+    {"vertical_worst_case", &LocalMotionQuality::vertical_worst_case},
+    {"nonlinearity_index", &LocalMotionQuality::nonlinearity_index},
+    {"curvature_per_mm", &LocalMotionQuality::curvature_per_mm},
+};
+
 // Second directional derivative of FK along the joint line q + λ·e (e in mm per unit λ):
 // (p″ in mm, ω′ in rad) per unit λ², from differentiating |d_i|² = L_i² twice:
 // A·[p″; ω′] = −(|ḋ_i|² + d_i·(ω × (ω × r_i)))/L_i, ḋ_i = ṗ + ω × r_i − e_i·s_i, with

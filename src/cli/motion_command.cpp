@@ -360,21 +360,10 @@ int map_command(const std::vector<std::string>& raw) {
   std::printf("hexaglide map --kind conditioning: %s, %zu points (%d reachable), %.1f ms\n",
               request.geometry.name.c_str(), ws.poses.size(), map.reachable_points, wall_ms);
   std::printf("global conditioning index (mean of 1/condition number): %.6f\n", map.global_conditioning_index);
-  const struct {
-    const char* label;
-    double LocalMotionQuality::*field;
-  } rows[] = {{"condition_number", &LocalMotionQuality::condition_number},
-              {"manipulability", &LocalMotionQuality::manipulability},
-              {"horizontal_amplification", &LocalMotionQuality::horizontal_amplification},
-              {"vertical_amplification", &LocalMotionQuality::vertical_amplification},
-              {"horizontal_worst_case", &LocalMotionQuality::horizontal_worst_case},
-              {"vertical_worst_case", &LocalMotionQuality::vertical_worst_case},
-              {"nonlinearity_index", &LocalMotionQuality::nonlinearity_index},
-              {"curvature_per_mm", &LocalMotionQuality::curvature_per_mm}};
   std::printf("   %-26s %12s %12s %12s\n", "", "min", "mean", "max");
-  for (const auto& row : rows) {
-    const FieldRange r = field_range(map, row.field);
-    std::printf("   %-26s %12.6g %12.6g %12.6g\n", row.label, r.min, r.mean, r.max);
+  for (const MotionQualityField& f : kMotionQualityFields) {
+    const FieldRange r = field_range(map, f.member);
+    std::printf("   %-26s %12.6g %12.6g %12.6g\n", f.name, r.min, r.mean, r.max);
   }
   std::printf("condition number per point:\n");
   print_grid_table(ws, [&](int k) { return map.points[k].ok() ? map.points[k].quality.condition_number : NAN; });

@@ -348,26 +348,6 @@ json deviation_map_to_json(const MapRequest& request, const DeviationMap& map) {
   return out;
 }
 
-namespace {
-
-struct QualityField {
-  const char* name;
-  double LocalMotionQuality::*member;
-};
-constexpr QualityField kQualityFields[] = {
-    {"condition_number", &LocalMotionQuality::condition_number},
-    {"inverse_condition_number", &LocalMotionQuality::inverse_condition_number},
-    {"manipulability", &LocalMotionQuality::manipulability},
-    {"horizontal_amplification", &LocalMotionQuality::horizontal_amplification},
-    {"vertical_amplification", &LocalMotionQuality::vertical_amplification},
-    {"horizontal_worst_case", &LocalMotionQuality::horizontal_worst_case},
-    {"vertical_worst_case", &LocalMotionQuality::vertical_worst_case},
-    {"nonlinearity_index", &LocalMotionQuality::nonlinearity_index},
-    {"curvature_per_mm", &LocalMotionQuality::curvature_per_mm},
-};
-
-}  // namespace
-
 json conditioning_map_to_json(const MapRequest& request, const ConditioningMap& map) {
   json out = {{"library_version", HEXAGLIDE_VERSION},
               {"geometry_name", request.geometry.name},
@@ -379,7 +359,7 @@ json conditioning_map_to_json(const MapRequest& request, const ConditioningMap& 
   out["reachable_points"] = map.reachable_points;
   out["global_conditioning_index"] = map.global_conditioning_index;
   json fields = json::object(), statistics = json::object();
-  for (const QualityField& f : kQualityFields) {
+  for (const MotionQualityField& f : kMotionQualityFields) {
     json column = json::array();
     for (const ConditioningMapPoint& p : map.points) column.push_back(p.ok() ? finite_or_null(p.quality.*f.member) : json(nullptr));
     fields[f.name] = std::move(column);
