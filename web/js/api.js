@@ -1,37 +1,148 @@
-// Calls to the service's REST API; problem+json answers become ProblemError.
+// Calls to the service's REST API, typed against the contract: api-types.d.ts is generated from
+// api/openapi.yaml by openapi-typescript (npm run types:api); problem+json answers become ProblemError.
+
+/** @typedef {import('./api-types.js').paths} Paths */
+/** @typedef {import('./api-types.js').components['schemas']} Schemas */
+/** @typedef {'get' | 'post' | 'delete'} Method */
+
+/**
+ * The contract's paths that have method M ('/api/v1/studies/{id}', ...).
+ * @template {Method} M
+ * @typedef {{ [P in keyof Paths]: Paths[P] extends { [K in M]: object } ? P : never }[keyof Paths]} PathOf
+ */
+
+/**
+ * A contract path with each `{parameter}` replaced by any text: '/api/v1/studies/{id}' becomes
+ * `/api/v1/studies/${string}`, the type of the concrete paths a client sends.
+ * @template {string} T
+ * @typedef {T extends `${infer Head}{${string}}${infer Tail}` ? `${Head}${string}${Concrete<Tail>}` : T} Concrete
+ */
+
+/**
+ * The contract path (template) that the concrete path S matches for method M.
+ * @template {string} S
+ * @template {Method} M
+ * @typedef {{ [P in PathOf<M>]: S extends Concrete<P> ? P : never }[PathOf<M>]} RouteOf
+ */
+
+/**
+ * The operation object of method M on the route that S matches.
+ * @template {string} S
+ * @template {Method} M
+ * @typedef {Paths[RouteOf<S, M>][M]} OperationOf
+ */
+
+/**
+ * The JSON body of an operation's success answers (2XX; null for one without a body).
+ * @template O
+ * @typedef {O extends { responses: infer R }
+ *   ? { [C in keyof R]: C extends 200 | 201 | 202 | 204
+ *       ? (R[C] extends { content: { 'application/json': infer B } } ? B : null) : never }[keyof R]
+ *   : never} SuccessBody
+ */
+
+/**
+ * The JSON request body an operation takes.
+ * @template O
+ * @typedef {O extends { requestBody?: { content: { 'application/json': infer B } } } ? B : never} RequestBody
+ */
+
+/**
+ * The `Location` of the job a POST to path S creates, when the contract has `S/{id}`.
+ * @template {string} S
+ * @typedef {`${S}/{id}` extends PathOf<'get'> ? Concrete<`${S}/{id}`> : string} LocationOf
+ */
+
+/**
+ * A successful answer: status, parsed JSON body (typed from the contract) and Location header.
+ * @template B
+ * @template [L=string]
+ * @typedef {{ status: number, body: B, location: L | null }} Answer
+ */
+
+/** @typedef {Schemas['Problem'] & { errors?: Schemas['FieldError'][] }} Problem */
 
 export class ProblemError extends Error {
+  /**
+   * @param {Problem} problem the RFC 9457 problem the service answered (or one made from the status)
+   * @param {number} status the HTTP status
+   */
   constructor(problem, status) {
     super(problem.detail || problem.title || `HTTP ${status}`);
+    /** @type {Problem} */
     this.problem = problem;
     this.status = status;
   }
 }
 
+/** Where the service is: '' on the page (same origin), the server's URL in the tests. */
+let base = '';
+
+/** @param {string} url the origin the API paths are appended to ('' for the page's own) */
+export function setApiBase(url) {
+  base = url;
+}
+
+/**
+ * The headers every request carries.
+ * @param {Record<string, string>} extra
+ * @returns {Record<string, string>}
+ */
+function requestHeaders(extra) {
+  return { Accept: 'application/json', ...extra };
+}
+
+/**
+ * @param {Response} response
+ * @returns {Promise<Answer<any>>}
+ */
 async function parse(response) {
   const type = response.headers.get('Content-Type') || '';
   const text = await response.text();
   let body = null;
   try { body = text ? JSON.parse(text) : null; } catch { body = null; }
   if (!response.ok) {
-    const problem = body && type.includes('problem+json') ? body : { title: `HTTP ${response.status}`, detail: text.slice(0, 200) };
+    /** @type {Problem} */
+    const problem = body && type.includes('problem+json') ? body
+      : { type: 'about:blank', title: `HTTP ${response.status}`, status: response.status, detail: text.slice(0, 200) };
     throw new ProblemError(problem, response.status);
   }
   return { status: response.status, body, location: response.headers.get('Location') };
 }
 
+/**
+ * GET a path of the contract, e.g. `/api/v1/studies/${id}`; resolves with the typed success
+ * answer, rejects with ProblemError.
+ * @template {string} S
+ * @param {S & Concrete<PathOf<'get'>>} path
+ * @returns {Promise<Answer<SuccessBody<OperationOf<S, 'get'>>>>}
+ */
 export async function apiGet(path) {
-  return parse(await fetch(path, { headers: { Accept: 'application/json' } }));
+  return parse(await fetch(base + path, { headers: requestHeaders({}) }));
 }
 
+/**
+ * POST a JSON body (typed from the contract) to a path of the contract; resolves with the typed
+ * success answer (a job's Location typed as its status path), rejects with ProblemError.
+ * @template {string} S
+ * @param {S & Concrete<PathOf<'post'>>} path
+ * @param {RequestBody<OperationOf<S, 'post'>>} body
+ * @returns {Promise<Answer<SuccessBody<OperationOf<S, 'post'>>, LocationOf<S>>>}
+ */
 export async function apiPost(path, body) {
-  return parse(await fetch(path, {
+  return parse(await fetch(base + path, {
     method: 'POST',
-    headers: { 'Content-Type': 'application/json', Accept: 'application/json' },
+    headers: requestHeaders({ 'Content-Type': 'application/json' }),
     body: JSON.stringify(body),
   }));
 }
 
+/**
+ * DELETE a path of the contract (cancel a job); resolves with the typed success answer.
+ * @template {string} S
+ * @param {S & Concrete<PathOf<'delete'>>} path
+ * @returns {Promise<Answer<SuccessBody<OperationOf<S, 'delete'>>>>}
+ */
 export async function apiDelete(path) {
-  return parse(await fetch(path, { method: 'DELETE' }));
+  return parse(await fetch(base + path, { method: 'DELETE', headers: requestHeaders({}) }));
 }
