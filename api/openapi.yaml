@@ -120,6 +120,8 @@ paths:
                 status: ok
                 queued_jobs: 0
                 max_queued_jobs: 16
+        '400':
+          $ref: '#/components/responses/Refused'
         '500':
           $ref: '#/components/responses/InternalError'
   /api/v1/version:
@@ -138,6 +140,10 @@ paths:
               example:
                 library_version: 0.1.0
                 api_version: v1
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '500':
           $ref: '#/components/responses/InternalError'
   /api/v1/reference/paper-tables:
@@ -156,6 +162,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/PaperTables'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '500':
           $ref: '#/components/responses/InternalError'
   /api/v1/presets:
@@ -175,6 +185,10 @@ paths:
                 presets:
                   - name: paper-prototype
                     description: 'Polikarpov et al. 2025, Table 1: vertical ball screws, bar length 236.5 mm, home z 278.256 mm'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '500':
           $ref: '#/components/responses/InternalError'
   /api/v1/presets/{name}:
@@ -198,6 +212,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Geometry'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '500':
@@ -244,6 +262,8 @@ paths:
                 $ref: '#/components/schemas/GeometryValidation'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -301,6 +321,8 @@ paths:
                       limit_mm: 100.0
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -357,6 +379,8 @@ paths:
                     residual_mm: 3893660505883.2246
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -383,6 +407,10 @@ paths:
             application/yaml:
               schema:
                 type: string
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '500':
@@ -445,6 +473,8 @@ paths:
           $ref: '#/components/responses/JobAccepted'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -469,6 +499,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/JobList'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '500':
           $ref: '#/components/responses/InternalError'
   /api/v1/studies/{id}:
@@ -489,6 +523,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/StudyJobStatus'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '500':
@@ -506,6 +544,10 @@ paths:
           $ref: '#/components/responses/JobCancelled'
         '202':
           $ref: '#/components/responses/JobCancelling'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '409':
@@ -553,6 +595,8 @@ paths:
           $ref: '#/components/responses/JobAccepted'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -577,6 +621,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/JobList'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '500':
           $ref: '#/components/responses/InternalError'
   /api/v1/evaluations/{id}:
@@ -596,6 +644,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/EvaluationJobStatus'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '500':
@@ -612,6 +664,10 @@ paths:
           $ref: '#/components/responses/JobCancelled'
         '202':
           $ref: '#/components/responses/JobCancelling'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '409':
@@ -674,6 +730,8 @@ paths:
                 $ref: '#/components/schemas/MotionResult'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -736,6 +794,8 @@ paths:
                 $ref: '#/components/schemas/SpiralResult'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -812,6 +872,8 @@ paths:
           $ref: '#/components/responses/JobAccepted'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -836,6 +898,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/JobList'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '500':
           $ref: '#/components/responses/InternalError'
   /api/v1/maps/{id}:
@@ -858,6 +924,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/MapJobStatus'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '500':
@@ -875,6 +945,10 @@ paths:
           $ref: '#/components/responses/JobCancelled'
         '202':
           $ref: '#/components/responses/JobCancelling'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '409':
@@ -946,6 +1020,8 @@ paths:
           $ref: '#/components/responses/JobAccepted'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -970,6 +1046,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/JobList'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '500':
           $ref: '#/components/responses/InternalError'
   /api/v1/optimizations/{id}:
@@ -994,6 +1074,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/OptimizationJobStatus'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '500':
@@ -1014,6 +1098,10 @@ paths:
           $ref: '#/components/responses/JobCancelled'
         '202':
           $ref: '#/components/responses/JobCancelling'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '409':
@@ -1659,6 +1747,8 @@ paths:
           $ref: '#/components/responses/JobAccepted'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -1683,6 +1773,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/JobList'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '500':
           $ref: '#/components/responses/InternalError'
   /api/v1/diagnoses/{id}:
@@ -1705,6 +1799,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/DiagnosisJobStatus'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '500':
@@ -1722,6 +1820,10 @@ paths:
           $ref: '#/components/responses/JobCancelled'
         '202':
           $ref: '#/components/responses/JobCancelling'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '409':
@@ -1802,6 +1904,8 @@ paths:
                   program_csv: {type: string}
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -1853,6 +1957,8 @@ paths:
                   recording_csv: {type: string}
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -1909,6 +2015,8 @@ paths:
                   export: {type: object}
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -1967,6 +2075,8 @@ paths:
           $ref: '#/components/responses/JobAccepted'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -1991,6 +2101,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/JobList'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '500':
           $ref: '#/components/responses/InternalError'
   /api/v1/checks/{id}:
@@ -2011,6 +2125,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/CheckJobStatus'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '500':
@@ -2028,6 +2146,10 @@ paths:
           $ref: '#/components/responses/JobCancelled'
         '202':
           $ref: '#/components/responses/JobCancelling'
+        '400':
+          $ref: '#/components/responses/Refused'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '404':
           $ref: '#/components/responses/NotFound'
         '409':
@@ -2181,6 +2303,8 @@ paths:
                             reason: {type: string}
         '400':
           $ref: '#/components/responses/BadRequest'
+        '401':
+          $ref: '#/components/responses/Unauthorized'
         '411':
           $ref: '#/components/responses/LengthRequired'
         '413':
@@ -2222,6 +2346,11 @@ components:
       schema:
         type: integer
         minimum: 0
+    WwwAuthenticate:
+      description: The authentication scheme the server expects.
+      schema:
+        type: string
+        const: Bearer
     ConnectionClose:
       description: The server closes the connection after a refused oversized body.
       schema:
@@ -2232,8 +2361,8 @@ components:
       description: |
         The body is not valid JSON, is nested deeper than 64 levels, or holds a number that
         overflows a double (InvalidInputProblem, pointer "" or the overflowing field); or the
-        request was refused before routing for a `Transfer-Encoding` header or a non-numeric
-        `Content-Length` (Problem).
+        request was refused before routing (Problem): a `Transfer-Encoding` header, a non-numeric
+        `Content-Length`, a `Host` that is not allowed, a target or header that is not UTF-8.
       content:
         application/problem+json:
           schema:
@@ -2250,6 +2379,38 @@ components:
               - pointer: ''
                 value: byte 11
                 reason: "not valid JSON: the document ends before it is complete at line 1, column 12 (byte 11)"
+    Refused:
+      description: |
+        Refused before routing (for every method and path alike): a `Host` header that is not one
+        of the server's allowed hosts, a request target or header value that is not valid UTF-8,
+        a `Transfer-Encoding` header, or a `Content-Length` that is not a decimal number.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: /problems/host-not-allowed
+            title: Host not allowed
+            status: 400
+            detail: this server answers to the Host names it was configured with (--allowed-hosts); the request's Host header names another
+            instance: /api/v1/version
+    Unauthorized:
+      description: |
+        The server has API tokens and the request has none, or one that is not the server's
+        (`Authorization: Bearer <token>`, security scheme `apiToken`).
+      headers:
+        WWW-Authenticate:
+          $ref: '#/components/headers/WwwAuthenticate'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+          example:
+            type: /problems/unauthorized
+            title: Unauthorized
+            status: 401
+            detail: "send the API token as 'Authorization: Bearer <token>'"
+            instance: /api/v1/version
     NotFound:
       description: No such resource (unknown preset, unknown job id, or no route at the path).
       content:
@@ -2626,41 +2787,50 @@ components:
           items:
             $ref: '#/components/schemas/IkResult'
     IkResult:
+      description: One pose's answer, reachable or not (`reachable` says which).
+      oneOf:
+        - $ref: '#/components/schemas/IkReachable'
+        - $ref: '#/components/schemas/IkUnreachable'
+    IkReachable:
       type: object
-      required: [reachable]
+      additionalProperties: false
+      required: [reachable, q_mm]
       properties:
         reachable:
-          type: boolean
+          const: true
         q_mm:
           $ref: '#/components/schemas/JointVectorMm'
-          description: The joint travels (mm); only when reachable.
-        failure:
-          $ref: '#/components/schemas/IkFailure'
-          description: Only when not reachable.
+          description: The joint travels (mm).
         conditioning:
           $ref: '#/components/schemas/Conditioning'
-          description: Only when reachable and `include_conditioning` was true.
-      oneOf:
-        - properties:
-            reachable: {const: true}
-          required: [q_mm]
-          not: {required: [failure]}
-        - properties:
-            reachable: {const: false}
-          required: [failure]
-          not:
-            anyOf:
-              - required: [q_mm]
-              - required: [conditioning]
-    IkFailure:
-      description: The first leg (0-based) that fails, and by how much.
+          description: Only when `include_conditioning` was true.
+    IkUnreachable:
       type: object
-      required: [kind, leg, message]
+      additionalProperties: false
+      required: [reachable, failure]
+      properties:
+        reachable:
+          const: false
+        failure:
+          $ref: '#/components/schemas/IkFailure'
+    IkFailure:
+      description: The first leg (0-based) that fails, and by how much (`kind` says how).
+      oneOf:
+        - $ref: '#/components/schemas/IkLegUnreachable'
+        - $ref: '#/components/schemas/IkStrokeLimit'
+      discriminator:
+        propertyName: kind
+        mapping:
+          unreachable: '#/components/schemas/IkLegUnreachable'
+          stroke_limit: '#/components/schemas/IkStrokeLimit'
+    IkLegUnreachable:
+      description: The bar cannot reach the pose.
+      type: object
+      additionalProperties: false
+      required: [kind, leg, message, discriminant_mm2]
       properties:
         kind:
-          type: string
-          enum: [unreachable, stroke_limit]
-          description: 'unreachable: the bar cannot reach the pose; stroke_limit: the travel is outside the stroke.'
+          const: unreachable
         leg:
           type: integer
           minimum: 0
@@ -2671,20 +2841,28 @@ components:
         discriminant_mm2:
           type: number
           exclusiveMaximum: 0
-          description: Only for unreachable, the negative discriminant (s·a)² − |a|² + L² (mm²).
+          description: The negative discriminant (s·a)² − |a|² + L² (mm²).
+    IkStrokeLimit:
+      description: The travel the pose needs is outside the leg's stroke.
+      type: object
+      additionalProperties: false
+      required: [kind, leg, message, q_mm, limit_mm]
+      properties:
+        kind:
+          const: stroke_limit
+        leg:
+          type: integer
+          minimum: 0
+          maximum: 5
+        message:
+          type: string
+          examples: ['leg 0 needs q = 221.744 mm, beyond the stroke limit 100 mm']
         q_mm:
           type: number
-          description: Only for stroke_limit, the travel the pose needs (mm).
+          description: The travel the pose needs (mm).
         limit_mm:
           type: number
-          description: Only for stroke_limit, the stroke limit it passes (mm).
-      oneOf:
-        - properties:
-            kind: {const: unreachable}
-          required: [discriminant_mm2]
-        - properties:
-            kind: {const: stroke_limit}
-          required: [q_mm, limit_mm]
+          description: The stroke limit it passes (mm).
     FkRequest:
       type: object
       additionalProperties: false
@@ -2728,17 +2906,50 @@ components:
           items:
             $ref: '#/components/schemas/FkResult'
     FkResult:
+      description: One joint vector's answer; `status` says why the solver stopped, the pose is given only when it converged.
+      oneOf:
+        - $ref: '#/components/schemas/FkConverged'
+        - $ref: '#/components/schemas/FkNotConverged'
+      discriminator:
+        propertyName: status
+        mapping:
+          converged: '#/components/schemas/FkConverged'
+          max_iterations: '#/components/schemas/FkNotConverged'
+          singular: '#/components/schemas/FkNotConverged'
+          other_branch: '#/components/schemas/FkNotConverged'
+    FkConverged:
       type: object
+      additionalProperties: false
+      required: [status, iterations, residual_mm, pose]
+      properties:
+        status:
+          const: converged
+          description: The residual is within 1e-12 mm on the geometry's IK branch.
+        iterations:
+          type: integer
+          minimum: 0
+          description: Newton steps taken.
+        residual_mm:
+          type: number
+          minimum: 0
+          description: Max over legs of | |bar vector| − L_i | at the last iterate (mm).
+        pose:
+          $ref: '#/components/schemas/Pose'
+        conditioning:
+          $ref: '#/components/schemas/Conditioning'
+          description: Only when `include_conditioning` was true.
+    FkNotConverged:
+      type: object
+      additionalProperties: false
       required: [status, iterations, residual_mm]
       properties:
         status:
           type: string
-          enum: [converged, max_iterations, singular, other_branch]
+          enum: [max_iterations, singular, other_branch]
           description: |
-            converged: residual within 1e-12 mm on the geometry's IK branch. max_iterations: not
-            within tolerance after max_iterations steps. singular: the constraint Jacobian lost
-            rank or the iterate became non-finite. other_branch: converged onto the assembly mode
-            the geometry's ik_branch excludes (no pose given).
+            max_iterations: not within tolerance after max_iterations steps. singular: the
+            constraint Jacobian lost rank or the iterate became non-finite. other_branch: converged
+            onto the assembly mode the geometry's ik_branch excludes.
         iterations:
           type: integer
           minimum: 0
@@ -2747,22 +2958,6 @@ components:
           type: [number, 'null']
           minimum: 0
           description: Max over legs of | |bar vector| − L_i | at the last iterate (mm); null if it was not finite.
-        pose:
-          $ref: '#/components/schemas/Pose'
-          description: Only when converged.
-        conditioning:
-          $ref: '#/components/schemas/Conditioning'
-          description: Only when converged and `include_conditioning` was true.
-      oneOf:
-        - properties:
-            status: {const: converged}
-          required: [pose]
-        - properties:
-            status: {enum: [max_iterations, singular, other_branch]}
-          not:
-            anyOf:
-              - required: [pose]
-              - required: [conditioning]
     # ---- studies ----
     Tolerances:
       description: |
@@ -2931,9 +3126,13 @@ components:
           $ref: '#/components/schemas/Workspace'
         tables:
           type: object
+          additionalProperties: false
           required: [bar_length, axis_position, axis_orientation, combined]
-          additionalProperties:
-            $ref: '#/components/schemas/PaperTable'
+          properties:
+            bar_length: {$ref: '#/components/schemas/PaperTable'}
+            axis_position: {$ref: '#/components/schemas/PaperTable'}
+            axis_orientation: {$ref: '#/components/schemas/PaperTable'}
+            combined: {$ref: '#/components/schemas/PaperTable'}
     PaperTable:
       type: object
       required: [title, tolerances, dx_mm, dy_mm, dz_mm, rx_deg, ry_deg, rz_deg]
@@ -4898,9 +5097,6 @@ components:
         type: integer
         minimum: 1
         maximum: 6
-    DiagnosisEffectName:
-      type: string
-      enum: [backlash, lead_scale, lead_periodic, thermal_growth, compliance]
     DiagnosisGeometricParameter:
       description: A geometric parameter's name (the leg is given apart); the axis tilts are in rad.
       type: string
@@ -4990,7 +5186,7 @@ components:
       properties:
         effect:
           type: string
-          description: A library name (DiagnosisEffectName) when kind is library, else a descriptive name that is never a library name.
+          description: A library name (backlash, lead_scale, lead_periodic, thermal_growth, compliance) when kind is library, else a descriptive name that is never a library name.
         kind:
           type: string
           enum: [library, discovered]
@@ -5546,17 +5742,6 @@ components:
             $ref: '#/components/schemas/CandidateCheck'
         input_hash:
           $ref: '#/components/schemas/InputHash'
-    CheckJobStatus:
-      allOf:
-        - $ref: '#/components/schemas/JobStatus'
-        - type: object
-          properties:
-            kind:
-              const: checks
-            result:
-              $ref: '#/components/schemas/CheckResult'
-            request:
-              $ref: '#/components/schemas/CheckRequest'
     # ---- jobs ----
     JobId:
       type: string
@@ -5590,24 +5775,33 @@ components:
           $ref: '#/components/schemas/Seed'
           description: The request's seed (its default if absent; `search.seed` for an optimization); always 0 for a map or a diagnosis, which draw no random numbers.
     JobProgress:
+      description: How far a job is (studies, maps, diagnoses, checks; they report no best so far).
       type: object
+      additionalProperties: false
       required: [fraction, stage, best_so_far]
       properties:
         fraction:
-          type: number
-          minimum: 0
-          maximum: 1
+          $ref: '#/components/schemas/ProgressFraction'
         stage:
-          type: string
-          description: 'What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "deviation map: point 16 of 27", "geometry search: 120 evaluations", "selecting effects", "done", ...).'
+          $ref: '#/components/schemas/ProgressStage'
         best_so_far:
-          description: |
-            Evaluations: the best candidate evaluated so far; optimizations: the search's best so
-            far (OptimizationBestSoFar); null otherwise, before there is one, and once the job has
-            succeeded.
+          type: 'null'
+    EvaluationProgress:
+      description: How far an evaluation is, and the best candidate evaluated so far.
+      type: object
+      additionalProperties: false
+      required: [fraction, stage, best_so_far]
+      properties:
+        fraction:
+          $ref: '#/components/schemas/ProgressFraction'
+        stage:
+          $ref: '#/components/schemas/ProgressStage'
+        best_so_far:
+          description: The best candidate evaluated so far; null before there is one and once the job has succeeded.
           oneOf:
             - type: 'null'
             - type: object
+              additionalProperties: false
               required: [index, name, monte_carlo_max_horizontal_mm]
               properties:
                 index:
@@ -5618,7 +5812,28 @@ components:
                 monte_carlo_max_horizontal_mm:
                   type: number
                   minimum: 0
+    OptimizationProgress:
+      description: How far an optimization is, and the search's best so far.
+      type: object
+      additionalProperties: false
+      required: [fraction, stage, best_so_far]
+      properties:
+        fraction:
+          $ref: '#/components/schemas/ProgressFraction'
+        stage:
+          $ref: '#/components/schemas/ProgressStage'
+        best_so_far:
+          description: The search's best so far; null before there is one and once the job has succeeded.
+          oneOf:
+            - type: 'null'
             - $ref: '#/components/schemas/OptimizationBestSoFar'
+    ProgressFraction:
+      type: number
+      minimum: 0
+      maximum: 1
+    ProgressStage:
+      type: string
+      description: 'What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "deviation map: point 16 of 27", "geometry search: 120 evaluations", "selecting effects", "done", ...).'
     JobError:
       description: A failed job's problem (as Problem but without instance); 422 with errors for refused input, or 500.
       type: object
@@ -5639,8 +5854,11 @@ components:
           items:
             $ref: '#/components/schemas/FieldError'
     JobStatus:
+      description: |
+        What every job's status has; the per-kind schemas (StudyJobStatus, ...) add `progress`,
+        `result` and `request` of their kind.
       type: object
-      required: [id, kind, state, location, created_at, updated_at, input_hash, seed, library_version, request]
+      required: [id, kind, state, location, created_at, updated_at, input_hash, seed, library_version]
       properties:
         id:
           $ref: '#/components/schemas/JobId'
@@ -5664,106 +5882,121 @@ components:
         library_version:
           type: string
           description: Version of the library serving this answer.
-        progress:
-          $ref: '#/components/schemas/JobProgress'
-          description: While queued or running, and when succeeded (fraction 1, stage "done").
-        result:
-          description: Only when succeeded.
-          oneOf:
-            - $ref: '#/components/schemas/StudyResult'
-            - $ref: '#/components/schemas/EvaluationResult'
-            - $ref: '#/components/schemas/DeviationMapResult'
-            - $ref: '#/components/schemas/ConditioningMapResult'
-            - $ref: '#/components/schemas/OptimizationResult'
-            - $ref: '#/components/schemas/DiagnosisResult'
-            - $ref: '#/components/schemas/CheckResult'
         error:
           $ref: '#/components/schemas/JobError'
           description: Only when failed.
         detail:
           type: string
           description: Only when interrupted, says to resubmit.
-        request:
-          description: |
-            The request as submitted (re-serialised, keys sorted). anyOf, not oneOf: a study
-            request with only `preset` (or `geometry`), `tolerances` and `workspace` is also a
-            valid optimization request; the per-kind status schemas pin the request's schema.
-          anyOf:
-            - $ref: '#/components/schemas/StudyRequest'
-            - $ref: '#/components/schemas/EvaluationRequest'
-            - $ref: '#/components/schemas/MapRequest'
-            - $ref: '#/components/schemas/OptimizationRequest'
-            - $ref: '#/components/schemas/DiagnosisRequest'
-            - $ref: '#/components/schemas/CheckRequest'
     StudyJobStatus:
+      description: A studies job (JobStatus) with its kind's progress, result and request.
       allOf:
         - $ref: '#/components/schemas/JobStatus'
         - type: object
+          required: [kind, request]
           properties:
             kind:
               const: studies
+            progress:
+              $ref: '#/components/schemas/JobProgress'
+              description: While queued or running, and when succeeded (fraction 1, stage "done").
             result:
               $ref: '#/components/schemas/StudyResult'
+              description: Only when succeeded.
             request:
               $ref: '#/components/schemas/StudyRequest'
     EvaluationJobStatus:
+      description: A evaluations job (JobStatus) with its kind's progress, result and request.
       allOf:
         - $ref: '#/components/schemas/JobStatus'
         - type: object
+          required: [kind, request]
           properties:
             kind:
               const: evaluations
+            progress:
+              $ref: '#/components/schemas/EvaluationProgress'
+              description: While queued or running, and when succeeded (fraction 1, stage "done").
             result:
               $ref: '#/components/schemas/EvaluationResult'
+              description: Only when succeeded.
             request:
               $ref: '#/components/schemas/EvaluationRequest'
     MapJobStatus:
+      description: A maps job (JobStatus) with its kind's progress, result and request.
       allOf:
         - $ref: '#/components/schemas/JobStatus'
         - type: object
+          required: [kind, request]
           properties:
             kind:
               const: maps
+            progress:
+              $ref: '#/components/schemas/JobProgress'
+              description: While queued or running, and when succeeded (fraction 1, stage "done").
             result:
+              description: Only when succeeded; `kind` says which map.
               oneOf:
                 - $ref: '#/components/schemas/DeviationMapResult'
                 - $ref: '#/components/schemas/ConditioningMapResult'
+              discriminator:
+                propertyName: kind
+                mapping:
+                  deviation: '#/components/schemas/DeviationMapResult'
+                  conditioning: '#/components/schemas/ConditioningMapResult'
             request:
               $ref: '#/components/schemas/MapRequest'
     OptimizationJobStatus:
+      description: A optimizations job (JobStatus) with its kind's progress, result and request.
       allOf:
         - $ref: '#/components/schemas/JobStatus'
         - type: object
+          required: [kind, request]
           properties:
             kind:
               const: optimizations
             progress:
-              type: object
-              properties:
-                best_so_far:
-                  oneOf:
-                    - type: 'null'
-                    - $ref: '#/components/schemas/OptimizationBestSoFar'
+              $ref: '#/components/schemas/OptimizationProgress'
+              description: While queued or running, and when succeeded (fraction 1, stage "done").
             result:
               $ref: '#/components/schemas/OptimizationResult'
+              description: Only when succeeded.
             request:
               $ref: '#/components/schemas/OptimizationRequest'
     DiagnosisJobStatus:
+      description: A diagnoses job (JobStatus) with its kind's progress, result and request.
       allOf:
         - $ref: '#/components/schemas/JobStatus'
         - type: object
+          required: [kind, request]
           properties:
             kind:
               const: diagnoses
             progress:
-              type: object
-              properties:
-                best_so_far:
-                  type: 'null'
+              $ref: '#/components/schemas/JobProgress'
+              description: While queued or running, and when succeeded (fraction 1, stage "done").
             result:
               $ref: '#/components/schemas/DiagnosisResult'
+              description: Only when succeeded.
             request:
               $ref: '#/components/schemas/DiagnosisRequest'
+    CheckJobStatus:
+      description: A checks job (JobStatus) with its kind's progress, result and request.
+      allOf:
+        - $ref: '#/components/schemas/JobStatus'
+        - type: object
+          required: [kind, request]
+          properties:
+            kind:
+              const: checks
+            progress:
+              $ref: '#/components/schemas/JobProgress'
+              description: While queued or running, and when succeeded (fraction 1, stage "done").
+            result:
+              $ref: '#/components/schemas/CheckResult'
+              description: Only when succeeded.
+            request:
+              $ref: '#/components/schemas/CheckRequest'
     JobSummary:
       type: object
       required: [id, state, location, created_at, updated_at, input_hash, seed]

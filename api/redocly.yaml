@@ -4,3 +4,7 @@
 extends:
   - recommended-strict
 telemetry: off
+rules:
+  # The project has not chosen a licence (package.json: UNLICENSED); an info.license entry would
+  # claim one. Switch this back on when it has.
+  info-license: off

@@ -11,7 +11,7 @@ const dir = mkdtempSync(join(tmpdir(), 'hexaglide-types-'));
 try {
   const fresh = join(dir, 'api-types.d.ts');
   execFileSync(process.execPath, [join(repo, 'node_modules', 'openapi-typescript', 'bin', 'cli.js'),
-    join(repo, 'api', 'openapi.yaml'), '--output', fresh], { stdio: ['ignore', 'ignore', 'inherit'] });
+    join(repo, 'api', 'openapi.yaml'), '--default-non-nullable', 'false', '--output', fresh], { stdio: ['ignore', 'ignore', 'inherit'] });
   const want = readFileSync(fresh, 'utf8');
   const have = readFileSync(committed, 'utf8');
   if (want !== have) {

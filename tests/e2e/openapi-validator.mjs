@@ -1,11 +1,18 @@
-// Test support: validates a response (method, path, status, body) against api/openapi.yaml.
+// Test support: validates a response (method, path, status, body) against api/openapi.yaml, with
+// two validators that must both accept it:
+// - ajv's JSON Schema 2020-12 (what generic OpenAPI 3.1 clients read), and
+// - Redocly's ajv with the options `redocly lint` checks the contract's examples with, where an
+//   object schema with `properties` admits no property it does not declare (and a oneOf branch
+//   is judged on its own): so the contract declares every field the service answers.
 import Ajv2020 from 'ajv/dist/2020.js';
 import addFormats from 'ajv-formats';
+import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import YAML from 'yaml';
 import { repo } from './server.mjs';
 
+const RedoclyAjv2020 = createRequire(import.meta.url)('@redocly/ajv/dist/2020').default;
 const SPEC_ID = 'openapi.json';
 
 function rewriteRefs(node) {
@@ -23,9 +30,17 @@ function rewriteRefs(node) {
 export class OpenApiValidator {
   constructor() {
     this.spec = YAML.parse(readFileSync(join(repo, 'api', 'openapi.yaml'), 'utf8'));
-    this.ajv = new Ajv2020({ strict: false, allErrors: true });
-    addFormats(this.ajv);
-    this.ajv.addSchema({ ...rewriteRefs(this.spec), $id: SPEC_ID });
+    const document = { ...rewriteRefs(this.spec), $id: SPEC_ID };
+    const plain = new Ajv2020({ strict: false, allErrors: true });
+    addFormats(plain);
+    plain.addSchema(document);
+    // As @redocly/openapi-core's rules/ajv.js sets it up (formats are not checked there; ajv above does).
+    const redocly = new RedoclyAjv2020({
+      schemaId: '$id', meta: true, allErrors: true, strictSchema: false, inlineRefs: false, validateSchema: false,
+      discriminator: true, allowUnionTypes: true, validateFormats: false, defaultUnevaluatedProperties: false, logger: false,
+    });
+    redocly.addSchema(document);
+    this.validators = [['ajv', plain], ['redocly', redocly]];
     this.compiled = new Map();
   }
 
@@ -45,7 +60,7 @@ export class OpenApiValidator {
     return node;
   }
 
-  // Returns a list of problems (empty when the response conforms).
+  // Returns a list of problems (empty when the response conforms for both validators).
   check({ method, path, status, contentType, body }) {
     const t = this.template(path);
     if (!t) return [`${method} ${path}: no such path in the spec`];
@@ -57,12 +72,19 @@ export class OpenApiValidator {
     const type = (contentType || '').split(';')[0].trim();
     const media = response.content[type];
     if (!media) return [`${method} ${t} ${status}: content type ${type} not in the spec (${Object.keys(response.content)})`];
+    if (!type.includes('json')) return [];
     const key = `${method} ${t} ${status} ${type}`;
-    if (!this.compiled.has(key)) this.compiled.set(key, this.ajv.compile(rewriteRefs(media.schema)));
-    const validate = this.compiled.get(key);
-    if (type.includes('json') && !validate(body)) {
-      return validate.errors.slice(0, 5).map((e) => `${key}: ${e.instancePath} ${e.message} ${JSON.stringify(e.params)}`);
+    if (!this.compiled.has(key)) {
+      const schema = rewriteRefs(media.schema);
+      this.compiled.set(key, this.validators.map(([name, ajv]) => [name, ajv.compile(schema)]));
     }
-    return [];
+    const problems = [];
+    for (const [name, validate] of this.compiled.get(key)) {
+      if (!validate(body)) {
+        problems.push(...validate.errors.slice(0, 8).map((e) =>
+          `${key} (${name}): ${e.instancePath} ${e.message} ${JSON.stringify(e.params)}`));
+      }
+    }
+    return problems;
   }
 }

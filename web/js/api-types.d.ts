@@ -845,7 +845,7 @@ export interface components {
              *       0
              *     ]
              */
-            rotation_deg: components["schemas"]["RotationDeg"];
+            rotation_deg?: components["schemas"]["RotationDeg"];
         };
         /**
          * @description One leg: a joint slides along the line through `base_anchor_mm` with unit direction
@@ -875,14 +875,14 @@ export interface components {
          */
         Geometry: {
             /** @default  */
-            name: string;
+            name?: string;
             /**
              * @description Which root of each leg's quadratic IK takes: platform_above_joints, q = s·a − sqrt(disc)
              *     (the joint below the platform, as in the prototype); platform_below_joints, q = s·a + sqrt(disc).
              * @default platform_above_joints
              * @enum {string}
              */
-            ik_branch: "platform_above_joints" | "platform_below_joints";
+            ik_branch?: "platform_above_joints" | "platform_below_joints";
             home: components["schemas"]["Pose"];
             legs: components["schemas"]["Leg"][];
         };
@@ -920,55 +920,62 @@ export interface components {
              * @description Also report a joint travel outside [stroke min, stroke max] as not reachable.
              * @default true
              */
-            check_stroke: boolean;
+            check_stroke?: boolean;
             /**
              * @description Add `conditioning` to every reachable result.
              * @default false
              */
-            include_conditioning: boolean;
+            include_conditioning?: boolean;
         } & (unknown | unknown);
         IkResponse: {
             /** @description One per request pose, in order. */
             results: components["schemas"]["IkResult"][];
         };
-        IkResult: {
-            reachable: boolean;
-            /** @description The joint travels (mm); only when reachable. */
-            q_mm?: components["schemas"]["JointVectorMm"];
-            /** @description Only when not reachable. */
-            failure?: components["schemas"]["IkFailure"];
-            /** @description Only when reachable and `include_conditioning` was true. */
+        /** @description One pose's answer, reachable or not (`reachable` says which). */
+        IkResult: components["schemas"]["IkReachable"] | components["schemas"]["IkUnreachable"];
+        IkReachable: {
+            /** @constant */
+            reachable: true;
+            /** @description The joint travels (mm). */
+            q_mm: components["schemas"]["JointVectorMm"];
+            /** @description Only when `include_conditioning` was true. */
             conditioning?: components["schemas"]["Conditioning"];
-        } & ({
+        };
+        IkUnreachable: {
             /** @constant */
-            reachable?: true;
-        } | {
-            /** @constant */
-            reachable?: false;
-        });
-        /** @description The first leg (0-based) that fails, and by how much. */
-        IkFailure: {
+            reachable: false;
+            failure: components["schemas"]["IkFailure"];
+        };
+        /** @description The first leg (0-based) that fails, and by how much (`kind` says how). */
+        IkFailure: components["schemas"]["IkLegUnreachable"] | components["schemas"]["IkStrokeLimit"];
+        /** @description The bar cannot reach the pose. */
+        IkLegUnreachable: {
             /**
-             * @description unreachable: the bar cannot reach the pose; stroke_limit: the travel is outside the stroke.
+             * @description discriminator enum property added by openapi-typescript
              * @enum {string}
              */
-            kind: "unreachable" | "stroke_limit";
+            kind: "unreachable";
             leg: number;
             /** @example leg 2 has discriminant -12.5 mm^2 < 0 (bar too short to reach) */
             message: string;
-            /** @description Only for unreachable, the negative discriminant (s·a)² − |a|² + L² (mm²). */
-            discriminant_mm2?: number;
-            /** @description Only for stroke_limit, the travel the pose needs (mm). */
-            q_mm?: number;
-            /** @description Only for stroke_limit, the stroke limit it passes (mm). */
-            limit_mm?: number;
-        } & ({
-            /** @constant */
-            kind?: "unreachable";
-        } | {
-            /** @constant */
-            kind?: "stroke_limit";
-        });
+            /** @description The negative discriminant (s·a)² − |a|² + L² (mm²). */
+            discriminant_mm2: number;
+        };
+        /** @description The travel the pose needs is outside the leg's stroke. */
+        IkStrokeLimit: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "stroke_limit";
+            leg: number;
+            /** @example leg 0 needs q = 221.744 mm, beyond the stroke limit 100 mm */
+            message: string;
+            /** @description The travel the pose needs (mm). */
+            q_mm: number;
+            /** @description The stroke limit it passes (mm). */
+            limit_mm: number;
+        };
         /** @description Exactly one of `preset` and `geometry`. */
         FkRequest: {
             /**
@@ -981,41 +988,47 @@ export interface components {
             /** @description Newton's start pose for every joint vector; default the geometry's home. */
             initial_pose?: components["schemas"]["Pose"];
             /** @default 30 */
-            max_iterations: number;
+            max_iterations?: number;
             /**
              * @description Add `conditioning` to every converged result.
              * @default false
              */
-            include_conditioning: boolean;
+            include_conditioning?: boolean;
         } & (unknown | unknown);
         FkResponse: {
             /** @description One per request joint vector, in order. */
             results: components["schemas"]["FkResult"][];
         };
-        FkResult: {
+        /** @description One joint vector's answer; `status` says why the solver stopped, the pose is given only when it converged. */
+        FkResult: components["schemas"]["FkConverged"] | components["schemas"]["FkNotConverged"];
+        FkConverged: {
             /**
-             * @description converged: residual within 1e-12 mm on the geometry's IK branch. max_iterations: not
-             *     within tolerance after max_iterations steps. singular: the constraint Jacobian lost
-             *     rank or the iterate became non-finite. other_branch: converged onto the assembly mode
-             *     the geometry's ik_branch excludes (no pose given).
+             * @description The residual is within 1e-12 mm on the geometry's IK branch. (enum property replaced by openapi-typescript)
              * @enum {string}
              */
-            status: "converged" | "max_iterations" | "singular" | "other_branch";
+            status: "converged";
+            /** @description Newton steps taken. */
+            iterations: number;
+            /** @description Max over legs of | |bar vector| − L_i | at the last iterate (mm). */
+            residual_mm: number;
+            pose: components["schemas"]["Pose"];
+            /** @description Only when `include_conditioning` was true. */
+            conditioning?: components["schemas"]["Conditioning"];
+        };
+        FkNotConverged: {
+            /**
+             * @description max_iterations: not within tolerance after max_iterations steps. singular: the
+             *     constraint Jacobian lost rank or the iterate became non-finite. other_branch: converged
+             *     onto the assembly mode the geometry's ik_branch excludes.
+             *      (enum property replaced by openapi-typescript)
+             * @enum {string}
+             */
+            status: "max_iterations" | "singular" | "other_branch";
             /** @description Newton steps taken. */
             iterations: number;
             /** @description Max over legs of | |bar vector| − L_i | at the last iterate (mm); null if it was not finite. */
             residual_mm: number | null;
-            /** @description Only when converged. */
-            pose?: components["schemas"]["Pose"];
-            /** @description Only when converged and `include_conditioning` was true. */
-            conditioning?: components["schemas"]["Conditioning"];
-        } & ({
-            /** @constant */
-            status?: "converged";
-        } | {
-            /** @enum {unknown} */
-            status?: "max_iterations" | "singular" | "other_branch";
-        });
+        };
         /**
          * @description Half-widths of the manufacturing tolerances; an absent field is 0 (that source disabled).
          *     In results every field is present.
@@ -1025,27 +1038,27 @@ export interface components {
              * @description Each bar length L_i ~ U(L − t, L + t).
              * @default 0
              */
-            bar_length_mm: number;
+            bar_length_mm?: number;
             /**
              * @description Each base anchor coordinate + U(−t, t).
              * @default 0
              */
-            axis_position_mm: number;
+            axis_position_mm?: number;
             /**
              * @description Axis tilt ψ ~ U(0, t) with azimuth U(0, 360°); at most 90 deg.
              * @default 0
              */
-            axis_orientation_arcmin: number;
+            axis_orientation_arcmin?: number;
             /**
              * @description Each platform joint coordinate + U(−t, t).
              * @default 0
              */
-            platform_joint_mm: number;
+            platform_joint_mm?: number;
             /**
              * @description Each joint's zero + U(−t, t).
              * @default 0
              */
-            joint_zero_offset_mm: number;
+            joint_zero_offset_mm?: number;
         };
         /**
          * @description Values min, min + step, ... up to max (within 1e-9·step), in the unit of the axis name
@@ -1069,7 +1082,7 @@ export interface components {
              *       0
              *     ]
              */
-            rotation_deg: components["schemas"]["RotationDeg"];
+            rotation_deg?: components["schemas"]["RotationDeg"];
         };
         /** @description The poses a study covers; exactly one of `grid` and `poses`. */
         Workspace: {
@@ -1142,7 +1155,10 @@ export interface components {
             z_reference: "first_sample";
             workspace: components["schemas"]["Workspace"];
             tables: {
-                [key: string]: components["schemas"]["PaperTable"];
+                bar_length: components["schemas"]["PaperTable"];
+                axis_position: components["schemas"]["PaperTable"];
+                axis_orientation: components["schemas"]["PaperTable"];
+                combined: components["schemas"]["PaperTable"];
             };
         };
         PaperTable: {
@@ -1397,12 +1413,12 @@ export interface components {
             space?: components["schemas"]["MoveSpace"];
             blend?: components["schemas"]["JointBlend"];
             /** @default 50 */
-            steps: components["schemas"]["MotionSteps"];
+            steps?: components["schemas"]["MotionSteps"];
             /**
              * @description Joint space, start and goal must lie inside the strokes (every blended joint vector then does); task space, every sample.
              * @default true
              */
-            check_stroke: boolean;
+            check_stroke?: boolean;
             max_iterations?: components["schemas"]["FkMaxIterations"];
         } & (unknown | unknown);
         /**
@@ -1459,26 +1475,26 @@ export interface components {
              * @default ccw
              * @enum {string}
              */
-            direction: "ccw" | "cw";
+            direction?: "ccw" | "cw";
             /**
              * @description The first leg's direction, along an axis of the spiral frame.
              * @default +x
              * @enum {string}
              */
-            start_direction: "+x" | "+y" | "-x" | "-y";
+            start_direction?: "+x" | "+y" | "-x" | "-y";
             /**
              * @description The spiral frame's rotation about B's z (deg).
              * @default 0
              */
-            yaw_deg: number;
+            yaw_deg?: number;
             blend?: components["schemas"]["JointBlend"];
             /** @default 20 */
-            steps_per_leg: components["schemas"]["MotionSteps"];
+            steps_per_leg?: components["schemas"]["MotionSteps"];
             /**
              * @description Every corner must lie inside the strokes.
              * @default true
              */
-            check_stroke: boolean;
+            check_stroke?: boolean;
             max_iterations?: components["schemas"]["FkMaxIterations"];
         } & (unknown | unknown);
         /** @description One executed leg, a joint-space move from corner `leg` to corner `leg` + 1. */
@@ -1556,7 +1572,7 @@ export interface components {
              * @description Points (and the deviation start) beyond a stroke count as unreachable.
              * @default true
              */
-            check_stroke: boolean;
+            check_stroke?: boolean;
             threads?: components["schemas"]["Threads"];
             /** @description Deviation only, the start of every move; default the geometry's home. */
             start?: components["schemas"]["Pose"];
@@ -1568,12 +1584,12 @@ export interface components {
              *       "equal_velocity"
              *     ]
              */
-            blends: components["schemas"]["JointBlend"][];
+            blends?: components["schemas"]["JointBlend"][];
             /**
              * @description Deviation only, the intervals of every move.
              * @default 50
              */
-            steps: components["schemas"]["MotionSteps"];
+            steps?: components["schemas"]["MotionSteps"];
             /** @description Deviation only. */
             max_iterations?: components["schemas"]["FkMaxIterations"];
         } & (unknown | unknown);
@@ -1627,7 +1643,10 @@ export interface components {
         DeviationMapResult: {
             library_version: string;
             geometry_name: string;
-            /** @constant */
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
             kind: "deviation";
             /** @enum {string} */
             status: "ok" | "start_unreachable";
@@ -1673,7 +1692,10 @@ export interface components {
         ConditioningMapResult: {
             library_version: string;
             geometry_name: string;
-            /** @constant */
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
             kind: "conditioning";
             /** @constant */
             status: "ok";
@@ -1778,16 +1800,16 @@ export interface components {
         ObjectiveOptions: {
             kind?: components["schemas"]["ObjectiveKind"];
             /** @default 1 */
-            horizontal_weight: number;
+            horizontal_weight?: number;
             /** @default 0 */
-            vertical_weight: number;
+            vertical_weight?: number;
             /**
              * @description mm of objective per degree of yaw deviation.
              * @default 0
              */
-            yaw_weight_mm_per_deg: number;
+            yaw_weight_mm_per_deg?: number;
             /** @default 16 */
-            samples_per_pose: number;
+            samples_per_pose?: number;
             seed?: components["schemas"]["Seed"];
         };
         /** @description The objective as used (defaults filled in); `samples_per_pose` and `seed` only for monte_carlo. */
@@ -1823,69 +1845,69 @@ export interface components {
             /** @description Min bar angle to the plane ⊥ its axis ≥ min_bar_angle_deg [10]; 0° is the reach limit. */
             reach?: {
                 /** @default true */
-                enabled: boolean;
+                enabled?: boolean;
                 /** @default 10 */
-                min_bar_angle_deg: number;
+                min_bar_angle_deg?: number;
             };
             /** @description Min distance of each joint travel to either stroke end ≥ margin_mm [0]. */
             stroke?: {
                 /** @default true */
-                enabled: boolean;
+                enabled?: boolean;
                 /** @default 0 */
-                margin_mm: number;
+                margin_mm?: number;
             };
             /** @description Max swivel of a bar at either ball joint from its home direction ≤ max_angle_deg [25]. */
             ball_joint?: {
                 /** @default true */
-                enabled: boolean;
+                enabled?: boolean;
                 /** @default 25 */
-                max_angle_deg: number;
+                max_angle_deg?: number;
             };
             /** @description Min distance between two bars' centre lines ≥ bar_diameter_mm [10]. */
             bar_clearance?: {
                 /** @default true */
-                enabled: boolean;
+                enabled?: boolean;
                 /** @default 10 */
-                bar_diameter_mm: number;
+                bar_diameter_mm?: number;
             };
             /** @description Max condition number ≤ max [2 × the start geometry's, at least 10; 100 if the start does not reach the workspace]. */
             condition_number?: {
                 /** @default true */
-                enabled: boolean;
+                enabled?: boolean;
                 max?: number;
             };
             /** @description Max first-order worst-case |dz| ≤ max_mm [the start geometry's; 1 mm if the start does not reach the workspace]. */
             vertical_deviation?: {
                 /** @default true */
-                enabled: boolean;
+                enabled?: boolean;
                 max_mm?: number;
             };
             /** @description Max horizontal distance of a base anchor from the base z axis ≤ max_radius_mm [the start geometry's largest]. */
             footprint?: {
                 /** @default true */
-                enabled: boolean;
+                enabled?: boolean;
                 max_radius_mm?: number;
             };
             /** @description Min horizontal distance of a platform joint from the platform z axis ≥ min_radius_mm [40]. */
             platform_size?: {
                 /** @default true */
-                enabled: boolean;
+                enabled?: boolean;
                 /** @default 40 */
-                min_radius_mm: number;
+                min_radius_mm?: number;
             };
             /** @description Min distance between two actuator axes (over the strokes) ≥ min_mm [60]. */
             actuator_spacing?: {
                 /** @default true */
-                enabled: boolean;
+                enabled?: boolean;
                 /** @default 60 */
-                min_mm: number;
+                min_mm?: number;
             };
             /** @description Min distance between two platform joints ≥ min_mm [20]. */
             platform_joint_spacing?: {
                 /** @default true */
-                enabled: boolean;
+                enabled?: boolean;
                 /** @default 20 */
-                min_mm: number;
+                min_mm?: number;
             };
         };
         /**
@@ -1900,19 +1922,19 @@ export interface components {
              * @default slsqp
              * @enum {string}
              */
-            method: "slsqp" | "cobyla";
+            method?: "slsqp" | "cobyla";
             /** @default 8 */
-            starts: number;
+            starts?: number;
             seed?: components["schemas"]["Seed"];
             /** @default 20000 */
-            max_evaluations: number;
+            max_evaluations?: number;
             /** @default 120 */
-            time_limit_s: number;
+            time_limit_s?: number;
             /**
              * @description ftol_rel and xtol_rel of each local search.
              * @default 0.000001
              */
-            relative_tolerance: number;
+            relative_tolerance?: number;
             threads?: components["schemas"]["Threads"];
         };
         /**
@@ -1950,7 +1972,7 @@ export interface components {
              */
             study?: {
                 /** @default 100 */
-                samples_per_pose: number;
+                samples_per_pose?: number;
                 seed?: components["schemas"]["Seed"];
             };
             /**
@@ -1962,7 +1984,7 @@ export interface components {
                 /** @description Default 1, 1.25, 1.5 and 2 × the footprint limit; [] for no sweep. */
                 footprint_radii_mm?: number[];
                 /** @default 2000 */
-                max_evaluations_per_point: number;
+                max_evaluations_per_point?: number;
             };
         } & (unknown | unknown);
         /**
@@ -2204,17 +2226,17 @@ export interface components {
              * @description The share of the stops, the last ones in execution order, held out from every fit and used to judge the effects.
              * @default 0.3
              */
-            heldout_fraction: number;
+            heldout_fraction?: number;
             /**
              * @description The declared screw lead (mm per turn); lead_periodic also scans the periods the residual repeats with and reports the fitted lead.
              * @default 10
              */
-            screw_lead_mm: number;
+            screw_lead_mm?: number;
             /**
              * @description The instrument's declared noise, 1σ per position coordinate (mm); 0 or absent estimates the noise floor from the recording (repeated stops, else neighbour differences).
              * @default 0
              */
-            measurement_noise_mm: number;
+            measurement_noise_mm?: number;
         } & (unknown | unknown);
         /** @description One value per pose component (mm, deg); null where not finite (e.g. a component never measured). */
         DiagnosisComponents: {
@@ -2344,8 +2366,6 @@ export interface components {
         };
         /** @description Legs, 1-based. */
         DiagnosisLegList: number[];
-        /** @enum {string} */
-        DiagnosisEffectName: "backlash" | "lead_scale" | "lead_periodic" | "thermal_growth" | "compliance";
         /**
          * @description A geometric parameter's name (the leg is given apart); the axis tilts are in rad.
          * @enum {string}
@@ -2387,7 +2407,7 @@ export interface components {
         };
         /** @description One kept effect, on all its legs. */
         DiagnosisFinding: {
-            /** @description A library name (DiagnosisEffectName) when kind is library, else a descriptive name that is never a library name. */
+            /** @description A library name (backlash, lead_scale, lead_periodic, thermal_growth, compliance) when kind is library, else a descriptive name that is never a library name. */
             effect: string;
             /** @enum {string} */
             kind?: "library" | "discovered";
@@ -2603,19 +2623,19 @@ export interface components {
              * @default base
              * @enum {string}
              */
-            workspace_origin: "base" | "home";
+            workspace_origin?: "base" | "home";
             monte_carlo?: {
                 /** @default 300 */
-                samples_per_pose: number;
+                samples_per_pose?: number;
                 /**
                  * @description The same for every candidate (common random numbers).
                  * @default 1
                  */
-                seed: number;
+                seed?: number;
                 /** @default 0.95 */
-                confidence: number;
+                confidence?: number;
                 /** @default 0 */
-                threads: number;
+                threads?: number;
             };
             limits: components["schemas"]["BudgetLimit"][];
         };
@@ -2687,12 +2707,6 @@ export interface components {
             candidates: components["schemas"]["CandidateCheck"][];
             input_hash?: components["schemas"]["InputHash"];
         };
-        CheckJobStatus: components["schemas"]["JobStatus"] & {
-            /** @constant */
-            kind?: "checks";
-            result?: components["schemas"]["CheckResult"];
-            request?: components["schemas"]["CheckRequest"];
-        };
         /** @description 32 lowercase hex digits. */
         JobId: string;
         /** @description SHA-256 (lowercase hex) of the request JSON as re-serialised by the server (keys sorted, no spaces). */
@@ -2714,21 +2728,33 @@ export interface components {
             /** @description The request's seed (its default if absent; `search.seed` for an optimization); always 0 for a map or a diagnosis, which draw no random numbers. */
             seed: components["schemas"]["Seed"];
         };
+        /** @description How far a job is (studies, maps, diagnoses, checks; they report no best so far). */
         JobProgress: {
-            fraction: number;
-            /** @description What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "deviation map: point 16 of 27", "geometry search: 120 evaluations", "selecting effects", "done", ...). */
-            stage: string;
-            /**
-             * @description Evaluations: the best candidate evaluated so far; optimizations: the search's best so
-             *     far (OptimizationBestSoFar); null otherwise, before there is one, and once the job has
-             *     succeeded.
-             */
+            fraction: components["schemas"]["ProgressFraction"];
+            stage: components["schemas"]["ProgressStage"];
+            best_so_far: null;
+        };
+        /** @description How far an evaluation is, and the best candidate evaluated so far. */
+        EvaluationProgress: {
+            fraction: components["schemas"]["ProgressFraction"];
+            stage: components["schemas"]["ProgressStage"];
+            /** @description The best candidate evaluated so far; null before there is one and once the job has succeeded. */
             best_so_far: null | {
                 index: number;
                 name: string;
                 monte_carlo_max_horizontal_mm: number;
-            } | components["schemas"]["OptimizationBestSoFar"];
+            };
         };
+        /** @description How far an optimization is, and the search's best so far. */
+        OptimizationProgress: {
+            fraction: components["schemas"]["ProgressFraction"];
+            stage: components["schemas"]["ProgressStage"];
+            /** @description The search's best so far; null before there is one and once the job has succeeded. */
+            best_so_far: null | components["schemas"]["OptimizationBestSoFar"];
+        };
+        ProgressFraction: number;
+        /** @description What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "deviation map: point 16 of 27", "geometry search: 120 evaluations", "selecting effects", "done", ...). */
+        ProgressStage: string;
         /** @description A failed job's problem (as Problem but without instance); 422 with errors for refused input, or 500. */
         JobError: {
             /** @enum {string} */
@@ -2739,6 +2765,10 @@ export interface components {
             detail: string;
             errors?: components["schemas"]["FieldError"][];
         };
+        /**
+         * @description What every job's status has; the per-kind schemas (StudyJobStatus, ...) add `progress`,
+         *     `result` and `request` of their kind.
+         */
         JobStatus: {
             id: components["schemas"]["JobId"];
             kind: components["schemas"]["JobKind"];
@@ -2755,56 +2785,70 @@ export interface components {
             seed: components["schemas"]["Seed"];
             /** @description Version of the library serving this answer. */
             library_version: string;
-            /** @description While queued or running, and when succeeded (fraction 1, stage "done"). */
-            progress?: components["schemas"]["JobProgress"];
-            /** @description Only when succeeded. */
-            result?: components["schemas"]["StudyResult"] | components["schemas"]["EvaluationResult"] | components["schemas"]["DeviationMapResult"] | components["schemas"]["ConditioningMapResult"] | components["schemas"]["OptimizationResult"] | components["schemas"]["DiagnosisResult"] | components["schemas"]["CheckResult"];
             /** @description Only when failed. */
             error?: components["schemas"]["JobError"];
             /** @description Only when interrupted, says to resubmit. */
             detail?: string;
-            /**
-             * @description The request as submitted (re-serialised, keys sorted). anyOf, not oneOf: a study
-             *     request with only `preset` (or `geometry`), `tolerances` and `workspace` is also a
-             *     valid optimization request; the per-kind status schemas pin the request's schema.
-             */
-            request: components["schemas"]["StudyRequest"] | components["schemas"]["EvaluationRequest"] | components["schemas"]["MapRequest"] | components["schemas"]["OptimizationRequest"] | components["schemas"]["DiagnosisRequest"] | components["schemas"]["CheckRequest"];
         };
+        /** @description A studies job (JobStatus) with its kind's progress, result and request. */
         StudyJobStatus: components["schemas"]["JobStatus"] & {
             /** @constant */
-            kind?: "studies";
+            kind: "studies";
+            /** @description While queued or running, and when succeeded (fraction 1, stage "done"). */
+            progress?: components["schemas"]["JobProgress"];
+            /** @description Only when succeeded. */
             result?: components["schemas"]["StudyResult"];
-            request?: components["schemas"]["StudyRequest"];
+            request: components["schemas"]["StudyRequest"];
         };
+        /** @description A evaluations job (JobStatus) with its kind's progress, result and request. */
         EvaluationJobStatus: components["schemas"]["JobStatus"] & {
             /** @constant */
-            kind?: "evaluations";
+            kind: "evaluations";
+            /** @description While queued or running, and when succeeded (fraction 1, stage "done"). */
+            progress?: components["schemas"]["EvaluationProgress"];
+            /** @description Only when succeeded. */
             result?: components["schemas"]["EvaluationResult"];
-            request?: components["schemas"]["EvaluationRequest"];
+            request: components["schemas"]["EvaluationRequest"];
         };
+        /** @description A maps job (JobStatus) with its kind's progress, result and request. */
         MapJobStatus: components["schemas"]["JobStatus"] & {
             /** @constant */
-            kind?: "maps";
+            kind: "maps";
+            /** @description While queued or running, and when succeeded (fraction 1, stage "done"). */
+            progress?: components["schemas"]["JobProgress"];
+            /** @description Only when succeeded; `kind` says which map. */
             result?: components["schemas"]["DeviationMapResult"] | components["schemas"]["ConditioningMapResult"];
-            request?: components["schemas"]["MapRequest"];
+            request: components["schemas"]["MapRequest"];
         };
+        /** @description A optimizations job (JobStatus) with its kind's progress, result and request. */
         OptimizationJobStatus: components["schemas"]["JobStatus"] & {
             /** @constant */
-            kind?: "optimizations";
-            progress?: {
-                best_so_far?: null | components["schemas"]["OptimizationBestSoFar"];
-            };
+            kind: "optimizations";
+            /** @description While queued or running, and when succeeded (fraction 1, stage "done"). */
+            progress?: components["schemas"]["OptimizationProgress"];
+            /** @description Only when succeeded. */
             result?: components["schemas"]["OptimizationResult"];
-            request?: components["schemas"]["OptimizationRequest"];
+            request: components["schemas"]["OptimizationRequest"];
         };
+        /** @description A diagnoses job (JobStatus) with its kind's progress, result and request. */
         DiagnosisJobStatus: components["schemas"]["JobStatus"] & {
             /** @constant */
-            kind?: "diagnoses";
-            progress?: {
-                best_so_far?: null;
-            };
+            kind: "diagnoses";
+            /** @description While queued or running, and when succeeded (fraction 1, stage "done"). */
+            progress?: components["schemas"]["JobProgress"];
+            /** @description Only when succeeded. */
             result?: components["schemas"]["DiagnosisResult"];
-            request?: components["schemas"]["DiagnosisRequest"];
+            request: components["schemas"]["DiagnosisRequest"];
+        };
+        /** @description A checks job (JobStatus) with its kind's progress, result and request. */
+        CheckJobStatus: components["schemas"]["JobStatus"] & {
+            /** @constant */
+            kind: "checks";
+            /** @description While queued or running, and when succeeded (fraction 1, stage "done"). */
+            progress?: components["schemas"]["JobProgress"];
+            /** @description Only when succeeded. */
+            result?: components["schemas"]["CheckResult"];
+            request: components["schemas"]["CheckRequest"];
         };
         JobSummary: {
             id: components["schemas"]["JobId"];
@@ -2860,8 +2904,8 @@ export interface components {
         /**
          * @description The body is not valid JSON, is nested deeper than 64 levels, or holds a number that
          *     overflows a double (InvalidInputProblem, pointer "" or the overflowing field); or the
-         *     request was refused before routing for a `Transfer-Encoding` header or a non-numeric
-         *     `Content-Length` (Problem).
+         *     request was refused before routing (Problem): a `Transfer-Encoding` header, a non-numeric
+         *     `Content-Length`, a `Host` that is not allowed, a target or header that is not UTF-8.
          */
         BadRequest: {
             headers: {
@@ -2885,6 +2929,50 @@ export interface components {
                  *     }
                  */
                 "application/problem+json": components["schemas"]["InvalidInputProblem"] | components["schemas"]["Problem"];
+            };
+        };
+        /**
+         * @description Refused before routing (for every method and path alike): a `Host` header that is not one
+         *     of the server's allowed hosts, a request target or header value that is not valid UTF-8,
+         *     a `Transfer-Encoding` header, or a `Content-Length` that is not a decimal number.
+         */
+        Refused: {
+            headers: {
+                [name: string]: unknown;
+            };
+            content: {
+                /**
+                 * @example {
+                 *       "type": "/problems/host-not-allowed",
+                 *       "title": "Host not allowed",
+                 *       "status": 400,
+                 *       "detail": "this server answers to the Host names it was configured with (--allowed-hosts); the request's Host header names another",
+                 *       "instance": "/api/v1/version"
+                 *     }
+                 */
+                "application/problem+json": components["schemas"]["Problem"];
+            };
+        };
+        /**
+         * @description The server has API tokens and the request has none, or one that is not the server's
+         *     (`Authorization: Bearer <token>`, security scheme `apiToken`).
+         */
+        Unauthorized: {
+            headers: {
+                "WWW-Authenticate": components["headers"]["WwwAuthenticate"];
+                [name: string]: unknown;
+            };
+            content: {
+                /**
+                 * @example {
+                 *       "type": "/problems/unauthorized",
+                 *       "title": "Unauthorized",
+                 *       "status": 401,
+                 *       "detail": "send the API token as 'Authorization: Bearer <token>'",
+                 *       "instance": "/api/v1/version"
+                 *     }
+                 */
+                "application/problem+json": components["schemas"]["Problem"];
             };
         };
         /** @description No such resource (unknown preset, unknown job id, or no route at the path). */
@@ -3107,6 +3195,8 @@ export interface components {
         Location: string;
         /** @description Seconds to wait before submitting again (always 10). */
         RetryAfter: number;
+        /** @description The authentication scheme the server expects. */
+        WwwAuthenticate: "Bearer";
         /** @description The server closes the connection after a refused oversized body. */
         ConnectionClose: "close";
     };
@@ -3139,6 +3229,7 @@ export interface operations {
                     "application/json": components["schemas"]["Health"];
                 };
             };
+            400: components["responses"]["Refused"];
             500: components["responses"]["InternalError"];
         };
     };
@@ -3166,6 +3257,8 @@ export interface operations {
                     "application/json": components["schemas"]["Version"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             500: components["responses"]["InternalError"];
         };
     };
@@ -3187,6 +3280,8 @@ export interface operations {
                     "application/json": components["schemas"]["PaperTables"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             500: components["responses"]["InternalError"];
         };
     };
@@ -3218,6 +3313,8 @@ export interface operations {
                     "application/json": components["schemas"]["PresetList"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             500: components["responses"]["InternalError"];
         };
     };
@@ -3245,6 +3342,8 @@ export interface operations {
                     "application/json": components["schemas"]["Geometry"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             500: components["responses"]["InternalError"];
         };
@@ -3272,6 +3371,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3329,6 +3429,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3387,6 +3488,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3412,6 +3514,8 @@ export interface operations {
                     "application/yaml": string;
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             500: components["responses"]["InternalError"];
         };
@@ -3434,6 +3538,8 @@ export interface operations {
                     "application/json": components["schemas"]["JobList"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             500: components["responses"]["InternalError"];
         };
     };
@@ -3452,6 +3558,7 @@ export interface operations {
         responses: {
             202: components["responses"]["JobAccepted"];
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3485,6 +3592,8 @@ export interface operations {
                     "application/json": components["schemas"]["StudyJobStatus"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             500: components["responses"]["InternalError"];
         };
@@ -3507,6 +3616,8 @@ export interface operations {
         responses: {
             200: components["responses"]["JobCancelled"];
             202: components["responses"]["JobCancelling"];
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             409: components["responses"]["JobFinished"];
             500: components["responses"]["InternalError"];
@@ -3530,6 +3641,8 @@ export interface operations {
                     "application/json": components["schemas"]["JobList"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             500: components["responses"]["InternalError"];
         };
     };
@@ -3548,6 +3661,7 @@ export interface operations {
         responses: {
             202: components["responses"]["JobAccepted"];
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3581,6 +3695,8 @@ export interface operations {
                     "application/json": components["schemas"]["EvaluationJobStatus"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             500: components["responses"]["InternalError"];
         };
@@ -3603,6 +3719,8 @@ export interface operations {
         responses: {
             200: components["responses"]["JobCancelled"];
             202: components["responses"]["JobCancelling"];
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             409: components["responses"]["JobFinished"];
             500: components["responses"]["InternalError"];
@@ -3631,6 +3749,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3661,6 +3780,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3686,6 +3806,8 @@ export interface operations {
                     "application/json": components["schemas"]["JobList"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             500: components["responses"]["InternalError"];
         };
     };
@@ -3704,6 +3826,7 @@ export interface operations {
         responses: {
             202: components["responses"]["JobAccepted"];
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3737,6 +3860,8 @@ export interface operations {
                     "application/json": components["schemas"]["MapJobStatus"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             500: components["responses"]["InternalError"];
         };
@@ -3759,6 +3884,8 @@ export interface operations {
         responses: {
             200: components["responses"]["JobCancelled"];
             202: components["responses"]["JobCancelling"];
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             409: components["responses"]["JobFinished"];
             500: components["responses"]["InternalError"];
@@ -3782,6 +3909,8 @@ export interface operations {
                     "application/json": components["schemas"]["JobList"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             500: components["responses"]["InternalError"];
         };
     };
@@ -3800,6 +3929,7 @@ export interface operations {
         responses: {
             202: components["responses"]["JobAccepted"];
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3833,6 +3963,8 @@ export interface operations {
                     "application/json": components["schemas"]["OptimizationJobStatus"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             500: components["responses"]["InternalError"];
         };
@@ -3855,6 +3987,8 @@ export interface operations {
         responses: {
             200: components["responses"]["JobCancelled"];
             202: components["responses"]["JobCancelling"];
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             409: components["responses"]["JobFinished"];
             500: components["responses"]["InternalError"];
@@ -3878,6 +4012,8 @@ export interface operations {
                     "application/json": components["schemas"]["JobList"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             500: components["responses"]["InternalError"];
         };
     };
@@ -3896,6 +4032,7 @@ export interface operations {
         responses: {
             202: components["responses"]["JobAccepted"];
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -3929,6 +4066,8 @@ export interface operations {
                     "application/json": components["schemas"]["DiagnosisJobStatus"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             500: components["responses"]["InternalError"];
         };
@@ -3951,6 +4090,8 @@ export interface operations {
         responses: {
             200: components["responses"]["JobCancelled"];
             202: components["responses"]["JobCancelling"];
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             409: components["responses"]["JobFinished"];
             500: components["responses"]["InternalError"];
@@ -4014,6 +4155,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -4059,6 +4201,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -4108,6 +4251,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -4133,6 +4277,8 @@ export interface operations {
                     "application/json": components["schemas"]["JobList"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             500: components["responses"]["InternalError"];
         };
     };
@@ -4151,6 +4297,7 @@ export interface operations {
         responses: {
             202: components["responses"]["JobAccepted"];
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
@@ -4184,6 +4331,8 @@ export interface operations {
                     "application/json": components["schemas"]["CheckJobStatus"];
                 };
             };
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             500: components["responses"]["InternalError"];
         };
@@ -4206,6 +4355,8 @@ export interface operations {
         responses: {
             200: components["responses"]["JobCancelled"];
             202: components["responses"]["JobCancelling"];
+            400: components["responses"]["Refused"];
+            401: components["responses"]["Unauthorized"];
             404: components["responses"]["NotFound"];
             409: components["responses"]["JobFinished"];
             500: components["responses"]["InternalError"];
@@ -4362,6 +4513,7 @@ export interface operations {
                 };
             };
             400: components["responses"]["BadRequest"];
+            401: components["responses"]["Unauthorized"];
             411: components["responses"]["LengthRequired"];
             413: components["responses"]["PayloadTooLarge"];
             415: components["responses"]["UnsupportedMediaType"];
