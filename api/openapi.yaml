@@ -1849,34 +1849,7 @@ paths:
         content:
           application/json:
             schema:
-              type: object
-              properties:
-                preset: {type: string}
-                geometry: {type: object}
-                instrument:
-                  type: object
-                  properties:
-                    kind: {type: string, enum: [position, pose]}
-                    position_noise_mm: {type: number}
-                    rotation_noise_deg: {type: number}
-                workspace:
-                  type: object
-                  properties:
-                    half_range_xy_mm: {type: number}
-                    half_range_z_mm: {type: number}
-                    half_range_rotation_deg: {type: number}
-                effects: {type: array, items: {type: string}}
-                stops: {type: integer}
-                target_accuracy_mm: {type: number}
-                max_stops: {type: integer}
-                candidates: {type: integer}
-                exchange_passes: {type: integer}
-                reference_every: {type: integer}
-                order_trials: {type: integer}
-                screw_lead_mm: {type: number}
-                speed_mm_per_s: {type: number}
-                dwell_s: {type: number}
-                seed: {type: integer}
+              $ref: '#/components/schemas/PlanRequest'
             examples:
               tracker-plan:
                 summary: 40 stops for a laser tracker, backlash made identifiable
@@ -1892,16 +1865,7 @@ paths:
           content:
             application/json:
               schema:
-                type: object
-                properties:
-                  measured_stops: {type: integer}
-                  reference_stops: {type: integer}
-                  indices: {type: object}
-                  predicted_accuracy_mm: {type: number}
-                  target: {type: object}
-                  parameters: {type: array, items: {type: object}}
-                  program: {type: array, items: {type: object}}
-                  program_csv: {type: string}
+                $ref: '#/components/schemas/CalibrationPlan'
         '400':
           $ref: '#/components/responses/BadRequest'
         '401':
@@ -1932,29 +1896,14 @@ paths:
         content:
           application/json:
             schema:
-              type: object
-              required: [tracker_csv]
-              properties:
-                preset: {type: string}
-                geometry: {type: object}
-                tracker_csv: {type: string}
-                fit_geometry: {type: boolean}
-                loss: {type: string, enum: [huber, cauchy]}
-                loss_scale: {type: number}
-                reject_sigma: {type: number}
-                reflector_guess_P_mm: {type: array, items: {type: array, items: {type: number}}}
+              $ref: '#/components/schemas/RegistrationRequest'
       responses:
         '200':
           description: The fitted transform and reflectors with 1-sigma, the rejected measurements, the recording.
           content:
             application/json:
               schema:
-                type: object
-                properties:
-                  tracker_to_base: {type: object}
-                  reflectors: {type: array, items: {type: object}}
-                  rejected: {type: array, items: {type: object}}
-                  recording_csv: {type: string}
+                $ref: '#/components/schemas/Registration'
         '400':
           $ref: '#/components/responses/BadRequest'
         '401':
@@ -1986,33 +1935,14 @@ paths:
         content:
           application/json:
             schema:
-              type: object
-              properties:
-                preset: {type: string}
-                geometry: {type: object}
-                calibrated_model: {type: object}
-                diagnosis: {type: object}
-                poses: {type: array, items: {type: object}}
-                context:
-                  type: object
-                  properties:
-                    direction_of_travel: {type: integer, enum: [1, -1]}
-                    temperature_rise_K: {type: number}
-                    running_time_h: {type: number}
-                    load_N: {type: number}
-                rows: {type: integer}
-                reference_temperature_C: {type: number}
-                formats: {type: array, items: {type: string}}
+              $ref: '#/components/schemas/CompensationRequest'
       responses:
         '200':
           description: The commands (if poses were given) and the export (tables, thermal terms, files).
           content:
             application/json:
               schema:
-                type: object
-                properties:
-                  commands: {type: array, items: {type: object}}
-                  export: {type: object}
+                $ref: '#/components/schemas/Compensation'
         '400':
           $ref: '#/components/responses/BadRequest'
         '401':
@@ -2178,129 +2108,14 @@ paths:
         content:
           application/json:
             schema:
-              type: object
-              additionalProperties: false
-              required: [joints, measurements]
-              properties:
-                joints:
-                  type: object
-                  additionalProperties: false
-                  required: [text]
-                  properties:
-                    text: {type: string, description: LinuxCNC halsampler output or a CSV with a header}
-                    name: {type: string, description: 'file name for messages (default "joints")'}
-                    format: {type: string, enum: [auto, halsampler, csv], default: auto}
-                    period_s: {type: number, exclusiveMinimum: 0, default: 0.001, description: halsampler thread period}
-                    columns:
-                      type: array
-                      items: {type: string}
-                      description: 'halsampler pins in order: q1_mm..q6_mm, "-" to skip, other names are channels'
-                    column_mapping:
-                      type: object
-                      additionalProperties: {type: string}
-                      description: CSV roles (t_s, q1_mm..q6_mm) to header names
-                    time_scale_s: {type: number, exclusiveMinimum: 0, default: 1}
-                measurements:
-                  type: object
-                  additionalProperties: false
-                  required: [text]
-                  properties:
-                    text: {type: string, description: 'tracker CSV: t_s, x_mm, y_mm, z_mm, optional rx_deg, ry_deg, rz_deg, quality, valid'}
-                    name: {type: string}
-                    column_mapping:
-                      type: object
-                      additionalProperties: {type: string}
-                    time_scale_s: {type: number, exclusiveMinimum: 0, default: 1}
-                    min_quality: {type: number, default: 0.5}
-                covariates:
-                  type: object
-                  additionalProperties: false
-                  required: [text]
-                  properties:
-                    text: {type: string, description: 'CSV: t_s and numeric columns such as temp_C'}
-                    name: {type: string}
-                    clock: {type: string, enum: [joints, measurements], default: joints}
-                options:
-                  type: object
-                  additionalProperties: false
-                  properties:
-                    still_tolerance_mm: {type: number, exclusiveMinimum: 0, default: 0.002}
-                    min_dwell_s: {type: number, exclusiveMinimum: 0, default: 1}
-                    clock: {type: string, enum: [offset_and_drift, offset, shared], default: offset_and_drift}
-                    max_clock_offset_s: {type: number, minimum: 0, default: 0}
-                    min_settle_s: {type: number, minimum: 0, default: 0}
-                    settle_band_sigma: {type: number, exclusiveMinimum: 0, default: 5}
-                    end_guard_s: {type: number, minimum: 0, default: 0}
-                    min_samples: {type: integer, minimum: 2, default: 5}
-                    min_valid_fraction: {type: number, minimum: 0, maximum: 1, default: 0.5}
-                    max_spread_mm: {type: number, minimum: 0, default: 0}
-                    max_creep_mm: {type: number, minimum: 0, default: 0}
+              $ref: '#/components/schemas/AssemblyRequest'
       responses:
         '200':
           description: The assembled recording and the report of what was done.
           content:
             application/json:
               schema:
-                type: object
-                required: [recording_csv, report]
-                properties:
-                  recording_csv: {type: string}
-                  report:
-                    type: object
-                    required: [clock, stops_found, stops_accepted, stops_rejected, settle_median_s, instrument_noise_mm]
-                    properties:
-                      joints_source: {type: string}
-                      measurements_source: {type: string}
-                      joint_samples: {type: integer}
-                      instrument_samples: {type: integer}
-                      instrument_bad_samples: {type: integer}
-                      joint_period_s: {type: number}
-                      instrument_period_s: {type: number}
-                      clock:
-                        type: object
-                        properties:
-                          model: {type: string}
-                          offset_s: {type: number}
-                          offset_sigma_s: {type: number}
-                          drift_ppm: {type: number}
-                          drift_sigma_ppm: {type: number}
-                          centre_instrument_s: {type: number}
-                          centre_offset_sigma_s: {type: number}
-                          residual_rms_s: {type: number}
-                          onsets_joint: {type: integer}
-                          onsets_instrument: {type: integer}
-                          onsets_used: {type: integer}
-                          onsets_rejected: {type: integer}
-                          ambiguous: {type: boolean}
-                      stops_found: {type: integer}
-                      stops_accepted: {type: integer}
-                      stops_rejected: {type: integer}
-                      rejections: {type: object, additionalProperties: {type: integer}}
-                      settle_median_s: {type: number}
-                      settle_max_s: {type: number}
-                      instrument_noise_mm: {type: number}
-                      max_spread_mm: {type: number}
-                      max_creep_mm: {type: number}
-                      covariates: {type: array, items: {type: string}}
-                      stops:
-                        type: array
-                        items:
-                          type: object
-                          properties:
-                            stop: {type: integer}
-                            start_s: {type: number}
-                            end_s: {type: number}
-                            dwell_s: {type: number}
-                            lines: {type: array, items: {type: integer}}
-                            q_mm: {type: array, items: {type: number}}
-                            settle_s: {type: [number, 'null']}
-                            window_s: {type: [array, 'null'], items: {type: number}}
-                            samples: {type: integer}
-                            bad_samples: {type: integer}
-                            sd: {type: [array, 'null'], items: {type: number}}
-                            creep_mm: {type: [number, 'null']}
-                            accepted: {type: boolean}
-                            reason: {type: string}
+                $ref: '#/components/schemas/AssembledRecording'
         '400':
           $ref: '#/components/responses/BadRequest'
         '401':
@@ -3427,41 +3242,39 @@ components:
       minimum: 1
       maximum: 1000
       default: 30
-    MotionStatus:
-      description: |
-        ok: every sample was computed. start_unreachable, goal_unreachable: IK of the start or
-        goal pose failed (`failure.ik` says which leg and by how much). pose_unreachable (task
-        space): IK of an intermediate sample failed. fk_failed (joint space): FK of a sample did
-        not converge (`failure.fk_status`, `failure.residual_mm`).
-      type: string
-      enum: [ok, start_unreachable, goal_unreachable, pose_unreachable, fk_failed]
     MotionFailure:
       description: Where and why a move stopped; `ik` for the *_unreachable statuses, `fk_status` and `residual_mm` for fk_failed.
+      oneOf:
+        - $ref: '#/components/schemas/MotionIkFailure'
+        - $ref: '#/components/schemas/MotionFkFailure'
+    MotionIkFailure:
       type: object
-      required: [sample]
+      additionalProperties: false
+      required: [sample, ik]
       properties:
         sample:
-          type: integer
-          minimum: 0
-          description: Index k of the failing sample (0 for the start, steps for the goal).
+          $ref: '#/components/schemas/MotionFailureSample'
         ik:
           $ref: '#/components/schemas/IkFailure'
+    MotionFkFailure:
+      type: object
+      additionalProperties: false
+      required: [sample, fk_status, residual_mm]
+      properties:
+        sample:
+          $ref: '#/components/schemas/MotionFailureSample'
         fk_status:
           type: string
           enum: [max_iterations, singular, other_branch]
-          description: Why Newton stopped (see FkResult.status).
+          description: Why Newton stopped (see FkNotConverged.status).
         residual_mm:
           type: [number, 'null']
           minimum: 0
           description: FK residual at the last iterate (mm); null if it was not finite.
-      oneOf:
-        - required: [ik]
-          not:
-            anyOf:
-              - required: [fk_status]
-              - required: [residual_mm]
-        - required: [fk_status, residual_mm]
-          not: {required: [ik]}
+    MotionFailureSample:
+      type: integer
+      minimum: 0
+      description: Index k of the failing sample (0 for the start, steps for the goal).
     DeviationVectorMm:
       description: A deviation vector (dx, dy, dz) in the base frame B, in mm.
       type: array
@@ -3572,22 +3385,59 @@ components:
           description: Joint space, start and goal must lie inside the strokes (every blended joint vector then does); task space, every sample.
         max_iterations:
           $ref: '#/components/schemas/FkMaxIterations'
-      if:
-        required: [space]
-        properties:
-          space: {const: task}
-      then:
-        properties:
-          blend:
-            enum: [linear, smoothstep]
     MotionResult:
       description: |
         The request echoed (`start` defaulted, poses as the service reads them), the status and,
         when not ok, `reason` and `failure`; the samples: all steps + 1 when ok, those before the
         failing sample for fk_failed and pose_unreachable, none when the start or the goal is
         unreachable (both are checked before any sample); `deviation` only when ok.
+      oneOf:
+        - $ref: '#/components/schemas/MotionCompleted'
+        - $ref: '#/components/schemas/MotionStopped'
+      discriminator:
+        propertyName: status
+        mapping:
+          ok: '#/components/schemas/MotionCompleted'
+          start_unreachable: '#/components/schemas/MotionStopped'
+          goal_unreachable: '#/components/schemas/MotionStopped'
+          pose_unreachable: '#/components/schemas/MotionStopped'
+          fk_failed: '#/components/schemas/MotionStopped'
+    MotionCompleted:
+      description: A move that ran to its goal, with its deviation from the start–goal segment.
+      allOf:
+        - $ref: '#/components/schemas/MotionEcho'
+        - type: object
+          required: [status, deviation]
+          properties:
+            status:
+              const: ok
+              description: Every sample was computed.
+            deviation:
+              $ref: '#/components/schemas/PathDeviation'
+    MotionStopped:
+      description: A move that stopped, with where and why.
+      allOf:
+        - $ref: '#/components/schemas/MotionEcho'
+        - type: object
+          required: [status, reason, failure]
+          properties:
+            status:
+              type: string
+              enum: [start_unreachable, goal_unreachable, pose_unreachable, fk_failed]
+              description: |
+                start_unreachable, goal_unreachable: IK of the start or goal pose failed
+                (`failure.ik` says which leg and by how much). pose_unreachable (task space): IK of
+                an intermediate sample failed. fk_failed (joint space): FK of a sample did not
+                converge (`failure.fk_status`, `failure.residual_mm`).
+            reason:
+              type: string
+              description: 'E.g. "goal pose unreachable: leg 0 has discriminant -167850 mm^2 < 0 (bar too short to reach)".'
+            failure:
+              $ref: '#/components/schemas/MotionFailure'
+    MotionEcho:
+      description: What every move's answer has; MotionCompleted and MotionStopped add the status and its fields.
       type: object
-      required: [library_version, geometry_name, space, blend, steps, start, goal, status, samples]
+      required: [library_version, geometry_name, space, blend, steps, start, goal, samples]
       properties:
         library_version:
           type: string
@@ -3603,14 +3453,6 @@ components:
           $ref: '#/components/schemas/Pose'
         goal:
           $ref: '#/components/schemas/Pose'
-        status:
-          $ref: '#/components/schemas/MotionStatus'
-        reason:
-          type: string
-          description: 'Only when not ok, e.g. "goal pose unreachable: leg 0 has discriminant -167850 mm^2 < 0 (bar too short to reach)".'
-        failure:
-          $ref: '#/components/schemas/MotionFailure'
-          description: Only when not ok.
         samples:
           type: array
           items:
@@ -3622,21 +3464,6 @@ components:
                   deviation_mm:
                     $ref: '#/components/schemas/DeviationVectorMm'
                     description: The sample's deviation vector from the start–goal segment.
-        deviation:
-          $ref: '#/components/schemas/PathDeviation'
-          description: Only when ok, against the start–goal segment.
-      oneOf:
-        - properties:
-            status: {const: ok}
-          required: [deviation]
-          not:
-            anyOf:
-              - required: [reason]
-              - required: [failure]
-        - properties:
-            status: {enum: [start_unreachable, goal_unreachable, pose_unreachable, fk_failed]}
-          required: [reason, failure]
-          not: {required: [deviation]}
     SpiralRequest:
       type: object
       additionalProperties: false
@@ -3719,9 +3546,49 @@ components:
         When not ok: `reason`, `failure` and `failed_leg`: −1 for start_unreachable (the center),
         k for goal_unreachable (corner k + 1; the legs before it ran) and for fk_failed (the last
         entry of `legs`, with the samples before the failure).
+      oneOf:
+        - $ref: '#/components/schemas/SpiralCompleted'
+        - $ref: '#/components/schemas/SpiralStopped'
+      discriminator:
+        propertyName: status
+        mapping:
+          ok: '#/components/schemas/SpiralCompleted'
+          start_unreachable: '#/components/schemas/SpiralStopped'
+          goal_unreachable: '#/components/schemas/SpiralStopped'
+          fk_failed: '#/components/schemas/SpiralStopped'
+    SpiralCompleted:
+      description: A spiral that ran every leg.
+      allOf:
+        - $ref: '#/components/schemas/SpiralEcho'
+        - type: object
+          required: [status]
+          properties:
+            status:
+              const: ok
+    SpiralStopped:
+      description: A spiral that stopped, with where and why.
+      allOf:
+        - $ref: '#/components/schemas/SpiralEcho'
+        - type: object
+          required: [status, reason, failure, failed_leg]
+          properties:
+            status:
+              type: string
+              enum: [start_unreachable, goal_unreachable, fk_failed]
+              description: As a move's (MotionStopped); a spiral has no pose_unreachable.
+            reason:
+              type: string
+              description: Prefixed "corner <k>:" (goal_unreachable) or "leg <k>:" (fk_failed).
+            failed_leg:
+              type: integer
+              minimum: -1
+            failure:
+              $ref: '#/components/schemas/MotionFailure'
+    SpiralEcho:
+      description: What every spiral's answer has; SpiralCompleted and SpiralStopped add the status and its fields.
       type: object
       required: [library_version, geometry_name, center, step_mm, max_radius_mm, direction, start_direction, yaw_deg,
-                 blend, steps_per_leg, status, corners_mm, legs, max_deviation]
+                 blend, steps_per_leg, corners_mm, legs, max_deviation]
       properties:
         library_version:
           type: string
@@ -3747,20 +3614,6 @@ components:
           $ref: '#/components/schemas/JointBlend'
         steps_per_leg:
           $ref: '#/components/schemas/MotionSteps'
-        status:
-          type: string
-          enum: [ok, start_unreachable, goal_unreachable, fk_failed]
-          description: As a move's (MotionStatus); a spiral has no pose_unreachable.
-        reason:
-          type: string
-          description: Only when not ok, prefixed "corner <k>:" (goal_unreachable) or "leg <k>:" (fk_failed).
-        failed_leg:
-          type: integer
-          minimum: -1
-          description: Only when not ok.
-        failure:
-          $ref: '#/components/schemas/MotionFailure'
-          description: Only when not ok.
         corners_mm:
           type: array
           description: The ideal spiral's corners in B (mm), the center first (4m + 2 of them).
@@ -3783,17 +3636,6 @@ components:
                     leg:
                       type: integer
                       minimum: 0
-      oneOf:
-        - properties:
-            status: {const: ok}
-          not:
-            anyOf:
-              - required: [reason]
-              - required: [failure]
-              - required: [failed_leg]
-        - properties:
-            status: {enum: [start_unreachable, goal_unreachable, fk_failed]}
-          required: [reason, failure, failed_leg]
     # ---- maps ----
     MapRequest:
       type: object
@@ -3844,17 +3686,6 @@ components:
         max_iterations:
           $ref: '#/components/schemas/FkMaxIterations'
           description: Deviation only.
-      if:
-        required: [kind]
-        properties:
-          kind: {const: conditioning}
-      then:
-        not:
-          anyOf:
-            - required: [start]
-            - required: [blends]
-            - required: [steps]
-            - required: [max_iterations]
     GridShape:
       description: (nx, ny, nz) for a grid workspace (x fastest); (number of poses, 1, 1) for a pose list.
       type: array
@@ -3992,15 +3823,6 @@ components:
             $ref: '#/components/schemas/DeviationMapBlend'
         input_hash:
           $ref: '#/components/schemas/InputHash'
-      oneOf:
-        - properties:
-            status: {const: ok}
-            by_blend: {minProperties: 1}
-          not: {required: [reason]}
-        - properties:
-            status: {const: start_unreachable}
-            by_blend: {maxProperties: 0}
-          required: [reason]
     ConditioningMapColumn:
       description: One value per workspace point, in workspace order; null where the point is unreachable or the value is not finite (a singularity).
       type: array
@@ -4139,10 +3961,6 @@ components:
         max_change:
           type: number
           exclusiveMinimum: 0
-      not:
-        anyOf:
-          - required: [min, max_change]
-          - required: [max, max_change]
     DesignSpaceRequest:
       description: |
         Which geometric quantities the search may change. `symmetric` needs a start geometry that
@@ -4210,12 +4028,38 @@ components:
         seed:
           $ref: '#/components/schemas/Seed'
     ObjectiveEcho:
-      description: The objective as used (defaults filled in); `samples_per_pose` and `seed` only for monte_carlo.
+      description: The objective as used (defaults filled in); `kind` says which.
+      oneOf:
+        - $ref: '#/components/schemas/FirstOrderObjectiveEcho'
+        - $ref: '#/components/schemas/MonteCarloObjectiveEcho'
+      discriminator:
+        propertyName: kind
+        mapping:
+          first_order: '#/components/schemas/FirstOrderObjectiveEcho'
+          monte_carlo: '#/components/schemas/MonteCarloObjectiveEcho'
+    FirstOrderObjectiveEcho:
       type: object
+      additionalProperties: false
       required: [kind, horizontal_weight, vertical_weight, yaw_weight_mm_per_deg]
       properties:
         kind:
-          $ref: '#/components/schemas/ObjectiveKind'
+          const: first_order
+        horizontal_weight:
+          type: number
+          minimum: 0
+        vertical_weight:
+          type: number
+          minimum: 0
+        yaw_weight_mm_per_deg:
+          type: number
+          minimum: 0
+    MonteCarloObjectiveEcho:
+      type: object
+      additionalProperties: false
+      required: [kind, horizontal_weight, vertical_weight, yaw_weight_mm_per_deg, samples_per_pose, seed]
+      properties:
+        kind:
+          const: monte_carlo
         horizontal_weight:
           type: number
           minimum: 0
@@ -4231,16 +4075,6 @@ components:
           maximum: 1000
         seed:
           $ref: '#/components/schemas/Seed'
-      oneOf:
-        - properties:
-            kind: {const: first_order}
-          not:
-            anyOf:
-              - required: [samples_per_pose]
-              - required: [seed]
-        - properties:
-            kind: {const: monte_carlo}
-          required: [samples_per_pose, seed]
     ConstraintName:
       type: string
       enum: [reach, stroke, ball_joint, bar_clearance, condition_number, vertical_deviation, footprint, platform_size,
@@ -5045,7 +4879,7 @@ components:
             $ref: '#/components/schemas/DiagnosisStructureTest'
     DiagnosisNoiseFloor:
       type: object
-      required: [position_mm, method, estimates, text]
+      required: [position_mm, method, estimates, repeated_groups, repeated_dof, difference_stops, text]
       properties:
         position_mm:
           type: [number, 'null']
@@ -5056,11 +4890,14 @@ components:
           enum: [declared, repeated_stops, difference]
         estimates:
           type: object
-          required: [declared, repeated_stops, difference]
+          required: [declared, repeated_stops, difference, difference_final]
           properties:
             declared: {type: [number, 'null']}
             repeated_stops: {type: [number, 'null']}
             difference: {type: [number, 'null']}
+            difference_final:
+              type: [number, 'null']
+              description: The neighbour-difference estimate on the final model's residuals.
         repeated_groups: {type: integer, minimum: 0}
         repeated_dof: {type: integer, minimum: 0}
         difference_stops: {type: integer, minimum: 0}
@@ -5353,37 +5190,7 @@ components:
           description: One entry per kept (effect, leg).
           type: array
           items:
-            type: object
-            required: [effect, leg, coefficients, coefficient_names]
-            properties:
-              effect:
-                type: string
-              leg:
-                type: [integer, 'null']
-                minimum: 1
-                maximum: 6
-                description: null for a term that is not one leg's.
-              kind:
-                type: string
-                enum: [discovered]
-              site:
-                type: string
-              formula:
-                type: string
-              constant:
-                type: object
-                required: [name, value]
-                properties:
-                  name: {type: string}
-                  value: {type: number}
-              coefficients:
-                type: array
-                items:
-                  type: number
-              coefficient_names:
-                type: array
-                items:
-                  type: string
+            $ref: '#/components/schemas/CalibratedModelEffect'
         predicted_accuracy_mm:
           type: [number, 'null']
           minimum: 0
@@ -5398,14 +5205,8 @@ components:
         `cancelled` is true, which a delivered result never is.
       type: object
       required: [library_version, stops, training_stops, heldout_stops, rotation_measured, rotation_weight_mm_per_rad,
-                 screw_lead_mm, cancelled, baseline, heldout_rms_mm]
-      if:
-        properties:
-          cancelled:
-            const: false
-      then:
-        required: [geometry, final, identifiability, calibration, findings, selection, skipped_effects, calibrated_model,
-                   noise_floor, verdict, final_heldout_rms_mm]
+                 screw_lead_mm, cancelled, baseline, heldout_rms_mm, geometry, final, identifiability, calibration,
+                 findings, selection, skipped_effects, calibrated_model, noise_floor, verdict, final_heldout_rms_mm]
       properties:
         library_version:
           type: string
@@ -5486,6 +5287,710 @@ components:
           $ref: '#/components/schemas/DiagnosisCalibratedModel'
         input_hash:
           $ref: '#/components/schemas/InputHash'
+    # ---- commissioning ----
+    PlanRequest:
+      type: object
+      additionalProperties: false
+      description: |
+        Exactly one of `preset` and `geometry`, the instrument, the workspace box to choose from and
+        the effects to make identifiable; every other field has a default (docs/commissioning.md).
+      oneOf:
+        - required: [preset]
+        - required: [geometry]
+      properties:
+        preset:
+          type: string
+          description: A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        instrument:
+          type: object
+          additionalProperties: false
+          properties:
+            kind:
+              type: string
+              enum: [position, pose]
+              default: position
+              description: 'position: a laser tracker (reflector positions); pose: the full platform pose.'
+            position_noise_mm:
+              type: number
+              description: 1σ per position coordinate.
+            rotation_noise_deg:
+              type: number
+              description: 1σ per angle (pose instruments).
+        workspace:
+          type: object
+          additionalProperties: false
+          description: The box around home the candidate stops are drawn from; an unreachable box is 422 at /workspace.
+          properties:
+            half_range_xy_mm: {type: number}
+            half_range_z_mm: {type: number}
+            half_range_rotation_deg: {type: number}
+        effects:
+          type: array
+          description: The effects to plan for; unknown ones are 422 at /effects/<k>.
+          items:
+            type: string
+            enum: [backlash, lead_scale, lead_periodic, thermal_growth]
+        stops:
+          type: integer
+          description: Measured stops to choose (too few for the parameters is 422 at /stops).
+        target_accuracy_mm:
+          type: number
+          description: Instead of `stops`, the smallest number of stops (up to `max_stops`) reaching this accuracy.
+        max_stops:
+          type: integer
+          maximum: 1000
+        candidates:
+          type: integer
+          maximum: 2000
+          description: Reachable candidate poses drawn from the workspace box.
+        exchange_passes: {type: integer}
+        reference_every: {type: integer, description: A reference stop at home after every this many measured stops.}
+        order_trials: {type: integer}
+        screw_lead_mm: {type: number}
+        speed_mm_per_s: {type: number}
+        dwell_s: {type: number}
+        seed:
+          type: integer
+          minimum: 0
+    CalibrationPlan:
+      type: object
+      additionalProperties: false
+      required: [library_version, measured_stops, reference_stops, candidate_count, identifiable_geometric, effects,
+                 indices, predicted_accuracy_mm, target, accuracy_curve, approaches, parameters, program, program_csv]
+      properties:
+        library_version:
+          type: string
+        measured_stops:
+          type: integer
+          minimum: 0
+        reference_stops:
+          type: integer
+          minimum: 0
+        candidate_count:
+          type: integer
+          minimum: 0
+          description: Reachable candidate poses the stops were chosen from.
+        identifiable_geometric:
+          type: integer
+          minimum: 0
+          description: Geometric parameters the plan identifies (of 60).
+        effects:
+          type: array
+          items:
+            type: string
+        indices:
+          type: object
+          additionalProperties: false
+          description: Observability of the scaled identification Jacobian over the measured stops; null where not finite.
+          required: [product_index_O1, condition_number, min_singular_value, noise_amplification_index, log_det_information,
+                     rows, parameters]
+          properties:
+            product_index_O1: {type: [number, 'null']}
+            condition_number: {type: [number, 'null']}
+            min_singular_value: {type: [number, 'null']}
+            noise_amplification_index: {type: [number, 'null']}
+            log_det_information: {type: [number, 'null']}
+            rows: {type: integer, minimum: 0}
+            parameters: {type: integer, minimum: 0}
+        predicted_accuracy_mm:
+          type: [number, 'null']
+          minimum: 0
+          description: Predicted position accuracy after calibration, RMS per coordinate.
+        target:
+          type: object
+          additionalProperties: false
+          required: [reached, smallest_stops]
+          properties:
+            reached:
+              type: boolean
+            smallest_stops:
+              type: integer
+              minimum: 0
+              description: The smallest number of stops reaching `target_accuracy_mm`; 0 without one.
+        accuracy_curve:
+          type: object
+          additionalProperties: false
+          description: Predicted accuracy after the first `first_stops`, `first_stops` + 1, ... stops of the plan.
+          required: [first_stops, accuracy_mm]
+          properties:
+            first_stops:
+              type: integer
+              minimum: 0
+            accuracy_mm:
+              type: array
+              items:
+                type: [number, 'null']
+        approaches:
+          type: object
+          additionalProperties: false
+          description: Per joint, how many stops approach it moving forward and in reverse.
+          required: [forward, reverse]
+          properties:
+            forward:
+              $ref: '#/components/schemas/JointVectorMm'
+            reverse:
+              $ref: '#/components/schemas/JointVectorMm'
+        parameters:
+          type: array
+          description: The predicted 1σ of every parameter after calibration.
+          items:
+            type: object
+            additionalProperties: false
+            required: [leg, parameter, sigma]
+            properties:
+              leg:
+                type: integer
+                minimum: 1
+                maximum: 6
+              parameter:
+                type: string
+                description: A geometric parameter (DiagnosisGeometricParameter) or a planned effect's coefficient.
+              sigma:
+                type: [number, 'null']
+                minimum: 0
+        program:
+          type: array
+          description: The stops in the order to run them.
+          items:
+            type: object
+            additionalProperties: false
+            required: [stop, role, t_s, q_mm, target, direction]
+            properties:
+              stop:
+                type: integer
+                minimum: 1
+              role:
+                type: string
+                enum: [measure, reference]
+              t_s:
+                type: number
+                minimum: 0
+              q_mm:
+                $ref: '#/components/schemas/JointVectorMm'
+              target:
+                $ref: '#/components/schemas/Pose'
+              direction:
+                $ref: '#/components/schemas/TravelDirections'
+        program_csv:
+          type: string
+          description: The program as CSV (stop, role, t_s, q1_mm..q6_mm, target_x_mm..target_rz_deg).
+    TravelDirections:
+      description: Per joint, the direction of travel into the stop (1 forward, -1 reverse).
+      type: array
+      minItems: 6
+      maxItems: 6
+      items:
+        type: number
+        enum: [1, -1]
+    RegistrationRequest:
+      type: object
+      additionalProperties: false
+      description: Exactly one of `preset` and `geometry`, and the tracker recording.
+      oneOf:
+        - required: [preset]
+        - required: [geometry]
+      required: [tracker_csv]
+      properties:
+        preset:
+          type: string
+          description: A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        tracker_csv:
+          type: string
+          description: |
+            A tracker recording (docs/commissioning.md): `q1_mm`..`q6_mm`, `reflector<k>_x_mm`,
+            `_y_mm`, `_z_mm` (k = 1..8), optional `t_s` and covariates, and a `# frame: tracker` (the
+            default) or `# frame: base` line before the header. At most 20000 stops. Errors are
+            422 naming line and column.
+        fit_geometry:
+          type: boolean
+          default: true
+          description: Also fit the geometric parameters.
+        loss:
+          type: string
+          enum: [huber, cauchy]
+        loss_scale:
+          type: number
+        reject_sigma:
+          type: number
+        reflector_guess_P_mm:
+          type: array
+          description: Start values of the reflector positions in the platform frame P, one per reflector.
+          items:
+            $ref: '#/components/schemas/PositionMm'
+    Registration:
+      type: object
+      additionalProperties: false
+      required: [library_version, tracker_to_base, reflectors, identifiable_count, unidentifiable_count, residual_sigma_mm,
+                 inlier_rms_mm, measurements, rejected, iterations, converged, geometry_delta, recording_csv]
+      properties:
+        library_version:
+          type: string
+        tracker_to_base:
+          description: 'The tracker frame T in B (X_BT) with its 1σ; the identity for a `frame: base` recording.'
+          type: object
+          additionalProperties: false
+          required: [position_mm, rotation_deg, sigma]
+          properties:
+            position_mm:
+              $ref: '#/components/schemas/PositionMm'
+            rotation_deg:
+              $ref: '#/components/schemas/RotationDeg'
+            sigma:
+              type: object
+              additionalProperties: false
+              required: [position_mm, rotation_deg]
+              properties:
+                position_mm:
+                  $ref: '#/components/schemas/PositionMm'
+                rotation_deg:
+                  $ref: '#/components/schemas/RotationDeg'
+        reflectors:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [position_P_mm, sigma_mm]
+            properties:
+              position_P_mm:
+                $ref: '#/components/schemas/PositionMm'
+              sigma_mm:
+                $ref: '#/components/schemas/PositionMm'
+        identifiable_count:
+          type: integer
+          minimum: 0
+        unidentifiable_count:
+          type: integer
+          minimum: 0
+        residual_sigma_mm:
+          type: number
+          minimum: 0
+        inlier_rms_mm:
+          type: number
+          minimum: 0
+        measurements:
+          type: integer
+          minimum: 0
+          description: Reflector measurements used.
+        rejected:
+          type: array
+          description: The measurements rejected as outliers (1-based stop and reflector, file line).
+          items:
+            type: object
+            additionalProperties: false
+            required: [stop, reflector, line, residual_mm]
+            properties:
+              stop: {type: integer, minimum: 1}
+              reflector: {type: integer, minimum: 1}
+              line: {type: integer, minimum: 1}
+              residual_mm: {type: number, minimum: 0}
+        iterations:
+          type: integer
+          minimum: 0
+        converged:
+          type: boolean
+        geometry_delta:
+          type: array
+          description: The fitted geometric parameters that are not zero.
+          items:
+            type: object
+            additionalProperties: false
+            required: [leg, parameter, value]
+            properties:
+              leg:
+                type: integer
+                minimum: 1
+                maximum: 6
+              parameter:
+                $ref: '#/components/schemas/DiagnosisGeometricParameter'
+              value:
+                type: number
+        recording_csv:
+          type: string
+          description: The base-frame recording that POST /api/v1/diagnoses reads.
+    CalibratedModelEffect:
+      type: object
+      additionalProperties: false
+      required: [effect, leg, coefficients, coefficient_names]
+      properties:
+        effect:
+          type: string
+        leg:
+          type: [integer, 'null']
+          minimum: 1
+          maximum: 6
+          description: null for a term that is not one leg's.
+        kind:
+          type: string
+          enum: [discovered]
+        site:
+          type: string
+        formula:
+          type: string
+        constant:
+          type: object
+          additionalProperties: false
+          required: [name, value]
+          properties:
+            name: {type: string}
+            value: {type: number}
+        coefficients:
+          type: array
+          items:
+            type: number
+        coefficient_names:
+          type: array
+          items:
+            type: string
+    CalibratedModelInput:
+      description: |
+        A calibrated model as a diagnosis writes it (DiagnosisCalibratedModel); `geometry` and
+        `joint_zero_offset_mm` are required, discovered terms are not read back. A model from
+        another nominal geometry is 422 at `.../geometry`.
+      type: object
+      additionalProperties: false
+      required: [geometry, joint_zero_offset_mm]
+      properties:
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        joint_zero_offset_mm:
+          type: array
+          minItems: 6
+          maxItems: 6
+          items:
+            type: number
+        screw_lead_mm:
+          type: number
+          exclusiveMinimum: 0
+        effects:
+          type: array
+          items:
+            $ref: '#/components/schemas/CalibratedModelEffect'
+        predicted_accuracy_mm:
+          type: [number, 'null']
+          minimum: 0
+        commanding:
+          type: string
+    ExportFormat:
+      type: string
+      description: A controller export format (docs/commissioning.md).
+      enum: [linuxcnc_type0, linuxcnc_type1, sinumerik, twincat, csv, plc_thermal, geometry_json, kinematics_parameters]
+    CompensationRequest:
+      type: object
+      additionalProperties: false
+      description: Exactly one of `preset` and `geometry` (the nominal geometry), and exactly one of `calibrated_model` and `diagnosis`.
+      allOf:
+        - oneOf:
+            - required: [preset]
+            - required: [geometry]
+        - oneOf:
+            - required: [calibrated_model]
+            - required: [diagnosis]
+      properties:
+        preset:
+          type: string
+          description: A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+          examples: [paper-prototype]
+        geometry:
+          $ref: '#/components/schemas/Geometry'
+        calibrated_model:
+          $ref: '#/components/schemas/CalibratedModelInput'
+        diagnosis:
+          description: A whole diagnosis report (its `calibrated_model` is read, the rest ignored) or a calibrated model.
+          oneOf:
+            - type: object
+              additionalProperties: true
+              required: [calibrated_model]
+              properties:
+                calibrated_model:
+                  $ref: '#/components/schemas/CalibratedModelInput'
+            - $ref: '#/components/schemas/CalibratedModelInput'
+        poses:
+          type: array
+          maxItems: 100000
+          description: Poses to command; their corrected joints are `commands`, in order.
+          items:
+            $ref: '#/components/schemas/Pose'
+        context:
+          type: object
+          additionalProperties: false
+          description: The signals the effects need at these poses.
+          properties:
+            direction_of_travel: {type: integer, enum: [1, -1]}
+            temperature_rise_K: {type: number}
+            running_time_h: {type: number}
+            load_N: {type: number}
+        rows:
+          type: integer
+          minimum: 2
+          maximum: 256
+          description: Rows of each joint's table over its stroke.
+        reference_temperature_C:
+          type: number
+        formats:
+          type: array
+          items:
+            $ref: '#/components/schemas/ExportFormat'
+    Compensation:
+      type: object
+      additionalProperties: false
+      required: [library_version, export]
+      properties:
+        library_version:
+          type: string
+        commands:
+          type: array
+          description: Only when `poses` were given; one per pose, in order.
+          items:
+            $ref: '#/components/schemas/CompensatedCommand'
+        export:
+          $ref: '#/components/schemas/CompensationExport'
+    CompensatedCommand:
+      type: object
+      additionalProperties: false
+      required: [target, nominal_q_mm, q_mm, direction, error]
+      properties:
+        target:
+          $ref: '#/components/schemas/Pose'
+        nominal_q_mm:
+          $ref: '#/components/schemas/JointVectorMm'
+        q_mm:
+          description: The corrected joint commands; null when the pose cannot be commanded (see error).
+          oneOf:
+            - $ref: '#/components/schemas/JointVectorMm'
+            - type: 'null'
+        direction:
+          $ref: '#/components/schemas/TravelDirections'
+        error:
+          type: [string, 'null']
+          description: Why the pose cannot be commanded (unreachable or beyond a stroke); null when it can.
+    CompensationExport:
+      type: object
+      additionalProperties: false
+      required: [tables, thermal, pose_dependent, joint_zero_offset_mm, reference_temperature_C, calibrated_geometry, files]
+      properties:
+        tables:
+          type: array
+          description: One per joint.
+          items:
+            type: object
+            additionalProperties: false
+            required: [leg, rows, step_mm, nominal_range_mm, max_abs_trim_mm, dead_band_mm, interpolation_error_mm]
+            properties:
+              leg: {type: integer, minimum: 1, maximum: 6}
+              rows: {type: integer, minimum: 2}
+              step_mm: {type: number}
+              nominal_range_mm:
+                type: array
+                minItems: 2
+                maxItems: 2
+                items: {type: number}
+              max_abs_trim_mm: {type: number, minimum: 0}
+              dead_band_mm: {type: number}
+              interpolation_error_mm: {type: number, minimum: 0}
+        thermal:
+          type: array
+          description: Thermal terms as offset + slope per axis, for a PLC.
+          items:
+            type: object
+            additionalProperties: false
+            required: [leg, slope, unit, offset_mm]
+            properties:
+              leg: {type: integer, minimum: 1, maximum: 6}
+              slope: {type: number}
+              unit: {type: string, enum: [mm_per_K, mm_per_h]}
+              offset_mm: {type: number}
+        pose_dependent:
+          type: array
+          description: Terms no per-joint table can hold (they depend on the load and the pose), one sentence each.
+          items:
+            type: string
+        joint_zero_offset_mm:
+          $ref: '#/components/schemas/JointVectorMm'
+        reference_temperature_C:
+          type: number
+        calibrated_geometry:
+          $ref: '#/components/schemas/Geometry'
+        files:
+          type: array
+          description: The files of the formats asked for.
+          items:
+            type: object
+            additionalProperties: false
+            required: [format, manual_section, file_name, text]
+            properties:
+              format:
+                $ref: '#/components/schemas/ExportFormat'
+              manual_section:
+                type: string
+                description: Where the controller's manual describes the file.
+              file_name:
+                type: string
+              text:
+                type: string
+    # ---- recording assembly ----
+    AssemblyRequest:
+      type: object
+      additionalProperties: false
+      required: [joints, measurements]
+      properties:
+        joints:
+          type: object
+          additionalProperties: false
+          required: [text]
+          properties:
+            text: {type: string, description: LinuxCNC halsampler output or a CSV with a header}
+            name: {type: string, description: 'file name for messages (default "joints")'}
+            format: {type: string, enum: [auto, halsampler, csv], default: auto}
+            period_s: {type: number, exclusiveMinimum: 0, default: 0.001, description: halsampler thread period}
+            columns:
+              type: array
+              items: {type: string}
+              description: 'halsampler pins in order: q1_mm..q6_mm, "-" to skip, other names are channels'
+            column_mapping:
+              type: object
+              additionalProperties: {type: string}
+              description: CSV roles (t_s, q1_mm..q6_mm) to header names
+            time_scale_s: {type: number, exclusiveMinimum: 0, default: 1}
+        measurements:
+          type: object
+          additionalProperties: false
+          required: [text]
+          properties:
+            text: {type: string, description: 'tracker CSV: t_s, x_mm, y_mm, z_mm, optional rx_deg, ry_deg, rz_deg, quality, valid'}
+            name: {type: string}
+            column_mapping:
+              type: object
+              additionalProperties: {type: string}
+            time_scale_s: {type: number, exclusiveMinimum: 0, default: 1}
+            min_quality: {type: number, default: 0.5}
+        covariates:
+          type: object
+          additionalProperties: false
+          required: [text]
+          properties:
+            text: {type: string, description: 'CSV: t_s and numeric columns such as temp_C'}
+            name: {type: string}
+            clock: {type: string, enum: [joints, measurements], default: joints}
+        options:
+          type: object
+          additionalProperties: false
+          properties:
+            still_tolerance_mm: {type: number, exclusiveMinimum: 0, default: 0.002}
+            min_dwell_s: {type: number, exclusiveMinimum: 0, default: 1}
+            clock: {type: string, enum: [offset_and_drift, offset, shared], default: offset_and_drift}
+            max_clock_offset_s: {type: number, minimum: 0, default: 0}
+            min_settle_s: {type: number, minimum: 0, default: 0}
+            settle_band_sigma: {type: number, exclusiveMinimum: 0, default: 5}
+            end_guard_s: {type: number, minimum: 0, default: 0}
+            min_samples: {type: integer, minimum: 2, default: 5}
+            min_valid_fraction: {type: number, minimum: 0, maximum: 1, default: 0.5}
+            max_spread_mm: {type: number, minimum: 0, default: 0}
+            max_creep_mm: {type: number, minimum: 0, default: 0}
+    AssembledRecording:
+      type: object
+      additionalProperties: false
+      required: [recording_csv, report]
+      properties:
+        recording_csv:
+          type: string
+          description: Every stop a row (rejected ones with empty pose cells), with `dwell_s`, `n_samples`, `x_sd_mm` ... `rz_sd_deg`.
+        report:
+          $ref: '#/components/schemas/AssemblyReport'
+    AssemblyReport:
+      type: object
+      additionalProperties: false
+      required: [joints_source, measurements_source, joint_samples, instrument_samples, instrument_bad_samples,
+                 joint_period_s, instrument_period_s, clock, stops_found, stops_accepted, stops_rejected, rejections,
+                 settle_median_s, settle_max_s, instrument_noise_mm, max_spread_mm, max_creep_mm, covariates, stops]
+      properties:
+        joints_source: {type: string}
+        measurements_source: {type: string}
+        joint_samples: {type: integer, minimum: 0}
+        instrument_samples: {type: integer, minimum: 0}
+        instrument_bad_samples: {type: integer, minimum: 0}
+        joint_period_s: {type: number}
+        instrument_period_s: {type: number}
+        clock:
+          type: object
+          additionalProperties: false
+          description: 'The clock fit: controller time = offset + (1 + drift) x instrument time, with standard errors.'
+          required: [model, offset_s, offset_sigma_s, drift_ppm, drift_sigma_ppm, centre_instrument_s, centre_offset_sigma_s,
+                     residual_rms_s, onsets_joint, onsets_instrument, onsets_used, onsets_rejected, ambiguous]
+          properties:
+            model: {type: string, enum: [offset_and_drift, offset, shared]}
+            offset_s: {type: number}
+            offset_sigma_s: {type: number}
+            drift_ppm: {type: number}
+            drift_sigma_ppm: {type: number}
+            centre_instrument_s: {type: number}
+            centre_offset_sigma_s: {type: number}
+            residual_rms_s: {type: number}
+            onsets_joint: {type: integer, minimum: 0}
+            onsets_instrument: {type: integer, minimum: 0}
+            onsets_used: {type: integer, minimum: 0}
+            onsets_rejected: {type: integer, minimum: 0}
+            ambiguous: {type: boolean}
+        stops_found: {type: integer, minimum: 0}
+        stops_accepted: {type: integer, minimum: 0}
+        stops_rejected: {type: integer, minimum: 0}
+        rejections:
+          type: object
+          description: Rejected stops per kind of reason (the reason's text before its colon).
+          additionalProperties: {type: integer, minimum: 1}
+        settle_median_s: {type: number}
+        settle_max_s: {type: number}
+        instrument_noise_mm: {type: number}
+        max_spread_mm: {type: number}
+        max_creep_mm: {type: number}
+        covariates: {type: array, items: {type: string}}
+        stops:
+          type: array
+          items:
+            $ref: '#/components/schemas/AssembledStop'
+    AssembledStop:
+      type: object
+      additionalProperties: false
+      description: One stop found in the joint trace; the sample statistics are null when no valid sample fell in its window.
+      required: [stop, start_s, end_s, dwell_s, lines, q_mm, settle_s, window_s, samples, bad_samples, sd, creep_mm,
+                 creep_sigma_mm, accepted, reason]
+      properties:
+        stop: {type: integer, minimum: 1}
+        start_s: {type: number}
+        end_s: {type: number}
+        dwell_s: {type: number}
+        lines:
+          type: array
+          description: The first and last line of the stop in the joint trace.
+          minItems: 2
+          maxItems: 2
+          items: {type: integer}
+        q_mm:
+          $ref: '#/components/schemas/JointVectorMm'
+        settle_s: {type: [number, 'null']}
+        window_s:
+          type: [array, 'null']
+          description: The averaging window (instrument-clock seconds mapped to the controller's).
+          minItems: 2
+          maxItems: 2
+          items: {type: number}
+        samples: {type: integer, minimum: 0}
+        bad_samples: {type: integer, minimum: 0}
+        sd:
+          type: [array, 'null']
+          description: Standard deviation of the averaged samples, x_mm, y_mm, z_mm, rx_deg, ry_deg, rz_deg.
+          minItems: 6
+          maxItems: 6
+          items: {type: number}
+        creep_mm: {type: [number, 'null']}
+        creep_sigma_mm: {type: [number, 'null']}
+        accepted: {type: boolean}
+        reason: {type: string, description: Why the stop was rejected; empty when accepted.}
     # ---- checks (issue 17) ----
     LimitQuantity:
       type: string

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs what the tests need (if missing), builds, and runs every test: the GoogleTest suites
-# and examples (ctest), the Python package's pytest suite and notebooks, then the browser and
-# contract tests in Debian's Chromium (node --test).
+# Installs what the tests need (if missing), builds, and runs every test: the contract checks
+# (lint, generated types, type check), the GoogleTest suites and examples (ctest), the Python
+# package's pytest suite and notebooks, then the browser and contract tests in Debian's Chromium
+# (node --test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
@@ -12,6 +13,9 @@ if [ ! -x /usr/bin/chromium ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium
 fi
+# The HTTP contract as design tools read it: Redocly lint (api/redocly.yaml), the generated
+# web/js/api-types.d.ts equal to a fresh openapi-typescript run, tsc --checkJs over web/js.
+npm run --silent check:contract
 (cd build && ctest --output-on-failure -j "${HEXAGLIDE_JOBS:-2}" --timeout 600)
 # The Python package: built into a venv with pip (offline), pytest over tests/python and the notebooks.
 ./scripts/python-tests.sh

@@ -190,9 +190,9 @@ export async function callEveryRoute(inputs) {
   const registration = await apiPost('/api/v1/registrations', { preset, tracker_csv: inputs.trackerCsv });
   expect(registration.body.recording_csv.length > 0, 'a registration gives a base-frame recording');
   const model = diagnosed.result?.calibrated_model;
-  expect(model !== undefined, 'the diagnosis has a calibrated model');
+  if (!model) throw new Error('contract client: the diagnosis has no calibrated model');
   const compensation = await apiPost('/api/v1/compensations', {
-    preset, calibrated_model: /** @type {NonNullable<typeof model>} */ (model),
+    preset, calibrated_model: model,
     poses: [{ position_mm: [1, 2, 280] }], rows: 21, formats: ['linuxcnc_type0', 'csv'],
   });
   expect(compensation.body.export.tables.length === 6, 'one compensation table per joint');

@@ -20,7 +20,9 @@ function rewriteRefs(node) {
   if (node && typeof node === 'object') {
     const out = {};
     for (const [k, v] of Object.entries(node)) {
-      out[k] = k === '$ref' && typeof v === 'string' && v.startsWith('#/') ? SPEC_ID + v : rewriteRefs(v);
+      out[k] = k === '$ref' && typeof v === 'string' && v.startsWith('#/') ? SPEC_ID + v
+        : k === 'mapping' && v && typeof v === 'object' ? Object.fromEntries(Object.entries(v).map(([tag, ref]) => [tag, SPEC_ID + ref]))
+          : rewriteRefs(v);
     }
     return out;
   }

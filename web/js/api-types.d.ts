@@ -1334,27 +1334,24 @@ export interface components {
          * @default 30
          */
         FkMaxIterations: number;
-        /**
-         * @description ok: every sample was computed. start_unreachable, goal_unreachable: IK of the start or
-         *     goal pose failed (`failure.ik` says which leg and by how much). pose_unreachable (task
-         *     space): IK of an intermediate sample failed. fk_failed (joint space): FK of a sample did
-         *     not converge (`failure.fk_status`, `failure.residual_mm`).
-         * @enum {string}
-         */
-        MotionStatus: "ok" | "start_unreachable" | "goal_unreachable" | "pose_unreachable" | "fk_failed";
         /** @description Where and why a move stopped; `ik` for the *_unreachable statuses, `fk_status` and `residual_mm` for fk_failed. */
-        MotionFailure: {
-            /** @description Index k of the failing sample (0 for the start, steps for the goal). */
-            sample: number;
-            ik?: components["schemas"]["IkFailure"];
+        MotionFailure: components["schemas"]["MotionIkFailure"] | components["schemas"]["MotionFkFailure"];
+        MotionIkFailure: {
+            sample: components["schemas"]["MotionFailureSample"];
+            ik: components["schemas"]["IkFailure"];
+        };
+        MotionFkFailure: {
+            sample: components["schemas"]["MotionFailureSample"];
             /**
-             * @description Why Newton stopped (see FkResult.status).
+             * @description Why Newton stopped (see FkNotConverged.status).
              * @enum {string}
              */
-            fk_status?: "max_iterations" | "singular" | "other_branch";
+            fk_status: "max_iterations" | "singular" | "other_branch";
             /** @description FK residual at the last iterate (mm); null if it was not finite. */
-            residual_mm?: number | null;
-        } & (unknown | unknown);
+            residual_mm: number | null;
+        };
+        /** @description Index k of the failing sample (0 for the start, steps for the goal). */
+        MotionFailureSample: number;
         /** @description A deviation vector (dx, dy, dz) in the base frame B, in mm. */
         DeviationVectorMm: [
             number,
@@ -1427,7 +1424,44 @@ export interface components {
          *     failing sample for fk_failed and pose_unreachable, none when the start or the goal is
          *     unreachable (both are checked before any sample); `deviation` only when ok.
          */
-        MotionResult: {
+        MotionResult: components["schemas"]["MotionCompleted"] | components["schemas"]["MotionStopped"];
+        /** @description A move that ran to its goal, with its deviation from the start–goal segment. */
+        MotionCompleted: components["schemas"]["MotionEcho"] & {
+            /**
+             * @description Every sample was computed.
+             * @constant
+             */
+            status: "ok";
+            deviation: components["schemas"]["PathDeviation"];
+        } & {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            status: "ok";
+        };
+        /** @description A move that stopped, with where and why. */
+        MotionStopped: components["schemas"]["MotionEcho"] & {
+            /**
+             * @description start_unreachable, goal_unreachable: IK of the start or goal pose failed
+             *     (`failure.ik` says which leg and by how much). pose_unreachable (task space): IK of
+             *     an intermediate sample failed. fk_failed (joint space): FK of a sample did not
+             *     converge (`failure.fk_status`, `failure.residual_mm`).
+             * @enum {string}
+             */
+            status: "start_unreachable" | "goal_unreachable" | "pose_unreachable" | "fk_failed";
+            /** @description E.g. "goal pose unreachable: leg 0 has discriminant -167850 mm^2 < 0 (bar too short to reach)". */
+            reason: string;
+            failure: components["schemas"]["MotionFailure"];
+        } & {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            status: "start_unreachable" | "goal_unreachable" | "pose_unreachable" | "fk_failed";
+        };
+        /** @description What every move's answer has; MotionCompleted and MotionStopped add the status and its fields. */
+        MotionEcho: {
             library_version: string;
             geometry_name: string;
             space: components["schemas"]["MoveSpace"];
@@ -1435,24 +1469,11 @@ export interface components {
             steps: components["schemas"]["MotionSteps"];
             start: components["schemas"]["Pose"];
             goal: components["schemas"]["Pose"];
-            status: components["schemas"]["MotionStatus"];
-            /** @description Only when not ok, e.g. "goal pose unreachable: leg 0 has discriminant -167850 mm^2 < 0 (bar too short to reach)". */
-            reason?: string;
-            /** @description Only when not ok. */
-            failure?: components["schemas"]["MotionFailure"];
             samples: (components["schemas"]["MotionSample"] & {
                 /** @description The sample's deviation vector from the start–goal segment. */
                 deviation_mm: components["schemas"]["DeviationVectorMm"];
             })[];
-            /** @description Only when ok, against the start–goal segment. */
-            deviation?: components["schemas"]["PathDeviation"];
-        } & ({
-            /** @constant */
-            status?: "ok";
-        } | {
-            /** @enum {unknown} */
-            status?: "start_unreachable" | "goal_unreachable" | "pose_unreachable" | "fk_failed";
-        });
+        };
         /**
          * @description Exactly one of `preset` and `geometry`. max_radius_mm must be at least step_mm (within
          *     1e-9 relative, 422 at /max_radius_mm).
@@ -1514,7 +1535,38 @@ export interface components {
          *     k for goal_unreachable (corner k + 1; the legs before it ran) and for fk_failed (the last
          *     entry of `legs`, with the samples before the failure).
          */
-        SpiralResult: {
+        SpiralResult: components["schemas"]["SpiralCompleted"] | components["schemas"]["SpiralStopped"];
+        /** @description A spiral that ran every leg. */
+        SpiralCompleted: components["schemas"]["SpiralEcho"] & {
+            /** @constant */
+            status: "ok";
+        } & {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            status: "ok";
+        };
+        /** @description A spiral that stopped, with where and why. */
+        SpiralStopped: components["schemas"]["SpiralEcho"] & {
+            /**
+             * @description As a move's (MotionStopped); a spiral has no pose_unreachable.
+             * @enum {string}
+             */
+            status: "start_unreachable" | "goal_unreachable" | "fk_failed";
+            /** @description Prefixed "corner <k>:" (goal_unreachable) or "leg <k>:" (fk_failed). */
+            reason: string;
+            failed_leg: number;
+            failure: components["schemas"]["MotionFailure"];
+        } & {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            status: "start_unreachable" | "goal_unreachable" | "fk_failed";
+        };
+        /** @description What every spiral's answer has; SpiralCompleted and SpiralStopped add the status and its fields. */
+        SpiralEcho: {
             library_version: string;
             geometry_name: string;
             center: components["schemas"]["Pose"];
@@ -1527,17 +1579,6 @@ export interface components {
             yaw_deg: number;
             blend: components["schemas"]["JointBlend"];
             steps_per_leg: components["schemas"]["MotionSteps"];
-            /**
-             * @description As a move's (MotionStatus); a spiral has no pose_unreachable.
-             * @enum {string}
-             */
-            status: "ok" | "start_unreachable" | "goal_unreachable" | "fk_failed";
-            /** @description Only when not ok, prefixed "corner <k>:" (goal_unreachable) or "leg <k>:" (fk_failed). */
-            reason?: string;
-            /** @description Only when not ok. */
-            failed_leg?: number;
-            /** @description Only when not ok. */
-            failure?: components["schemas"]["MotionFailure"];
             /** @description The ideal spiral's corners in B (mm), the center first (4m + 2 of them). */
             corners_mm: components["schemas"]["PositionMm"][];
             legs: components["schemas"]["SpiralLeg"][];
@@ -1545,13 +1586,7 @@ export interface components {
             max_deviation: null | (components["schemas"]["PathDeviation"] & {
                 leg: number;
             });
-        } & ({
-            /** @constant */
-            status?: "ok";
-        } | {
-            /** @enum {unknown} */
-            status?: "start_unreachable" | "goal_unreachable" | "fk_failed";
-        });
+        };
         /**
          * @description Exactly one of `preset` and `geometry`. `start`, `blends`, `steps` and `max_iterations`
          *     belong to a deviation map only; a conditioning request with any of them is 422 at the
@@ -1663,15 +1698,7 @@ export interface components {
                 [key: string]: components["schemas"]["DeviationMapBlend"];
             };
             input_hash?: components["schemas"]["InputHash"];
-        } & ({
-            /** @constant */
-            status?: "ok";
-            by_blend?: unknown;
-        } | {
-            /** @constant */
-            status?: "start_unreachable";
-            by_blend?: unknown;
-        });
+        };
         /** @description One value per workspace point, in workspace order; null where the point is unreachable or the value is not finite (a singularity). */
         ConditioningMapColumn: (number | null)[];
         /**
@@ -1812,21 +1839,30 @@ export interface components {
             samples_per_pose?: number;
             seed?: components["schemas"]["Seed"];
         };
-        /** @description The objective as used (defaults filled in); `samples_per_pose` and `seed` only for monte_carlo. */
-        ObjectiveEcho: {
-            kind: components["schemas"]["ObjectiveKind"];
+        /** @description The objective as used (defaults filled in); `kind` says which. */
+        ObjectiveEcho: components["schemas"]["FirstOrderObjectiveEcho"] | components["schemas"]["MonteCarloObjectiveEcho"];
+        FirstOrderObjectiveEcho: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "first_order";
             horizontal_weight: number;
             vertical_weight: number;
             yaw_weight_mm_per_deg: number;
-            samples_per_pose?: number;
-            seed?: components["schemas"]["Seed"];
-        } & ({
-            /** @constant */
-            kind?: "first_order";
-        } | {
-            /** @constant */
-            kind?: "monte_carlo";
-        });
+        };
+        MonteCarloObjectiveEcho: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "monte_carlo";
+            horizontal_weight: number;
+            vertical_weight: number;
+            yaw_weight_mm_per_deg: number;
+            samples_per_pose: number;
+            seed: components["schemas"]["Seed"];
+        };
         /** @enum {string} */
         ConstraintName: "reach" | "stroke" | "ball_joint" | "bar_clearance" | "condition_number" | "vertical_deviation" | "footprint" | "platform_size" | "actuator_spacing" | "platform_joint_spacing";
         /**
@@ -2344,10 +2380,12 @@ export interface components {
                 declared: number | null;
                 repeated_stops: number | null;
                 difference: number | null;
+                /** @description The neighbour-difference estimate on the final model's residuals. */
+                difference_final: number | null;
             };
-            repeated_groups?: number;
-            repeated_dof?: number;
-            difference_stops?: number;
+            repeated_groups: number;
+            repeated_dof: number;
+            difference_stops: number;
             text: string;
         };
         DiagnosisVerdict: {
@@ -2498,21 +2536,7 @@ export interface components {
             joint_zero_offset_mm: number[];
             screw_lead_mm: number;
             /** @description One entry per kept (effect, leg). */
-            effects: {
-                effect: string;
-                /** @description null for a term that is not one leg's. */
-                leg: number | null;
-                /** @enum {string} */
-                kind?: "discovered";
-                site?: string;
-                formula?: string;
-                constant?: {
-                    name: string;
-                    value: number;
-                };
-                coefficients: number[];
-                coefficient_names: string[];
-            }[];
+            effects: components["schemas"]["CalibratedModelEffect"][];
             /** @description The held-out RMS per coordinate of the final model. */
             predicted_accuracy_mm: number | null;
             commanding: string;
@@ -2537,8 +2561,8 @@ export interface components {
             /** @description Always false in a delivered result (a cancelled job has no result). */
             cancelled: boolean;
             baseline: components["schemas"]["DiagnosisAnalysis"];
-            geometry?: components["schemas"]["DiagnosisAnalysis"];
-            final?: components["schemas"]["DiagnosisAnalysis"];
+            geometry: components["schemas"]["DiagnosisAnalysis"];
+            final: components["schemas"]["DiagnosisAnalysis"];
             /** @description RMS per coordinate of the position residual on the held-out stops (mm). */
             heldout_rms_mm: {
                 nominal: number | null;
@@ -2547,20 +2571,444 @@ export interface components {
                 /** @description After the geometry and the kept effects. */
                 final: number | null;
             };
-            noise_floor?: components["schemas"]["DiagnosisNoiseFloor"];
-            verdict?: components["schemas"]["DiagnosisVerdict"];
+            noise_floor: components["schemas"]["DiagnosisNoiseFloor"];
+            verdict: components["schemas"]["DiagnosisVerdict"];
             /** @description The final model's held-out RMS per coordinate (heldout_rms_mm.final). */
-            final_heldout_rms_mm?: number | null;
+            final_heldout_rms_mm: number | null;
             /** @description Discovered candidates screened with the library. */
             dictionary_size?: number;
-            identifiability?: components["schemas"]["DiagnosisIdentifiability"];
-            calibration?: components["schemas"]["DiagnosisCalibration"];
-            findings?: components["schemas"]["DiagnosisFinding"][];
-            selection?: components["schemas"]["DiagnosisSelectionStep"][];
+            identifiability: components["schemas"]["DiagnosisIdentifiability"];
+            calibration: components["schemas"]["DiagnosisCalibration"];
+            findings: components["schemas"]["DiagnosisFinding"][];
+            selection: components["schemas"]["DiagnosisSelectionStep"][];
             /** @description Effects the recording cannot support, with why ("compliance: the recording has no load_N column"). */
-            skipped_effects?: string[];
-            calibrated_model?: components["schemas"]["DiagnosisCalibratedModel"];
+            skipped_effects: string[];
+            calibrated_model: components["schemas"]["DiagnosisCalibratedModel"];
             input_hash?: components["schemas"]["InputHash"];
+        };
+        /**
+         * @description Exactly one of `preset` and `geometry`, the instrument, the workspace box to choose from and
+         *     the effects to make identifiable; every other field has a default (docs/commissioning.md).
+         */
+        PlanRequest: {
+            /**
+             * @description A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+             * @example paper-prototype
+             */
+            preset?: string;
+            geometry?: components["schemas"]["Geometry"];
+            instrument?: {
+                /**
+                 * @description position: a laser tracker (reflector positions); pose: the full platform pose.
+                 * @default position
+                 * @enum {string}
+                 */
+                kind?: "position" | "pose";
+                /** @description 1σ per position coordinate. */
+                position_noise_mm?: number;
+                /** @description 1σ per angle (pose instruments). */
+                rotation_noise_deg?: number;
+            };
+            /** @description The box around home the candidate stops are drawn from; an unreachable box is 422 at /workspace. */
+            workspace?: {
+                half_range_xy_mm?: number;
+                half_range_z_mm?: number;
+                half_range_rotation_deg?: number;
+            };
+            /** @description The effects to plan for; unknown ones are 422 at /effects/<k>. */
+            effects?: ("backlash" | "lead_scale" | "lead_periodic" | "thermal_growth")[];
+            /** @description Measured stops to choose (too few for the parameters is 422 at /stops). */
+            stops?: number;
+            /** @description Instead of `stops`, the smallest number of stops (up to `max_stops`) reaching this accuracy. */
+            target_accuracy_mm?: number;
+            max_stops?: number;
+            /** @description Reachable candidate poses drawn from the workspace box. */
+            candidates?: number;
+            exchange_passes?: number;
+            /** @description A reference stop at home after every this many measured stops. */
+            reference_every?: number;
+            order_trials?: number;
+            screw_lead_mm?: number;
+            speed_mm_per_s?: number;
+            dwell_s?: number;
+            seed?: number;
+        } & (unknown | unknown);
+        CalibrationPlan: {
+            library_version: string;
+            measured_stops: number;
+            reference_stops: number;
+            /** @description Reachable candidate poses the stops were chosen from. */
+            candidate_count: number;
+            /** @description Geometric parameters the plan identifies (of 60). */
+            identifiable_geometric: number;
+            effects: string[];
+            /** @description Observability of the scaled identification Jacobian over the measured stops; null where not finite. */
+            indices: {
+                product_index_O1: number | null;
+                condition_number: number | null;
+                min_singular_value: number | null;
+                noise_amplification_index: number | null;
+                log_det_information: number | null;
+                rows: number;
+                parameters: number;
+            };
+            /** @description Predicted position accuracy after calibration, RMS per coordinate. */
+            predicted_accuracy_mm: number | null;
+            target: {
+                reached: boolean;
+                /** @description The smallest number of stops reaching `target_accuracy_mm`; 0 without one. */
+                smallest_stops: number;
+            };
+            /** @description Predicted accuracy after the first `first_stops`, `first_stops` + 1, ... stops of the plan. */
+            accuracy_curve: {
+                first_stops: number;
+                accuracy_mm: (number | null)[];
+            };
+            /** @description Per joint, how many stops approach it moving forward and in reverse. */
+            approaches: {
+                forward: components["schemas"]["JointVectorMm"];
+                reverse: components["schemas"]["JointVectorMm"];
+            };
+            /** @description The predicted 1σ of every parameter after calibration. */
+            parameters: {
+                leg: number;
+                /** @description A geometric parameter (DiagnosisGeometricParameter) or a planned effect's coefficient. */
+                parameter: string;
+                sigma: number | null;
+            }[];
+            /** @description The stops in the order to run them. */
+            program: {
+                stop: number;
+                /** @enum {string} */
+                role: "measure" | "reference";
+                t_s: number;
+                q_mm: components["schemas"]["JointVectorMm"];
+                target: components["schemas"]["Pose"];
+                direction: components["schemas"]["TravelDirections"];
+            }[];
+            /** @description The program as CSV (stop, role, t_s, q1_mm..q6_mm, target_x_mm..target_rz_deg). */
+            program_csv: string;
+        };
+        /** @description Per joint, the direction of travel into the stop (1 forward, -1 reverse). */
+        TravelDirections: (1 | -1)[];
+        /** @description Exactly one of `preset` and `geometry`, and the tracker recording. */
+        RegistrationRequest: {
+            /**
+             * @description A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+             * @example paper-prototype
+             */
+            preset?: string;
+            geometry?: components["schemas"]["Geometry"];
+            /**
+             * @description A tracker recording (docs/commissioning.md): `q1_mm`..`q6_mm`, `reflector<k>_x_mm`,
+             *     `_y_mm`, `_z_mm` (k = 1..8), optional `t_s` and covariates, and a `# frame: tracker` (the
+             *     default) or `# frame: base` line before the header. At most 20000 stops. Errors are
+             *     422 naming line and column.
+             */
+            tracker_csv: string;
+            /**
+             * @description Also fit the geometric parameters.
+             * @default true
+             */
+            fit_geometry?: boolean;
+            /** @enum {string} */
+            loss?: "huber" | "cauchy";
+            loss_scale?: number;
+            reject_sigma?: number;
+            /** @description Start values of the reflector positions in the platform frame P, one per reflector. */
+            reflector_guess_P_mm?: components["schemas"]["PositionMm"][];
+        } & (unknown | unknown);
+        Registration: {
+            library_version: string;
+            /** @description The tracker frame T in B (X_BT) with its 1σ; the identity for a `frame: base` recording. */
+            tracker_to_base: {
+                position_mm: components["schemas"]["PositionMm"];
+                rotation_deg: components["schemas"]["RotationDeg"];
+                sigma: {
+                    position_mm: components["schemas"]["PositionMm"];
+                    rotation_deg: components["schemas"]["RotationDeg"];
+                };
+            };
+            reflectors: {
+                position_P_mm: components["schemas"]["PositionMm"];
+                sigma_mm: components["schemas"]["PositionMm"];
+            }[];
+            identifiable_count: number;
+            unidentifiable_count: number;
+            residual_sigma_mm: number;
+            inlier_rms_mm: number;
+            /** @description Reflector measurements used. */
+            measurements: number;
+            /** @description The measurements rejected as outliers (1-based stop and reflector, file line). */
+            rejected: {
+                stop: number;
+                reflector: number;
+                line: number;
+                residual_mm: number;
+            }[];
+            iterations: number;
+            converged: boolean;
+            /** @description The fitted geometric parameters that are not zero. */
+            geometry_delta: {
+                leg: number;
+                parameter: components["schemas"]["DiagnosisGeometricParameter"];
+                value: number;
+            }[];
+            /** @description The base-frame recording that POST /api/v1/diagnoses reads. */
+            recording_csv: string;
+        };
+        CalibratedModelEffect: {
+            effect: string;
+            /** @description null for a term that is not one leg's. */
+            leg: number | null;
+            /** @enum {string} */
+            kind?: "discovered";
+            site?: string;
+            formula?: string;
+            constant?: {
+                name: string;
+                value: number;
+            };
+            coefficients: number[];
+            coefficient_names: string[];
+        };
+        /**
+         * @description A calibrated model as a diagnosis writes it (DiagnosisCalibratedModel); `geometry` and
+         *     `joint_zero_offset_mm` are required, discovered terms are not read back. A model from
+         *     another nominal geometry is 422 at `.../geometry`.
+         */
+        CalibratedModelInput: {
+            geometry: components["schemas"]["Geometry"];
+            joint_zero_offset_mm: number[];
+            screw_lead_mm?: number;
+            effects?: components["schemas"]["CalibratedModelEffect"][];
+            predicted_accuracy_mm?: number | null;
+            commanding?: string;
+        };
+        /**
+         * @description A controller export format (docs/commissioning.md).
+         * @enum {string}
+         */
+        ExportFormat: "linuxcnc_type0" | "linuxcnc_type1" | "sinumerik" | "twincat" | "csv" | "plc_thermal" | "geometry_json" | "kinematics_parameters";
+        /** @description Exactly one of `preset` and `geometry` (the nominal geometry), and exactly one of `calibrated_model` and `diagnosis`. */
+        CompensationRequest: {
+            /**
+             * @description A preset name (GET /api/v1/presets); an unknown name is 422 at /preset.
+             * @example paper-prototype
+             */
+            preset?: string;
+            geometry?: components["schemas"]["Geometry"];
+            calibrated_model?: components["schemas"]["CalibratedModelInput"];
+            /** @description A whole diagnosis report (its `calibrated_model` is read, the rest ignored) or a calibrated model. */
+            diagnosis?: ({
+                calibrated_model: components["schemas"]["CalibratedModelInput"];
+            } & {
+                [key: string]: unknown;
+            }) | components["schemas"]["CalibratedModelInput"];
+            /** @description Poses to command; their corrected joints are `commands`, in order. */
+            poses?: components["schemas"]["Pose"][];
+            /** @description The signals the effects need at these poses. */
+            context?: {
+                /** @enum {integer} */
+                direction_of_travel?: 1 | -1;
+                temperature_rise_K?: number;
+                running_time_h?: number;
+                load_N?: number;
+            };
+            /** @description Rows of each joint's table over its stroke. */
+            rows?: number;
+            reference_temperature_C?: number;
+            formats?: components["schemas"]["ExportFormat"][];
+        } & ((unknown | unknown) & (unknown | unknown));
+        Compensation: {
+            library_version: string;
+            /** @description Only when `poses` were given; one per pose, in order. */
+            commands?: components["schemas"]["CompensatedCommand"][];
+            export: components["schemas"]["CompensationExport"];
+        };
+        CompensatedCommand: {
+            target: components["schemas"]["Pose"];
+            nominal_q_mm: components["schemas"]["JointVectorMm"];
+            /** @description The corrected joint commands; null when the pose cannot be commanded (see error). */
+            q_mm: components["schemas"]["JointVectorMm"] | null;
+            direction: components["schemas"]["TravelDirections"];
+            /** @description Why the pose cannot be commanded (unreachable or beyond a stroke); null when it can. */
+            error: string | null;
+        };
+        CompensationExport: {
+            /** @description One per joint. */
+            tables: {
+                leg: number;
+                rows: number;
+                step_mm: number;
+                nominal_range_mm: number[];
+                max_abs_trim_mm: number;
+                dead_band_mm: number;
+                interpolation_error_mm: number;
+            }[];
+            /** @description Thermal terms as offset + slope per axis, for a PLC. */
+            thermal: {
+                leg: number;
+                slope: number;
+                /** @enum {string} */
+                unit: "mm_per_K" | "mm_per_h";
+                offset_mm: number;
+            }[];
+            /** @description Terms no per-joint table can hold (they depend on the load and the pose), one sentence each. */
+            pose_dependent: string[];
+            joint_zero_offset_mm: components["schemas"]["JointVectorMm"];
+            reference_temperature_C: number;
+            calibrated_geometry: components["schemas"]["Geometry"];
+            /** @description The files of the formats asked for. */
+            files: {
+                format: components["schemas"]["ExportFormat"];
+                /** @description Where the controller's manual describes the file. */
+                manual_section: string;
+                file_name: string;
+                text: string;
+            }[];
+        };
+        AssemblyRequest: {
+            joints: {
+                /** @description LinuxCNC halsampler output or a CSV with a header */
+                text: string;
+                /** @description file name for messages (default "joints") */
+                name?: string;
+                /**
+                 * @default auto
+                 * @enum {string}
+                 */
+                format?: "auto" | "halsampler" | "csv";
+                /**
+                 * @description halsampler thread period
+                 * @default 0.001
+                 */
+                period_s?: number;
+                /** @description halsampler pins in order: q1_mm..q6_mm, "-" to skip, other names are channels */
+                columns?: string[];
+                /** @description CSV roles (t_s, q1_mm..q6_mm) to header names */
+                column_mapping?: {
+                    [key: string]: string;
+                };
+                /** @default 1 */
+                time_scale_s?: number;
+            };
+            measurements: {
+                /** @description tracker CSV: t_s, x_mm, y_mm, z_mm, optional rx_deg, ry_deg, rz_deg, quality, valid */
+                text: string;
+                name?: string;
+                column_mapping?: {
+                    [key: string]: string;
+                };
+                /** @default 1 */
+                time_scale_s?: number;
+                /** @default 0.5 */
+                min_quality?: number;
+            };
+            covariates?: {
+                /** @description CSV: t_s and numeric columns such as temp_C */
+                text: string;
+                name?: string;
+                /**
+                 * @default joints
+                 * @enum {string}
+                 */
+                clock?: "joints" | "measurements";
+            };
+            options?: {
+                /** @default 0.002 */
+                still_tolerance_mm?: number;
+                /** @default 1 */
+                min_dwell_s?: number;
+                /**
+                 * @default offset_and_drift
+                 * @enum {string}
+                 */
+                clock?: "offset_and_drift" | "offset" | "shared";
+                /** @default 0 */
+                max_clock_offset_s?: number;
+                /** @default 0 */
+                min_settle_s?: number;
+                /** @default 5 */
+                settle_band_sigma?: number;
+                /** @default 0 */
+                end_guard_s?: number;
+                /** @default 5 */
+                min_samples?: number;
+                /** @default 0.5 */
+                min_valid_fraction?: number;
+                /** @default 0 */
+                max_spread_mm?: number;
+                /** @default 0 */
+                max_creep_mm?: number;
+            };
+        };
+        AssembledRecording: {
+            /** @description Every stop a row (rejected ones with empty pose cells), with `dwell_s`, `n_samples`, `x_sd_mm` ... `rz_sd_deg`. */
+            recording_csv: string;
+            report: components["schemas"]["AssemblyReport"];
+        };
+        AssemblyReport: {
+            joints_source: string;
+            measurements_source: string;
+            joint_samples: number;
+            instrument_samples: number;
+            instrument_bad_samples: number;
+            joint_period_s: number;
+            instrument_period_s: number;
+            /** @description The clock fit: controller time = offset + (1 + drift) x instrument time, with standard errors. */
+            clock: {
+                /** @enum {string} */
+                model: "offset_and_drift" | "offset" | "shared";
+                offset_s: number;
+                offset_sigma_s: number;
+                drift_ppm: number;
+                drift_sigma_ppm: number;
+                centre_instrument_s: number;
+                centre_offset_sigma_s: number;
+                residual_rms_s: number;
+                onsets_joint: number;
+                onsets_instrument: number;
+                onsets_used: number;
+                onsets_rejected: number;
+                ambiguous: boolean;
+            };
+            stops_found: number;
+            stops_accepted: number;
+            stops_rejected: number;
+            /** @description Rejected stops per kind of reason (the reason's text before its colon). */
+            rejections: {
+                [key: string]: number;
+            };
+            settle_median_s: number;
+            settle_max_s: number;
+            instrument_noise_mm: number;
+            max_spread_mm: number;
+            max_creep_mm: number;
+            covariates: string[];
+            stops: components["schemas"]["AssembledStop"][];
+        };
+        /** @description One stop found in the joint trace; the sample statistics are null when no valid sample fell in its window. */
+        AssembledStop: {
+            stop: number;
+            start_s: number;
+            end_s: number;
+            dwell_s: number;
+            /** @description The first and last line of the stop in the joint trace. */
+            lines: number[];
+            q_mm: components["schemas"]["JointVectorMm"];
+            settle_s: number | null;
+            /** @description The averaging window (instrument-clock seconds mapped to the controller's). */
+            window_s: number[] | null;
+            samples: number;
+            bad_samples: number;
+            /** @description Standard deviation of the averaged samples, x_mm, y_mm, z_mm, rx_deg, ry_deg, rz_deg. */
+            sd: number[] | null;
+            creep_mm: number | null;
+            creep_sigma_mm: number | null;
+            accepted: boolean;
+            /** @description Why the stop was rejected; empty when accepted. */
+            reason: string;
         };
         /**
          * @description What a limit bounds, over the budget's workspace (docs/check.md). Each quantity has one
@@ -4106,33 +4554,7 @@ export interface operations {
         };
         requestBody: {
             content: {
-                "application/json": {
-                    preset?: string;
-                    geometry?: Record<string, never>;
-                    instrument?: {
-                        /** @enum {string} */
-                        kind?: "position" | "pose";
-                        position_noise_mm?: number;
-                        rotation_noise_deg?: number;
-                    };
-                    workspace?: {
-                        half_range_xy_mm?: number;
-                        half_range_z_mm?: number;
-                        half_range_rotation_deg?: number;
-                    };
-                    effects?: string[];
-                    stops?: number;
-                    target_accuracy_mm?: number;
-                    max_stops?: number;
-                    candidates?: number;
-                    exchange_passes?: number;
-                    reference_every?: number;
-                    order_trials?: number;
-                    screw_lead_mm?: number;
-                    speed_mm_per_s?: number;
-                    dwell_s?: number;
-                    seed?: number;
-                };
+                "application/json": components["schemas"]["PlanRequest"];
             };
         };
         responses: {
@@ -4142,16 +4564,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": {
-                        measured_stops?: number;
-                        reference_stops?: number;
-                        indices?: Record<string, never>;
-                        predicted_accuracy_mm?: number;
-                        target?: Record<string, never>;
-                        parameters?: Record<string, never>[];
-                        program?: Record<string, never>[];
-                        program_csv?: string;
-                    };
+                    "application/json": components["schemas"]["CalibrationPlan"];
                 };
             };
             400: components["responses"]["BadRequest"];
@@ -4172,17 +4585,7 @@ export interface operations {
         };
         requestBody: {
             content: {
-                "application/json": {
-                    preset?: string;
-                    geometry?: Record<string, never>;
-                    tracker_csv: string;
-                    fit_geometry?: boolean;
-                    /** @enum {string} */
-                    loss?: "huber" | "cauchy";
-                    loss_scale?: number;
-                    reject_sigma?: number;
-                    reflector_guess_P_mm?: number[][];
-                };
+                "application/json": components["schemas"]["RegistrationRequest"];
             };
         };
         responses: {
@@ -4192,12 +4595,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": {
-                        tracker_to_base?: Record<string, never>;
-                        reflectors?: Record<string, never>[];
-                        rejected?: Record<string, never>[];
-                        recording_csv?: string;
-                    };
+                    "application/json": components["schemas"]["Registration"];
                 };
             };
             400: components["responses"]["BadRequest"];
@@ -4218,23 +4616,7 @@ export interface operations {
         };
         requestBody: {
             content: {
-                "application/json": {
-                    preset?: string;
-                    geometry?: Record<string, never>;
-                    calibrated_model?: Record<string, never>;
-                    diagnosis?: Record<string, never>;
-                    poses?: Record<string, never>[];
-                    context?: {
-                        /** @enum {integer} */
-                        direction_of_travel?: 1 | -1;
-                        temperature_rise_K?: number;
-                        running_time_h?: number;
-                        load_N?: number;
-                    };
-                    rows?: number;
-                    reference_temperature_C?: number;
-                    formats?: string[];
-                };
+                "application/json": components["schemas"]["CompensationRequest"];
             };
         };
         responses: {
@@ -4244,10 +4626,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": {
-                        commands?: Record<string, never>[];
-                        export?: Record<string, never>;
-                    };
+                    "application/json": components["schemas"]["Compensation"];
                 };
             };
             400: components["responses"]["BadRequest"];
@@ -4371,81 +4750,7 @@ export interface operations {
         };
         requestBody: {
             content: {
-                "application/json": {
-                    joints: {
-                        /** @description LinuxCNC halsampler output or a CSV with a header */
-                        text: string;
-                        /** @description file name for messages (default "joints") */
-                        name?: string;
-                        /**
-                         * @default auto
-                         * @enum {string}
-                         */
-                        format?: "auto" | "halsampler" | "csv";
-                        /**
-                         * @description halsampler thread period
-                         * @default 0.001
-                         */
-                        period_s?: number;
-                        /** @description halsampler pins in order: q1_mm..q6_mm, "-" to skip, other names are channels */
-                        columns?: string[];
-                        /** @description CSV roles (t_s, q1_mm..q6_mm) to header names */
-                        column_mapping?: {
-                            [key: string]: string;
-                        };
-                        /** @default 1 */
-                        time_scale_s?: number;
-                    };
-                    measurements: {
-                        /** @description tracker CSV: t_s, x_mm, y_mm, z_mm, optional rx_deg, ry_deg, rz_deg, quality, valid */
-                        text: string;
-                        name?: string;
-                        column_mapping?: {
-                            [key: string]: string;
-                        };
-                        /** @default 1 */
-                        time_scale_s?: number;
-                        /** @default 0.5 */
-                        min_quality?: number;
-                    };
-                    covariates?: {
-                        /** @description CSV: t_s and numeric columns such as temp_C */
-                        text: string;
-                        name?: string;
-                        /**
-                         * @default joints
-                         * @enum {string}
-                         */
-                        clock?: "joints" | "measurements";
-                    };
-                    options?: {
-                        /** @default 0.002 */
-                        still_tolerance_mm?: number;
-                        /** @default 1 */
-                        min_dwell_s?: number;
-                        /**
-                         * @default offset_and_drift
-                         * @enum {string}
-                         */
-                        clock?: "offset_and_drift" | "offset" | "shared";
-                        /** @default 0 */
-                        max_clock_offset_s?: number;
-                        /** @default 0 */
-                        min_settle_s?: number;
-                        /** @default 5 */
-                        settle_band_sigma?: number;
-                        /** @default 0 */
-                        end_guard_s?: number;
-                        /** @default 5 */
-                        min_samples?: number;
-                        /** @default 0.5 */
-                        min_valid_fraction?: number;
-                        /** @default 0 */
-                        max_spread_mm?: number;
-                        /** @default 0 */
-                        max_creep_mm?: number;
-                    };
-                };
+                "application/json": components["schemas"]["AssemblyRequest"];
             };
         };
         responses: {
@@ -4455,61 +4760,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": {
-                        recording_csv: string;
-                        report: {
-                            joints_source?: string;
-                            measurements_source?: string;
-                            joint_samples?: number;
-                            instrument_samples?: number;
-                            instrument_bad_samples?: number;
-                            joint_period_s?: number;
-                            instrument_period_s?: number;
-                            clock: {
-                                model?: string;
-                                offset_s?: number;
-                                offset_sigma_s?: number;
-                                drift_ppm?: number;
-                                drift_sigma_ppm?: number;
-                                centre_instrument_s?: number;
-                                centre_offset_sigma_s?: number;
-                                residual_rms_s?: number;
-                                onsets_joint?: number;
-                                onsets_instrument?: number;
-                                onsets_used?: number;
-                                onsets_rejected?: number;
-                                ambiguous?: boolean;
-                            };
-                            stops_found: number;
-                            stops_accepted: number;
-                            stops_rejected: number;
-                            rejections?: {
-                                [key: string]: number;
-                            };
-                            settle_median_s: number;
-                            settle_max_s?: number;
-                            instrument_noise_mm: number;
-                            max_spread_mm?: number;
-                            max_creep_mm?: number;
-                            covariates?: string[];
-                            stops?: {
-                                stop?: number;
-                                start_s?: number;
-                                end_s?: number;
-                                dwell_s?: number;
-                                lines?: number[];
-                                q_mm?: number[];
-                                settle_s?: number | null;
-                                window_s?: number[] | null;
-                                samples?: number;
-                                bad_samples?: number;
-                                sd?: number[] | null;
-                                creep_mm?: number | null;
-                                accepted?: boolean;
-                                reason?: string;
-                            }[];
-                        };
-                    };
+                    "application/json": components["schemas"]["AssembledRecording"];
                 };
             };
             400: components["responses"]["BadRequest"];
