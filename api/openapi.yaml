@@ -6019,46 +6019,141 @@ components:
              stroke_margin, ball_joint_angle, bar_clearance, predicted_accuracy]
     BudgetLimit:
       description: |
-        One named limit. Exactly the limit field of its quantity (see LimitQuantity) is allowed:
-        `max_mm` for a quantity in mm and so on; any other field is refused. Limits must be finite;
-        upper limits positive (unreachable_poses may be 0), lower limits non-negative except
-        reach_bar_angle (-90..90) and stroke_margin, which may be negative; a condition number
-        limit is at least 1; unreachable_poses is a whole number.
+        One named limit: its quantity (LimitQuantity) and exactly the limit field of that
+        quantity, whose name carries its unit and direction (`max_mm` for an upper limit in mm and
+        so on; any other field is refused). Limits must be finite; upper limits positive
+        (unreachable_poses may be 0), lower limits non-negative except reach_bar_angle (-90..90)
+        and stroke_margin, which may be negative; a condition number limit is at least 1.
+      oneOf:
+        - $ref: '#/components/schemas/MaxMmLimit'
+        - $ref: '#/components/schemas/QuantileLimit'
+        - $ref: '#/components/schemas/MaxDegLimit'
+        - $ref: '#/components/schemas/AmplificationLimit'
+        - $ref: '#/components/schemas/ConditionNumberLimit'
+        - $ref: '#/components/schemas/UnreachablePosesLimit'
+        - $ref: '#/components/schemas/ReachBarAngleLimit'
+        - $ref: '#/components/schemas/MinMmLimit'
+      discriminator:
+        propertyName: quantity
+        mapping:
+          monte_carlo_horizontal_max: '#/components/schemas/MaxMmLimit'
+          monte_carlo_vertical_max: '#/components/schemas/MaxMmLimit'
+          first_order_horizontal: '#/components/schemas/MaxMmLimit'
+          first_order_vertical: '#/components/schemas/MaxMmLimit'
+          predicted_accuracy: '#/components/schemas/MaxMmLimit'
+          monte_carlo_horizontal_quantile: '#/components/schemas/QuantileLimit'
+          monte_carlo_vertical_quantile: '#/components/schemas/QuantileLimit'
+          monte_carlo_rotation_max: '#/components/schemas/MaxDegLimit'
+          first_order_rotation: '#/components/schemas/MaxDegLimit'
+          ball_joint_angle: '#/components/schemas/MaxDegLimit'
+          first_order_amplification: '#/components/schemas/AmplificationLimit'
+          joint_error_amplification: '#/components/schemas/AmplificationLimit'
+          condition_number: '#/components/schemas/ConditionNumberLimit'
+          unreachable_poses: '#/components/schemas/UnreachablePosesLimit'
+          reach_bar_angle: '#/components/schemas/ReachBarAngleLimit'
+          stroke_margin: '#/components/schemas/MinMmLimit'
+          bar_clearance: '#/components/schemas/MinMmLimit'
+    MaxMmLimit:
+      description: An upper limit in mm on a deviation or the predicted accuracy.
       type: object
       additionalProperties: false
-      required: [name, quantity]
+      required: [name, quantity, max_mm]
       properties:
         name:
-          type: string
-          minLength: 1
-          description: Unique within the budget; the JUnit test case name.
-        quantity:
-          $ref: '#/components/schemas/LimitQuantity'
+          $ref: '#/components/schemas/LimitName'
+        quantity: {type: string, enum: [monte_carlo_horizontal_max, monte_carlo_vertical_max, first_order_horizontal, first_order_vertical, predicted_accuracy]}
         description:
           type: string
-        quantile:
-          type: number
-          exclusiveMinimum: 0
-          exclusiveMaximum: 1
-          description: Quantile quantities only (required there), e.g. 0.99.
-        max_mm:
-          type: number
-        max_deg:
-          type: number
-        max_mm_per_mm:
-          type: number
-        max:
-          type: number
-          minimum: 1
-        max_poses:
-          type: integer
-          minimum: 0
-        min_deg:
-          type: number
-          exclusiveMinimum: -90
-          exclusiveMaximum: 90
-        min_mm:
-          type: number
+        max_mm: {type: number, exclusiveMinimum: 0}
+    QuantileLimit:
+      description: An upper limit in mm on the upper confidence bound of a quantile of the Monte Carlo deviation.
+      type: object
+      additionalProperties: false
+      required: [name, quantity, quantile, max_mm]
+      properties:
+        name:
+          $ref: '#/components/schemas/LimitName'
+        quantity: {type: string, enum: [monte_carlo_horizontal_quantile, monte_carlo_vertical_quantile]}
+        description:
+          type: string
+        quantile: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "e.g. 0.99"}
+        max_mm: {type: number, exclusiveMinimum: 0}
+    MaxDegLimit:
+      description: An upper limit in degrees on a rotation deviation or the ball joints' swivel.
+      type: object
+      additionalProperties: false
+      required: [name, quantity, max_deg]
+      properties:
+        name:
+          $ref: '#/components/schemas/LimitName'
+        quantity: {type: string, enum: [monte_carlo_rotation_max, first_order_rotation, ball_joint_angle]}
+        description:
+          type: string
+        max_deg: {type: number, exclusiveMinimum: 0}
+    AmplificationLimit:
+      description: An upper limit on an error amplification (mm of horizontal deviation per mm).
+      type: object
+      additionalProperties: false
+      required: [name, quantity, max_mm_per_mm]
+      properties:
+        name:
+          $ref: '#/components/schemas/LimitName'
+        quantity: {type: string, enum: [first_order_amplification, joint_error_amplification]}
+        description:
+          type: string
+        max_mm_per_mm: {type: number, exclusiveMinimum: 0}
+    ConditionNumberLimit:
+      description: An upper limit on the condition number of J_q_x (angular columns scaled).
+      type: object
+      additionalProperties: false
+      required: [name, quantity, max]
+      properties:
+        name:
+          $ref: '#/components/schemas/LimitName'
+        quantity: {const: condition_number}
+        description:
+          type: string
+        max: {type: number, minimum: 1}
+    UnreachablePosesLimit:
+      description: An upper limit on the number of workspace poses the candidate cannot reach.
+      type: object
+      additionalProperties: false
+      required: [name, quantity, max_poses]
+      properties:
+        name:
+          $ref: '#/components/schemas/LimitName'
+        quantity: {const: unreachable_poses}
+        description:
+          type: string
+        max_poses: {type: integer, minimum: 0}
+    ReachBarAngleLimit:
+      description: A lower limit on the bars' angle to the plane normal to their axis (0 is the reach limit).
+      type: object
+      additionalProperties: false
+      required: [name, quantity, min_deg]
+      properties:
+        name:
+          $ref: '#/components/schemas/LimitName'
+        quantity: {const: reach_bar_angle}
+        description:
+          type: string
+        min_deg: {type: number, exclusiveMinimum: -90, exclusiveMaximum: 90}
+    MinMmLimit:
+      description: "A lower limit in mm: the stroke margin (may be negative) or the bars' clearance."
+      type: object
+      additionalProperties: false
+      required: [name, quantity, min_mm]
+      properties:
+        name:
+          $ref: '#/components/schemas/LimitName'
+        quantity: {type: string, enum: [stroke_margin, bar_clearance]}
+        description:
+          type: string
+        min_mm: {type: number}
+    LimitName:
+      type: string
+      minLength: 1
+      description: Unique within the budget; the JUnit test case name.
     AccuracyBudget:
       description: |
         The accuracy a candidate geometry must meet (`hexaglide check --budget FILE`, examples in
@@ -6127,13 +6222,19 @@ components:
           items:
             $ref: '#/components/schemas/Candidate'
         calibrated_model:
-          description: A calibrated model (hexaglide diagnose --save-model); its predicted_accuracy_mm feeds predicted_accuracy limits.
+          description: |
+            A calibrated model (hexaglide diagnose --save-model, DiagnosisCalibratedModel); its
+            predicted_accuracy_mm feeds predicted_accuracy limits, its geometry is validated, its
+            other fields are not read. Not with recording_csv.
           type: object
+          additionalProperties: true
           required: [predicted_accuracy_mm]
           properties:
             predicted_accuracy_mm:
               type: number
               minimum: 0
+            geometry:
+              $ref: '#/components/schemas/Geometry'
         recording_csv:
           type: string
           description: |

@@ -1,6 +1,6 @@
 // Every operation of api/openapi.yaml called once through the typed client (contract-client.mjs,
-// web/js/api.js) against a real server; every answer validated against the contract by both
-// validators (openapi-validator.mjs), and the operations called compared with the contract's.
+// web/js/api.js) against a real server; every request and answer validated against the contract
+// by both validators (openapi-validator.mjs), and the operations called compared with the contract's.
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -23,7 +23,7 @@ before(async () => {
   // Every answer the client receives is recorded (a clone) for validation.
   globalThis.fetch = async (input, init) => {
     const response = await realFetch(input, init);
-    answers.push({ method: init?.method || 'GET', url: String(input), response: response.clone() });
+    answers.push({ method: init?.method || 'GET', url: String(input), request: init?.body, response: response.clone() });
     return response;
   };
   dir = mkdtempSync(join(tmpdir(), 'hexaglide-contract-'));
@@ -64,8 +64,10 @@ test('the typed client calls every operation of the contract; every answer confo
   const problems = new Set();
   const called = new Set();
   const recorded = [];
-  for (const { method, url, response } of answers) {
+  for (const { method, url, request, response } of answers) {
     const path = new URL(url).pathname;
+    const sent = typeof request === 'string' ? JSON.parse(request) : undefined;
+    for (const p of validator.checkRequest({ method, path, body: sent })) problems.add(p);
     const contentType = response.headers.get('content-type') || '';
     const text = await response.text();
     const body = contentType.includes('json') && text ? JSON.parse(text) : null;
@@ -74,7 +76,7 @@ test('the typed client calls every operation of the contract; every answer confo
     recorded.push({ method, path, status: response.status, contentType, body });
   }
   if (process.env.HEXAGLIDE_CONTRACT_ANSWERS) writeFileSync(process.env.HEXAGLIDE_CONTRACT_ANSWERS, JSON.stringify(recorded));
-  assert.equal(problems.size, 0, `answers that break the contract:\n${[...problems].join('\n')}`);
+  assert.equal(problems.size, 0, `requests or answers that break the contract:\n${[...problems].join('\n')}`);
   const operations = Object.entries(validator.spec.paths).flatMap(([path, item]) =>
     Object.keys(item).filter((m) => ['get', 'post', 'put', 'patch', 'delete'].includes(m)).map((m) => `${m.toUpperCase()} ${path}`));
   assert.deepEqual([...called].sort(), operations.sort(), 'the operations the client called are the contract\'s');

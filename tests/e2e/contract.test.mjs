@@ -43,6 +43,49 @@ test('the validator rejects a response that breaks the spec (it can fail)', () =
   assert.ok(problems.length > 0);
 });
 
+// Every example the contract holds (request and response media examples), each by both validators.
+function contractExamples() {
+  const out = [];
+  for (const [path, item] of Object.entries(validator.spec.paths)) {
+    for (const [method, operation] of Object.entries(item)) {
+      if (method === 'parameters') continue;
+      const media = operation.requestBody?.content?.['application/json'];
+      if (media) {
+        if (media.example !== undefined) out.push({ key: `${method} ${path} request`, schema: media.schema, value: media.example });
+        for (const [name, e] of Object.entries(media.examples || {})) {
+          out.push({ key: `${method} ${path} request`, name, schema: media.schema, value: e.value });
+        }
+      }
+      for (const [status, r] of Object.entries(operation.responses || {})) {
+        for (const [type, m] of Object.entries(validator.resolve(r).content || {})) {
+          if (type.includes('json') && m.example !== undefined) {
+            out.push({ key: `${method} ${path} ${status} ${type}`, schema: m.schema, value: m.example });
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+test('every example in the contract conforms for both validators (ajv and Redocly\'s)', () => {
+  const examples = contractExamples();
+  assert.ok(examples.length >= 40, `examples found: ${examples.length}`);
+  const problems = examples.flatMap(({ key, name, schema, value }) =>
+    validator.validate(key, schema, value).map((p) => `${name ?? ''} ${p}`));
+  assert.deepEqual(problems, []);
+});
+
+test('both validators refuse an example with a field the contract does not declare', () => {
+  const example = contractExamples().find((e) => e.key === 'post /api/v1/motions request' && e.name === 'task-line');
+  assert.ok(example, 'the task-line motion example');
+  for (const [name, ajv] of validator.validators) {
+    const validate = ajv.getSchema('openapi.json#/components/schemas/MotionRequest');
+    assert.equal(validate(example.value), true, `${name}: the example as written`);
+    assert.equal(validate({ ...example.value, stepz: 10 }), false, `${name}: with an undeclared field`);
+  }
+});
+
 test('examples/: geometries validate, study requests run, every answer conforms', async () => {
   for (const name of ['paper-prototype.geometry.json', 'tilted-axes.geometry.json']) {
     const geometry = JSON.parse(readFileSync(join(repo, 'examples', name), 'utf8'));

@@ -62,6 +62,34 @@ export class OpenApiValidator {
     return node;
   }
 
+  // Problems of `value` against `schema` (a node of the spec), for both validators; `key` names
+  // the compiled schema in the cache and the messages.
+  validate(key, schema, value) {
+    if (!this.compiled.has(key)) {
+      const rewritten = rewriteRefs(schema);
+      this.compiled.set(key, this.validators.map(([name, ajv]) => [name, ajv.compile(rewritten)]));
+    }
+    const problems = [];
+    for (const [name, validate] of this.compiled.get(key)) {
+      if (!validate(value)) {
+        problems.push(...validate.errors.slice(0, 8).map((e) =>
+          `${key} (${name}): ${e.instancePath} ${e.message} ${JSON.stringify(e.params)}`));
+      }
+    }
+    return problems;
+  }
+
+  // Returns a list of problems (empty when a JSON request body conforms for both validators).
+  checkRequest({ method, path, body }) {
+    const t = this.template(path);
+    if (!t) return [`${method} ${path}: no such path in the spec`];
+    const operation = this.spec.paths[t][method.toLowerCase()];
+    if (!operation) return [`${method} ${t}: no such operation in the spec`];
+    const media = operation.requestBody?.content?.['application/json'];
+    if (!media) return body === undefined ? [] : [`${method} ${t}: the spec takes no JSON body`];
+    return this.validate(`${method} ${t} request`, media.schema, body);
+  }
+
   // Returns a list of problems (empty when the response conforms for both validators).
   check({ method, path, status, contentType, body }) {
     const t = this.template(path);
@@ -75,18 +103,6 @@ export class OpenApiValidator {
     const media = response.content[type];
     if (!media) return [`${method} ${t} ${status}: content type ${type} not in the spec (${Object.keys(response.content)})`];
     if (!type.includes('json')) return [];
-    const key = `${method} ${t} ${status} ${type}`;
-    if (!this.compiled.has(key)) {
-      const schema = rewriteRefs(media.schema);
-      this.compiled.set(key, this.validators.map(([name, ajv]) => [name, ajv.compile(schema)]));
-    }
-    const problems = [];
-    for (const [name, validate] of this.compiled.get(key)) {
-      if (!validate(body)) {
-        problems.push(...validate.errors.slice(0, 8).map((e) =>
-          `${key} (${name}): ${e.instancePath} ${e.message} ${JSON.stringify(e.params)}`));
-      }
-    }
-    return problems;
+    return this.validate(`${method} ${t} ${status} ${type}`, media.schema, body);
   }
 }

@@ -3032,27 +3032,105 @@ export interface components {
          */
         LimitQuantity: "monte_carlo_horizontal_max" | "monte_carlo_horizontal_quantile" | "monte_carlo_vertical_max" | "monte_carlo_vertical_quantile" | "monte_carlo_rotation_max" | "first_order_horizontal" | "first_order_vertical" | "first_order_rotation" | "first_order_amplification" | "joint_error_amplification" | "condition_number" | "unreachable_poses" | "reach_bar_angle" | "stroke_margin" | "ball_joint_angle" | "bar_clearance" | "predicted_accuracy";
         /**
-         * @description One named limit. Exactly the limit field of its quantity (see LimitQuantity) is allowed:
-         *     `max_mm` for a quantity in mm and so on; any other field is refused. Limits must be finite;
-         *     upper limits positive (unreachable_poses may be 0), lower limits non-negative except
-         *     reach_bar_angle (-90..90) and stroke_margin, which may be negative; a condition number
-         *     limit is at least 1; unreachable_poses is a whole number.
+         * @description One named limit: its quantity (LimitQuantity) and exactly the limit field of that
+         *     quantity, whose name carries its unit and direction (`max_mm` for an upper limit in mm and
+         *     so on; any other field is refused). Limits must be finite; upper limits positive
+         *     (unreachable_poses may be 0), lower limits non-negative except reach_bar_angle (-90..90)
+         *     and stroke_margin, which may be negative; a condition number limit is at least 1.
          */
-        BudgetLimit: {
-            /** @description Unique within the budget; the JUnit test case name. */
-            name: string;
-            quantity: components["schemas"]["LimitQuantity"];
+        BudgetLimit: components["schemas"]["MaxMmLimit"] | components["schemas"]["QuantileLimit"] | components["schemas"]["MaxDegLimit"] | components["schemas"]["AmplificationLimit"] | components["schemas"]["ConditionNumberLimit"] | components["schemas"]["UnreachablePosesLimit"] | components["schemas"]["ReachBarAngleLimit"] | components["schemas"]["MinMmLimit"];
+        /** @description An upper limit in mm on a deviation or the predicted accuracy. */
+        MaxMmLimit: {
+            name: components["schemas"]["LimitName"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            quantity: "monte_carlo_horizontal_max" | "monte_carlo_vertical_max" | "first_order_horizontal" | "first_order_vertical" | "predicted_accuracy";
             description?: string;
-            /** @description Quantile quantities only (required there), e.g. 0.99. */
-            quantile?: number;
-            max_mm?: number;
-            max_deg?: number;
-            max_mm_per_mm?: number;
-            max?: number;
-            max_poses?: number;
-            min_deg?: number;
-            min_mm?: number;
+            max_mm: number;
         };
+        /** @description An upper limit in mm on the upper confidence bound of a quantile of the Monte Carlo deviation. */
+        QuantileLimit: {
+            name: components["schemas"]["LimitName"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            quantity: "monte_carlo_horizontal_quantile" | "monte_carlo_vertical_quantile";
+            description?: string;
+            /** @description e.g. 0.99 */
+            quantile: number;
+            max_mm: number;
+        };
+        /** @description An upper limit in degrees on a rotation deviation or the ball joints' swivel. */
+        MaxDegLimit: {
+            name: components["schemas"]["LimitName"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            quantity: "monte_carlo_rotation_max" | "first_order_rotation" | "ball_joint_angle";
+            description?: string;
+            max_deg: number;
+        };
+        /** @description An upper limit on an error amplification (mm of horizontal deviation per mm). */
+        AmplificationLimit: {
+            name: components["schemas"]["LimitName"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            quantity: "first_order_amplification" | "joint_error_amplification";
+            description?: string;
+            max_mm_per_mm: number;
+        };
+        /** @description An upper limit on the condition number of J_q_x (angular columns scaled). */
+        ConditionNumberLimit: {
+            name: components["schemas"]["LimitName"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            quantity: "condition_number";
+            description?: string;
+            max: number;
+        };
+        /** @description An upper limit on the number of workspace poses the candidate cannot reach. */
+        UnreachablePosesLimit: {
+            name: components["schemas"]["LimitName"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            quantity: "unreachable_poses";
+            description?: string;
+            max_poses: number;
+        };
+        /** @description A lower limit on the bars' angle to the plane normal to their axis (0 is the reach limit). */
+        ReachBarAngleLimit: {
+            name: components["schemas"]["LimitName"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            quantity: "reach_bar_angle";
+            description?: string;
+            min_deg: number;
+        };
+        /** @description A lower limit in mm: the stroke margin (may be negative) or the bars' clearance. */
+        MinMmLimit: {
+            name: components["schemas"]["LimitName"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            quantity: "stroke_margin" | "bar_clearance";
+            description?: string;
+            min_mm: number;
+        };
+        /** @description Unique within the budget; the JUnit test case name. */
+        LimitName: string;
         /**
          * @description The accuracy a candidate geometry must meet (`hexaglide check --budget FILE`, examples in
          *     examples/check/). The quantile limits are distribution-free upper confidence bounds per
@@ -3090,9 +3168,16 @@ export interface components {
         CheckRequest: {
             budget: components["schemas"]["AccuracyBudget"];
             candidates: components["schemas"]["Candidate"][];
-            /** @description A calibrated model (hexaglide diagnose --save-model); its predicted_accuracy_mm feeds predicted_accuracy limits. */
+            /**
+             * @description A calibrated model (hexaglide diagnose --save-model, DiagnosisCalibratedModel); its
+             *     predicted_accuracy_mm feeds predicted_accuracy limits, its geometry is validated, its
+             *     other fields are not read. Not with recording_csv.
+             */
             calibrated_model?: {
                 predicted_accuracy_mm: number;
+                geometry?: components["schemas"]["Geometry"];
+            } & {
+                [key: string]: unknown;
             };
             /**
              * @description A recording (the format of a diagnosis request) diagnosed against each candidate; the
