@@ -19,6 +19,12 @@
  */
 
 /**
+ * Any concrete path of the contract that has method M, e.g. a job's Location for 'get'.
+ * @template {Method} M
+ * @typedef {Concrete<PathOf<M>>} ApiPath
+ */
+
+/**
  * The contract path (template) that the concrete path S matches for method M.
  * @template {string} S
  * @template {Method} M
@@ -60,7 +66,11 @@
  * @typedef {{ status: number, body: B, location: L | null }} Answer
  */
 
-/** @typedef {Schemas['Problem'] & { errors?: Schemas['FieldError'][] }} Problem */
+/**
+ * An RFC 9457 problem as the service sends it (Problem, InvalidInputProblem's `errors`), or as this
+ * client makes it from a status (then without `instance`).
+ * @typedef {Omit<Schemas['Problem'], 'instance'> & { instance?: string, errors?: Schemas['FieldError'][] }} Problem
+ */
 
 export class ProblemError extends Error {
   /**
