@@ -5430,9 +5430,9 @@ components:
           required: [forward, reverse]
           properties:
             forward:
-              $ref: '#/components/schemas/JointVectorMm'
+              $ref: '#/components/schemas/PerJointCount'
             reverse:
-              $ref: '#/components/schemas/JointVectorMm'
+              $ref: '#/components/schemas/PerJointCount'
         parameters:
           type: array
           description: The predicted 1σ of every parameter after calibration.
@@ -5477,6 +5477,14 @@ components:
         program_csv:
           type: string
           description: The program as CSV (stop, role, t_s, q1_mm..q6_mm, target_x_mm..target_rz_deg).
+    PerJointCount:
+      description: A count per joint, legs 1 to 6.
+      type: array
+      minItems: 6
+      maxItems: 6
+      items:
+        type: integer
+        minimum: 0
     TravelDirections:
       description: Per joint, the direction of travel into the stop (1 forward, -1 reverse).
       type: array

@@ -2666,8 +2666,8 @@ export interface components {
             };
             /** @description Per joint, how many stops approach it moving forward and in reverse. */
             approaches: {
-                forward: components["schemas"]["JointVectorMm"];
-                reverse: components["schemas"]["JointVectorMm"];
+                forward: components["schemas"]["PerJointCount"];
+                reverse: components["schemas"]["PerJointCount"];
             };
             /** @description The predicted 1σ of every parameter after calibration. */
             parameters: {
@@ -2689,6 +2689,8 @@ export interface components {
             /** @description The program as CSV (stop, role, t_s, q1_mm..q6_mm, target_x_mm..target_rz_deg). */
             program_csv: string;
         };
+        /** @description A count per joint, legs 1 to 6. */
+        PerJointCount: number[];
         /** @description Per joint, the direction of travel into the stop (1 forward, -1 reverse). */
         TravelDirections: (1 | -1)[];
         /** @description Exactly one of `preset` and `geometry`, and the tracker recording. */
