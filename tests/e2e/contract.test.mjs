@@ -1,5 +1,6 @@
-// The server's answers to the repository's examples and to the spec's own request examples
-// conform to api/openapi.yaml (ajv, JSON Schema 2020-12).
+// The contract's own examples conform to it, and the server's answers to the repository's
+// examples, to the contract's request examples, to errors and to a missing token conform to it,
+// each for both validators of openapi-validator.mjs (ajv, and Redocly's as the lint uses it).
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -134,4 +135,31 @@ test('the GET routes and the error answers conform', async () => {
   const raw = await fetch(`${server.url}/api/v1/ik`, { method: 'POST', headers: { 'Content-Type': 'text/plain' }, body: '{}' });
   expectConforms({ method: 'POST', path: '/api/v1/ik', status: raw.status, contentType: raw.headers.get('content-type'),
     body: await raw.json() });
+});
+
+test('a server with an API token: its 401 answers conform, say Bearer, and health needs no token', async () => {
+  const token = 'contract-test-token-0123456789';
+  const saved = process.env.HEXAGLIDE_API_TOKEN;
+  process.env.HEXAGLIDE_API_TOKEN = token;  // inherited by the server process
+  let guarded;
+  try {
+    guarded = await startServer();
+  } finally {
+    if (saved === undefined) delete process.env.HEXAGLIDE_API_TOKEN; else process.env.HEXAGLIDE_API_TOKEN = saved;
+  }
+  try {
+    for (const [method, path] of [['GET', '/api/v1/version'], ['GET', '/api/v1/studies'], ['DELETE', '/api/v1/maps/0123456789abcdef0123456789abcdef']]) {
+      const r = await fetch(guarded.url + path, { method });
+      assert.equal(r.status, 401, `${method} ${path}`);
+      assert.equal(r.headers.get('www-authenticate'), 'Bearer');
+      const response = { method, path, status: r.status, contentType: r.headers.get('content-type'), body: await r.json() };
+      assert.deepEqual(validator.check(response), [], `${method} ${path} 401`);
+    }
+    const health = await fetch(`${guarded.url}/api/v1/health`);
+    assert.equal(health.status, 200);
+    const version = await fetch(`${guarded.url}/api/v1/version`, { headers: { Authorization: `Bearer ${token}` } });
+    assert.equal(version.status, 200);
+  } finally {
+    await guarded.stop();
+  }
 });
