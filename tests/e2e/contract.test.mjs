@@ -42,6 +42,10 @@ test('the validator rejects a response that breaks the spec (it can fail)', () =
   const problems = validator.check({ method: 'GET', path: '/api/v1/health', status: 200,
     contentType: 'application/json', body: { status: 42 } });
   assert.ok(problems.length > 0);
+  // A field the contract does not declare: refused by the Redocly-mode validator.
+  const extra = validator.check({ method: 'GET', path: '/api/v1/health', status: 200, contentType: 'application/json',
+    body: { status: 'ok', queued_jobs: 0, max_queued_jobs: 16, uptime_s: 3 } });
+  assert.ok(extra.some((p) => p.includes('(redocly)') && p.includes('uptime_s')), extra.join('\n'));
 });
 
 // Every example the contract holds (request and response media examples), each by both validators.
