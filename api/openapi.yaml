@@ -2465,6 +2465,17 @@ components:
         rotation_deg:
           $ref: '#/components/schemas/RotationDeg'
           default: [0, 0, 0]
+    PoseEcho:
+      description: 'A platform pose X_BP as the service writes it: both fields present, the angles recovered with ry in [-90, 90] deg.'
+      type: object
+      additionalProperties: false
+      required: [position_mm, rotation_deg]
+      properties:
+        position_mm:
+          $ref: '#/components/schemas/PositionMm'
+          description: The platform origin in the base frame B (mm).
+        rotation_deg:
+          $ref: '#/components/schemas/RotationDeg'
     Leg:
       description: |
         One leg: a joint slides along the line through `base_anchor_mm` with unit direction
@@ -2749,7 +2760,7 @@ components:
           minimum: 0
           description: Max over legs of | |bar vector| − L_i | at the last iterate (mm).
         pose:
-          $ref: '#/components/schemas/Pose'
+          $ref: '#/components/schemas/PoseEcho'
         conditioning:
           $ref: '#/components/schemas/Conditioning'
           description: Only when `include_conditioning` was true.
@@ -3450,9 +3461,9 @@ components:
         steps:
           $ref: '#/components/schemas/MotionSteps'
         start:
-          $ref: '#/components/schemas/Pose'
+          $ref: '#/components/schemas/PoseEcho'
         goal:
-          $ref: '#/components/schemas/Pose'
+          $ref: '#/components/schemas/PoseEcho'
         samples:
           type: array
           items:
@@ -3595,7 +3606,7 @@ components:
         geometry_name:
           type: string
         center:
-          $ref: '#/components/schemas/Pose'
+          $ref: '#/components/schemas/PoseEcho'
         step_mm:
           type: number
           exclusiveMinimum: 0
@@ -3800,7 +3811,7 @@ components:
           type: string
           description: Only when not ok.
         start:
-          $ref: '#/components/schemas/Pose'
+          $ref: '#/components/schemas/PoseEcho'
         steps:
           $ref: '#/components/schemas/MotionSteps'
         grid_shape:
@@ -5471,7 +5482,7 @@ components:
               q_mm:
                 $ref: '#/components/schemas/JointVectorMm'
               target:
-                $ref: '#/components/schemas/Pose'
+                $ref: '#/components/schemas/PoseEcho'
               direction:
                 $ref: '#/components/schemas/TravelDirections'
         program_csv:
@@ -5764,7 +5775,7 @@ components:
       required: [target, nominal_q_mm, q_mm, direction, error]
       properties:
         target:
-          $ref: '#/components/schemas/Pose'
+          $ref: '#/components/schemas/PoseEcho'
         nominal_q_mm:
           $ref: '#/components/schemas/JointVectorMm'
         q_mm:

@@ -847,6 +847,12 @@ export interface components {
              */
             rotation_deg?: components["schemas"]["RotationDeg"];
         };
+        /** @description A platform pose X_BP as the service writes it: both fields present, the angles recovered with ry in [-90, 90] deg. */
+        PoseEcho: {
+            /** @description The platform origin in the base frame B (mm). */
+            position_mm: components["schemas"]["PositionMm"];
+            rotation_deg: components["schemas"]["RotationDeg"];
+        };
         /**
          * @description One leg: a joint slides along the line through `base_anchor_mm` with unit direction
          *     `axis`; at travel q the joint is at base_anchor_mm + q·axis. A bar of length
@@ -1011,7 +1017,7 @@ export interface components {
             iterations: number;
             /** @description Max over legs of | |bar vector| − L_i | at the last iterate (mm). */
             residual_mm: number;
-            pose: components["schemas"]["Pose"];
+            pose: components["schemas"]["PoseEcho"];
             /** @description Only when `include_conditioning` was true. */
             conditioning?: components["schemas"]["Conditioning"];
         };
@@ -1467,8 +1473,8 @@ export interface components {
             space: components["schemas"]["MoveSpace"];
             blend: components["schemas"]["JointBlend"];
             steps: components["schemas"]["MotionSteps"];
-            start: components["schemas"]["Pose"];
-            goal: components["schemas"]["Pose"];
+            start: components["schemas"]["PoseEcho"];
+            goal: components["schemas"]["PoseEcho"];
             samples: (components["schemas"]["MotionSample"] & {
                 /** @description The sample's deviation vector from the start–goal segment. */
                 deviation_mm: components["schemas"]["DeviationVectorMm"];
@@ -1569,7 +1575,7 @@ export interface components {
         SpiralEcho: {
             library_version: string;
             geometry_name: string;
-            center: components["schemas"]["Pose"];
+            center: components["schemas"]["PoseEcho"];
             step_mm: number;
             max_radius_mm: number;
             /** @enum {string} */
@@ -1687,7 +1693,7 @@ export interface components {
             status: "ok" | "start_unreachable";
             /** @description Only when not ok. */
             reason?: string;
-            start: components["schemas"]["Pose"];
+            start: components["schemas"]["PoseEcho"];
             steps: components["schemas"]["MotionSteps"];
             grid_shape: components["schemas"]["GridShape"];
             /** @description The goals' positions, in workspace order. */
@@ -2683,7 +2689,7 @@ export interface components {
                 role: "measure" | "reference";
                 t_s: number;
                 q_mm: components["schemas"]["JointVectorMm"];
-                target: components["schemas"]["Pose"];
+                target: components["schemas"]["PoseEcho"];
                 direction: components["schemas"]["TravelDirections"];
             }[];
             /** @description The program as CSV (stop, role, t_s, q1_mm..q6_mm, target_x_mm..target_rz_deg). */
@@ -2829,7 +2835,7 @@ export interface components {
             export: components["schemas"]["CompensationExport"];
         };
         CompensatedCommand: {
-            target: components["schemas"]["Pose"];
+            target: components["schemas"]["PoseEcho"];
             nominal_q_mm: components["schemas"]["JointVectorMm"];
             /** @description The corrected joint commands; null when the pose cannot be commanded (see error). */
             q_mm: components["schemas"]["JointVectorMm"] | null;
