@@ -1936,6 +1936,32 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/CompensationRequest'
+            examples:
+              tables-and-commands:
+                summary: LinuxCNC and CSV tables and two corrected poses from a model with backlash on leg 2
+                value:
+                  preset: paper-prototype
+                  calibrated_model:
+                    geometry:
+                      name: paper-prototype (calibrated)
+                      ik_branch: platform_above_joints
+                      home: {position_mm: [0, 0, 278.256], rotation_deg: [0, 0, 0]}
+                      legs:
+                        - {base_anchor_mm: [47.04, 104.524, 43.5], axis: [0, 0, 1], platform_joint_mm: [20, 95, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+                        - {base_anchor_mm: [114.04, -11.524, 43.5], axis: [0, 0, 1], platform_joint_mm: [92.272, -30.179, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+                        - {base_anchor_mm: [67, -93, 43.5], axis: [0, 0, 1], platform_joint_mm: [72.272, -64.821, 0], bar_length_mm: 236.55, stroke_mm: [-100, 100]}
+                        - {base_anchor_mm: [-67, -93, 43.5], axis: [0, 0, 1], platform_joint_mm: [-72.272, -64.821, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+                        - {base_anchor_mm: [-114.04, -11.524, 43.5], axis: [0, 0, 1], platform_joint_mm: [-92.272, -30.179, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+                        - {base_anchor_mm: [-47.04, 104.524, 43.5], axis: [0, 0, 1], platform_joint_mm: [-20, 95, 0], bar_length_mm: 236.5, stroke_mm: [-100, 100]}
+                    joint_zero_offset_mm: [0.01, 0, 0, 0, -0.02, 0]
+                    screw_lead_mm: 10
+                    effects:
+                      - {effect: backlash, leg: 2, coefficients: [0.02], coefficient_names: [dead_band_mm]}
+                  poses:
+                    - position_mm: [1, 2, 280]
+                    - position_mm: [-3, 0, 270]
+                  rows: 21
+                  formats: [linuxcnc_type0, csv]
       responses:
         '200':
           description: The commands (if poses were given) and the export (tables, thermal terms, files).
