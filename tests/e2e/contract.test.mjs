@@ -118,9 +118,13 @@ test('the spec\'s request examples give conforming answers', async () => {
       const examples = media ? [media.example, ...Object.values(media.examples || {}).map((e) => e.value)].filter(Boolean) : [];
       for (const example of examples) {
         const r = await call(method.toUpperCase(), path, example);
-        assert.ok(r.status < 500, `${method} ${path}: ${r.status}`);
+        assert.ok(r.status >= 200 && r.status < 300, `${method} ${path}: ${r.status} ${JSON.stringify(r.body)?.slice(0, 300)}`);
         expectConforms(r);
-        if (r.status === 202) expectConforms(await finished(r.location));
+        if (r.status === 202) {
+          const done = await finished(r.location);
+          expectConforms(done);
+          assert.equal(done.body.state, 'succeeded', `${method} ${path}: the example's job ${JSON.stringify(done.body.error)}`);
+        }
         ++exercised;
       }
     }
