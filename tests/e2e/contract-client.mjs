@@ -25,13 +25,14 @@ function expect(ok, what) {
 }
 
 /**
- * The Location of an accepted job, or a failure.
+ * The Location of an accepted job (the header, which the body repeats), or a failure.
  * @template L
- * @param {{ status: number, location: L | null }} answer
+ * @param {{ status: number, location: L | null, body: { location: string } }} answer
  * @returns {L}
  */
 function locationOf(answer) {
   expect(answer.status === 202 && answer.location !== null, `a job POST answers 202 with a Location (got ${answer.status})`);
+  expect(answer.body.location === answer.location, `the Location header ${answer.location} is the body's ${answer.body.location}`);
   return /** @type {L} */ (answer.location);
 }
 
