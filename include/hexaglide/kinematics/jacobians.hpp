@@ -38,7 +38,7 @@ struct Conditioning {
   // platform-joint radius, so that both halves are in mm/mm. Infinite at a singularity.
   double condition_number = 0.0;
   // Largest horizontal platform displacement per mm of a single joint error, max over legs:
-  // max_i |(J_x_q)_{xy, i}| (mm/mm). The paper's single-bar picture gives about 8 at home.
+  // max_i |(J_x_q)_{xy, i}| (mm/mm); 3.19 at the prototype's home (jacobians_test: 2.5-4).
   double horizontal_amplification = 0.0;
   // Largest platform displacement per mm of joint error vector (spectral norm of the
   // position rows of J_x_q, mm/mm).
