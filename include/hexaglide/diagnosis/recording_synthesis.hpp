@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,7 @@ struct SynthesisTruth {
 struct SynthesizedRecording {
   Recording recording;
   SynthesisTruth truth;
+  bool cancelled = false;  // the progress hook stopped it: the recording holds the stops done
 };
 
 // Draws the real geometry from options.geometric_errors, the stops from the pattern (commanded
@@ -78,5 +80,12 @@ struct SynthesizedRecording {
 // options without concealed effects give the recordings they gave before those existed).
 // Throws InvalidInput ("/effects/0/legs/1", "/concealed/0/factors/1/signal", "/stops", ...).
 SynthesizedRecording synthesize_recording(const Geometry& nominal, const SynthesisOptions& options);
+
+// The same with a progress hook, called after each stop with (stops done, total) from the calling
+// thread; returning false cancels: the result has cancelled = true and the stops done so far.
+// While it returns true the result is the one without the hook.
+using SynthesisProgress = std::function<bool(int, int)>;
+SynthesizedRecording synthesize_recording(const Geometry& nominal, const SynthesisOptions& options,
+                                          const SynthesisProgress& progress);
 
 }  // namespace hexaglide

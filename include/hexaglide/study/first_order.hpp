@@ -26,11 +26,17 @@ struct FirstOrderResult {
   std::vector<FirstOrderPose> poses;
   std::array<FieldStatistics, 6> worst_case_statistics;
   FieldStatistics horizontal_amplification_statistics;
+  // The progress hook returned false: the poses after the last one reported are left zero and
+  // the statistics are not computed.
+  bool cancelled = false;
 };
 
 // Throws InvalidInput as run_tolerance_study for unreachable poses or negative tolerances.
+// progress (optional) is called after each pose with (poses done, total), from the calling
+// thread; returning false cancels (result.cancelled). Without it, or while it returns true, the
+// result is the same.
 FirstOrderResult first_order_propagation(const Geometry& geometry, const Workspace& workspace,
-                                         const Tolerances& tolerances);
+                                         const Tolerances& tolerances, const StudyProgress& progress = nullptr);
 
 FirstOrderPose first_order_pose(const ParameterJacobian& J_x_params, const Tolerances& tolerances);
 

@@ -275,6 +275,11 @@ TrajectoryPattern trajectory_pattern_from_string(const std::string& name, const 
 }
 
 SynthesizedRecording synthesize_recording(const Geometry& nominal, const SynthesisOptions& o) {
+  return synthesize_recording(nominal, o, nullptr);
+}
+
+SynthesizedRecording synthesize_recording(const Geometry& nominal, const SynthesisOptions& o,
+                                          const SynthesisProgress& progress) {
   validate(o);
   SynthesizedRecording out;
   SynthesisTruth& truth = out.truth;
@@ -422,6 +427,11 @@ SynthesizedRecording synthesize_recording(const Geometry& nominal, const Synthes
     rec.time_s.push_back(t_s);
     if (o.record_temperature) temperature.values.push_back(true_temperature_C + 0.02 * noise.gaussian());
     if (o.record_load) load.values.push_back(load_N);
+    if (progress && !progress(static_cast<int>(k + 1), static_cast<int>(q_cmd.size()))) {
+      out.cancelled = true;
+      rec.stops.resize(k + 1);
+      break;
+    }
   }
   if (o.record_temperature) rec.covariates.push_back(std::move(temperature));
   if (o.record_load) rec.covariates.push_back(std::move(load));

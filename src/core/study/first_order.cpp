@@ -58,7 +58,7 @@ FirstOrderPose first_order_pose(const ParameterJacobian& J, const Tolerances& t)
 }
 
 FirstOrderResult first_order_propagation(const Geometry& geometry, const Workspace& workspace,
-                                         const Tolerances& tolerances) {
+                                         const Tolerances& tolerances, const StudyProgress& progress) {
   validate_tolerances(tolerances);
   const std::vector<JointVector> q_mm = commanded_joints(geometry, workspace);
   FirstOrderResult result;
@@ -72,11 +72,15 @@ FirstOrderResult first_order_propagation(const Geometry& geometry, const Workspa
     ParameterJacobian J;
     if (!jacobian_x_params(geometry, X, q_mm[k], J)) {
       result.poses[k].singular = true;
-      continue;
+    } else {
+      result.poses[k] = first_order_pose(J, tolerances);
+      amplification[k] = result.poses[k].horizontal_amplification;
+      for (int j = 0; j < 6; ++j) fields[j][k] = result.poses[k].worst_case[j];
     }
-    result.poses[k] = first_order_pose(J, tolerances);
-    amplification[k] = result.poses[k].horizontal_amplification;
-    for (int j = 0; j < 6; ++j) fields[j][k] = result.poses[k].worst_case[j];
+    if (progress && !progress(k + 1, n)) {
+      result.cancelled = true;
+      return result;
+    }
   }
   for (int j = 0; j < 6; ++j) result.worst_case_statistics[j] = field_statistics(fields[j]);
   result.horizontal_amplification_statistics = field_statistics(amplification);

@@ -431,3 +431,28 @@ TEST(RecordingSynthesis, BadConcealedEffectsNameTheirField) {
   EXPECT_THROW(synthesis_site_from_string("frame", "/site"), InvalidInput);
   EXPECT_THROW(signal_form_from_string("exp", "/form"), InvalidInput);
 }
+
+TEST(RecordingSynthesis, ProgressIsReportedPerStopAndFalseKeepsTheStopsDone) {
+  SynthesisOptions o;
+  o.stops = 40;
+  const SynthesizedRecording plain = synthesize_recording(paper_prototype(), o);
+  int calls = 0;
+  const SynthesizedRecording hooked = synthesize_recording(paper_prototype(), o, [&](int done, int total) {
+    EXPECT_EQ(total, 40);
+    EXPECT_EQ(done, ++calls);
+    return true;
+  });
+  EXPECT_EQ(calls, 40);
+  EXPECT_FALSE(hooked.cancelled);
+  EXPECT_EQ(io::recording_to_csv(hooked.recording), io::recording_to_csv(plain.recording));
+  const SynthesizedRecording stopped =
+      synthesize_recording(paper_prototype(), o, [](int done, int) { return done < 12; });
+  EXPECT_TRUE(stopped.cancelled);
+  ASSERT_EQ(stopped.recording.stops.size(), 12u);
+  ASSERT_EQ(stopped.recording.time_s.size(), 12u);
+  for (const Covariate& c : stopped.recording.covariates) EXPECT_EQ(c.values.size(), 12u);
+  for (size_t k = 0; k < 12; ++k) {
+    EXPECT_EQ(stopped.recording.stops[k].q_mm, plain.recording.stops[k].q_mm);
+    EXPECT_EQ(stopped.recording.stops[k].measured_pose, plain.recording.stops[k].measured_pose);
+  }
+}

@@ -127,3 +127,35 @@ TEST(FirstOrder, ZeroTolerancesGiveZeroBounds) {
   EXPECT_EQ(fo.poses[0].worst_case.norm(), 0.0);
   EXPECT_EQ(fo.poses[0].horizontal_amplification, 0.0);
 }
+
+TEST(FirstOrder, ProgressIsReportedPerPoseAndFalseCancelsWithoutChangingTheResultOtherwise) {
+  const Geometry g = paper_prototype();
+  WorkspaceGrid grid = paper_grid(g.home.position_B_mm.z());
+  grid.x.step_mm = grid.y.step_mm = 15.0;  // 25 poses
+  const Workspace ws = workspace_from_grid(grid);
+  const Tolerances t = paper_tolerances(StudySource::combined);
+  const FirstOrderResult plain = first_order_propagation(g, ws, t);
+  std::vector<int> seen;
+  const FirstOrderResult hooked = first_order_propagation(g, ws, t, [&](int done, int total) {
+    EXPECT_EQ(total, 25);
+    seen.push_back(done);
+    return true;
+  });
+  ASSERT_EQ(seen.size(), 25u);
+  for (int k = 0; k < 25; ++k) EXPECT_EQ(seen[k], k + 1);
+  EXPECT_FALSE(hooked.cancelled);
+  for (size_t k = 0; k < ws.poses.size(); ++k) {
+    EXPECT_EQ(hooked.poses[k].worst_case, plain.poses[k].worst_case);
+    EXPECT_EQ(hooked.poses[k].worst_case_horizontal_mm, plain.poses[k].worst_case_horizontal_mm);
+  }
+  EXPECT_EQ(hooked.worst_case_statistics[0].max, plain.worst_case_statistics[0].max);
+  int calls = 0;
+  const FirstOrderResult stopped = first_order_propagation(g, ws, t, [&](int done, int) {
+    ++calls;
+    return done < 5;
+  });
+  EXPECT_TRUE(stopped.cancelled);
+  EXPECT_EQ(calls, 5);
+  EXPECT_EQ(stopped.poses[4].worst_case, plain.poses[4].worst_case);
+  EXPECT_EQ(stopped.poses[5].worst_case, Vector6::Zero());
+}
