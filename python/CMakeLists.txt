@@ -9,5 +9,8 @@ pybind11_add_module(_hexaglide NO_EXTRAS
   src/kinematics_bindings.cpp
   src/study_bindings.cpp
   src/design_bindings.cpp
-  src/diagnosis_bindings.cpp)
+  src/diagnosis_bindings.cpp
+  src/commissioning_bindings.cpp
+  src/motion_bindings.cpp
+  src/check_bindings.cpp)
 target_link_libraries(_hexaglide PRIVATE hexaglide::io)

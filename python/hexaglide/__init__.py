@@ -19,23 +19,32 @@ from __future__ import annotations
 
 import json as _json
 import os as _os
-from typing import Any, Callable, Mapping, Optional, Sequence, Union
+from typing import Any, Callable, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as _np
 
 from ._hexaglide import (  # noqa: F401  (re-exported)
     STUDY_SOURCES,
+    CalibrationPlan,
+    CheckResult,
+    Compensation,
+    ConditioningMap,
+    DeviationMap,
     Diagnosis,
     FkBatch,
     Geometry,
     IkBatch,
     InvalidInput,
+    Move,
     OptimizationResult,
     Recording,
+    Registration,
+    Spiral,
     StudyResult,
     Synthesis,
     __version__,
     conditioning,
+    export_formats,
     fk,
     ik,
     jacobian_q_x,
@@ -47,10 +56,12 @@ from ._hexaglide import (  # noqa: F401  (re-exported)
 from . import _hexaglide
 
 __all__ = [
-    "Diagnosis", "FkBatch", "Geometry", "IkBatch", "InvalidInput", "OptimizationResult", "Recording",
-    "STUDY_SOURCES", "StudyResult", "Synthesis", "as_grid", "conditioning", "diagnose", "fk", "ik",
-    "jacobian_q_x", "jacobian_x_params", "optimize", "paper_study", "paper_table", "paper_tolerances",
-    "parameter_names", "read_recording", "study", "synth",
+    "Assembly", "CalibrationPlan", "CheckResult", "Compensation", "ConditioningMap", "DeviationMap", "Diagnosis", "FkBatch",
+    "Geometry", "IkBatch", "InvalidInput", "Move", "OptimizationResult", "Recording", "Registration",
+    "STUDY_SOURCES", "Spiral", "StudyResult", "Synthesis", "as_grid", "assemble", "check", "compensate", "conditioning",
+    "conditioning_map", "deviation_map", "diagnose", "export_formats", "fk", "ik", "jacobian_q_x",
+    "jacobian_x_params", "move", "optimize", "paper_study", "paper_table", "paper_tolerances",
+    "parameter_names", "plan", "read_recording", "register", "spiral", "study", "synth",
 ]
 
 PathLike = Union[str, "_os.PathLike[str]"]
@@ -224,10 +235,16 @@ def paper_study(source: str = "combined", *, geometry: Optional[Geometry] = None
     return _hexaglide._study(_json.dumps(base), first_order, progress)
 
 
-def as_grid(result: StudyResult, field: Any) -> _np.ndarray:
-    """A per-pose array of a grid study reshaped to (nz, ny, nx, ...) (x fastest); a view, no copy."""
+def as_grid(result: Any, field: Any) -> _np.ndarray:
+    """A per-pose array of a grid study or map reshaped to (nz, ny, nx, ...) (x fastest); a view, no copy.
+
+    result: a StudyResult, DeviationMap or ConditioningMap (anything with grid_shape). For a
+    DeviationMap field of shape (blends, n, ...) the result is (blends, nz, ny, nx, ...).
+    """
     a = _np.asarray(field)
     nx, ny, nz = result.grid_shape
+    if isinstance(result, DeviationMap) and a.ndim >= 2 and a.shape[1] == nx * ny * nz:
+        return a.reshape((a.shape[0], nz, ny, nx) + a.shape[2:])
     return a.reshape((nz, ny, nx) + a.shape[1:])
 
 
@@ -283,7 +300,8 @@ def synth(effect: Optional[str] = None, legs: Sequence[int] = (), size: Optional
           joint_zero_tolerance_mm: float = 0.0, noise_mm: Optional[float] = None,
           rotation_noise_deg: Optional[float] = None, record_rotation: bool = True,
           record_temperature: bool = True, record_load: bool = True,
-          screw_lead_mm: Optional[float] = None) -> Synthesis:
+          screw_lead_mm: Optional[float] = None,
+          progress: Optional[Callable[[int, int], Optional[bool]]] = None) -> Synthesis:
     """A synthetic recording of a machine with hidden geometric errors and effects (`hexaglide synth`).
 
     effect, legs (1-based), size: one hidden effect (backlash: dead band, mm; lead_scale: mm/mm;
@@ -291,6 +309,8 @@ def synth(effect: Optional[str] = None, legs: Sequence[int] = (), size: Optional
     [(effect, legs, size), ...]. geometric_errors: 'iso2768-f' (the default), 'none' or a
     tolerances dict; joint_zero_tolerance_mm adds joint-zero errors. noise_mm (default 0.005 per
     coordinate), rotation_noise_deg (default 0.00286). The same seed gives the same recording.
+    progress(stops_done, stops_total), called about 200 times, may return False to cancel
+    (result.cancelled; the recording then holds the stops done).
     """
     all_effects = [tuple(e) for e in effects]
     if effect is not None:
@@ -302,4 +322,371 @@ def synth(effect: Optional[str] = None, legs: Sequence[int] = (), size: Optional
                              [(str(e), [int(x) for x in l], float(s)) for e, l, s in all_effects],
                              errors, joint_zero_tolerance_mm, seed, stops, pattern, noise_mm,
                              rotation_noise_deg, record_rotation, record_temperature, record_load,
-                             screw_lead_mm)
+                             screw_lead_mm, progress)
+
+
+# ---- motion ---------------------------------------------------------------------------------------
+
+def _with_geometry(text: str) -> str:
+    """A request without 'geometry' and 'preset' gets the paper prototype (as the CLI's default)."""
+    document = _json.loads(text)
+    if isinstance(document, dict) and "geometry" not in document and "preset" not in document:
+        document["preset"] = "paper-prototype"
+        return _json.dumps(document)
+    return text
+
+
+def _pose(value: Any, name: str) -> Optional[dict]:
+    """A (6,) or (3,) pose argument (x, y, z mm; rx, ry, rz deg) as the requests' pose object."""
+    if value is None:
+        return None
+    a = _np.asarray(value, dtype=float)
+    if a.shape not in ((3,), (6,)):
+        raise _invalid(name, f"shape {a.shape}", "expected (6,): x, y, z mm, rx, ry, rz deg (or (3,))")
+    pose = {"position_mm": a[:3].tolist()}
+    if a.shape == (6,):
+        pose["rotation_deg"] = a[3:].tolist()
+    return pose
+
+
+def _workspace(grid: Optional[Mapping[str, Any]], poses_mm_deg: Any) -> Optional[dict]:
+    if grid is not None and poses_mm_deg is not None:
+        raise TypeError("give grid or poses_mm_deg, not both")
+    if grid is not None:
+        return {"grid": grid}
+    if poses_mm_deg is not None:
+        p = _np.atleast_2d(_np.asarray(poses_mm_deg, dtype=float))
+        if p.ndim != 2 or p.shape[1] != 6:
+            raise _invalid("poses_mm_deg", f"shape {p.shape}", "expected shape (n, 6)")
+        return {"poses": [{"position_mm": row[:3], "rotation_deg": row[3:]} for row in p.tolist()]}
+    return None
+
+
+def move(request: Request = None, *, request_file: Optional[PathLike] = None,
+         geometry: Optional[Geometry] = None, preset: Optional[str] = None,
+         goal_mm_deg: Any = None, start_mm_deg: Any = None, space: Optional[str] = None,
+         blend: Optional[str] = None, steps: Optional[int] = None,
+         check_stroke: Optional[bool] = None, max_iterations: Optional[int] = None) -> Move:
+    """One sampled move between two poses, as `hexaglide motion --request FILE --json`.
+
+    The request is the motion request JSON form (include/hexaglide/io/motion_json.hpp): a dict,
+    JSON text or `request_file`, keyword arguments on top. goal_mm_deg / start_mm_deg: (6,) poses
+    (x, y, z of the platform origin in B, mm; rx, ry, rz deg, R_BP = Rz·Ry·Rx) or (3,) positions;
+    the start defaults to the geometry's home. space: 'joint' (joints blended, poses by FK; the
+    default) or 'task' (straight line, joints by IK). blend: 'linear', 'smoothstep' or
+    'equal_velocity' (joint only). steps: intervals, 1..100000 (default 50). A failed move is a
+    value (Move.status, Move.reason); bad input raises InvalidInput ('/goal', '/steps', ...).
+    """
+    fields = dict(_geometry_fields(geometry, preset), goal=_pose(goal_mm_deg, "goal_mm_deg"),
+                  start=_pose(start_mm_deg, "start_mm_deg"), space=space, blend=blend, steps=steps,
+                  check_stroke=check_stroke, max_iterations=max_iterations)
+    return _hexaglide._move(_with_geometry(_request_text(request, request_file, fields)))
+
+
+def spiral(request: Request = None, *, request_file: Optional[PathLike] = None,
+           geometry: Optional[Geometry] = None, preset: Optional[str] = None,
+           step_mm: Optional[float] = None, max_radius_mm: Optional[float] = None,
+           center_mm_deg: Any = None, direction: Optional[str] = None,
+           start_direction: Optional[str] = None, yaw_deg: Optional[float] = None,
+           blend: Optional[str] = None, steps_per_leg: Optional[int] = None,
+           check_stroke: Optional[bool] = None, max_iterations: Optional[int] = None) -> Spiral:
+    """A rectangular spiral search around a center, as `hexaglide spiral --request FILE --json`.
+
+    step_mm (> 0) and max_radius_mm (>= step_mm) are required; center_mm_deg (6,) or (3,)
+    (default: home); direction 'ccw' (default, seen from above) or 'cw'; start_direction '+x',
+    '+y', '-x', '-y' of the spiral frame (B turned by yaw_deg about z); each leg is one joint-space
+    move (blend, steps_per_leg: default 20). Failures are values (Spiral.status, failed_leg).
+    """
+    fields = dict(_geometry_fields(geometry, preset), step_mm=step_mm, max_radius_mm=max_radius_mm,
+                  center=_pose(center_mm_deg, "center_mm_deg"), direction=direction,
+                  start_direction=start_direction, yaw_deg=yaw_deg, blend=blend,
+                  steps_per_leg=steps_per_leg, check_stroke=check_stroke,
+                  max_iterations=max_iterations)
+    return _hexaglide._spiral(_with_geometry(_request_text(request, request_file, fields)))
+
+
+def _map(kind: str, request: Request, request_file: Optional[PathLike], fields: dict,
+         progress: Optional[Callable[[int, int], Optional[bool]]]) -> Any:
+    fields = dict(fields, kind=kind)
+    return _hexaglide._map(_with_geometry(_request_text(request, request_file, fields)), progress)
+
+
+def deviation_map(request: Request = None, *, request_file: Optional[PathLike] = None,
+                  geometry: Optional[Geometry] = None, preset: Optional[str] = None,
+                  grid: Optional[Mapping[str, Any]] = None, poses_mm_deg: Any = None,
+                  start_mm_deg: Any = None, blends: Optional[Sequence[str]] = None,
+                  steps: Optional[int] = None, check_stroke: Optional[bool] = None,
+                  max_iterations: Optional[int] = None, threads: Optional[int] = None,
+                  progress: Optional[Callable[[int, int], Optional[bool]]] = None) -> DeviationMap:
+    """For every goal of a workspace: the joint-space move from the start and its largest deviation
+    from the straight line, as `hexaglide map --request FILE --json` with kind 'deviation'.
+
+    The workspace: grid={'x_mm': {'min', 'max', 'step'}, 'y_mm': ..., 'z_mm': ..., 'rotation_deg':
+    [rx, ry, rz]} or poses_mm_deg=(n, 6) goals (x, y, z mm in B; rx, ry, rz deg). start_mm_deg
+    (default: home); blends (default all three); steps per move (default 50); threads (0: all
+    cores; results do not depend on it). progress(goals_done, goals_total) may return False to
+    cancel (result.cancelled); it is called from the core's worker threads (with the GIL).
+    """
+    fields = dict(_geometry_fields(geometry, preset), workspace=_workspace(grid, poses_mm_deg),
+                  start=_pose(start_mm_deg, "start_mm_deg"),
+                  blends=list(blends) if blends is not None else None, steps=steps,
+                  check_stroke=check_stroke, max_iterations=max_iterations, threads=threads)
+    return _map("deviation", request, request_file, fields, progress)
+
+
+def conditioning_map(request: Request = None, *, request_file: Optional[PathLike] = None,
+                     geometry: Optional[Geometry] = None, preset: Optional[str] = None,
+                     grid: Optional[Mapping[str, Any]] = None, poses_mm_deg: Any = None,
+                     check_stroke: Optional[bool] = None, threads: Optional[int] = None,
+                     progress: Optional[Callable[[int, int], Optional[bool]]] = None) -> ConditioningMap:
+    """Local motion quality (condition number, manipulability, error amplification, nonlinearity,
+    curvature) at every pose of a workspace, as `hexaglide map --request FILE --json` with kind
+    'conditioning'. The workspace as in deviation_map; progress(points_done, points_total) may
+    return False to cancel (result.cancelled).
+    """
+    fields = dict(_geometry_fields(geometry, preset), workspace=_workspace(grid, poses_mm_deg),
+                  check_stroke=check_stroke, threads=threads)
+    return _map("conditioning", request, request_file, fields, progress)
+
+
+# ---- commissioning --------------------------------------------------------------------------------
+
+def plan(request: Request = None, *, request_file: Optional[PathLike] = None,
+         geometry: Optional[Geometry] = None, preset: Optional[str] = None,
+         **fields: Any) -> CalibrationPlan:
+    """A D-optimal calibration plan, as `hexaglide plan --request FILE --json`.
+
+    The request is the plan request JSON form (docs/commissioning.md; io::plan_options_from_json):
+    a dict, JSON text or `request_file`; keyword arguments set its fields: stops (measured stops)
+    or target_accuracy_mm (the smallest N reaching it, up to max_stops), instrument={'kind':
+    'position' | 'pose', 'position_noise_mm', 'rotation_noise_deg'}, workspace={'half_range_xy_mm',
+    'half_range_z_mm', 'half_range_rotation_deg'}, effects=['backlash', 'lead_scale',
+    'lead_periodic', 'thermal_growth'], candidates, exchange_passes, reference_every, order_trials,
+    screw_lead_mm, speed_mm_per_s, dwell_s, seed. Without a request, stops defaults to 60 (as the
+    CLI without --request). Raises InvalidInput naming the field ('/stops', '/effects/0').
+    """
+    if request is None and request_file is None and "stops" not in fields and "target_accuracy_mm" not in fields:
+        fields["stops"] = 60
+    merged = dict(_geometry_fields(geometry, preset), **fields)
+    return _hexaglide._plan(_with_geometry(_request_text(request, request_file, merged)))
+
+
+def register(tracker: Union[str, PathLike], geometry: Optional[Geometry] = None, *,
+             preset: Optional[str] = None, fit_geometry: Optional[bool] = None,
+             loss: Optional[str] = None, loss_scale: Optional[float] = None,
+             reject_sigma: Optional[float] = None, reflector_guess_P_mm: Any = None) -> Registration:
+    """Registers a laser tracker recording to the machine, as `hexaglide register --json`.
+
+    tracker: the path of a tracker CSV (docs/commissioning.md: reflector<k>_x_mm.. columns in the
+    tracker frame) or its text (anything containing a newline). Fits the tracker frame in B, the
+    reflector offsets on the platform (P) and, unless fit_geometry=False, the geometry jointly;
+    loss 'huber' (default) or 'cauchy', loss_scale (robust sigmas, default 2.5), reject_sigma
+    (default 6); reflector_guess_P_mm: (k, 3) starting guesses, mm. Registration.recording is the
+    base-frame recording for diagnose(). Raises InvalidInput ('line 12, column reflector1_x_mm',
+    '/stops', '/reject_sigma').
+    """
+    text = str(tracker)
+    if "\n" not in text:
+        with open(tracker, encoding="utf-8") as f:
+            text = f.read()
+    guess = None
+    if reflector_guess_P_mm is not None:
+        guess = _np.atleast_2d(_np.asarray(reflector_guess_P_mm, dtype=float)).tolist()
+    fields = dict(_geometry_fields(geometry, preset), tracker_csv=text, fit_geometry=fit_geometry,
+                  loss=loss, loss_scale=loss_scale, reject_sigma=reject_sigma,
+                  reflector_guess_P_mm=guess)
+    return _hexaglide._register(_with_geometry(_request_text(None, None, fields)))
+
+
+def _model_field(model: Any) -> dict:
+    """A calibrated model argument as the compensation request's 'calibrated_model' / 'diagnosis'."""
+    if isinstance(model, Diagnosis):
+        return {"calibrated_model": _json.loads(model.calibrated_model_json())}
+    if isinstance(model, str) and not model.lstrip().startswith("{"):
+        with open(model, encoding="utf-8") as f:
+            model = f.read()
+    elif isinstance(model, _os.PathLike):
+        with open(model, encoding="utf-8") as f:
+            model = f.read()
+    document = _json.loads(model) if isinstance(model, str) else dict(model)
+    if isinstance(document, dict) and "calibrated_model" in document:
+        return {"diagnosis": document}
+    return {"calibrated_model": document}
+
+
+def compensate(model: Any, geometry: Optional[Geometry] = None, *, preset: Optional[str] = None,
+               poses_mm_deg: Any = None, direction_of_travel: Optional[int] = None,
+               temperature_rise_K: Optional[float] = None, running_time_h: Optional[float] = None,
+               load_N: Optional[float] = None, formats: Union[None, str, Sequence[str]] = None,
+               rows: Optional[int] = None,
+               reference_temperature_C: Optional[float] = None) -> Compensation:
+    """Corrected joint commands and controller exports from a calibrated model (`hexaglide compensate`).
+
+    model: a Diagnosis, or a calibrated model / diagnosis report as a dict, JSON text or file path
+    (`hexaglide diagnose --save-model`). geometry: the nominal geometry (default: the paper
+    prototype). poses_mm_deg: (n, 6) poses visited in order (x, y, z mm in B; rx, ry, rz deg;
+    at most 100000): Compensation.q_mm are the corrected commands, each joint's direction of travel
+    from the move into the pose (the first: direction_of_travel, 1 or -1). temperature_rise_K,
+    running_time_h, load_N: the thermal and load signals. formats: export formats
+    (export_formats(); 'all' for every one) for Compensation.files; rows: table rows (2..256,
+    default 201); reference_temperature_C (default 20). to_json() is the CLI's --json output.
+    Raises InvalidInput with the API's pointers ('/calibrated_model/geometry', '/rows', '/formats/0').
+    """
+    if isinstance(formats, str):
+        formats = [f["name"] for f in export_formats()] if formats == "all" else [formats]
+    context = {k: v for k, v in (("direction_of_travel", direction_of_travel),
+                                 ("temperature_rise_K", temperature_rise_K),
+                                 ("running_time_h", running_time_h), ("load_N", load_N))
+               if v is not None}
+    fields = dict(_geometry_fields(geometry, preset), **_model_field(model),
+                  context=context or None, rows=rows, reference_temperature_C=reference_temperature_C,
+                  formats=list(formats) if formats is not None else None)
+    return _hexaglide._compensate(_with_geometry(_request_text(None, None, fields)), poses_mm_deg,
+                                  formats is not None)
+
+
+# ---- design checks --------------------------------------------------------------------------------
+
+def check(budget: Union[Mapping[str, Any], str, PathLike], candidates: Any = None, *,
+          model: Any = None, recording: Union[None, Recording, PathLike] = None,
+          progress: Optional[Callable[[int, int, float, str], Optional[bool]]] = None) -> CheckResult:
+    """Candidate geometries against an accuracy budget, as `hexaglide check --budget FILE --json`.
+
+    budget: the budget JSON form (docs/check.md) as a dict, JSON text or file path. candidates: a
+    Geometry, a preset name, a geometry JSON file path, or a list of them (default: the paper
+    prototype); named as the CLI names them (a file: 'NAME (PATH)'). model: a calibrated model
+    (Diagnosis, dict, JSON text or path; `diagnose --save-model`) or recording: a Recording or CSV
+    path diagnosed against each candidate, for predicted_accuracy limits. progress(candidate_index,
+    candidates, fraction, stage) may return False to cancel (result.cancelled). CheckResult.passed
+    is the CLI's exit code 0; markdown(), junit_xml() and to_json() are its reports.
+    Raises InvalidInput naming the budget field ('/limits/2/max_mm').
+    """
+    if isinstance(budget, Mapping):
+        budget_text = _json.dumps(dict(budget), default=_to_plain)
+    elif isinstance(budget, str) and budget.lstrip().startswith("{"):
+        budget_text = budget
+    else:
+        with open(budget, encoding="utf-8") as f:
+            budget_text = f.read()
+    if candidates is None:
+        candidates = ["paper-prototype"]
+    elif isinstance(candidates, (Geometry, str, _os.PathLike)):
+        candidates = [candidates]
+    named = []
+    for c in candidates:
+        if isinstance(c, Geometry):
+            named.append((c.name, c))
+        elif isinstance(c, str) and not c.endswith(".json") and _os.sep not in c:
+            named.append((c, Geometry.preset(c)))
+        else:
+            g = Geometry.from_file(c)
+            named.append((f"{g.name} ({c})" if g.name else str(c), g))
+    model_text, model_source = None, ""
+    if model is not None:
+        if isinstance(model, Diagnosis):
+            model_text, model_source = model.calibrated_model_json(), "diagnosis"
+        elif isinstance(model, Mapping):
+            model_text, model_source = _json.dumps(dict(model)), "model"
+        elif isinstance(model, str) and model.lstrip().startswith("{"):
+            model_text, model_source = model, "model"
+        else:
+            with open(model, encoding="utf-8") as f:
+                model_text, model_source = f.read(), f"model {model}"
+    recording_source = ""
+    if recording is not None and not isinstance(recording, Recording):
+        recording_source = f"diagnosis of recording {recording}"
+        recording = read_recording(recording)
+    elif recording is not None:
+        recording_source = "diagnosis of recording"
+    return _hexaglide._check(budget_text, named, model_text, model_source, recording, recording_source, progress)
+
+
+# ---- recording assembly ---------------------------------------------------------------------------
+
+class Assembly:
+    """A recording assembled from a controller's joint trace and an instrument's pose trace.
+
+    recording: the Recording (one row per stop; rejected stops unmeasured). report: what was done
+    (sources, clock fit offset_s/drift_ppm with sigmas, settling, thresholds, per stop its window,
+    samples, sd, creep, accepted and reason; mm and degrees), as the CLI's `--report FILE`.
+    """
+
+    def __init__(self, recording_csv: str, report_json: str, recording: Recording) -> None:
+        self.recording = recording
+        self._csv = recording_csv
+        self._report_json = report_json
+        self.report = _json.loads(report_json)
+
+    @property
+    def stops(self) -> list:
+        """Per stop found: {'stop', 'accepted', 'reason', 'samples', ...} (the report's list)."""
+        return self.report.get("stops", [])
+
+    @property
+    def accepted(self) -> _np.ndarray:
+        """(n,) bool: the stop was measured (its row of the recording has a pose)."""
+        return _np.array([bool(s.get("accepted")) for s in self.stops], dtype=bool)
+
+    def to_json(self) -> str:
+        """The report JSON, as `hexaglide recording assemble --report FILE` writes it (without its final newline)."""
+        return self._report_json
+
+    def to_dict(self) -> dict:
+        return _json.loads(self._report_json)
+
+    def to_csv(self) -> str:
+        """The recording CSV (the HTTP API's recording_csv: its comment names the service)."""
+        return self._csv
+
+
+def _trace_text(value: Union[str, PathLike]) -> Tuple[str, str]:
+    """(text, name) of a trace argument: a path (named by it) or the text itself (contains a newline)."""
+    text = str(value)
+    if "\n" in text:
+        return text, ""
+    with open(value, encoding="utf-8") as f:
+        return f.read(), text
+
+
+def assemble(joints: Union[str, PathLike], measurements: Union[str, PathLike], *,
+             covariates: Union[None, str, PathLike] = None, covariates_clock: Optional[str] = None,
+             joints_format: Optional[str] = None, period_s: Optional[float] = None,
+             columns: Optional[Sequence[str]] = None,
+             joint_column_mapping: Optional[Mapping[str, str]] = None,
+             joint_time_scale_s: Optional[float] = None,
+             measurement_column_mapping: Optional[Mapping[str, str]] = None,
+             measurement_time_scale_s: Optional[float] = None, min_quality: Optional[float] = None,
+             **options: Any) -> Assembly:
+    """A controller trace and an instrument trace (each on its own clock) joined into a recording,
+    as `hexaglide recording assemble` (docs/recording-assembly.md).
+
+    joints: LinuxCNC halsampler output or a CSV (t_s, q1_mm..q6_mm), a path or the text;
+    joints_format 'auto' (default), 'halsampler' or 'csv'; period_s (halsampler sample period, s),
+    columns (halsampler pin names), joint_column_mapping {role: header}, joint_time_scale_s.
+    measurements: the instrument CSV (t_s, x_mm, y_mm, z_mm, optional rx_deg.., quality, valid);
+    measurement_column_mapping, measurement_time_scale_s, min_quality. covariates: a log (t_s,
+    temp_C, ...) on the 'joints' (default) or 'measurements' clock. options: still_tolerance_mm,
+    min_dwell_s, clock ('offset_and_drift', 'offset', 'shared'), max_clock_offset_s, min_settle_s,
+    settle_band_sigma, end_guard_s, min_samples, min_valid_fraction, max_spread_mm, max_creep_mm.
+    Raises InvalidInput with the API's pointers ('/joints/text', '/options/min_dwell_s'), the
+    reason keeping the file name, line and column.
+    """
+    joints_text, joints_name = _trace_text(joints)
+    measurements_text, measurements_name = _trace_text(measurements)
+    jb = {"text": joints_text, "name": joints_name or None, "format": joints_format, "period_s": period_s,
+          "columns": list(columns) if columns is not None else None,
+          "column_mapping": dict(joint_column_mapping) if joint_column_mapping is not None else None,
+          "time_scale_s": joint_time_scale_s}
+    mb = {"text": measurements_text, "name": measurements_name or None,
+          "column_mapping": dict(measurement_column_mapping) if measurement_column_mapping is not None else None,
+          "time_scale_s": measurement_time_scale_s, "min_quality": min_quality}
+    body: dict = {"joints": {k: v for k, v in jb.items() if v is not None},
+                  "measurements": {k: v for k, v in mb.items() if v is not None}}
+    if covariates is not None:
+        text, name = _trace_text(covariates)
+        cb = {"text": text, "name": name or None, "clock": covariates_clock}
+        body["covariates"] = {k: v for k, v in cb.items() if v is not None}
+    if options:
+        body["options"] = options
+    csv, report, recording = _hexaglide._assemble(_json.dumps(body, default=_to_plain))
+    return Assembly(csv, report, recording)

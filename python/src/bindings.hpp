@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "hexaglide/invalid_input.hpp"
+#include "hexaglide/diagnosis/recording.hpp"
 #include "hexaglide/kinematics/geometry.hpp"
 #include "hexaglide/units.hpp"
 
@@ -103,10 +104,18 @@ struct PyGeometry {
 };
 PyGeometry wrap(Geometry geometry);
 
+// The Python Recording object (immutable).
+struct PyRecording {
+  std::shared_ptr<const Recording> recording;
+};
+
 void register_geometry(py::module_& m);
 void register_kinematics(py::module_& m);
 void register_study(py::module_& m);
 void register_design(py::module_& m);
 void register_diagnosis(py::module_& m);
+void register_commissioning(py::module_& m);
+void register_motion(py::module_& m);
+void register_check(py::module_& m);
 
 }  // namespace hexaglide::python

@@ -14,6 +14,7 @@
 #include "hexaglide/io/recording_csv.hpp"
 #include "hexaglide/io/recording_synthesis_json.hpp"
 #include "hexaglide/io/study_json.hpp"
+#include "hexaglide/io/trace_assembly_json.hpp"
 #include "hexaglide/study/paper_reference.hpp"
 
 namespace hexaglide::python {
@@ -21,10 +22,6 @@ namespace hexaglide::python {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-struct PyRecording {
-  std::shared_ptr<const Recording> recording;
-};
 
 struct DiagnosisRun {
   std::shared_ptr<const Recording> recording;
@@ -199,10 +196,28 @@ void register_diagnosis(py::module_& m) {
       py::arg("recording"), py::arg("geometry"), py::arg("heldout_fraction"), py::arg("screw_lead_mm"),
       py::arg("threads"), py::arg("progress"));
 
+  m.def(
+      "_assemble",
+      [](const std::string& body_text) {
+        const nlohmann::json body = io::parse_json_text(body_text);
+        nlohmann::json out;
+        {
+          py::gil_scoped_release release;
+          out = io::assemble_recording_from_json(body);
+        }
+        const std::string csv = out["recording_csv"].get<std::string>();
+        return py::make_tuple(csv, out["report"].dump(2),
+                              PyRecording{std::make_shared<const Recording>(io::recording_from_csv(csv))});
+      },
+      py::arg("body_text"),
+      "Internal: POST /api/v1/recordings/assemble's reader and assembly; (recording CSV, report JSON, Recording).");
+
   py::class_<SynthesisRun, std::shared_ptr<SynthesisRun>>(
       m, "Synthesis",
       "A synthetic recording and its hidden truth (`hexaglide synth`).")
       .def_property_readonly("recording", [](const SynthesisRun& r) { return PyRecording{r.recording}; })
+      .def_property_readonly("cancelled", [](const SynthesisRun& r) { return r.synthesized.cancelled; },
+                             "True if the progress callback stopped it: the recording holds the stops done.")
       .def_property_readonly("real_geometry", [](const SynthesisRun& r) { return wrap(r.synthesized.truth.geometry); },
                              "The simulated machine's real geometry (part of the truth).")
       .def("to_csv", [](const SynthesisRun& r) { return io::recording_to_csv(*r.recording, r.comment); },
@@ -216,7 +231,8 @@ void register_diagnosis(py::module_& m) {
       [](const PyGeometry& nominal, const std::vector<std::tuple<std::string, std::vector<int>, double>>& effects,
          const std::string& geometric_errors_text, double joint_zero_tolerance_mm, long long seed, long long stops,
          const std::string& pattern, const py::object& noise_mm, const py::object& rotation_noise_deg,
-         bool record_rotation, bool record_temperature, bool record_load, const py::object& screw_lead_mm) {
+         bool record_rotation, bool record_temperature, bool record_load, const py::object& screw_lead_mm,
+         const py::object& progress) {
         SynthesisOptions o;
         if (seed < 0) throw InvalidInput("seed", std::to_string(seed), "must be >= 0");
         o.seed = static_cast<std::uint64_t>(seed);
@@ -241,10 +257,16 @@ void register_diagnosis(py::module_& m) {
           o.effects.push_back(std::move(h));
         }
         auto run = std::make_shared<SynthesisRun>();
+        ProgressBridge bridge(progress);
         {
           py::gil_scoped_release release;
-          run->synthesized = synthesize_recording(*nominal.geometry, o);
+          // The core reports every stop; Python hears about every 1/200 of them (and the last).
+          run->synthesized = synthesize_recording(*nominal.geometry, o, [&bridge](int done, int total) {
+            const int stride = std::max(1, total / 200);
+            return (done % stride != 0 && done != total) || bridge(done, total);
+          });
         }
+        bridge.rethrow_if_failed();
         run->recording = std::make_shared<const Recording>(run->synthesized.recording);
         run->comment = "synthetic Hexaglide recording: hexaglide synth, " + nominal.geometry->name + ", seed " +
                        std::to_string(o.seed) + ", pattern " + to_string(o.pattern) + ", " + std::to_string(o.stops) +
@@ -253,7 +275,8 @@ void register_diagnosis(py::module_& m) {
       },
       py::arg("geometry"), py::arg("effects"), py::arg("geometric_errors"), py::arg("joint_zero_tolerance_mm"),
       py::arg("seed"), py::arg("stops"), py::arg("pattern"), py::arg("noise_mm"), py::arg("rotation_noise_deg"),
-      py::arg("record_rotation"), py::arg("record_temperature"), py::arg("record_load"), py::arg("screw_lead_mm"));
+      py::arg("record_rotation"), py::arg("record_temperature"), py::arg("record_load"), py::arg("screw_lead_mm"),
+      py::arg("progress"));
 }
 
 }  // namespace hexaglide::python

@@ -20,9 +20,18 @@ const char* const kJointArgument = "joints_mm";
 // IkBatch.status codes.
 constexpr std::int8_t kIkOk = 0, kIkUnreachable = 1, kIkStrokeLimit = 2;
 
+// Rows per progress report (and signal check) of a batch.
+constexpr py::ssize_t kProgressChunk = 4096;
+
+// IkBatch.status of a row not computed (the batch was cancelled); FkBatch uses the next code
+// after FkStatus's.
+constexpr std::int8_t kIkNotComputed = 3;
+constexpr std::int8_t kFkNotComputed = 4;
+
 struct IkBatch {
-  std::vector<IkResult> results;
+  std::vector<IkResult> results;  // the rows computed (all unless cancelled)
   bool single = false;
+  bool cancelled = false;
   py::array_t<double> q_mm, discriminant_mm2, failure_q_mm, limit_mm;
   py::array_t<bool> ok;
   py::array_t<std::int8_t> status;
@@ -30,15 +39,16 @@ struct IkBatch {
 };
 
 struct FkBatch {
-  std::vector<FkResult> results;
+  std::vector<FkResult> results;  // the rows computed (all unless cancelled)
   bool single = false;
+  bool cancelled = false;
   py::array_t<double> poses_mm_deg, residual_mm;
   py::array_t<bool> converged;
   py::array_t<std::int8_t> status;
   py::array_t<std::int32_t> iterations;
 };
 
-IkBatch ik_batch(const PyGeometry& g, const py::handle& poses, bool check_stroke) {
+IkBatch ik_batch(const PyGeometry& g, const py::handle& poses, bool check_stroke, const py::object& progress) {
   const Rows in = rows_of(poses, kPoseArgument, 6);
   IkBatch b;
   b.single = in.single;
@@ -57,9 +67,15 @@ IkBatch ik_batch(const PyGeometry& g, const py::handle& poses, bool check_stroke
   std::int8_t* status = b.status.mutable_data();
   std::int32_t* leg = b.failure_leg.mutable_data();
   b.results.resize(static_cast<size_t>(in.n));
+  ProgressBridge bridge(progress);
+  py::ssize_t done = in.n;
   {
     py::gil_scoped_release release;
     for (py::ssize_t k = 0; k < in.n; ++k) {
+      if (k > 0 && k % kProgressChunk == 0 && !bridge(k, in.n)) {
+        done = k;
+        break;
+      }
       const IkResult r = inverse_kinematics(*g.geometry, pose_from_mm_deg(in.data + 6 * k), check_stroke);
       ok[k] = r.ok();
       disc[k] = fq[k] = lim[k] = kNaN;
@@ -78,6 +94,19 @@ IkBatch ik_batch(const PyGeometry& g, const py::handle& poses, bool check_stroke
         }
       }
       b.results[static_cast<size_t>(k)] = r;
+    }
+    if (done == in.n && in.n > kProgressChunk) bridge(in.n, in.n);  // the last report
+  }
+  bridge.rethrow_if_failed();
+  if (done < in.n) {
+    b.cancelled = true;
+    b.results.resize(static_cast<size_t>(done));
+    for (py::ssize_t k = done; k < in.n; ++k) {
+      ok[k] = false;
+      status[k] = kIkNotComputed;
+      leg[k] = -1;
+      disc[k] = fq[k] = lim[k] = kNaN;
+      for (int i = 0; i < kLegCount; ++i) q[kLegCount * k + i] = kNaN;
     }
   }
   return b;
@@ -105,7 +134,7 @@ io::FkRequest fk_options(const py::object& initial_pose, const py::object& max_i
 }
 
 FkBatch fk_batch(const PyGeometry& g, const py::handle& joints, const py::object& initial_pose,
-                 const py::object& max_iterations) {
+                 const py::object& max_iterations, const py::object& progress) {
   const Rows in = rows_of(joints, kJointArgument, kLegCount);
   const io::FkRequest options = fk_options(initial_pose, max_iterations);
   FkBatch b;
@@ -121,9 +150,15 @@ FkBatch fk_batch(const PyGeometry& g, const py::handle& joints, const py::object
   std::int8_t* status = b.status.mutable_data();
   std::int32_t* iterations = b.iterations.mutable_data();
   b.results.resize(static_cast<size_t>(in.n));
+  ProgressBridge bridge(progress);
+  py::ssize_t done = in.n;
   {
     py::gil_scoped_release release;
     for (py::ssize_t k = 0; k < in.n; ++k) {
+      if (k > 0 && k % kProgressChunk == 0 && !bridge(k, in.n)) {
+        done = k;
+        break;
+      }
       const JointVector q_mm = Eigen::Map<const JointVector>(in.data + kLegCount * k);
       const FkResult r = forward_kinematics(*g.geometry, q_mm, options.initial_pose, options.options);
       status[k] = static_cast<std::int8_t>(r.status);
@@ -133,6 +168,19 @@ FkBatch fk_batch(const PyGeometry& g, const py::handle& joints, const py::object
       if (r.pose) pose_to_mm_deg(*r.pose, pose + 6 * k);
       else for (int j = 0; j < 6; ++j) pose[6 * k + j] = kNaN;
       b.results[static_cast<size_t>(k)] = r;
+    }
+    if (done == in.n && in.n > kProgressChunk) bridge(in.n, in.n);  // the last report
+  }
+  bridge.rethrow_if_failed();
+  if (done < in.n) {
+    b.cancelled = true;
+    b.results.resize(static_cast<size_t>(done));
+    for (py::ssize_t k = done; k < in.n; ++k) {
+      status[k] = kFkNotComputed;
+      converged[k] = false;
+      iterations[k] = 0;
+      residual[k] = kNaN;
+      for (int j = 0; j < 6; ++j) pose[6 * k + j] = kNaN;
     }
   }
   return b;
@@ -190,6 +238,7 @@ py::tuple fk_status_names() {
   for (FkStatus s : {FkStatus::converged, FkStatus::max_iterations, FkStatus::singular, FkStatus::other_branch}) {
     names.append(to_string(s));
   }
+  names.append("not_computed");
   return py::tuple(names);
 }
 
@@ -209,7 +258,10 @@ void register_kinematics(py::module_& m) {
                     "(n,) the joint travel beyond a stroke limit, mm; NaN otherwise.")
       .def_readonly("limit_mm", &IkBatch::limit_mm, "(n,) the stroke limit passed, mm; NaN otherwise.")
       .def_property_readonly_static("status_names",
-                                    [](py::object) { return py::make_tuple("ok", "unreachable", "stroke_limit"); })
+                                    [](py::object) { return py::make_tuple("ok", "unreachable", "stroke_limit", "not_computed"); })
+      .def_readonly("cancelled", &IkBatch::cancelled,
+                    "True if the progress callback (or Ctrl-C) stopped the batch; rows not computed have\n"
+                    "status 'not_computed' and NaN, and to_json() lists only the rows computed.")
       .def("__len__", [](const IkBatch& b) { return b.results.size(); })
       .def(
           "describe",
@@ -238,6 +290,9 @@ void register_kinematics(py::module_& m) {
       .def_readonly("residual_mm", &FkBatch::residual_mm,
                     "(n,) max over legs of | |bar vector| − L_i | at the last iterate, mm.")
       .def_property_readonly_static("status_names", [](py::object) { return fk_status_names(); })
+      .def_readonly("cancelled", &FkBatch::cancelled,
+                    "True if the progress callback (or Ctrl-C) stopped the batch; rows not computed have\n"
+                    "status 'not_computed' and NaN, and to_json() lists only the rows computed.")
       .def("__len__", [](const FkBatch& b) { return b.results.size(); })
       .def(
           "to_json",
@@ -249,21 +304,26 @@ void register_kinematics(py::module_& m) {
           "{'results': [...]} as the HTTP API's POST /api/v1/fk returns (io::fk_result_to_json per vector).");
 
   m.def("ik", &ik_batch, py::arg("geometry"), py::arg("poses_mm_deg"), py::arg("check_stroke") = true,
+        py::arg("progress") = py::none(),
         "Inverse kinematics in closed form of each pose.\n\n"
         "poses_mm_deg: (n, 6) or (6,) array: x, y, z of the platform origin in the base frame B\n"
         "  (mm), rx, ry, rz (degrees), R_BP = Rz(rz)·Ry(ry)·Rx(rx). Any float64 C-contiguous array\n"
         "  is read in place; other arrays are converted once.\n"
         "check_stroke: also fail poses whose joint travel leaves [stroke_min, stroke_max].\n"
         "Returns an IkBatch (q_mm, ok, status, failure_leg, ...). Raises InvalidInput for a wrong\n"
-        "shape or a non-finite entry ('poses_mm_deg/<row>/<column>'). Releases the GIL.");
+        "shape or a non-finite entry ('poses_mm_deg/<row>/<column>'). Releases the GIL.\n"
+        "progress(rows_done, rows_total), called every 4096 rows of a longer batch (and at its end),\n"
+        "may return False to cancel (IkBatch.cancelled); Ctrl-C cancels too and is raised.");
   m.def("fk", &fk_batch, py::arg("geometry"), py::arg("joints_mm"), py::arg("initial_pose_mm_deg") = py::none(),
-        py::arg("max_iterations") = py::none(),
+        py::arg("max_iterations") = py::none(), py::arg("progress") = py::none(),
         "Forward kinematics of each joint vector by Newton's method (analytic Jacobian).\n\n"
         "joints_mm: (n, 6) or (6,) array of joint travels q_i along each axis, mm.\n"
         "initial_pose_mm_deg: start pose (6,) as in ik (default: the geometry's home).\n"
         "max_iterations: 1..1000 (default 30), checked by the API's FK request reader.\n"
         "Returns an FkBatch (poses_mm_deg, converged, status, iterations, residual_mm).\n"
-        "Raises InvalidInput for bad arguments. Releases the GIL.");
+        "Raises InvalidInput for bad arguments. Releases the GIL.\n"
+        "progress(rows_done, rows_total), called every 4096 rows of a longer batch (and at its end),\n"
+        "may return False to cancel (FkBatch.cancelled); Ctrl-C cancels too and is raised.");
   m.def(
       "jacobian_q_x",
       [](const PyGeometry& g, const py::handle& poses) {

@@ -110,4 +110,7 @@ PYBIND11_MODULE(_hexaglide, m) {
   register_study(m);
   register_design(m);
   register_diagnosis(m);
+  register_commissioning(m);
+  register_motion(m);
+  register_check(m);
 }

@@ -19,6 +19,7 @@ struct StudyRun {
   io::StudyRequest request;
   StudyResult study;
   std::optional<FirstOrderResult> first_order;
+  bool first_order_cancelled = false;  // the progress callback stopped the first-order part
   double wall_s = 0.0;
 };
 
@@ -52,8 +53,12 @@ std::shared_ptr<StudyRun> run_study(io::StudyRequest request, bool first_order, 
                                      [&bridge](int done, int total) { return bridge(done, total); });
     run->wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (first_order && !run->study.cancelled) {
-      run->first_order = first_order_propagation(run->request.geometry, run->request.workspace,
-                                                 run->request.options.tolerances);
+      // The same callable reports the first-order poses (done, total) after the Monte Carlo ones.
+      FirstOrderResult f = first_order_propagation(run->request.geometry, run->request.workspace,
+                                                   run->request.options.tolerances,
+                                                   [&bridge](int done, int total) { return bridge(done, total); });
+      if (f.cancelled) run->first_order_cancelled = true;
+      else run->first_order = std::move(f);
     }
   }
   bridge.rethrow_if_failed();
@@ -118,8 +123,9 @@ void register_study(py::module_& m) {
       }, "{'dx_mm': {'max', 'mean', 's'}, ..., 'rz_deg': {...}}: the paper's Tables 3-6 statistics\n"
          "of each component's per-pose field (s with N − 1).")
       .def_property_readonly("total_failed_samples", [](const StudyRun& r) { return r.study.total_failed_samples; })
-      .def_property_readonly("cancelled", [](const StudyRun& r) { return r.study.cancelled; },
-                             "True if the progress callback stopped the study (statistics then not computed).")
+      .def_property_readonly("cancelled", [](const StudyRun& r) { return r.study.cancelled || r.first_order_cancelled; },
+                             "True if the progress callback stopped the study: in the Monte Carlo part (statistics\n"
+                             "then not computed) or in the first-order part (first-order arrays then None).")
       .def_property_readonly("wall_s", [](const StudyRun& r) { return r.wall_s; },
                              "Wall time of the Monte Carlo study in the core, s (not reproducible).")
       .def_property_readonly("samples_per_pose", [](const StudyRun& r) { return r.request.options.samples_per_pose; })
