@@ -65,3 +65,43 @@ def test_the_gil_is_released_during_fk(prototype):
         spins += 1
         worker.join(0.001)
     assert spins > 20, f"only {spins} iterations ran beside fk"
+
+
+def test_concurrent_commissioning_and_motion_calls_match_serial(prototype):
+    """plan, compensate, move and the maps from several threads at once give the serial results."""
+    grid = {"x_mm": {"min": -20, "max": 20, "step": 5}, "y_mm": {"min": -20, "max": 20, "step": 5},
+            "z_mm": {"min": 278.256, "max": 278.256}}
+    model = hg.synth("backlash", [2], 0.02, stops=200, seed=3)
+    diagnosis = hg.diagnose(model.recording)
+    poses = np.column_stack([np.linspace(-20, 20, 50), np.zeros(50), np.full(50, 280.0), np.zeros((50, 3))])
+    calls = {
+        "plan": lambda: hg.plan(stops=20, candidates=100, seed=2).to_json(),
+        "compensate": lambda: hg.compensate(diagnosis, poses_mm_deg=poses, formats="csv").to_json(),
+        "move": lambda: hg.move(goal_mm_deg=[15, -10, 285, 0, 1, 0], steps=200).to_json(),
+        "map": lambda: hg.conditioning_map(grid=grid, threads=1).to_json(),
+        "deviation": lambda: hg.deviation_map(grid=grid, steps=10, threads=1).to_json(),
+    }
+    serial = {name: call() for name, call in calls.items()}
+    with ThreadPoolExecutor(max_workers=5) as pool:
+        futures = [(name, pool.submit(call)) for name, call in list(calls.items()) * 2]
+        for name, future in futures:
+            assert future.result() == serial[name], name
+
+
+def test_the_gil_is_released_during_a_map(prototype):
+    grid = {"x_mm": {"min": -30, "max": 30, "step": 1}, "y_mm": {"min": -30, "max": 30, "step": 1},
+            "z_mm": {"min": 278.256, "max": 278.256}}
+    started = threading.Event()
+
+    def work():
+        started.set()
+        hg.deviation_map(grid=grid, steps=20, blends=["linear"], threads=1)
+
+    worker = threading.Thread(target=work)
+    worker.start()
+    started.wait()
+    spins = 0
+    while worker.is_alive():
+        spins += 1
+        worker.join(0.001)
+    assert spins > 20, f"only {spins} iterations ran beside the map"
