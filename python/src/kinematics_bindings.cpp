@@ -193,10 +193,12 @@ py::array_t<double> jacobians(const PyGeometry& g, const py::handle& poses, Comp
   const Rows in = rows_of(poses, kPoseArgument, 6);
   py::array_t<double> out = new_matrices(in.n, 6, Columns, in.single);
   double* J = out.mutable_data();
+  ProgressBridge signals{py::none()};  // no callback: Ctrl-C stops the batch and is raised
   {
     py::gil_scoped_release release;
     Eigen::Matrix<double, 6, Columns> M;
     for (py::ssize_t k = 0; k < in.n; ++k) {
+      if (k > 0 && k % kProgressChunk == 0 && !signals(k, in.n)) break;
       const Pose X_BP = pose_from_mm_deg(in.data + 6 * k);
       JointVector q_mm;
       const bool ok = inverse_kinematics_unchecked(*g.geometry, X_BP, q_mm) && compute(X_BP, q_mm, M);
@@ -205,6 +207,7 @@ py::array_t<double> jacobians(const PyGeometry& g, const py::handle& poses, Comp
       }
     }
   }
+  signals.rethrow_if_failed();
   return out;
 }
 
@@ -213,9 +216,11 @@ py::dict conditioning_batch(const PyGeometry& g, const py::handle& poses) {
   py::array_t<double> cond = new_values<double>(in.n, in.single), amp = new_values<double>(in.n, in.single),
                       gain = new_values<double>(in.n, in.single);
   double *c = cond.mutable_data(), *a = amp.mutable_data(), *t = gain.mutable_data();
+  ProgressBridge signals{py::none()};  // no callback: Ctrl-C stops the batch and is raised
   {
     py::gil_scoped_release release;
     for (py::ssize_t k = 0; k < in.n; ++k) {
+      if (k > 0 && k % kProgressChunk == 0 && !signals(k, in.n)) break;
       const Pose X_BP = pose_from_mm_deg(in.data + 6 * k);
       JointVector q_mm;
       c[k] = a[k] = t[k] = kNaN;
@@ -226,6 +231,7 @@ py::dict conditioning_batch(const PyGeometry& g, const py::handle& poses) {
       t[k] = r.translational_gain;
     }
   }
+  signals.rethrow_if_failed();
   py::dict d;
   d["condition_number"] = cond;
   d["horizontal_amplification"] = amp;

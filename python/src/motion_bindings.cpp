@@ -16,9 +16,15 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+struct SampleArrays {
+  py::array_t<double> time_fraction, q_mm, poses_mm_deg;
+  py::array_t<std::int32_t> fk_iterations;
+};
+
 struct MoveRun {
   io::MotionRequest request;
   MoveEvaluation evaluation;
+  SampleArrays samples;  // built once, after the move
 };
 
 struct SpiralRun {
@@ -39,10 +45,6 @@ struct ConditioningMapRun {
 py::array_t<double> values(size_t n) { return py::array_t<double>(static_cast<py::ssize_t>(n)); }
 
 // Per-sample arrays of a list of motion samples (all legs of a spiral concatenated).
-struct SampleArrays {
-  py::array_t<double> time_fraction, q_mm, poses_mm_deg;
-  py::array_t<std::int32_t> fk_iterations;
-};
 
 SampleArrays sample_arrays(const std::vector<const MotionSample*>& samples) {
   const py::ssize_t n = static_cast<py::ssize_t>(samples.size());
@@ -116,13 +118,13 @@ void register_motion(py::module_& m) {
         if (r.evaluation.path.ok()) return py::none();
         return py::str(describe(*r.evaluation.path.failure, r.request.options.steps));
       }, "The core's sentence why the move failed, or None.")
-      .def_property_readonly("time_fraction", [](const MoveRun& r) { return sample_arrays(samples_of(r.evaluation.path)).time_fraction; },
+      .def_property_readonly("time_fraction", [](const MoveRun& r) { return r.samples.time_fraction; },
                              "(n,) s = k/steps of each sample.")
-      .def_property_readonly("q_mm", [](const MoveRun& r) { return sample_arrays(samples_of(r.evaluation.path)).q_mm; },
+      .def_property_readonly("q_mm", [](const MoveRun& r) { return r.samples.q_mm; },
                              "(n, 6) joint travel per sample, mm.")
-      .def_property_readonly("poses_mm_deg", [](const MoveRun& r) { return sample_arrays(samples_of(r.evaluation.path)).poses_mm_deg; },
+      .def_property_readonly("poses_mm_deg", [](const MoveRun& r) { return r.samples.poses_mm_deg; },
                              "(n, 6) platform pose per sample (x, y, z mm in B; rx, ry, rz deg).")
-      .def_property_readonly("fk_iterations", [](const MoveRun& r) { return sample_arrays(samples_of(r.evaluation.path)).fk_iterations; },
+      .def_property_readonly("fk_iterations", [](const MoveRun& r) { return r.samples.fk_iterations; },
                              "(n,) Newton steps of each sample's FK (0 for IK samples and the start).")
       .def_property_readonly(
           "deviation_mm",
@@ -157,6 +159,7 @@ void register_motion(py::module_& m) {
           const io::MotionRequest& q = run->request;
           run->evaluation = evaluate_move(q.geometry, q.start, q.goal, q.space, q.options);
         }
+        run->samples = sample_arrays(samples_of(run->evaluation.path));
         return run;
       },
       py::arg("request_text"));

@@ -98,3 +98,35 @@ def test_progress_from_a_worker_thread(prototype):
     t.start()
     t.join()
     assert results == {"names": {"batch-worker"}, "cancelled": False}
+
+
+def interrupted_after(seconds, call):
+    """Runs call() in the main thread with a simulated Ctrl-C after `seconds`; (raised, elapsed s)."""
+    import _thread
+    import time
+
+    timer = threading.Timer(seconds, _thread.interrupt_main)
+    t0 = time.perf_counter()
+    timer.start()
+    try:
+        call()
+        raised = False
+    except KeyboardInterrupt:
+        raised = True
+    finally:
+        timer.cancel()
+    return raised, time.perf_counter() - t0
+
+
+def test_ctrl_c_stops_long_batches_without_a_callback(prototype):
+    p = np.tile(poses(1000), (400, 1))  # 400,000 rows
+    full_s = None
+    import time
+    t0 = time.perf_counter()
+    hg.jacobian_x_params(prototype, p[:40000])
+    full_s = (time.perf_counter() - t0) * 10  # the whole batch would take about this long
+    for call in (lambda: hg.jacobian_x_params(prototype, p), lambda: hg.fk(prototype, hg.ik(prototype, p).q_mm)):
+        raised, elapsed = interrupted_after(0.05, call)
+        assert raised, "Ctrl-C did not stop the batch"
+    raised, elapsed = interrupted_after(0.05, lambda: hg.jacobian_x_params(prototype, p))
+    assert raised and elapsed < full_s / 2, (elapsed, full_s)
