@@ -11,7 +11,7 @@ import pytest
 NOTEBOOKS = Path(__file__).resolve().parents[2] / "examples" / "notebooks"
 
 
-@pytest.mark.parametrize("name, figures", [("paper_tables.ipynb", 2), ("diagnose_recording.ipynb", 3)])
+@pytest.mark.parametrize("name, figures", [("paper_tables.ipynb", 3), ("diagnose_recording.ipynb", 3)])
 def test_notebook_executes(name, figures, tmp_path):
     jupyter = shutil.which("jupyter")
     assert jupyter, "jupyter is not installed (Debian: jupyter-nbconvert, python3-ipykernel)"
