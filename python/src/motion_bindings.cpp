@@ -262,27 +262,29 @@ void register_motion(py::module_& m) {
           [](const DeviationMapRun& r, const std::string& name) {
             const size_t n = r.request.workspace.poses.size(), b = r.map.points.size();
             const bool vector = name == "vector_mm";
-            py::array_t<double> out = vector ? py::array_t<double>(std::vector<py::ssize_t>{(py::ssize_t)b, (py::ssize_t)n, 3})
-                                             : py::array_t<double>(std::vector<py::ssize_t>{(py::ssize_t)b, (py::ssize_t)n});
+            double (*value)(const PathDeviation&) = nullptr;
+            if (name == "max_mm") value = [](const PathDeviation& d) { return d.max_mm; };
+            else if (name == "max_horizontal_mm") value = [](const PathDeviation& d) { return d.max_horizontal_mm; };
+            else if (name == "max_vertical_mm") value = [](const PathDeviation& d) { return d.max_vertical_mm; };
+            else if (name == "max_rotation_deg") value = [](const PathDeviation& d) { return d.max_rotation_rad * kDegPerRad; };
+            else if (name == "time_fraction") value = [](const PathDeviation& d) { return d.time_fraction; };
+            else if (name == "segment_fraction") value = [](const PathDeviation& d) { return d.segment_fraction; };
+            else if (!vector) {
+              throw InvalidInput("name", name, "expected 'max_mm', 'vector_mm', 'max_horizontal_mm', "
+                                 "'max_vertical_mm', 'max_rotation_deg', 'time_fraction' or 'segment_fraction'");
+            }
+            std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(b), static_cast<py::ssize_t>(n)};
+            if (vector) shape.push_back(3);
+            py::array_t<double> out(shape);
             double* p = out.mutable_data();
             for (size_t i = 0; i < b; ++i) {
               for (size_t k = 0; k < n; ++k) {
                 const DeviationMapPoint& point = r.map.points[i][k];
-                const PathDeviation& d = point.deviation;
                 if (vector) {
-                  for (int j = 0; j < 3; ++j) p[(i * n + k) * 3 + j] = point.ok() ? d.vector_B_mm[j] : kNaN;
-                  continue;
+                  for (int j = 0; j < 3; ++j) p[(i * n + k) * 3 + j] = point.ok() ? point.deviation.vector_B_mm[j] : kNaN;
+                } else {
+                  p[i * n + k] = point.ok() ? value(point.deviation) : kNaN;
                 }
-                double v;
-                if (name == "max_mm") v = d.max_mm;
-                else if (name == "max_horizontal_mm") v = d.max_horizontal_mm;
-                else if (name == "max_vertical_mm") v = d.max_vertical_mm;
-                else if (name == "max_rotation_deg") v = d.max_rotation_rad * kDegPerRad;
-                else if (name == "time_fraction") v = d.time_fraction;
-                else if (name == "segment_fraction") v = d.segment_fraction;
-                else throw InvalidInput("name", name, "expected 'max_mm', 'vector_mm', 'max_horizontal_mm', "
-                                        "'max_vertical_mm', 'max_rotation_deg', 'time_fraction' or 'segment_fraction'");
-                p[i * n + k] = point.ok() ? v : kNaN;
               }
             }
             return out;
