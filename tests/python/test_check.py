@@ -73,3 +73,19 @@ def test_check_bad_budget_names_the_field(small_budget):
     with pytest.raises(hg.InvalidInput) as e:
         hg.check(dict(small_budget, limits=[{"name": "p", "quantity": "predicted_accuracy", "max_mm": 0.05}]))
     assert e.value.pointer.startswith("/limits/0")
+
+
+def test_predicted_accuracy_from_a_model_matches_the_cli(cli, small_budget, tmp_path, root):
+    model = tmp_path / "model.json"
+    recording = root / "examples" / "recordings" / "recording-a.csv"
+    cli("diagnose", "--recording", str(recording), "--save-model", str(model))
+    budget = dict(small_budget, limits=[{"name": "calibrated", "quantity": "predicted_accuracy", "max_mm": 0.05},
+                                        {"name": "reach", "quantity": "unreachable_poses", "max_poses": 0}])
+    path = tmp_path / "budget.json"
+    path.write_text(json.dumps(budget))
+    out = cli("check", "--budget", str(path), "--preset", "paper-prototype", "--model", str(model), "--json",
+              check=False)
+    r = hg.check(path, "paper-prototype", model=str(model))
+    assert json.loads(r.to_json()) == json.loads(out.stdout)
+    measured = r.candidates[0]["limits"][0]["measured"]
+    assert measured == pytest.approx(hg.diagnose(recording).predicted_accuracy_mm)
