@@ -37,6 +37,7 @@ from ._hexaglide import (  # noqa: F401  (re-exported)
     InvalidInput,
     Move,
     OptimizationResult,
+    PlanPrediction,
     Recording,
     Registration,
     Spiral,
@@ -57,11 +58,11 @@ from . import _hexaglide
 
 __all__ = [
     "Assembly", "CalibrationPlan", "CheckResult", "Compensation", "ConditioningMap", "DeviationMap", "Diagnosis", "FkBatch",
-    "Geometry", "IkBatch", "InvalidInput", "Move", "OptimizationResult", "Recording", "Registration",
+    "Geometry", "IkBatch", "InvalidInput", "Move", "OptimizationResult", "PlanPrediction", "Recording", "Registration",
     "STUDY_SOURCES", "Spiral", "StudyResult", "Synthesis", "as_grid", "assemble", "check", "compensate", "conditioning",
     "conditioning_map", "deviation_map", "diagnose", "export_formats", "fk", "ik", "jacobian_q_x",
     "jacobian_x_params", "move", "optimize", "paper_study", "paper_table", "paper_tolerances",
-    "parameter_names", "plan", "read_recording", "register", "spiral", "study", "synth",
+    "parameter_names", "plan", "predict_plan", "read_recording", "register", "spiral", "study", "synth",
 ]
 
 PathLike = Union[str, "_os.PathLike[str]"]
@@ -469,6 +470,24 @@ def plan(request: Request = None, *, request_file: Optional[PathLike] = None,
         fields["stops"] = 60
     merged = dict(_geometry_fields(geometry, preset), **fields)
     return _hexaglide._plan(_with_geometry(_request_text(request, request_file, merged)))
+
+
+def predict_plan(targets_mm_deg: Any, request: Request = None, *, reference: Optional[Sequence[bool]] = None,
+                 request_file: Optional[PathLike] = None, geometry: Optional[Geometry] = None,
+                 preset: Optional[str] = None, **fields: Any) -> PlanPrediction:
+    """The prediction plan() makes, for a program you give (e.g. random stops, to compare with it).
+
+    targets_mm_deg: (n, 6) stops in execution order (x, y, z mm in B; rx, ry, rz deg), each
+    commanded by the nominal IK (a target out of reach or beyond a stroke raises InvalidInput
+    'targets_mm_deg/<k>'); reference: (n,) bool, the stops that are repeated reference stops. The
+    request / keyword fields are plan()'s (instrument, workspace, effects, speed_mm_per_s, dwell_s,
+    seed: the candidates the accuracy is evaluated over). Times and directions follow from the
+    order as in plan() (home first, homed from below).
+    """
+    merged = dict(_geometry_fields(geometry, preset), **fields)
+    text = _with_geometry(_request_text(request, request_file, merged))
+    mask = None if reference is None else [bool(v) for v in _np.asarray(reference).ravel().tolist()]
+    return _hexaglide._predict_plan(text, targets_mm_deg, mask)
 
 
 def register(tracker: Union[str, PathLike], geometry: Optional[Geometry] = None, *,

@@ -226,6 +226,15 @@ class CalibrationPlan:
 
 def _plan(request_text: str) -> CalibrationPlan: ...
 
+class PlanPrediction:
+    """The prediction for a given program (predict_plan)."""
+    indices: dict[str, float]
+    predicted_accuracy_mm: float         # RMS per coordinate over the plan's candidates, mm
+    identifiable_geometric: int
+    parameters: list[dict]               # [{'leg' (1-based), 'parameter', 'sigma'}]
+
+def _predict_plan(request_text: str, targets: ArrayLike, reference: Optional[Sequence[bool]]) -> PlanPrediction: ...
+
 class Registration:
     """A tracker registered to the machine: X_BT (p_B = R_BT·m_T + p_BT), reflectors in P, geometry."""
     tracker_to_base_mm_deg: F64          # (6,) p_BT mm in B, R_BT as rx, ry, rz deg

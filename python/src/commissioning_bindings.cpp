@@ -24,6 +24,22 @@ struct PlanRun {
   CalibrationPlan plan;
 };
 
+struct PredictionRun {
+  PlanPrediction prediction;
+};
+
+py::dict indices_dict(const ObservabilityIndices& i) {
+  py::dict d;
+  d["product_index_O1"] = i.product_index_O1;
+  d["condition_number"] = i.condition_number;
+  d["min_singular_value"] = i.min_singular_value;
+  d["noise_amplification_index"] = i.noise_amplification_index;
+  d["log_det_information"] = i.log_det_information;
+  d["rows"] = i.rows;
+  d["parameters"] = i.parameters;
+  return d;
+}
+
 struct RegistrationRun {
   RegistrationResult result;
   std::shared_ptr<const Recording> recording;
@@ -149,6 +165,65 @@ void register_commissioning(py::module_& m) {
         return run;
       },
       py::arg("request_text"));
+
+  py::class_<PredictionRun, std::shared_ptr<PredictionRun>>(
+      m, "PlanPrediction",
+      "What a given measurement program (e.g. a random one, to compare with plan()) predicts:\n"
+      "observability indices, 1-sigma per parameter and the accuracy after calibration.")
+      .def_property_readonly("indices", [](const PredictionRun& r) { return indices_dict(r.prediction.indices); },
+                             "As CalibrationPlan.indices.")
+      .def_property_readonly("predicted_accuracy_mm", [](const PredictionRun& r) { return r.prediction.predicted_accuracy_mm; },
+                             "Predicted RMS per coordinate of the position error over the plan's candidates, mm.")
+      .def_property_readonly("identifiable_geometric", [](const PredictionRun& r) { return r.prediction.identifiable_geometric; })
+      .def_property_readonly(
+          "parameters",
+          [](const PredictionRun& r) {
+            py::list out;
+            for (const PlannedParameter& p : r.prediction.parameters) {
+              py::dict d;
+              d["leg"] = p.leg + 1;
+              d["parameter"] = p.name;
+              d["sigma"] = p.sigma;
+              out.append(d);
+            }
+            return out;
+          },
+          "[{'leg' (1-based), 'parameter', 'sigma'}] as CalibrationPlan.parameters.");
+
+  m.def(
+      "_predict_plan",
+      [](const std::string& request_text, const py::handle& targets, const py::object& reference) {
+        const nlohmann::json request = io::parse_json_text(request_text);
+        const PlanOptions options = io::plan_options_from_json(request);
+        const Geometry nominal = io::geometry_or_preset(request);
+        const Rows in = rows_of(targets, "targets_mm_deg", 6);
+        std::vector<bool> is_reference(static_cast<size_t>(in.n), false);
+        if (!reference.is_none()) {
+          const std::vector<bool> mask = reference.cast<std::vector<bool>>();
+          if (mask.size() != is_reference.size()) {
+            throw InvalidInput("reference", std::to_string(mask.size()) + " entries",
+                               "expected one per target (" + std::to_string(in.n) + ")");
+          }
+          is_reference = mask;
+        }
+        std::vector<PlannedStop> program(static_cast<size_t>(in.n));
+        for (py::ssize_t k = 0; k < in.n; ++k) {
+          PlannedStop& s = program[static_cast<size_t>(k)];
+          s.target = pose_from_mm_deg(in.data + 6 * k);
+          s.reference = is_reference[static_cast<size_t>(k)];
+          const IkResult ik = inverse_kinematics(nominal, s.target, true);
+          if (!ik.ok()) throw InvalidInput("targets_mm_deg/" + std::to_string(k), describe(*ik.failure), "not a reachable stop");
+          s.q_mm = ik.q_mm;
+        }
+        auto run = std::make_shared<PredictionRun>();
+        {
+          py::gil_scoped_release release;
+          time_and_direction(program, options);
+          run->prediction = predict_plan(nominal, options, program, plan_candidates(nominal, options));
+        }
+        return run;
+      },
+      py::arg("request_text"), py::arg("targets"), py::arg("reference"));
 
   // ---- register --------------------------------------------------------------------------------
   py::class_<RegistrationRun, std::shared_ptr<RegistrationRun>>(

@@ -60,6 +60,30 @@ def test_plan_bad_input_names_the_field():
     assert e.value.pointer == "/colour" and e.value.reason == "unknown field"
 
 
+def test_predict_plan_reproduces_the_plan_and_a_random_program_is_worse(prototype):
+    r = hg.plan(**SMALL_PLAN)
+    own = hg.predict_plan(r.program_targets_mm_deg, reference=r.program_reference, **SMALL_PLAN)
+    assert own.predicted_accuracy_mm == pytest.approx(r.predicted_accuracy_mm, rel=1e-9)
+    assert own.indices == pytest.approx(r.indices, rel=1e-9)
+    assert own.identifiable_geometric == r.identifiable_geometric
+    assert [p["sigma"] for p in own.parameters] == pytest.approx([p["sigma"] for p in r.parameters], rel=1e-9)
+    # As many random reachable stops in the same box (same reference stops) predict a worse calibration.
+    rng = np.random.default_rng(5)
+    home = prototype.home_mm_deg
+    targets = r.program_targets_mm_deg.copy()
+    measured = ~r.program_reference
+    k = int(measured.sum())
+    targets[measured] = home + np.column_stack([rng.uniform(-30, 30, (k, 2)), rng.uniform(-40, 40, k),
+                                                rng.uniform(-3, 3, (k, 3))])
+    assert hg.ik(prototype, targets).ok.all()
+    random = hg.predict_plan(targets, reference=r.program_reference, **SMALL_PLAN)
+    assert random.predicted_accuracy_mm > r.predicted_accuracy_mm
+    assert random.indices["log_det_information"] < r.indices["log_det_information"]
+    with pytest.raises(hg.InvalidInput) as e:
+        hg.predict_plan(np.vstack([targets, [[0, 0, 900, 0, 0, 0]]]), **SMALL_PLAN)
+    assert e.value.pointer == f"targets_mm_deg/{len(targets)}"
+
+
 # ---- register -------------------------------------------------------------------------------------
 
 def rotation(rx, ry, rz):
