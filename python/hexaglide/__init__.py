@@ -40,6 +40,7 @@ from ._hexaglide import (  # noqa: F401  (re-exported)
     PlanPrediction,
     Recording,
     Registration,
+    SimulatedMachine,
     Spiral,
     StudyResult,
     Synthesis,
@@ -57,12 +58,14 @@ from ._hexaglide import (  # noqa: F401  (re-exported)
 from . import _hexaglide
 
 __all__ = [
-    "Assembly", "CalibrationPlan", "CheckResult", "Compensation", "ConditioningMap", "DeviationMap", "Diagnosis", "FkBatch",
-    "Geometry", "IkBatch", "InvalidInput", "Move", "OptimizationResult", "PlanPrediction", "Recording", "Registration",
-    "STUDY_SOURCES", "Spiral", "StudyResult", "Synthesis", "as_grid", "assemble", "check", "compensate", "conditioning",
-    "conditioning_map", "deviation_map", "diagnose", "export_formats", "fk", "ik", "jacobian_q_x",
-    "jacobian_x_params", "move", "optimize", "paper_study", "paper_table", "paper_tolerances",
-    "parameter_names", "plan", "predict_plan", "read_recording", "register", "spiral", "study", "synth",
+    "Assembly", "CalibrationPlan", "CheckResult", "Compensation", "ConditioningMap",
+    "DeviationMap", "Diagnosis", "FkBatch", "Geometry", "IkBatch", "InvalidInput", "Move",
+    "OptimizationResult", "PlanPrediction", "Recording", "Registration", "STUDY_SOURCES",
+    "SimulatedMachine", "Spiral", "StudyResult", "Synthesis", "as_grid", "assemble", "check",
+    "compensate", "conditioning", "conditioning_map", "deviation_map", "diagnose",
+    "export_formats", "fk", "ik", "jacobian_q_x", "jacobian_x_params", "move", "optimize",
+    "paper_study", "paper_table", "paper_tolerances", "parameter_names", "plan", "predict_plan",
+    "read_recording", "register", "spiral", "study", "synth",
 ]
 
 PathLike = Union[str, "_os.PathLike[str]"]

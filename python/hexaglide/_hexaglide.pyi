@@ -185,6 +185,8 @@ def _diagnose(recording: Recording, geometry: Geometry, heldout_fraction: Option
 class Synthesis:
     recording: Recording
     cancelled: bool                # progress returned False: the recording holds the stops done
+    def machine(self) -> SimulatedMachine:
+        """The simulated real machine (backlash, lead errors, drift per hour; not compliance)."""
     real_geometry: Geometry
     def to_csv(self) -> str: ...
     def to_json(self) -> str: ...
@@ -362,3 +364,9 @@ class CheckResult:
 def _check(budget_text: str, candidates: Sequence[Tuple[str, Geometry]], model_text: Optional[str],
            model_source: str, recording: Optional[Recording], recording_source: str,
            progress: Optional[Callable[[int, int, float, str], Any]]) -> CheckResult: ...
+
+class SimulatedMachine:
+    """The real machine behind a Synthesis (Synthesis.machine()), running any motor commands."""
+    geometry: Geometry
+    def run(self, motor_commands_mm: ArrayLike, seed: int = 1, record_rotation: bool = True) -> Recording:
+        """(n, 6) motor commands (mm) run in order from home and measured: a Recording."""

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "bindings.hpp"
+#include "hexaglide/commissioning/machine_simulation.hpp"
 #include "hexaglide/diagnosis/diagnosis.hpp"
 #include "hexaglide/diagnosis/recording_synthesis.hpp"
 #include "hexaglide/io/diagnosis_json.hpp"
@@ -27,6 +28,10 @@ struct DiagnosisRun {
   std::shared_ptr<const Recording> recording;
   Geometry nominal;
   Diagnosis diagnosis;
+};
+
+struct MachineRun {
+  SimulatedMachine machine;
 };
 
 struct SynthesisRun {
@@ -212,6 +217,36 @@ void register_diagnosis(py::module_& m) {
       py::arg("body_text"),
       "Internal: POST /api/v1/recordings/assemble's reader and assembly; (recording CSV, report JSON, Recording).");
 
+  py::class_<MachineRun, std::shared_ptr<MachineRun>>(
+      m, "SimulatedMachine",
+      "The real machine behind a synthesized recording (Synthesis.machine()), able to run any motor\n"
+      "commands: its real geometry, joint zeros, backlash, lead errors and drift with running time,\n"
+      "simulated on their own (not by the diagnosis' effect classes). The check of a compensation.")
+      .def_property_readonly("geometry", [](const MachineRun& r) { return wrap(r.machine.geometry); },
+                             "The real geometry (joint zeros apart).")
+      .def(
+          "run",
+          [](const MachineRun& r, const py::handle& commands, long long seed, bool record_rotation) {
+            const Rows in = rows_of(commands, "motor_commands_mm", kLegCount);
+            if (seed < 0) throw InvalidInput("seed", std::to_string(seed), "must be >= 0");
+            std::vector<JointVector> q(static_cast<size_t>(in.n));
+            for (py::ssize_t k = 0; k < in.n; ++k) q[static_cast<size_t>(k)] = Eigen::Map<const JointVector>(in.data + kLegCount * k);
+            MachineRunOptions o;
+            o.seed = static_cast<std::uint64_t>(seed);
+            o.record_rotation = record_rotation;
+            Recording recording;
+            {
+              py::gil_scoped_release release;
+              recording = run_machine(r.machine, q, o);
+            }
+            return PyRecording{std::make_shared<const Recording>(std::move(recording))};
+          },
+          py::arg("motor_commands_mm"), py::arg("seed") = 1, py::arg("record_rotation") = true,
+          "Runs (n, 6) motor commands (mm) in order from home and measures each stop (5 µm per coordinate,\n"
+          "5e-5 rad per angle, 20 mm/s, 8 s dwell: the core's MachineRunOptions defaults): a Recording\n"
+          "whose q_mm are the commands. Raises InvalidInput('/commands/<k>') when the real machine\n"
+          "cannot assemble at a command. Releases the GIL.");
+
   py::class_<SynthesisRun, std::shared_ptr<SynthesisRun>>(
       m, "Synthesis",
       "A synthetic recording and its hidden truth (`hexaglide synth`).")
@@ -224,7 +259,17 @@ void register_diagnosis(py::module_& m) {
            "The recording CSV, byte for byte what `hexaglide synth --out FILE` writes.")
       .def("to_json", [](const SynthesisRun& r) { return io::synthesis_truth_document(r.synthesized.truth).dump(2); },
            "The truth JSON, as `hexaglide synth --truth FILE` writes it.")
-      .def("to_dict", [](const SynthesisRun& r) { return to_python(io::synthesis_truth_document(r.synthesized.truth)); });
+      .def("to_dict", [](const SynthesisRun& r) { return to_python(io::synthesis_truth_document(r.synthesized.truth)); })
+      .def(
+          "machine",
+          [](const SynthesisRun& r) {
+            auto run = std::make_shared<MachineRun>();
+            run->machine = simulated_machine(r.synthesized.truth);
+            return run;
+          },
+          "The simulated real machine (SimulatedMachine). Raises InvalidInput('/effects/<k>/effect') for\n"
+          "compliance (it needs the load statics this simulator does not model); thermal_growth sizes are\n"
+          "read as mm per hour of running time.");
 
   m.def(
       "_synth",

@@ -254,3 +254,32 @@ def test_compensate_bad_input_names_the_field(model_file):
 def test_export_formats_are_listed():
     names = [f["name"] for f in hg.export_formats()]
     assert names[:2] == ["linuxcnc_type0", "linuxcnc_type1"] and "plc_thermal" in names
+
+
+def test_compensated_commands_bring_the_simulated_machine_to_its_targets(prototype):
+    """Closed loop from Python: synth a machine, diagnose its recording, compensate, run both command sets."""
+    s = hg.synth("backlash", [2, 5], 0.03, stops=400, seed=11)
+    d = hg.diagnose(s.recording)
+    machine = s.machine()
+    assert isinstance(machine.geometry, hg.Geometry)
+    rng = np.random.default_rng(12)
+    n = 80
+    targets = prototype.home_mm_deg + np.column_stack([rng.uniform(-20, 20, (n, 2)), rng.uniform(-30, 30, n),
+                                                       rng.uniform(-2, 2, (n, 3))])
+    nominal = hg.ik(prototype, targets).q_mm
+    compensation = hg.compensate(d, poses_mm_deg=targets)
+    assert compensation.ok.all()
+
+    def rms_error_mm(commands):
+        measured = machine.run(commands, seed=2).measured_pose_mm_deg
+        return float(np.sqrt(np.mean((measured[:, :3] - targets[:, :3]) ** 2)))
+
+    before, after = rms_error_mm(nominal), rms_error_mm(compensation.q_mm)
+    assert after < before / 5, (before, after)
+    assert after < 0.02, after  # the instrument noise is 0.005 mm per coordinate
+    with pytest.raises(hg.InvalidInput) as e:
+        machine.run([[0, 0, 0, 0, 0, np.inf]])
+    assert e.value.pointer == "motor_commands_mm/0/5"
+    with pytest.raises(hg.InvalidInput) as e:
+        hg.synth("compliance", [1], 1e-4, stops=100).machine()
+    assert e.value.pointer == "/effects/0/effect"
