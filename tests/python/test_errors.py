@@ -1,6 +1,4 @@
 """Bad input raises hexaglide.InvalidInput with the core's pointer, value and reason."""
-import json
-
 import numpy as np
 import pytest
 
