@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "bindings.hpp"
+#include "hexaglide/commissioning/machine_simulation.hpp"
 #include "hexaglide/diagnosis/diagnosis.hpp"
 #include "hexaglide/diagnosis/recording_synthesis.hpp"
 #include "hexaglide/io/diagnosis_json.hpp"
@@ -14,6 +15,7 @@
 #include "hexaglide/io/recording_csv.hpp"
 #include "hexaglide/io/recording_synthesis_json.hpp"
 #include "hexaglide/io/study_json.hpp"
+#include "hexaglide/io/trace_assembly_json.hpp"
 #include "hexaglide/study/paper_reference.hpp"
 
 namespace hexaglide::python {
@@ -22,14 +24,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-struct PyRecording {
-  std::shared_ptr<const Recording> recording;
-};
-
 struct DiagnosisRun {
   std::shared_ptr<const Recording> recording;
   Geometry nominal;
   Diagnosis diagnosis;
+};
+
+struct MachineRun {
+  SimulatedMachine machine;
 };
 
 struct SynthesisRun {
@@ -199,24 +201,83 @@ void register_diagnosis(py::module_& m) {
       py::arg("recording"), py::arg("geometry"), py::arg("heldout_fraction"), py::arg("screw_lead_mm"),
       py::arg("threads"), py::arg("progress"));
 
+  m.def(
+      "_assemble",
+      [](const std::string& body_text) {
+        const nlohmann::json body = io::parse_json_text(body_text);
+        nlohmann::json out;
+        {
+          py::gil_scoped_release release;
+          out = io::assemble_recording_from_json(body);
+        }
+        const std::string csv = out["recording_csv"].get<std::string>();
+        return py::make_tuple(csv, out["report"].dump(2),
+                              PyRecording{std::make_shared<const Recording>(io::recording_from_csv(csv))});
+      },
+      py::arg("body_text"),
+      "Internal: POST /api/v1/recordings/assemble's reader and assembly; (recording CSV, report JSON, Recording).");
+
+  py::class_<MachineRun, std::shared_ptr<MachineRun>>(
+      m, "SimulatedMachine",
+      "The real machine behind a synthesized recording (Synthesis.machine()), able to run any motor\n"
+      "commands: its real geometry, joint zeros, backlash, lead errors and drift with running time,\n"
+      "simulated on their own (not by the diagnosis' effect classes). The check of a compensation.")
+      .def_property_readonly("geometry", [](const MachineRun& r) { return wrap(r.machine.geometry); },
+                             "The real geometry (joint zeros apart).")
+      .def(
+          "run",
+          [](const MachineRun& r, const py::handle& commands, long long seed, bool record_rotation) {
+            const Rows in = rows_of(commands, "motor_commands_mm", kLegCount);
+            if (seed < 0) throw InvalidInput("seed", std::to_string(seed), "must be >= 0");
+            std::vector<JointVector> q(static_cast<size_t>(in.n));
+            for (py::ssize_t k = 0; k < in.n; ++k) q[static_cast<size_t>(k)] = Eigen::Map<const JointVector>(in.data + kLegCount * k);
+            MachineRunOptions o;
+            o.seed = static_cast<std::uint64_t>(seed);
+            o.record_rotation = record_rotation;
+            Recording recording;
+            {
+              py::gil_scoped_release release;
+              recording = run_machine(r.machine, q, o);
+            }
+            return PyRecording{std::make_shared<const Recording>(std::move(recording))};
+          },
+          py::arg("motor_commands_mm"), py::arg("seed") = 1, py::arg("record_rotation") = true,
+          "Runs (n, 6) motor commands (mm) in order from home and measures each stop (5 µm per coordinate,\n"
+          "5e-5 rad per angle, 20 mm/s, 8 s dwell: the core's MachineRunOptions defaults): a Recording\n"
+          "whose q_mm are the commands. Raises InvalidInput('/commands/<k>') when the real machine\n"
+          "cannot assemble at a command. Releases the GIL.");
+
   py::class_<SynthesisRun, std::shared_ptr<SynthesisRun>>(
       m, "Synthesis",
       "A synthetic recording and its hidden truth (`hexaglide synth`).")
       .def_property_readonly("recording", [](const SynthesisRun& r) { return PyRecording{r.recording}; })
+      .def_property_readonly("cancelled", [](const SynthesisRun& r) { return r.synthesized.cancelled; },
+                             "True if the progress callback stopped it: the recording holds the stops done.")
       .def_property_readonly("real_geometry", [](const SynthesisRun& r) { return wrap(r.synthesized.truth.geometry); },
                              "The simulated machine's real geometry (part of the truth).")
       .def("to_csv", [](const SynthesisRun& r) { return io::recording_to_csv(*r.recording, r.comment); },
            "The recording CSV, byte for byte what `hexaglide synth --out FILE` writes.")
       .def("to_json", [](const SynthesisRun& r) { return io::synthesis_truth_document(r.synthesized.truth).dump(2); },
            "The truth JSON, as `hexaglide synth --truth FILE` writes it.")
-      .def("to_dict", [](const SynthesisRun& r) { return to_python(io::synthesis_truth_document(r.synthesized.truth)); });
+      .def("to_dict", [](const SynthesisRun& r) { return to_python(io::synthesis_truth_document(r.synthesized.truth)); })
+      .def(
+          "machine",
+          [](const SynthesisRun& r) {
+            auto run = std::make_shared<MachineRun>();
+            run->machine = simulated_machine(r.synthesized.truth);
+            return run;
+          },
+          "The simulated real machine (SimulatedMachine). Raises InvalidInput('/effects/<k>/effect') for\n"
+          "compliance (it needs the load statics this simulator does not model); thermal_growth sizes are\n"
+          "read as mm per hour of running time.");
 
   m.def(
       "_synth",
       [](const PyGeometry& nominal, const std::vector<std::tuple<std::string, std::vector<int>, double>>& effects,
          const std::string& geometric_errors_text, double joint_zero_tolerance_mm, long long seed, long long stops,
          const std::string& pattern, const py::object& noise_mm, const py::object& rotation_noise_deg,
-         bool record_rotation, bool record_temperature, bool record_load, const py::object& screw_lead_mm) {
+         bool record_rotation, bool record_temperature, bool record_load, const py::object& screw_lead_mm,
+         const py::object& progress) {
         SynthesisOptions o;
         if (seed < 0) throw InvalidInput("seed", std::to_string(seed), "must be >= 0");
         o.seed = static_cast<std::uint64_t>(seed);
@@ -241,10 +302,16 @@ void register_diagnosis(py::module_& m) {
           o.effects.push_back(std::move(h));
         }
         auto run = std::make_shared<SynthesisRun>();
+        ProgressBridge bridge(progress);
         {
           py::gil_scoped_release release;
-          run->synthesized = synthesize_recording(*nominal.geometry, o);
+          // The core reports every stop; Python hears about every 1/200 of them (and the last).
+          run->synthesized = synthesize_recording(*nominal.geometry, o, [&bridge](int done, int total) {
+            const int stride = std::max(1, total / 200);
+            return (done % stride != 0 && done != total) || bridge(done, total);
+          });
         }
+        bridge.rethrow_if_failed();
         run->recording = std::make_shared<const Recording>(run->synthesized.recording);
         run->comment = "synthetic Hexaglide recording: hexaglide synth, " + nominal.geometry->name + ", seed " +
                        std::to_string(o.seed) + ", pattern " + to_string(o.pattern) + ", " + std::to_string(o.stops) +
@@ -253,7 +320,8 @@ void register_diagnosis(py::module_& m) {
       },
       py::arg("geometry"), py::arg("effects"), py::arg("geometric_errors"), py::arg("joint_zero_tolerance_mm"),
       py::arg("seed"), py::arg("stops"), py::arg("pattern"), py::arg("noise_mm"), py::arg("rotation_noise_deg"),
-      py::arg("record_rotation"), py::arg("record_temperature"), py::arg("record_load"), py::arg("screw_lead_mm"));
+      py::arg("record_rotation"), py::arg("record_temperature"), py::arg("record_load"), py::arg("screw_lead_mm"),
+      py::arg("progress"));
 }
 
 }  // namespace hexaglide::python
