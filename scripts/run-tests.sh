@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
-# Installs what the tests need (if missing), builds, and runs every test: the contract checks
-# (lint, generated types, type check), the GoogleTest suites and examples (ctest), the Python
-# package's pytest suite and notebooks, then the browser and contract tests in Debian's Chromium
-# (node --test).
+# Installs what the tests need (if missing), builds, and runs every test: the GoogleTest suites
+# and examples (ctest), the Python package's pytest suite and notebooks, then the browser and
+# contract tests in Debian's Chromium (node --test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
