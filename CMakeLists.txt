@@ -111,7 +111,10 @@ add_library(hexaglide_service
   src/service/service.cpp
   src/service/problem.cpp
   src/service/request_body.cpp
-  src/service/job_store.cpp
+  src/service/sql_job_store.cpp
+  src/service/sqlite_job_store.cpp
+  src/service/postgres_job_store.cpp
+  src/service/evaluation_shards.cpp
   src/service/job_runner.cpp
   src/service/kinematics_routes.cpp
   src/service/job_routes.cpp
@@ -123,7 +126,9 @@ add_library(hexaglide_service
   src/service/commissioning_routes.cpp
   src/service/recording_routes.cpp)
 find_package(ZLIB REQUIRED)
-target_link_libraries(hexaglide_service PUBLIC hexaglide::io PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto ZLIB::ZLIB)
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)  # the shared job store (issue 16)
+target_link_libraries(hexaglide_service PUBLIC hexaglide::io PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto ZLIB::ZLIB
+                      PkgConfig::LIBPQ)
 add_library(hexaglide::service ALIAS hexaglide_service)
 
 add_executable(hexaglide
@@ -141,7 +146,8 @@ add_executable(hexaglide
   src/cli/commissioning_commands.cpp
   src/cli/check_command.cpp
   src/cli/recording_command.cpp
-  src/cli/synth_traces.cpp)
+  src/cli/synth_traces.cpp
+  src/cli/worker_command.cpp)
 target_link_libraries(hexaglide PRIVATE hexaglide::io hexaglide::service)
 
 if(HEXAGLIDE_BUILD_TESTS)

@@ -3100,7 +3100,7 @@ components:
           items:
             $ref: '#/components/schemas/Candidate'
           minItems: 1
-          maxItems: 64
+          maxItems: 4096
         tolerances:
           $ref: '#/components/schemas/Tolerances'
         workspace:

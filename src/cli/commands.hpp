@@ -24,6 +24,8 @@ int register_command(const std::vector<std::string>& args);
 int compensate_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);
 int recording_command(const std::vector<std::string>& args);
+// shared job store workers (issue 16)
+int worker_command(const std::vector<std::string>& args);
 
 
 }  // namespace hexaglide::cli

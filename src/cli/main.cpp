@@ -32,7 +32,8 @@ const char* kUsage =
     "  register fit a laser tracker's frame and reflectors; write the base-frame recording\n"
     "  compensate corrected joint commands and controller compensation tables from a calibrated model\n"
     "  check    candidate geometries against an accuracy budget (CI gate: exit 0 pass, 1 broken, JUnit XML)\n"
-    "  recording assemble: a joint trace and an instrument trace joined into a recording\n";
+    "  recording assemble: a joint trace and an instrument trace joined into a recording\n"
+    "  worker   run jobs from a shared PostgreSQL job store (no HTTP; docs/scaling.md)\n";
 
 }  // namespace
 
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
     if (command == "compensate") return cli::compensate_command(args);
     if (command == "check") return cli::check_command(args);
     if (command == "recording") return cli::recording_command(args);
+    if (command == "worker") return cli::worker_command(args);
     std::fprintf(stderr, "hexaglide: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const cli::UsageError& e) {

@@ -72,9 +72,23 @@ json evaluation_result_to_json(const EvaluationRequest& request, const std::vect
   for (size_t k = 0; k < evaluations.size(); ++k) {
     candidates.push_back(candidate_evaluation_to_json(request, k, evaluations[k]));
   }
-  const std::vector<int> ranking = rank_by_horizontal_error(evaluations);
+  return evaluation_result_from_candidates(request, std::move(candidates));
+}
+
+json evaluation_result_from_candidates(const EvaluationRequest& request, json candidates) {
+  // What the ranking reads of each candidate; the numbers round-trip through JSON exactly.
+  std::vector<CandidateEvaluation> summary(candidates.size());
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    const json& c = candidates[k];
+    summary[k].evaluated = c.at("evaluated").get<bool>();
+    if (summary[k].evaluated) {
+      summary[k].monte_carlo_max_horizontal_mm = c.at("monte_carlo_max_horizontal_mm").get<double>();
+      summary[k].first_order_max_horizontal_mm = c.at("first_order_max_horizontal_mm").get<double>();
+    }
+  }
+  const std::vector<int> ranking = rank_by_horizontal_error(summary);
   for (size_t r = 0; r < ranking.size(); ++r) {
-    candidates[ranking[r]]["rank"] = evaluations[ranking[r]].evaluated ? json(r + 1) : json(nullptr);
+    candidates[ranking[r]]["rank"] = summary[ranking[r]].evaluated ? json(r + 1) : json(nullptr);
   }
   return {{"library_version", HEXAGLIDE_VERSION},
           {"seed", request.options.seed},
@@ -83,7 +97,7 @@ json evaluation_result_to_json(const EvaluationRequest& request, const std::vect
           {"tolerances", tolerances_to_json(request.options.tolerances)},
           {"ranking", ranking},
           {"ranked_by", "monte_carlo_max_horizontal_mm"},
-          {"candidates", candidates}};
+          {"candidates", std::move(candidates)}};
 }
 
 }  // namespace hexaglide::io

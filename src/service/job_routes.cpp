@@ -15,6 +15,7 @@
 #include "hexaglide/motion/path_deviation.hpp"
 #include "hexaglide/motion/workspace_maps.hpp"
 #include "hexaglide/io/study_json.hpp"
+#include "job_kinds.hpp"
 #include "job_runner.hpp"
 #include "problem.hpp"
 #include "request_body.hpp"
@@ -355,15 +356,31 @@ void register_kind(const RouteContext& c, const std::string& kind, JobParser par
   });
 }
 
+// Every job kind: its route and, for workers of a shared store, how a stored request becomes work.
+const std::vector<std::pair<std::string, JobParser>>& job_kinds() {
+  static const std::vector<std::pair<std::string, JobParser>> kinds = {
+      {"studies", parse_study},         {"evaluations", parse_evaluation}, {"maps", parse_map},
+      {"optimizations", parse_optimization}, {"diagnoses", parse_diagnosis},  {"checks", parse_check}};
+  return kinds;
+}
+
 }  // namespace
 
 void register_job_routes(const RouteContext& c) {
-  register_kind(c, "studies", parse_study);
-  register_kind(c, "evaluations", parse_evaluation);
-  register_kind(c, "maps", parse_map);
-  register_kind(c, "optimizations", parse_optimization);
-  register_kind(c, "diagnoses", parse_diagnosis);
-  register_kind(c, "checks", parse_check);
+  for (const auto& [kind, parse] : job_kinds()) register_kind(c, kind, parse);
+}
+
+JobFunction stored_job_work(const JobRecord& record) {
+  for (const auto& [kind, parse] : job_kinds()) {
+    if (kind != record.kind) continue;
+    JobFunction work = parse(json::parse(record.request_json)).work;
+    return [work = std::move(work), hash = record.input_hash](JobContext& context) -> json {
+      json out = work(context);
+      if (out.is_object()) out["input_hash"] = hash;
+      return out;
+    };
+  }
+  throw std::invalid_argument("no job kind " + record.kind);
 }
 
 }  // namespace hexaglide::service

@@ -1,4 +1,6 @@
-// Long work as jobs: a bounded queue, worker threads, progress, cancellation, durable records.
+// Long work as jobs: queued, run by workers, with progress, cancellation and durable records.
+// LocalJobRunner keeps the queue in this process (the embedded default); SharedJobRunner leaves it
+// in a shared store, where JobWorkers in any process claim the jobs under a lease.
 #pragma once
 
 #include <atomic>
@@ -32,7 +34,8 @@ class JobContext {
   bool stopping() const { return cancel_->load(); }
 
  private:
-  friend class JobRunner;
+  friend class LocalJobRunner;
+  friend class JobWorkers;
   JobContext(std::shared_ptr<std::atomic<bool>> cancel, std::function<void(const JobProgress&)> publish)
       : cancel_(std::move(cancel)), publish_(std::move(publish)) {}
   std::shared_ptr<std::atomic<bool>> cancel_;
@@ -51,22 +54,34 @@ struct LiveJob {
 
 class JobRunner {
  public:
-  JobRunner(JobStore& store, int workers, int max_queued);
-  ~JobRunner();  // stops: running and queued jobs end as "interrupted"
-  JobRunner(const JobRunner&) = delete;
-  JobRunner& operator=(const JobRunner&) = delete;
-
+  virtual ~JobRunner() = default;
   // Records the job (state queued, durable) and queues it; false when the queue is full.
-  bool submit(JobRecord record, JobFunction work);
-
-  std::optional<LiveJob> live(const std::string& id);
-
+  virtual bool submit(JobRecord record, JobFunction work) = 0;
+  virtual std::optional<LiveJob> live(const std::string& id) = 0;
   enum class Cancel { cancelled, cancelling, not_active };
-  // not_active: unknown to the runner (finished, interrupted, or never existed).
-  Cancel cancel(const std::string& id);
-
-  int queued() const;
+  // not_active: not queued or running (finished, interrupted, or never existed).
+  virtual Cancel cancel(const std::string& id) = 0;
+  virtual int queued() const = 0;
   int max_queued() const { return max_queued_; }
+
+ protected:
+  explicit JobRunner(int max_queued) : max_queued_(max_queued) {}
+  const int max_queued_;
+};
+
+// The in-process queue: jobs run on `workers` threads here; at shutdown running and queued jobs
+// end as "interrupted".
+class LocalJobRunner : public JobRunner {
+ public:
+  LocalJobRunner(JobStore& store, int workers, int max_queued);
+  ~LocalJobRunner() override;
+  LocalJobRunner(const LocalJobRunner&) = delete;
+  LocalJobRunner& operator=(const LocalJobRunner&) = delete;
+
+  bool submit(JobRecord record, JobFunction work) override;
+  std::optional<LiveJob> live(const std::string& id) override;
+  Cancel cancel(const std::string& id) override;
+  int queued() const override;
 
  private:
   struct Entry {
@@ -78,7 +93,6 @@ class JobRunner {
   void run(Entry& entry);
 
   JobStore& store_;
-  const int max_queued_;
   mutable std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<Entry> queue_;
@@ -87,5 +101,73 @@ class JobRunner {
   std::vector<std::thread> workers_;
   bool stopping_ = false;
 };
+
+// The API side of a shared store: submit writes a queued record (the work is rebuilt from the
+// request by whichever worker claims it), state and progress are read from the store, and a
+// cancellation is written there for the worker holding the job.
+class SharedJobRunner : public JobRunner {
+ public:
+  SharedJobRunner(JobStore& store, int max_queued) : JobRunner(max_queued), store_(store) {}
+  bool submit(JobRecord record, JobFunction work) override;
+  std::optional<LiveJob> live(const std::string& id) override;
+  Cancel cancel(const std::string& id) override;
+  int queued() const override { return store_.count_queued(); }
+
+ private:
+  JobStore& store_;
+};
+
+// How a worker turns a stored job into work, per kind (job_kinds.hpp has the service's).
+struct JobKinds {
+  // The work of a job from its kind and request; throws InvalidInput for a bad request.
+  std::function<JobFunction(const JobRecord&)> work;
+  // The shards' request JSONs of a job worth splitting (empty: run it whole), each run by
+  // work() as a record of kind shard_kind.
+  std::function<std::vector<std::string>(const JobRecord&, int shard_candidates)> split;
+  // The result of a parent whose shards all succeeded, from their results (in shard order).
+  std::function<nlohmann::json(const JobRecord& parent, const std::vector<JobRecord>& shards)> assemble;
+  std::string shard_kind = "evaluation-shards";
+};
+
+struct WorkerOptions {
+  std::string name;             // unique among workers: host:pid by default
+  int threads = 1;              // jobs run at once by this process
+  double lease_s = 15;          // a job whose lease is not renewed for this long is claimed again
+  double heartbeat_s = 3;       // lease renewal and progress write interval (< lease_s)
+  int max_attempts = 3;         // claims of one job before it is failed as abandoned
+  double poll_s = 0.25;         // wait between claims when the queue is empty
+  int shard_candidates = 32;    // evaluations with more candidates are split into shards of this many
+};
+
+// Workers of a shared store: each thread claims a job, runs it while a heartbeat renews its lease
+// and writes its progress, and writes the result if it still holds the lease. A cancellation
+// requested in the store stops the job at its next heartbeat. Stopping (destructor) abandons the
+// running jobs' leases at once, so another worker takes them over.
+class JobWorkers {
+ public:
+  JobWorkers(JobStore& store, JobKinds kinds, WorkerOptions options);
+  ~JobWorkers();
+  JobWorkers(const JobWorkers&) = delete;
+  JobWorkers& operator=(const JobWorkers&) = delete;
+  // Jobs this process finished (written), and claims whose lease was lost before the end.
+  long finished() const { return finished_.load(); }
+  long lost() const { return lost_.load(); }
+
+ private:
+  void work_loop(int index);
+  void run(const JobRecord& job, const std::string& name);
+
+  JobStore& store_;
+  const JobKinds kinds_;
+  const WorkerOptions options_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  std::atomic<long> finished_{0}, lost_{0};
+  std::vector<std::thread> threads_;
+};
+
+// The default worker name: "<host>:<pid>".
+std::string default_worker_name();
 
 }  // namespace hexaglide::service

@@ -12,6 +12,7 @@
 #include "access_control.hpp"
 #include "bounded_thread_pool.hpp"
 #include "fronted_server.hpp"
+#include "job_kinds.hpp"
 #include "job_runner.hpp"
 #include "job_store.hpp"
 #include "problem.hpp"
@@ -46,6 +47,16 @@ void enlarge_listen_backlog(int port) {
 
 }  // namespace
 
+WorkerOptions worker_options(const ServiceConfig& config) {
+  WorkerOptions options;
+  options.threads = config.job_workers;
+  options.lease_s = config.lease_s;
+  options.heartbeat_s = config.lease_s / 5;
+  options.max_attempts = config.max_attempts;
+  options.shard_candidates = config.shard_candidates;
+  return options;
+}
+
 Service::Service(ServiceConfig config) : config_(std::move(config)) {
   // A fixed mmap threshold: buffers of 1 MiB and more (results, their compressed forms, request
   // bodies) are mapped and unmapped, instead of glibc raising the threshold after the first big
@@ -55,9 +66,15 @@ Service::Service(ServiceConfig config) : config_(std::move(config)) {
   // resident size creeps up as more threads happen to serve a large request.
   mallopt(M_ARENA_MAX, 2);
   access_ = std::make_unique<AccessControl>(config_.api_tokens, config_.allowed_hosts, config_.host);
-  store_ = std::make_unique<JobStore>(config_.data_dir);
-  interrupted_at_start_ = store_->mark_interrupted();
-  runner_ = std::make_unique<JobRunner>(*store_, config_.job_workers, config_.max_queued_jobs);
+  store_ = open_job_store(config_.job_store, config_.data_dir);
+  if (job_store_is_shared(config_.job_store)) {
+    // Other processes share the queue: nothing is "interrupted" by this one starting.
+    runner_ = std::make_unique<SharedJobRunner>(*store_, config_.max_queued_jobs);
+    if (config_.run_workers) workers_ = std::make_unique<JobWorkers>(*store_, service_job_kinds(), worker_options(config_));
+  } else {
+    interrupted_at_start_ = store_->mark_interrupted();
+    runner_ = std::make_unique<LocalJobRunner>(*store_, config_.job_workers, config_.max_queued_jobs);
+  }
   FrontedServer::Options front;
   front.limits.request_timeout_s = config_.read_timeout_s;
   front.limits.keep_alive_timeout_s = config_.keep_alive_timeout_s;
@@ -140,7 +157,10 @@ Service::Service(ServiceConfig config) : config_(std::move(config)) {
   register_recording_routes(*context_);
 }
 
-Service::~Service() { stop(); }
+Service::~Service() {
+  stop();
+  workers_.reset();  // before the store they use
+}
 
 int Service::bind() {
   port_ = config_.port == 0 ? server_->bind_to_any_port(config_.host) : (server_->bind_to_port(config_.host, config_.port) ? config_.port : -1);

@@ -13,6 +13,7 @@ namespace hexaglide::service {
 
 class JobStore;
 class JobRunner;
+class JobWorkers;
 class AccessControl;
 class FrontedServer;
 struct RouteContext;
@@ -46,6 +47,13 @@ struct ServiceConfig {
   size_t max_result_bytes = 64u << 20;        // a job whose result would be larger is refused at POST (422)
   std::vector<std::string> api_tokens;        // bearer tokens; required when host is not loopback
   std::vector<std::string> allowed_hosts;     // Host names answered; empty: see AccessControl
+  // The job store (issue 16): "" or "sqlite" (data_dir/jobs.sqlite3, this process only) or a
+  // postgresql:// URI shared by API replicas and workers (docs/scaling.md).
+  std::string job_store;
+  bool run_workers = true;      // shared store: job_workers threads of this process claim jobs
+  double lease_s = 15;          // shared store: a worker's lease on a job, renewed every lease_s / 5
+  int max_attempts = 3;         // shared store: claims of a job before it fails as abandoned
+  int shard_candidates = 32;    // shared store: evaluations with more candidates run as shards
 };
 
 class Service {
@@ -73,6 +81,7 @@ class Service {
   ServiceConfig config_;
   std::unique_ptr<JobStore> store_;
   std::unique_ptr<JobRunner> runner_;
+  std::unique_ptr<JobWorkers> workers_;  // a shared store's workers in this process
   std::unique_ptr<RouteTable> routes_;
   std::unique_ptr<RouteContext> context_;
   std::unique_ptr<AccessControl> access_;

@@ -10,7 +10,7 @@
 
 namespace hexaglide::io {
 
-constexpr size_t kMaxCandidates = 64;
+constexpr size_t kMaxCandidates = 4096;  // a campaign; shared stores split it into shards
 
 struct EvaluationRequest {
   std::vector<std::string> names;
@@ -19,7 +19,7 @@ struct EvaluationRequest {
   StudyOptions options;
 };
 
-// {"candidates": [{"name"?, "preset" | "geometry"}, ...] (1..64), "tolerances", "workspace",
+// {"candidates": [{"name"?, "preset" | "geometry"}, ...] (1..kMaxCandidates), "tolerances", "workspace",
 //  "samples_per_pose", "seed", "z_reference", "threads"} — the study fields as in a study
 // request. Throws InvalidInput (e.g. "/candidates/2/geometry/legs/0/bar_length_mm").
 EvaluationRequest evaluation_request_from_json(const nlohmann::json& request);
@@ -37,5 +37,10 @@ nlohmann::json best_candidate_to_json(const EvaluationRequest& request,
 // {"ranking": [indices best first], "candidates": [...], "seed", "library_version", ...}.
 nlohmann::json evaluation_result_to_json(const EvaluationRequest& request,
                                          const std::vector<CandidateEvaluation>& evaluations);
+
+// The same from the candidates already written by candidate_evaluation_to_json (in index order,
+// e.g. gathered from the shards of a job): ranked by rank_by_horizontal_error on the values they
+// hold, so the result is the one evaluation_result_to_json writes.
+nlohmann::json evaluation_result_from_candidates(const EvaluationRequest& request, nlohmann::json candidates);
 
 }  // namespace hexaglide::io
