@@ -157,3 +157,6 @@ add_test(NAME example.check_0p1mm_fails
   COMMAND sh -c "\"$0\" check --budget \"$1\" --preset paper-prototype > \"$2\"; rc=$?; grep 'broken by' \"$2\" && test $rc -eq 1"
           $<TARGET_FILE:hexaglide> ${examples}/check/prototype-0.1mm-budget.json ${CMAKE_CURRENT_BINARY_DIR}/check-0p1mm.txt)
 hexaglide_api_test(recording_api_test)
+# Shared job store, workers and shards (issue 16); tests/scale/run.sh runs job_store_test against PostgreSQL too.
+hexaglide_api_test(job_store_test)
+hexaglide_api_test(shared_jobs_test)
