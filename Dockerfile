@@ -10,7 +10,7 @@ FROM debian:bookworm-slim AS build
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       build-essential cmake ninja-build pkg-config \
-      libeigen3-dev nlohmann-json3-dev libcpp-httplib-dev libsqlite3-dev libssl-dev libnlopt-cxx-dev zlib1g-dev \
+      libeigen3-dev nlohmann-json3-dev libcpp-httplib-dev libsqlite3-dev libssl-dev libnlopt-cxx-dev zlib1g-dev libpq-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY CMakeLists.txt ./
@@ -29,7 +29,7 @@ RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
 FROM debian:bookworm-slim
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      libcpp-httplib0.11 libsqlite3-0 libssl3 libnlopt-cxx0 zlib1g \
+      libcpp-httplib0.11 libsqlite3-0 libssl3 libnlopt-cxx0 zlib1g libpq5 \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --user-group --home-dir /var/lib/hexaglide --create-home --shell /usr/sbin/nologin hexaglide
 COPY --from=build /opt/hexaglide /opt/hexaglide

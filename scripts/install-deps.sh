@@ -10,6 +10,7 @@ packages=(
   python3-pybind11 python3-pytest python3-matplotlib python3-nbformat python3-nbconvert
   jupyter-nbconvert jupyter-core python3-ipykernel
   libxml2-utils
+  libpq-dev postgresql
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what the tests need (if missing), builds, and runs every test: the GoogleTest suites
-# and examples (ctest), the Python package's pytest suite and notebooks, then the browser and
+# and examples (ctest), the PostgreSQL scale test (tests/scale/), the Python package's pytest suite and notebooks, then the browser and
 # contract tests in Debian's Chromium (node --test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,6 +13,8 @@ if [ ! -x /usr/bin/chromium ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends chromium
 fi
 (cd build && ctest --output-on-failure -j "${HEXAGLIDE_JOBS:-2}" --timeout 600)
+# Shared PostgreSQL job store: 2 API replicas, 3 workers, 200 jobs, a worker killed, the database restarted.
+./tests/scale/run.sh build
 # The Python package: built into a venv with pip (offline), pytest over tests/python and the notebooks.
 ./scripts/python-tests.sh
 # One file at a time: each starts its own server and browser (works with Debian's Node 18 too).
