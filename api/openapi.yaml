@@ -5620,13 +5620,15 @@ components:
                   minimum: 0
             - $ref: '#/components/schemas/OptimizationBestSoFar'
     JobError:
-      description: A failed job's problem (as Problem but without instance); 422 with errors for refused input, or 500.
+      description: >-
+        A failed job's problem (as Problem but without instance); 422 with errors for refused input, or 500
+        (job-abandoned: on a shared job store, every worker that claimed the job stopped before finishing it).
       type: object
       required: [type, title, status, detail]
       properties:
         type:
           type: string
-          enum: [/problems/invalid-input, /problems/internal-error]
+          enum: [/problems/invalid-input, /problems/internal-error, /problems/job-abandoned]
         title:
           type: string
         status:

@@ -77,17 +77,31 @@ try:
                 break
             time.sleep(0.1)
         seconds = time.time() - t0
+        # CPU seconds the workers got (user + system): on a loaded machine far less than the wall time.
+        tick = os.sysconf("SC_CLK_TCK")
+        cpu = []
+        for w in workers:
+            fields = open(f"/proc/{w.pid}/stat").read().rsplit(")", 1)[1].split()
+            cpu.append((int(fields[11]) + int(fields[12])) / tick)
         status = http(port, "GET", loc)
         results[n] = status.get("result")
-        run = {"workers": n, "state": state, "seconds": round(seconds, 2),
-               "candidates_per_s": round(args.candidates / seconds, 1),
-               "ms_per_candidate_per_worker": round(1000 * seconds * n / args.candidates, 1)}
-        summary["runs"].append(run)
-        print(f"{n} worker(s): {state} in {seconds:.1f} s, {run['candidates_per_s']} candidates/s", flush=True)
+        shards_done = []
         for w in workers:
             os.kill(w.pid, signal.SIGTERM)
             w.wait()
             procs.remove(w)
+            tail = w.stdout.read()
+            shards_done.append(int(tail.split("(")[1].split()[0]) if "jobs finished" in tail else None)
+        run = {"workers": n, "state": state, "seconds": round(seconds, 2),
+               "candidates_per_s": round(args.candidates / seconds, 1),
+               "worker_cpu_s": [round(c, 1) for c in cpu],
+               "cpu_ms_per_candidate": round(1000 * sum(cpu) / args.candidates, 1),
+               "cores_used": round(sum(cpu) / seconds, 2),
+               "jobs_finished_per_worker": shards_done}
+        summary["runs"].append(run)
+        print(f"{n} worker(s): {state} in {seconds:.1f} s, {run['candidates_per_s']} candidates/s, "
+              f"workers' CPU {run['worker_cpu_s']} s ({run['cores_used']} cores used), "
+              f"jobs finished per worker {shards_done}", flush=True)
     runs = summary["runs"]
     if len(runs) >= 2:
         summary["speedup"] = round(runs[0]["seconds"] / runs[-1]["seconds"], 2)

@@ -160,3 +160,10 @@ hexaglide_api_test(recording_api_test)
 # Shared job store, workers and shards (issue 16); tests/scale/run.sh runs job_store_test against PostgreSQL too.
 hexaglide_api_test(job_store_test)
 hexaglide_api_test(shared_jobs_test)
+# A worker or an API-only replica without a shared store is a usage error (exit 2), not a silent no-op.
+add_test(NAME cli.worker_needs_a_shared_store
+  COMMAND sh -c "\"$0\" worker --job-store sqlite 2>&1 | grep -q 'postgresql://' && { \"$0\" worker --job-store sqlite; test $? -eq 2; }"
+          $<TARGET_FILE:hexaglide>)
+add_test(NAME cli.serve_no_worker_needs_a_shared_store
+  COMMAND sh -c "timeout 10 \"$0\" serve --port 0 --no-worker 2>&1 | grep -q no-worker && { timeout 10 \"$0\" serve --port 0 --no-worker; test $? -eq 2; }"
+          $<TARGET_FILE:hexaglide>)

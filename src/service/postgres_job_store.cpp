@@ -77,8 +77,12 @@ class PostgresConnection : public SqlConnection {
     const ExecStatusType status = PQresultStatus(res);
     if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
       const std::string msg = PQerrorMessage(conn_);
+      const char* state = PQresultErrorField(res, PG_DIAG_SQLSTATE);
+      const std::string sqlstate = state ? state : "";
       PQclear(res);
       if (PQstatus(conn_) != CONNECTION_OK) throw SqlConnectionLost(msg);
+      // deadlock_detected, serialization_failure: the transaction is run again.
+      if (sqlstate == "40P01" || sqlstate == "40001") throw SqlTransientError(msg);
       // The server is shutting down or restarting (admin shutdown, crash recovery): also lost.
       if (msg.find("terminating connection") != std::string::npos ||
           msg.find("the database system is") != std::string::npos) {

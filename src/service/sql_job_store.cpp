@@ -119,6 +119,9 @@ auto SqlJobStore::run(Fn&& fn) -> decltype(fn()) {
   for (int attempt = 0;; ++attempt) {
     try {
       return fn();
+    } catch (const SqlTransientError& e) {
+      if (attempt >= 120) throw std::runtime_error(std::string("job database: ") + e.what());
+      std::this_thread::sleep_for(std::chrono::milliseconds(5 + 10 * (attempt % 5)));
     } catch (const SqlConnectionLost& e) {
       if (attempt >= 120) throw std::runtime_error(std::string("job database unreachable: ") + e.what());
       if (attempt == 0) std::fprintf(stderr, "hexaglide: job database connection lost (%s); reconnecting\n", e.what());

@@ -35,6 +35,11 @@ using SqlRow = std::vector<std::optional<std::string>>;
 struct SqlConnectionLost : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// Thrown when the server aborted the transaction for a reason that goes away when it is run
+// again (a deadlock between two transactions): the store runs the whole operation again.
+struct SqlTransientError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 class SqlConnection {
  public:
