@@ -1,5 +1,6 @@
 #include "job_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <malloc.h>
@@ -199,6 +200,7 @@ JobWorkers::~JobWorkers() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
+    for (const auto& flag : running_) flag->store(true);
   }
   wake_.notify_all();
   for (auto& t : threads_) t.join();
@@ -230,6 +232,19 @@ void JobWorkers::work_loop(int index) {
 void JobWorkers::run(const JobRecord& job, const std::string& name) {
   auto cancel = std::make_shared<std::atomic<bool>>(job.cancel_requested);
   auto lease_lost = std::make_shared<std::atomic<bool>>(false);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopping_) cancel->store(true);
+    running_.push_back(cancel);
+  }
+  struct Unregister {
+    JobWorkers& self;
+    const std::shared_ptr<std::atomic<bool>>& flag;
+    ~Unregister() {
+      std::lock_guard<std::mutex> lock(self.mutex_);
+      self.running_.erase(std::find(self.running_.begin(), self.running_.end(), flag));
+    }
+  } unregister{*this, cancel};
   std::mutex progress_mutex;
   JobProgress progress;
   progress.stage = "starting";

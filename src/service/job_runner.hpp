@@ -163,6 +163,7 @@ class JobWorkers {
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stopping_ = false;
+  std::vector<std::shared_ptr<std::atomic<bool>>> running_;  // the cancel flags of the jobs running here
   std::atomic<long> finished_{0}, lost_{0};
   std::vector<std::thread> threads_;
 };

@@ -134,6 +134,24 @@ TEST_F(SharedJobs, ADeadWorkersJobIsFinishedByAnotherAfterItsLeaseRunsOut) {
   EXPECT_FALSE(store_->finish_leased(job.id, "dead-worker", "succeeded", "{}", ""));  // too late: written once
 }
 
+TEST_F(SharedJobs, AStoppingWorkerGivesItsRunningJobBackAtOnce) {
+  SharedJobRunner runner(*store_, 100);
+  const JobRecord job = submit(runner, "studies", study(2000, 1));
+  {
+    JobWorkers workers(*store_, service_job_kinds(), options(1, 60, 32));  // a lease far longer than the test
+    for (int i = 0; i < 500 && store_->find(job.id)->state != "running"; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_EQ(store_->find(job.id)->state, "running");
+  }  // SIGTERM in `hexaglide worker` ends here too
+  const JobRecord given_back = *store_->find(job.id);
+  EXPECT_EQ(given_back.state, "running");  // not cancelled, not interrupted: another worker takes it
+  const auto next = store_->claim("next-worker", 60, 3);
+  ASSERT_TRUE(next);
+  EXPECT_EQ(next->id, job.id);
+  EXPECT_EQ(next->attempts, 2);
+}
+
 TEST_F(SharedJobs, TheQueueLimitAndLiveProgressComeFromTheStore) {
   SharedJobRunner runner(*store_, 2);
   submit(runner, "studies", study(20, 30));
