@@ -3151,7 +3151,7 @@ components:
           items:
             $ref: '#/components/schemas/Candidate'
           minItems: 1
-          maxItems: 64
+          maxItems: 4096
         tolerances:
           $ref: '#/components/schemas/Tolerances'
         workspace:
@@ -6486,13 +6486,15 @@ components:
       type: string
       description: 'What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "deviation map: point 16 of 27", "geometry search: 120 evaluations", "selecting effects", "done", ...).'
     JobError:
-      description: A failed job's problem (as Problem but without instance); 422 with errors for refused input, or 500.
+      description: >-
+        A failed job's problem (as Problem but without instance); 422 with errors for refused input, or 500
+        (job-abandoned: on a shared job store, every worker that claimed the job stopped before finishing it).
       type: object
       required: [type, title, status, detail]
       properties:
         type:
           type: string
-          enum: [/problems/invalid-input, /problems/internal-error]
+          enum: [/problems/invalid-input, /problems/internal-error, /problems/job-abandoned]
         title:
           type: string
         status:
