@@ -121,7 +121,8 @@ add_library(hexaglide_service
   src/service/fronted_server.cpp
   src/service/access_control.cpp
   src/service/commissioning_routes.cpp
-  src/service/recording_routes.cpp)
+  src/service/recording_routes.cpp
+  src/service/static_assets.cpp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(hexaglide_service PUBLIC hexaglide::io PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto ZLIB::ZLIB)
 add_library(hexaglide::service ALIAS hexaglide_service)

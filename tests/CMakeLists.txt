@@ -140,6 +140,7 @@ hexaglide_api_test(restart_test)
 hexaglide_api_test(openapi_routes_test)
 hexaglide_api_test(security_test)
 hexaglide_api_test(commissioning_api_test)  # issue 13
+hexaglide_api_test(static_assets_test)  # issue 14: the page's files
 
 # Design checks against an accuracy budget (issue 17): core, io, CLI, API, the examples.
 foreach(path unit/check/accuracy_budget_test unit/check/design_check_test unit/io/check_json_test

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <dirent.h>
+#include <filesystem>
 #include <malloc.h>
 #include <httplib.h>
 #include <sys/socket.h>
@@ -16,6 +17,7 @@
 #include "job_store.hpp"
 #include "problem.hpp"
 #include "routes.hpp"
+#include "static_assets.hpp"
 
 namespace hexaglide::service {
 namespace {
@@ -126,7 +128,7 @@ Service::Service(ServiceConfig config) : config_(std::move(config)) {
   });
 
   s.set_default_headers({{"X-Content-Type-Options", "nosniff"}, {"Cache-Control", "no-store"}});
-  if (!config_.web_dir.empty() && !s.set_mount_point("/", config_.web_dir)) {
+  if (!config_.web_dir.empty() && !std::filesystem::is_directory(config_.web_dir)) {
     throw std::runtime_error("web directory not found: " + config_.web_dir);
   }
 
@@ -138,6 +140,12 @@ Service::Service(ServiceConfig config) : config_(std::move(config)) {
   register_motion_routes(*context_);
   register_commissioning_routes(*context_);
   register_recording_routes(*context_);
+  // The page's files (issue 14): after the API routes, which match first; compressed once, ETags.
+  if (!config_.web_dir.empty()) {
+    assets_ = std::make_unique<StaticAssets>(config_.web_dir);
+    StaticAssets& assets = *assets_;
+    s.Get("/.*", [&assets](const httplib::Request& req, httplib::Response& res) { assets.serve(req, res); });
+  }
 }
 
 Service::~Service() { stop(); }

@@ -15,6 +15,7 @@ class JobStore;
 class JobRunner;
 class AccessControl;
 class FrontedServer;
+class StaticAssets;
 struct RouteContext;
 class RouteTable;
 
@@ -76,6 +77,7 @@ class Service {
   std::unique_ptr<RouteTable> routes_;
   std::unique_ptr<RouteContext> context_;
   std::unique_ptr<AccessControl> access_;
+  std::unique_ptr<StaticAssets> assets_;  // the page (web_dir), when set
   std::unique_ptr<FrontedServer> server_;
   int port_ = -1;
   int interrupted_at_start_ = 0;
