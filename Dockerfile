@@ -18,8 +18,8 @@ COPY include include
 COPY src src
 COPY examples examples
 COPY web web
-RUN test -f web/vendor/plotly.min.js \
- || { echo "web/vendor/plotly.min.js is missing: run scripts/vendor-web.sh before building the image" >&2; exit 1; }
+RUN ls web/vendor/plotly-cartesian-*.min.js >/dev/null \
+ || { echo "web/vendor/plotly-cartesian-*.min.js is missing: run scripts/vendor-web.sh before building the image" >&2; exit 1; }
 COPY api api
 RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DHEXAGLIDE_BUILD_TESTS=OFF -DHEXAGLIDE_BUILD_BENCH=OFF -DCMAKE_INSTALL_PREFIX=/opt/hexaglide \

@@ -36,7 +36,8 @@ echo "smoke: health: $health"
 echo "smoke: HEALTHCHECK command passes"
 page=$(curl -fsS "$base/")
 grep -q "Hexaglide design service" <<<"$page"
-curl -fsS -o /dev/null "$base/vendor/plotly.min.js"
+plotly=$(cd "$(dirname "$0")/../web/vendor" && ls plotly-cartesian-*.min.js)
+curl -fsS -o /dev/null "$base/vendor/$plotly"
 echo "smoke: page and vendored plotting library served"
 
 unauthorized=$(curl -sS -o /dev/null -w '%{http_code}' "$base/api/v1/studies")

@@ -15,5 +15,12 @@ if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.j
   npm ci --no-audit --no-fund --loglevel=error
 fi
 mkdir -p web/vendor
-cp node_modules/plotly.js-dist-min/plotly.min.js web/vendor/plotly.min.js
+# Versioned names (the server caches web/vendor/*-<version>.* as immutable): the cartesian bundle
+# (heatmaps, lines) that the page loads on its first plot, and the full one for the 3-D path.
+# web/js/plots.js names these files; tests/e2e/page-budget.test.mjs checks that they exist.
+rm -f web/vendor/plotly*.js
+version=$(node -p "require('./node_modules/plotly.js-dist-min/package.json').version")
+cp node_modules/plotly.js-dist-min/plotly.min.js "web/vendor/plotly-${version}.min.js"
+cartesian=$(node -p "require('./node_modules/plotly.js-cartesian-dist-min/package.json').version")
+cp node_modules/plotly.js-cartesian-dist-min/plotly-cartesian.min.js "web/vendor/plotly-cartesian-${cartesian}.min.js"
 cp node_modules/plotly.js-dist-min/LICENSE web/vendor/plotly.LICENSE
