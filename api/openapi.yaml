@@ -3023,6 +3023,48 @@ components:
           description: Samples whose FK did not converge (left out of the maxima).
         first_order:
           $ref: '#/components/schemas/FirstOrderPose'
+        # Issue 14: what a designer reads a map for, beside the speckled maximum.
+        mean_abs_deviation:
+          $ref: '#/components/schemas/Components6'
+          description: Mean over the converged samples of |deviation| per component.
+        quantile_abs_deviation:
+          description: |
+            The `sampling.quantile` of |deviation| per component over the converged samples
+            (nearest rank) and the order statistics that enclose it with `sampling.confidence`
+            whatever the distribution (null where the samples are too few for that side).
+          type: object
+          required: [estimate, low, high]
+          properties:
+            estimate:
+              $ref: '#/components/schemas/Components6'
+            low:
+              $ref: '#/components/schemas/NullableComponents6'
+            high:
+              $ref: '#/components/schemas/NullableComponents6'
+    NullableComponents6:
+      description: Components6 where a component may be null (not available from the samples taken).
+      type: object
+      required: [dx_mm, dy_mm, dz_mm, rx_deg, ry_deg, rz_deg]
+      properties:
+        dx_mm: {type: [number, 'null']}
+        dy_mm: {type: [number, 'null']}
+        dz_mm: {type: [number, 'null']}
+        rx_deg: {type: [number, 'null']}
+        ry_deg: {type: [number, 'null']}
+        rz_deg: {type: [number, 'null']}
+    StudySampling:
+      description: The per-pose quantile reported beside the maximum, and how many samples make the maximum trustworthy.
+      type: object
+      required: [quantile, confidence, samples_for_max_to_bound_quantile]
+      properties:
+        quantile: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        samples_for_max_to_bound_quantile:
+          type: integer
+          minimum: 1
+          description: |
+            The fewest samples per pose for which the per-pose maximum is at least the quantile
+            with the stated confidence, whatever the distribution (Wilks: 1 − quantile^n ≥ confidence).
     StudyResult:
       description: |
         Everything needed to reproduce and read a study: the options echoed, statistics over the
@@ -3070,6 +3112,8 @@ components:
             $ref: '#/components/schemas/PoseStudy'
         first_order:
           $ref: '#/components/schemas/FirstOrderSummary'
+        sampling:
+          $ref: '#/components/schemas/StudySampling'
         input_hash:
           $ref: '#/components/schemas/InputHash'
     # ---- evaluations ----

@@ -195,7 +195,7 @@ json spiral_result_to_json(const SpiralRequest& request, const SpiralResult& res
     out["reason"] = (result.failure->status == MotionStatus::goal_unreachable
                          ? "corner " + std::to_string(result.failed_leg + 1) + ": "
                          : std::string(result.failure->status == MotionStatus::fk_failed
-                                           ? "leg " + std::to_string(result.failed_leg) + ": "
+                                           ? "leg " + std::to_string(result.failed_leg + 1) + ": "
                                            : "")) +
                     describe(*result.failure, o.motion.steps);
     out["failed_leg"] = result.failed_leg;

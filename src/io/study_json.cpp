@@ -1,5 +1,8 @@
 #include "hexaglide/io/study_json.hpp"
 
+#include <cmath>
+
+#include "hexaglide/check/accuracy_budget.hpp"
 #include "hexaglide/invalid_input.hpp"
 #include "hexaglide/io/geometry_json.hpp"
 #include "hexaglide/io/json_reader.hpp"
@@ -129,6 +132,15 @@ json components_to_json(const Vector6& d) {
   return out;
 }
 
+// As components_to_json, with null for a component that is not a finite number.
+json components_or_null_to_json(const Vector6& d) {
+  json out = components_to_json(d);
+  for (auto& [key, value] : out.items()) {
+    if (!std::isfinite(value.get<double>())) value = nullptr;
+  }
+  return out;
+}
+
 json statistics_to_json(const std::array<FieldStatistics, 6>& statistics) {
   json out = json::object();
   for (int j = 0; j < 6; ++j) {
@@ -146,6 +158,11 @@ json study_result_to_json(const StudyRequest& request, const StudyResult& result
     const PoseStudy& p = result.poses[k];
     json entry = pose_to_json(p.nominal);
     entry["max_abs_deviation"] = components_to_json(p.max_abs_deviation);
+    // Mean and quantile of |deviation| over the samples (issue 14); NaN bounds are written as null.
+    entry["mean_abs_deviation"] = components_to_json(p.mean_abs_deviation);
+    entry["quantile_abs_deviation"] = {{"estimate", components_to_json(p.quantile_abs_deviation)},
+                                       {"low", components_or_null_to_json(p.quantile_low)},
+                                       {"high", components_or_null_to_json(p.quantile_high)}};
     entry["worst_sample"] = p.worst_sample;
     entry["worst_sample_deviation"] = components_to_json(p.worst_sample_deviation);
     entry["failed_samples"] = p.failed_samples;
@@ -169,6 +186,12 @@ json study_result_to_json(const StudyRequest& request, const StudyResult& result
       {"grid_shape", json::array({request.workspace.nx, request.workspace.ny, request.workspace.nz})},
       {"statistics", statistics_to_json(result.statistics)},
       {"failed_samples", result.total_failed_samples},
+      // What the per-pose maps' quantile is, and how many samples make the per-pose maximum an
+      // upper bound of that quantile with that confidence (Wilks: 1 − q^n ≥ c).
+      {"sampling", {{"quantile", request.options.quantile},
+                    {"confidence", request.options.quantile_confidence},
+                    {"samples_for_max_to_bound_quantile",
+                     required_quantile_samples(request.options.quantile, request.options.quantile_confidence)}}},
       {"cancelled", result.cancelled},
       {"poses", poses}};
   if (first_order) {

@@ -55,8 +55,9 @@ using JobParser = std::function<ParsedJob(const json& body)>;
 ParsedJob parse_study(const json& body) {
   auto request = std::make_shared<const io::StudyRequest>(io::study_request_from_json(body));
   // Per pose the result has the pose (6 numbers), max_abs_deviation, worst_sample_deviation and
-  // first_order worst_case and rms (6 each), 5 more scalars and ~400 bytes of keys.
-  const double result_bytes = 4096 + static_cast<double>(request->workspace.poses.size()) * (35 * kNumberBytes + 400);
+  // first_order worst_case and rms (6 each), mean_abs_deviation and the quantile estimate, low and
+  // high (6 each), 5 more scalars and ~650 bytes of keys.
+  const double result_bytes = 4096 + static_cast<double>(request->workspace.poses.size()) * (59 * kNumberBytes + 650);
   return {request->options.seed, [request](JobContext& context) -> json {
             const int total = static_cast<int>(request->workspace.poses.size());
             context.report(0.0, "Monte Carlo study: pose 0 of " + std::to_string(total));

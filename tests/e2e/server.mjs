@@ -7,10 +7,11 @@ import { createInterface } from 'node:readline';
 
 export const repo = resolve(new URL('../..', import.meta.url).pathname);
 
-export async function startServer() {
+// args: more `hexaglide serve` arguments (e.g. --token-file FILE).
+export async function startServer({ args = [] } = {}) {
   const dataDir = mkdtempSync(join(tmpdir(), 'hexaglide-e2e-'));
   const binary = process.env.HEXAGLIDE_CLI || join(repo, 'build', 'hexaglide');
-  const child = spawn(binary, ['serve', '--port', '0', '--data-dir', dataDir, '--web-dir', join(repo, 'web')], {
+  const child = spawn(binary, ['serve', '--port', '0', '--data-dir', dataDir, '--web-dir', join(repo, 'web'), ...args], {
     stdio: ['ignore', 'pipe', 'inherit'],
   });
   const lines = createInterface({ input: child.stdout });

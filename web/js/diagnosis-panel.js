@@ -2,14 +2,31 @@
 import { clearFieldErrors } from './field-errors.js';
 import { fixed } from './format.js';
 import { describeEnd, runJob } from './job.js';
+import { figurePlot, sharedRange } from './plots.js';
 
 function escape(text) {
   return String(text).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
 }
 
+// A parameter name as a reader says it: "dead_band_mm" → "dead band (µm)" when the card is in µm.
+export function parameterLabel(name) {
+  const m = /^(.*?)_(mm|deg|rad|s|K|N|ppm|um)$/.exec(name);
+  const base = (m ? m[1] : name).replace(/_/g, ' ').replace(/\bq mod\b/, 'lead error').replace(/\bq\b/, 'joint');
+  const unit = m ? { mm: 'µm', um: 'µm', deg: '°', rad: 'rad', s: 's', K: 'K', N: 'N', ppm: 'ppm' }[m[2]] : '';
+  return { text: base, unit, scale: m && m[2] === 'mm' ? 1000 : 1 };
+}
+
+// Four significant digits, whatever the magnitude (a phase is not given to six decimals).
+function sig(v) {
+  if (v === null || v === undefined || !Number.isFinite(v)) return '–';
+  if (v === 0) return '0';
+  return Number(v.toPrecision(4)).toString();
+}
+
 export class DiagnosisPanel {
-  constructor({ editor }) {
+  constructor({ editor, onResult }) {
     this.editor = editor;
+    this.onResult = onResult;
     this.form = document.getElementById('diagnosis-form');
     this.error = document.getElementById('diagnosis-error');
     document.getElementById('diagnosis-file').addEventListener('change', async (e) => {
@@ -25,6 +42,11 @@ export class DiagnosisPanel {
   async run() {
     clearFieldErrors(this.form);
     this.error.textContent = '';
+    // The previous file's results go at once: never shown beside a new run's stage.
+    document.getElementById('diagnosis-results').hidden = true;
+    document.getElementById('diagnosis-findings').replaceChildren();
+    document.getElementById('diagnosis-plots').replaceChildren();
+    this.onResult?.(null);
     const status = await runJob('/api/v1/diagnoses', { geometry: this.editor.geometry(), recording_csv: this.csv }, {
       editorSection: this.editor.section, form: this.form, error: this.error,
       runButton: document.getElementById('diagnosis-run'),
@@ -32,7 +54,7 @@ export class DiagnosisPanel {
       stage: document.getElementById('diagnosis-stage'),
     });
     if (!status) return;
-    if (status.state === 'succeeded') this.show(status.result);
+    if (status.state === 'succeeded') { this.show(status.result); this.onResult?.(status.result); }
     else this.error.textContent = `Diagnosis ${describeEnd(status)}.`;
   }
 
@@ -47,55 +69,59 @@ export class DiagnosisPanel {
       `Noise floor ${fixed(nf.position_mm * 1000, 2)} µm per coordinate (${nf.method}): ${nf.text}`;
     const h = d.heldout_rms_mm;
     document.getElementById('diagnosis-rms').innerHTML =
-      '<caption>Position residual (mm): all stops, and on the held-out stops no fit has seen</caption>' +
+      '<caption>Position residual (µm): all stops, and on the held-out stops no fit has seen</caption>' +
       '<thead><tr><th scope="col">model</th><th scope="col">RMS, all stops</th><th scope="col">held-out RMS</th></tr></thead><tbody>' +
       [['nominal geometry', d.baseline, h.nominal], ['calibrated geometry', d.geometry, h.geometry],
         ['geometry + effects', d.final, h.final]]
-        .map(([name, a, held]) => `<tr><th scope="row">${name}</th><td>${fixed(a.rms_mm, 4)}</td><td>${fixed(held, 4)}</td></tr>`).join('') +
+        .map(([name, a, held]) => `<tr><th scope="row">${name}</th><td>${fixed(a.rms_mm * 1000, 1)}</td><td>${fixed(held * 1000, 1)}</td></tr>`).join('') +
       '</tbody>';
     const findings = document.getElementById('diagnosis-findings');
     findings.innerHTML = d.findings.length ? d.findings.map((f) => {
-      const params = Object.entries(f.parameters).map(([name, values]) =>
-        `${escape(name)} = ${values.map((v, i) => `${fixed(v, 6)} ± ${fixed(f.uncertainty[name][i], 6)}`).join(', ')}`).join('; ');
+      const params = Object.entries(f.parameters).map(([name, values]) => {
+        const l = parameterLabel(name);
+        return `${escape(l.text)} = ${values.map((v, i) => `${sig(v * l.scale)} ± ${sig(f.uncertainty[name][i] * l.scale)}`).join(', ')}${l.unit ? ` ${l.unit}` : ''}`;
+      }).join('; ');
       const where = f.legs.length ? ` on leg${f.legs.length > 1 ? 's' : ''} ${f.legs.join(', ')}` : '';
-      const constants = Object.entries(f.constants || {}).map(([name, c]) =>
-        `${escape(name)} = ${fixed(c.value, 4)} ± ${fixed(c.uncertainty, 4)}`).join('; ');
+      const constants = Object.entries(f.constants || {}).map(([name, c]) => {
+        const l = parameterLabel(name);
+        return `${escape(l.text)} = ${sig(c.value * l.scale)} ± ${sig(c.uncertainty * l.scale)}${l.unit ? ` ${l.unit}` : ''}`;
+      }).join('; ');
       return `<article class="finding"><h4>${escape(f.effect)}${where} (${escape(f.kind)}, site ${escape(f.site)})</h4>` +
         `<p><strong>Formula:</strong> <code>${escape(f.formula)}</code>${constants ? `; ${constants}` : ''}</p>` +
         `<p>${escape(params)}</p><p><strong>Evidence:</strong> ${escape(f.evidence)}</p>` +
         `<p><strong>Physics:</strong> ${escape(f.physics)}</p>` +
         `<p><strong>Runner-up:</strong> ${escape(f.runner_up.explanation)} (${escape(f.runner_up.evidence)})</p>` +
         (f.plausible ? '' : `<p><strong>Implausible:</strong> ${escape(f.implausibility)}</p>`) +
-        `<p>Held-out RMS ${fixed(f.heldout_rms_mm.without, 4)} → ${fixed(f.heldout_rms_mm.with, 4)} mm.</p></article>`;
+        `<p>Held-out RMS ${fixed(f.heldout_rms_mm.without * 1000, 1)} → ${fixed(f.heldout_rms_mm.with * 1000, 1)} µm.</p></article>`;
     }).join('') : '<p>No effect kept; see the verdict above for what remains.</p>';
     const box = document.getElementById('diagnosis-plots');
     box.replaceChildren();
-    const config = { displaylogo: false, responsive: true };
-    const div = (id) => {
-      const el = document.createElement('div');
-      el.className = 'heatmap diagnosis-plot';
-      if (id) el.id = id;
-      box.append(el);
-      return el;
-    };
+    const plots = [];
     for (const f of d.findings) {
       for (const series of f.series || []) {
         const what = series.leg ? `Leg ${series.leg}: joint residual` : `${series.component} residual`;
-        Plotly.newPlot(div(), [
-          { x: series.signal, y: series.residual_before_mm, mode: 'markers', name: `without ${f.effect}`, marker: { size: 4 } },
-          { x: series.signal, y: series.residual_after_mm, mode: 'markers', name: 'with it', marker: { size: 4 } }],
-        { title: { text: `${what} against ${f.signal}`, font: { size: 14 } }, height: 340,
-          margin: { l: 60, r: 10, t: 36, b: 45 }, xaxis: { title: { text: f.signal } },
-          yaxis: { title: { text: series.leg ? 'joint residual (mm)' : 'position residual (mm)' } } }, config);
+        plots.push(figurePlot(box, { title: `${what} against ${f.signal} (µm)`, className: 'heatmap diagnosis-plot',
+          summary: `${series.signal.length} stops, without and with ${f.effect}.`,
+          traces: [
+            { x: series.signal, y: series.residual_before_mm.map((v) => v * 1000), mode: 'markers', name: `without ${f.effect}`, marker: { size: 4 } },
+            { x: series.signal, y: series.residual_after_mm.map((v) => v * 1000), mode: 'markers', name: 'with it', marker: { size: 4 } }],
+          layout: { xaxis: { title: { text: f.signal } }, yaxis: { title: { text: series.leg ? 'joint residual (µm)' : 'position residual (µm)' } } } }));
       }
     }
-    for (const [name, analysis] of [['nominal geometry', d.baseline], ['geometry + effects', d.final]]) {
+    // Before and after on one colour scale: a 30× improvement must look like one.
+    const analyses = [['nominal geometry', d.baseline], ['geometry + effects', d.final]];
+    const range = sharedRange(analyses.map(([, a]) => a.map.cells.map((c) => c.rms_mm * 1000)));
+    for (const [name, analysis] of analyses) {
       const cells = analysis.map.cells;
-      Plotly.newPlot(div(), [{ type: 'heatmap', x: cells.map((c) => c.x_mm), y: cells.map((c) => c.y_mm),
-        z: cells.map((c) => c.rms_mm), colorscale: 'Viridis', colorbar: { title: { text: 'mm' } } }],
-      { title: { text: `Residual RMS over the workspace, ${name}`, font: { size: 14 } }, height: 340,
-        margin: { l: 60, r: 10, t: 36, b: 45 }, xaxis: { title: { text: 'x (mm)' } },
-        yaxis: { title: { text: 'y (mm)' }, scaleanchor: 'x' } }, config);
+      const r = sharedRange([cells.map((c) => c.rms_mm * 1000)]);
+      plots.push(figurePlot(box, { title: `Residual RMS over the workspace, ${name} (µm)`, className: 'heatmap diagnosis-plot',
+        summary: r ? `${fixed(r[0], 1)} to ${fixed(r[1], 1)} µm; both maps share one colour scale.` : 'No cells.',
+        dataset: { map: name },
+        traces: [{ type: 'heatmap', x: cells.map((c) => c.x_mm), y: cells.map((c) => c.y_mm),
+          z: cells.map((c) => c.rms_mm * 1000), colorscale: 'Viridis', colorbar: { title: { text: 'µm' } },
+          ...(range ? { zmin: range[0], zmax: range[1] } : {}) }],
+        layout: { xaxis: { title: { text: 'x (mm)' } }, yaxis: { title: { text: 'y (mm)' }, scaleanchor: 'x' } } }));
     }
+    return Promise.all(plots);
   }
 }

@@ -23,15 +23,48 @@ function inputsFor(root, pointer) {
 
 let counter = 0;
 
+// Long binary fractions in a server sentence (278.25599999999997) shortened to what a reader needs.
+export function tidyNumbers(text) {
+  return String(text).replace(/-?\d+\.\d{7,}(e-?\d+)?/g, (m) => String(Number(Number(m).toPrecision(8))));
+}
+
+// A reason as a person reads it: no parser wording, no "(got null)".
+export function humanReason(error) {
+  const reason = tidyNumbers(error.reason || '');
+  if (/not null|must be a number/.test(reason) && (error.value === 'null' || error.value === null)) return 'enter a number';
+  if (error.value === undefined || error.value === null || error.value === 'null' || error.value === '') return reason;
+  return `${reason} (entered: ${tidyNumbers(error.value)})`;
+}
+
+// Every empty or non-numeric number input under root, marked as needing a number (the server
+// names only its first error); returns how many.
+export function markEmptyInputs(root) {
+  let n = 0;
+  root.querySelectorAll('input[type=number]').forEach((input) => {
+    if (input.value.trim() !== '' || input.getAttribute('aria-invalid') === 'true' || input.closest('[hidden]')) return;
+    const id = `field-error-${++counter}`;
+    input.setAttribute('aria-invalid', 'true');
+    input.setAttribute('aria-describedby', id);
+    const note = document.createElement('span');
+    note.className = 'field-error';
+    note.id = id;
+    note.dataset.pointer = input.dataset.pointer || '';
+    note.textContent = 'enter a number';
+    input.insertAdjacentElement('afterend', note);
+    ++n;
+  });
+  return n;
+}
+
 // Marks every field named by problem.errors (pointers prefixed with `prefix`). Returns the
 // messages that found no field, for a general error line.
 export function showFieldErrors(root, problem, prefix = '') {
   const unplaced = [];
   for (const error of problem.errors || []) {
     const inputs = inputsFor(root, prefix + error.pointer);
-    const message = `${error.reason} (got ${error.value})`;
+    const message = humanReason(error);
     if (!inputs.length) {
-      unplaced.push(`${error.pointer || 'request'}: ${message}`);
+      unplaced.push(message);
       continue;
     }
     const id = `field-error-${++counter}`;

@@ -1,6 +1,6 @@
 // The geometry as an editable table of six legs plus the home pose; validated by the server.
 import { apiPost, ProblemError } from './api.js';
-import { clearFieldErrors, showFieldErrors } from './field-errors.js';
+import { clearFieldErrors, humanReason, markEmptyInputs, showFieldErrors, tidyNumbers } from './field-errors.js';
 import { readNumber } from './number-field.js';
 import { drawLegs } from './leg-drawing.js';
 
@@ -77,6 +77,7 @@ export class GeometryEditor {
   }
 
   setGeometry(g) {
+    const oldHome = this.homePosition.map(readNumber);
     document.getElementById('geometry-name').value = g.name || '';
     document.getElementById('geometry-branch').value = g.ik_branch || 'platform_above_joints';
     g.home.position_mm.forEach((v, k) => { this.homePosition[k].value = v; });
@@ -87,6 +88,8 @@ export class GeometryEditor {
         values.forEach((v, k) => { this.legInputs[i][c.key][k].value = v; });
       }
     });
+    // Sections whose inputs follow the home pose (the study's z layer, the move goal) update.
+    document.dispatchEvent(new CustomEvent('hexaglide:home', { detail: { oldHome, newHome: [...g.home.position_mm] } }));
     this.scheduleValidation(0);
   }
 
@@ -107,6 +110,36 @@ export class GeometryEditor {
     };
   }
 
+  // "home pose is not reachable: leg 2 has discriminant …" is about leg 2's bar (or stroke):
+  // the note goes beside that field as well as the home fields.
+  routeLegFailure(problem) {
+    const errors = [];
+    for (const error of problem.errors || []) {
+      errors.push(error);
+      const m = error.pointer === '/home/position_mm' && /leg (\d) (has discriminant|needs q)/.exec(error.reason || '');
+      if (m) {
+        const leg = Number(m[1]) - 1;
+        errors.push({ ...error, pointer: `/legs/${leg}/${m[2] === 'needs q' ? 'stroke_mm' : 'bar_length_mm'}` });
+      }
+    }
+    return { ...problem, errors };
+  }
+
+  // The drawings show the last valid geometry: say so when the table no longer is one.
+  setStale(stale) {
+    const box = document.getElementById('geometry-drawings');
+    box.classList.toggle('stale', stale);
+    let note = document.getElementById('geometry-stale');
+    if (stale && !note) {
+      note = document.createElement('p');
+      note.id = 'geometry-stale';
+      note.className = 'stale-note';
+      note.textContent = 'The drawings show the last valid geometry, not the table: correct the marked fields.';
+      box.before(note);
+    }
+    if (!stale && note) note.remove();
+  }
+
   scheduleValidation(delay_ms = 300) {
     clearTimeout(this.timer);
     this.timer = setTimeout(() => this.validate(), delay_ms);
@@ -123,12 +156,18 @@ export class GeometryEditor {
         `horizontal amplification ${c.horizontal_amplification?.toFixed(2) ?? '∞'} mm/mm per joint.`;
       this.status.className = '';
       drawLegs(geometry, body);
+      this.setStale(false);
       this.onChange?.(geometry, true);
       return true;
     } catch (e) {
       if (!(e instanceof ProblemError)) throw e;
-      const unplaced = showFieldErrors(this.section, e.problem, '/geometry');
-      this.status.textContent = `Invalid geometry: ${e.problem.detail}${unplaced.length ? '' : ''}`;
+      const problem = this.routeLegFailure(e.problem);
+      showFieldErrors(this.section, problem, '/geometry');
+      markEmptyInputs(this.section);
+      const first = (problem.errors || [])[0];
+      this.status.textContent = e.status === 401 ? `${e.problem.title}: ${e.problem.detail}`
+        : `Invalid geometry: ${first ? humanReason(first) : tidyNumbers(e.problem.detail)}`;
+      this.setStale(true);
       this.status.className = 'form-error';
       this.onChange?.(geometry, false);
       return false;

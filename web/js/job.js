@@ -1,7 +1,7 @@
 // Jobs of the service: submit (field errors beside their inputs), follow while the buttons say
 // busy, end. Every section that runs a job uses these.
 import { apiGet, apiPost, ProblemError } from './api.js';
-import { showFieldErrors } from './field-errors.js';
+import { markEmptyInputs, showFieldErrors, tidyNumbers } from './field-errors.js';
 
 // onProgress(status) after every poll; resolves with the final status.
 export async function followJob(location, onProgress, interval_ms = 200) {
@@ -14,7 +14,7 @@ export async function followJob(location, onProgress, interval_ms = 200) {
 }
 
 export function describeEnd(status) {
-  if (status.state === 'failed') return `failed: ${status.error?.detail}`;
+  if (status.state === 'failed') return `failed: ${tidyNumbers(status.error?.detail ?? '')}`;
   if (status.state === 'interrupted') return 'the server stopped while this job ran; run it again';
   return status.state;
 }
@@ -25,8 +25,12 @@ export function showProblem(e, { editorSection, form, error }) {
   if (!(e instanceof ProblemError)) throw e;
   const errors = e.problem.errors || [];
   showFieldErrors(editorSection, { ...e.problem, errors: errors.filter((x) => x.pointer.startsWith('/geometry')) });
-  showFieldErrors(form, { ...e.problem, errors: errors.filter((x) => !x.pointer.startsWith('/geometry')) });
-  error.textContent = `${e.problem.title}: ${e.problem.detail}`;
+  const unplaced = showFieldErrors(form, { ...e.problem, errors: errors.filter((x) => !x.pointer.startsWith('/geometry')) });
+  const empty = markEmptyInputs(form) + markEmptyInputs(editorSection);
+  const marked = errors.length - unplaced.length + empty;
+  error.textContent = e.status === 401 ? `${e.problem.title}: ${e.problem.detail}` : marked > 0
+    ? `Not run: correct the ${marked === 1 ? 'marked field' : `${marked} marked fields`}${unplaced.length ? ` (${unplaced.join('; ')})` : ''}.`
+    : `Not run: ${tidyNumbers(e.problem.detail || e.problem.title)}`;
 }
 
 // POSTs a job request; resolves with its Location, or null when it was refused (shown by showProblem).

@@ -8,12 +8,17 @@ function element(name, attributes) {
 }
 
 // validation: the server's answer to /geometries/validate (joints and platform joints in B).
-function drawView(svg, geometry, validation, [a, b], labels) {
+function viewPoints(geometry, validation) {
+  return [...geometry.legs.map((l) => l.base_anchor_mm), ...validation.home_joints_B_mm, ...validation.home_platform_joints_B_mm];
+}
+
+// others: more [geometry, validation] pairs drawn elsewhere at the same scale (before/after).
+function drawView(svg, geometry, validation, [a, b], labels, others = []) {
   svg.replaceChildren();
   const anchors = geometry.legs.map((l) => l.base_anchor_mm);
   const joints = validation.home_joints_B_mm;
   const platform = validation.home_platform_joints_B_mm;
-  const points = [...anchors, ...joints, ...platform];
+  const points = [viewPoints(geometry, validation), ...others.map(([g, v]) => viewPoints(g, v))].flat();
   const us = points.map((p) => p[a]);
   const vs = points.map((p) => p[b]);
   const pad = 20;
@@ -47,7 +52,8 @@ function drawView(svg, geometry, validation, [a, b], labels) {
 }
 
 // ids: the two SVG elements (top view x–y, side view x–z).
-export function drawLegs(geometry, validation, ids = { top: 'top-view', side: 'side-view' }) {
-  drawView(document.getElementById(ids.top), geometry, validation, [0, 1], ['x', 'y']);
-  drawView(document.getElementById(ids.side), geometry, validation, [0, 2], ['x', 'z']);
+// others: [geometry, validation] pairs whose drawings must share this one's scale.
+export function drawLegs(geometry, validation, ids = { top: 'top-view', side: 'side-view' }, others = []) {
+  drawView(document.getElementById(ids.top), geometry, validation, [0, 1], ['x', 'y'], others);
+  drawView(document.getElementById(ids.side), geometry, validation, [0, 2], ['x', 'z'], others);
 }

@@ -1,5 +1,6 @@
 // The page: loads the prototype and the paper's tables, then wires the geometry and the study.
-import { apiGet } from './api.js';
+import { apiGet, apiToken, setApiToken } from './api.js';
+import { CommissioningPanel } from './commissioning-panel.js';
 import { download } from './format.js';
 import { AssemblyPanel } from './assembly-panel.js';
 import { DiagnosisPanel } from './diagnosis-panel.js';
@@ -15,7 +16,8 @@ async function start() {
   const study = new StudyPanel({ editor, paperTables, prototype });
   new MotionPanel({ editor });
   new OptimizationPanel({ editor });
-  const diagnosis = new DiagnosisPanel({ editor });
+  const commissioning = new CommissioningPanel({ editor });
+  const diagnosis = new DiagnosisPanel({ editor, onResult: (d) => commissioning.setDiagnosis(d) });
   // An assembled recording (from the raw traces) becomes the diagnosis' recording.
   new AssemblyPanel();
   document.addEventListener('hexaglide:recording', (e) => {
@@ -54,6 +56,31 @@ async function start() {
   document.body.dataset.ready = 'true';
 }
 
+// The API token field: kept in sessionStorage (this tab only), sent by api.js; a 401 says so here.
+function wireToken() {
+  const input = /** @type {HTMLInputElement} */ (document.getElementById('api-token'));
+  const status = document.getElementById('api-token-status');
+  input.value = apiToken();
+  status.textContent = apiToken() ? 'token set for this tab' : '';
+  document.getElementById('token-form').addEventListener('submit', (e) => {
+    e.preventDefault();
+    setApiToken(input.value.trim());
+    if (document.body.dataset.ready !== 'true') location.reload();
+    status.textContent = apiToken() ? 'token set for this tab' : 'no token';
+  });
+  document.addEventListener('hexaglide:unauthorized', () => {
+    status.textContent = apiToken() ? 'the server refused this token: enter the right one' : 'this server needs an API token: enter it here';
+    status.className = 'form-error';
+    input.focus();
+  });
+}
+
+wireToken();
 start().catch((error) => {
-  document.body.insertAdjacentHTML('afterbegin', `<p class="form-error" role="alert">The page could not start: ${error.message}</p>`);
+  const p = document.createElement('p');
+  p.className = 'form-error';
+  p.setAttribute('role', 'alert');
+  p.id = 'start-error';
+  p.textContent = `The page could not start: ${error.message}`;
+  document.querySelector('main')?.prepend(p);
 });

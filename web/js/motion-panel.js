@@ -1,9 +1,10 @@
 // Motion quality: one move and its deviation from the straight line; deviation and conditioning maps.
 import { apiDelete, apiPost } from './api.js';
-import { clearFieldErrors } from './field-errors.js';
+import { clearFieldErrors, tidyNumbers } from './field-errors.js';
 import { fixed } from './format.js';
 import { describeEnd, runJob, showProblem } from './job.js';
 import { numberField, readNumber } from './number-field.js';
+import { drawPlot, figurePlot } from './plots.js';
 
 function select(container, { label, pointer, options, id }) {
   const wrap = document.createElement('label');
@@ -43,6 +44,21 @@ export class MotionPanel {
         [k, numberField(f, { label: `${a} ${k} (mm)`, pointer: `/workspace/grid/${a}_mm/${k}`, value: v, id: `map-${a}-${k}` })]));
     }
     this.mapSteps = numberField(f, { label: 'steps per move', pointer: '/steps', value: 50, step: 1, id: 'map-steps' });
+    // The joint blend only applies to joint-space moves.
+    const syncBlend = () => { this.blend.disabled = this.space.value !== 'joint'; };
+    this.space.addEventListener('change', syncBlend);
+    syncBlend();
+    // The goal follows the editor's home when it was at the old home's z.
+    document.addEventListener('hexaglide:home', (e) => {
+      const { oldHome, newHome } = /** @type {CustomEvent} */ (e).detail;
+      if (this.goal[2].value === '' || readNumber(this.goal[2]) === oldHome[2]) this.goal[2].value = newHome[2];
+    });
+    const sf = document.getElementById('spiral-fields');
+    this.spiralStep = numberField(sf, { label: 'ring spacing (mm)', pointer: '/step_mm', value: 2, id: 'spiral-step' });
+    this.spiralRadius = numberField(sf, { label: 'half-width (mm)', pointer: '/max_radius_mm', value: 10, id: 'spiral-radius' });
+    this.spiralDirection = select(sf, { label: 'turn', pointer: '/direction', id: 'spiral-direction',
+      options: [['ccw', 'counter-clockwise'], ['cw', 'clockwise']] });
+    document.getElementById('spiral-form').addEventListener('submit', (e) => { e.preventDefault(); this.runSpiral(); });
     document.getElementById('move-form').addEventListener('submit', (e) => { e.preventDefault(); this.runMove(); });
     document.getElementById('map-form').addEventListener('submit', (e) => { e.preventDefault(); this.runMap(); });
     document.getElementById('map-cancel').addEventListener('click', () => this.location && apiDelete(this.location));
@@ -70,46 +86,81 @@ export class MotionPanel {
       return;
     }
     const summary = document.getElementById('move-summary');
+    const box = document.getElementById('move-plots');
     if (r.status !== 'ok') {
-      summary.textContent = `Move failed: ${r.reason}`;
+      box.replaceChildren();  // never the previous move's plots under a failure
+      summary.textContent = `Move failed: ${tidyNumbers(r.reason)}`;
       return;
     }
     const d = r.deviation;
     summary.textContent = `Largest deviation from the straight line ${fixed(d.max_mm)} mm ` +
       `(horizontal ${fixed(d.max_horizontal_mm)} mm, vertical ${fixed(d.max_vertical_mm)} mm) at ` +
       `${fixed(100 * d.time_fraction, 1)} % of the move.`;
-    const box = document.getElementById('move-plots');
     box.replaceChildren();
     const s = r.samples;
-    const plot = (title, traces, xTitle, yTitle, square) => {
-      const div = document.createElement('div');
-      div.className = 'heatmap motion-plot';
-      box.append(div);
-      Plotly.newPlot(div, traces, { title: { text: title, font: { size: 14 } }, height: 340,
-        margin: { l: 60, r: 10, t: 36, b: 45 }, xaxis: { title: { text: xTitle } },
-        yaxis: { title: { text: yTitle }, ...(square ? { scaleanchor: 'x' } : {}) } }, { displaylogo: false, responsive: true });
-    };
     const line = (k) => [s[0].position_mm[k], s[s.length - 1].position_mm[k]];
-    const path3d = document.createElement('div');
-    path3d.className = 'heatmap motion-plot';
-    path3d.id = 'move-path-3d';
-    box.append(path3d);
-    Plotly.newPlot(path3d, [
-      { type: 'scatter3d', mode: 'lines', name: 'path', x: s.map((p) => p.position_mm[0]), y: s.map((p) => p.position_mm[1]),
-        z: s.map((p) => p.position_mm[2]), line: { width: 5 } },
-      { type: 'scatter3d', mode: 'lines', name: 'straight line', x: line(0), y: line(1), z: line(2), line: { dash: 'dash', width: 3 } }],
-    { title: { text: 'Platform path (3-D, mm)', font: { size: 14 } }, height: 340, margin: { l: 0, r: 0, t: 36, b: 0 },
-      scene: { xaxis: { title: { text: 'x (mm)' } }, yaxis: { title: { text: 'y (mm)' } }, zaxis: { title: { text: 'z (mm)' } } } },
-    { displaylogo: false, responsive: true });
-    plot('Platform path, top view', [
-      { x: s.map((p) => p.position_mm[0]), y: s.map((p) => p.position_mm[1]), mode: 'lines+markers', name: 'path', marker: { size: 3 } },
-      { x: line(0), y: line(1), mode: 'lines', name: 'straight line', line: { dash: 'dash' } }], 'x (mm)', 'y (mm)', true);
-    plot('Platform path, side view', [
-      { x: s.map((p) => p.position_mm[0]), y: s.map((p) => p.position_mm[2]), mode: 'lines+markers', name: 'path', marker: { size: 3 } },
-      { x: line(0), y: line(2), mode: 'lines', name: 'straight line', line: { dash: 'dash' } }], 'x (mm)', 'z (mm)', false);
-    plot('Deviation from the line per axis', ['x', 'y', 'z'].map((a, k) => ({
-      x: s.map((p) => p.time_fraction), y: s.map((p) => p.deviation_mm[k]), mode: 'lines', name: `d${a}` })),
-    'fraction of the move', 'deviation (mm)', false);
+    const span = (k) => Math.max(...s.map((p) => p.position_mm[k])) - Math.min(...s.map((p) => p.position_mm[k]));
+    const lines = (xTitle, yTitle, square) => ({ xaxis: { title: { text: xTitle } },
+      yaxis: { title: { text: yTitle }, ...(square ? { scaleanchor: 'x' } : {}) } });
+    const plots = [
+      figurePlot(box, { title: 'Platform path, top view (mm)', className: 'heatmap motion-plot',
+        summary: `From (${fixed(s[0].position_mm[0])}, ${fixed(s[0].position_mm[1])}) to (${fixed(s[s.length - 1].position_mm[0])}, ${fixed(s[s.length - 1].position_mm[1])}) mm; largest deviation ${fixed(d.max_mm)} mm.`,
+        traces: [{ x: s.map((p) => p.position_mm[0]), y: s.map((p) => p.position_mm[1]), mode: 'lines+markers', name: 'path', marker: { size: 3 } },
+          { x: line(0), y: line(1), mode: 'lines', name: 'straight line', line: { dash: 'dash' } }], layout: lines('x (mm)', 'y (mm)', true) }),
+      figurePlot(box, { title: 'Platform height along the move (mm)', className: 'heatmap motion-plot',
+        summary: `z spans ${fixed(span(2))} mm over the move.`,
+        traces: [{ x: s.map((p) => p.time_fraction), y: s.map((p) => p.position_mm[2]), mode: 'lines+markers', name: 'z', marker: { size: 3 } }],
+        layout: lines('fraction of the move', 'z (mm)', false) }),
+      figurePlot(box, { title: 'Deviation from the straight line per axis (mm)', className: 'heatmap motion-plot',
+        summary: `Largest ${fixed(d.max_mm)} mm (horizontal ${fixed(d.max_horizontal_mm)}, vertical ${fixed(d.max_vertical_mm)}).`,
+        traces: ['x', 'y', 'z'].map((a, k) => ({ x: s.map((p) => p.time_fraction), y: s.map((p) => p.deviation_mm[k]), mode: 'lines', name: `d${a}` })),
+        layout: lines('fraction of the move', 'deviation (mm)', false) }),
+      // Joint positions and their rate of change per unit of move fraction, from the samples.
+      figurePlot(box, { title: 'Joint positions q against the move fraction (mm)', className: 'heatmap motion-plot',
+        summary: `Six joints from ${s[0].q_mm.map((q) => fixed(q, 1)).join(', ')} to ${s[s.length - 1].q_mm.map((q) => fixed(q, 1)).join(', ')} mm.`,
+        traces: [0, 1, 2, 3, 4, 5].map((i) => ({ x: s.map((p) => p.time_fraction), y: s.map((p) => p.q_mm[i]), mode: 'lines', name: `q${i + 1}` })),
+        layout: lines('fraction of the move', 'q (mm)', false) }),
+    ];
+    plots.push(figurePlot(box, { title: 'Platform path in 3-D (axes scaled to fill the box, not to one scale)', id: 'move-path-3d', className: 'heatmap motion-plot',
+      needs3d: true, summary: `x spans ${fixed(span(0))} mm, y ${fixed(span(1))} mm, z ${fixed(span(2))} mm.`,
+      traces: [
+        { type: 'scatter3d', mode: 'lines', name: 'path', x: s.map((p) => p.position_mm[0]), y: s.map((p) => p.position_mm[1]),
+          z: s.map((p) => p.position_mm[2]), line: { width: 5 } },
+        { type: 'scatter3d', mode: 'lines', name: 'straight line', x: line(0), y: line(1), z: line(2), line: { dash: 'dash', width: 3 } }],
+      // aspectmode cube: a 0.25 mm z span is drawn as tall as a 20 mm x span instead of a flat line.
+      layout: { margin: { l: 0, r: 0, t: 10, b: 0 }, scene: { aspectmode: 'cube', xaxis: { title: { text: 'x (mm)' } },
+        yaxis: { title: { text: 'y (mm)' } }, zaxis: { title: { text: 'z (mm)' } } } } }));
+    await Promise.all(plots);
+  }
+
+  async runSpiral() {
+    const form = document.getElementById('spiral-form');
+    const error = document.getElementById('spiral-error');
+    const box = document.getElementById('spiral-plots');
+    clearFieldErrors(form);
+    error.textContent = '';
+    box.replaceChildren();
+    const { geometry, start } = this.home();
+    const request = { geometry, center: start, step_mm: readNumber(this.spiralStep), max_radius_mm: readNumber(this.spiralRadius),
+      direction: this.spiralDirection.value };
+    let r;
+    try {
+      ({ body: r } = await apiPost('/api/v1/motions/spirals', request));
+    } catch (e) {
+      showProblem(e, { editorSection: this.editor.section, form, error });
+      return;
+    }
+    const corners = r.corners_mm || [];
+    const xy = (r.legs || []).flatMap((l) => l.samples.map((p) => p.position_mm));
+    const worst = r.max_deviation;
+    document.getElementById('spiral-summary').textContent = r.status !== 'ok' ? `Spiral failed: ${tidyNumbers(r.reason)}`
+      : `${corners.length} corners, ${(r.legs || []).length} straight legs` +
+        (worst ? `; largest deviation from the straight legs ${fixed(worst.max_mm)} mm on leg ${worst.leg + 1}` : '') + '.';
+    if (r.status !== 'ok') return;
+    await figurePlot(box, { title: 'Spiral search path, top view (mm)', id: 'spiral-plot',
+      summary: `${corners.length} corners around home, ${xy.length} samples.`,
+      traces: [{ x: xy.map((p) => p[0]), y: xy.map((p) => p[1]), mode: 'lines+markers', marker: { size: 3 }, name: 'path' }],
+      layout: { xaxis: { title: { text: 'x (mm)' } }, yaxis: { title: { text: 'y (mm)' }, scaleanchor: 'x' } } });
   }
 
   async runMap() {
@@ -146,10 +197,19 @@ export class MotionPanel {
     const label = FIELDS.find(([k]) => k === field)[1];
     const title = field === 'deviation' ? `max deviation of ${this.mapBlend.value} moves from home (mm)` :
       `${label}${result.global_conditioning_index !== undefined ? `, GCI ${fixed(result.global_conditioning_index, 4)}` : ''}`;
-    Plotly.newPlot(document.getElementById('map-plot'), [{ type: 'heatmap', x: xs, y: ys, z, colorscale: 'Viridis',
+    const div = document.getElementById('map-plot');
+    div.setAttribute('role', 'img');
+    div.setAttribute('aria-label', title);
+    let caption = document.getElementById('map-caption');
+    if (!caption) {
+      caption = document.createElement('p');
+      caption.id = 'map-caption';
+      caption.className = 'plot-caption';
+      div.before(caption);
+    }
+    caption.textContent = title;
+    drawPlot(div, [{ type: 'heatmap', x: xs, y: ys, z, colorscale: 'Viridis',
       colorbar: { title: { text: field === 'deviation' ? 'mm' : '' } } }],
-    { title: { text: title, font: { size: 14 } }, height: 380, margin: { l: 60, r: 10, t: 36, b: 45 },
-      xaxis: { title: { text: 'goal x (mm)' } }, yaxis: { title: { text: 'goal y (mm)' }, scaleanchor: 'x' } },
-    { displaylogo: false, responsive: true });
+    { height: 380, xaxis: { title: { text: 'goal x (mm)' } }, yaxis: { title: { text: 'goal y (mm)' }, scaleanchor: 'x' } });
   }
 }

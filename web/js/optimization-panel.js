@@ -6,6 +6,7 @@ import { fixed } from './format.js';
 import { describeEnd, runJob } from './job.js';
 import { drawLegs } from './leg-drawing.js';
 import { numberField, readNumber } from './number-field.js';
+import { drawPlot } from './plots.js';
 
 const COMPONENTS = { dx_mm: 'Δx (mm)', dy_mm: 'Δy (mm)', dz_mm: 'Δz (mm)', rx_deg: 'Δθx (°)', ry_deg: 'Δθy (°)', rz_deg: 'Δθz (°)' };
 
@@ -51,32 +52,88 @@ export class OptimizationPanel {
     else error.textContent = `Optimization ${describeEnd(status)}.`;
   }
 
+  // What changed in the design: per leg, the fields that differ between start and optimum.
+  showChanges(result) {
+    let table = document.getElementById('optimization-changes');
+    if (!table) {
+      const wrap = document.createElement('div');
+      wrap.className = 'table-wrap';
+      table = document.createElement('table');
+      table.id = 'optimization-changes';
+      wrap.append(table);
+      document.getElementById('optimization-table').parentElement.before(wrap);
+    }
+    const start = result.start.geometry, best = result.optimum?.geometry;
+    if (!best) { table.innerHTML = ''; return; }
+    const rows = [];
+    const add = (what, a, b, unit) => {
+      if (Math.abs(a - b) > 1e-9) rows.push(`<tr><th scope="row">${what}</th><td>${fixed(a)}</td><td>${fixed(b)}</td><td>${fixed(b - a)} ${unit}</td></tr>`);
+    };
+    add('home elevation z', start.home.position_mm[2], best.home.position_mm[2], 'mm');
+    const names = { base_anchor_mm: 'base anchor S', axis: 'axis s', platform_joint_mm: 'platform joint P' };
+    start.legs.forEach((leg, i) => {
+      for (const [key, label] of Object.entries(names)) {
+        leg[key].forEach((v, k) => add(`leg ${i + 1} ${label} ${'xyz'[k]}`, v, best.legs[i][key][k], key === 'axis' ? '' : 'mm'));
+      }
+      add(`leg ${i + 1} bar length L`, leg.bar_length_mm, best.legs[i].bar_length_mm, 'mm');
+    });
+    table.innerHTML = '<caption>What changed in the design (start → optimum)</caption><thead><tr><th scope="col">field</th>' +
+      '<th scope="col">start</th><th scope="col">optimum</th><th scope="col">change</th></tr></thead><tbody>' +
+      (rows.length ? rows.join('') : '<tr><td colspan="4">nothing changed</td></tr>') + '</tbody>';
+  }
+
   async show(result) {
     this.result = result;
     const c = result.comparison;
+    const ratio = c.monte_carlo_max_horizontal_mm.start / c.monte_carlo_max_horizontal_mm.optimum;
+    const headline = document.getElementById('optimization-headline') || document.createElement('p');
+    headline.id = 'optimization-headline';
+    headline.className = 'headline';
+    headline.textContent = Number.isFinite(ratio) && ratio > 0
+      ? `The optimum's Monte Carlo max horizontal error is ${ratio >= 1 ? `${fixed(ratio, 1)}× smaller` : `${fixed(1 / ratio, 1)}× larger`} ` +
+        `than the start's (${fixed(c.monte_carlo_max_horizontal_mm.start)} → ${fixed(c.monte_carlo_max_horizontal_mm.optimum)} mm).`
+      : 'No feasible optimum to compare.';
+    document.getElementById('optimization-summary').before(headline);
     document.getElementById('optimization-summary').textContent = `${result.status} (${result.stop_reason}) after ` +
       `${result.evaluations} evaluations in ${fixed(result.wall_s, 1)} s. ${result.message} ` +
       `First-order worst-case horizontal: ${fixed(c.objective_mm.start)} → ${fixed(c.objective_mm.optimum)} mm; ` +
       `Monte Carlo max horizontal: ${fixed(c.monte_carlo_max_horizontal_mm.start)} → ` +
       `${fixed(c.monte_carlo_max_horizontal_mm.optimum)} mm.`;
+    // Both designs at one scale, so that a smaller platform looks smaller.
+    const drawn = [];
     for (const [design, prefix] of [[result.start, 'opt-start'], [result.optimum, 'opt-best']]) {
       if (!design) continue;
       const { body } = await apiPost('/api/v1/geometries/validate', design.geometry);
-      drawLegs(design.geometry, body, { top: `${prefix}-top`, side: `${prefix}-side` });
+      drawn.push([design.geometry, body, prefix]);
     }
+    for (const [g, v, prefix] of drawn) {
+      drawLegs(g, v, { top: `${prefix}-top`, side: `${prefix}-side` }, drawn.filter((d) => d[0] !== g).map((d) => [d[0], d[1]]));
+    }
+    this.showChanges(result);
     document.getElementById('optimization-results').hidden = false;  // drawings done; plots need a visible box
     const h = result.history;
-    Plotly.newPlot(document.getElementById('optimization-convergence'), [
+    const conv = document.getElementById('optimization-convergence');
+    conv.setAttribute('role', 'img');
+    conv.setAttribute('aria-label', `Convergence over ${h.length} evaluations: best feasible objective ` +
+      `${fixed(h[h.length - 1]?.best_feasible_objective_mm)} mm at the end.`);
+    await drawPlot(conv, [
       { x: h.map((p) => p.evaluations), y: h.map((p) => p.objective_mm), mode: 'markers', name: 'evaluated', marker: { size: 3 } },
       { x: h.map((p) => p.evaluations), y: h.map((p) => p.best_feasible_objective_mm), mode: 'lines', name: 'best feasible' }],
-    { title: { text: 'Convergence: objective (mm) per evaluation', font: { size: 14 } }, height: 320,
-      margin: { l: 60, r: 10, t: 36, b: 45 }, xaxis: { title: { text: 'evaluations' } },
-      yaxis: { title: { text: 'worst-case horizontal (mm)' } } }, { displaylogo: false, responsive: true });
+    { xaxis: { title: { text: 'evaluations' } },
+      // Logarithmic: one evaluation near 3000 mm no longer flattens the descent.
+      yaxis: { title: { text: 'worst-case horizontal (mm, log)' }, type: 'log' } });
     const stat = (s) => (s ? `<td>${fixed(s.max)}</td><td>${fixed(s.mean)}</td><td>${fixed(s.s)}</td>` : '<td>–</td><td>–</td><td>–</td>');
+    // Better / worse on the maximum: smaller is better.
+    const mark = (row) => {
+      if (!row.start || !row.optimum) return '<td>–</td>';
+      const better = row.optimum.max < row.start.max;
+      const same = row.optimum.max === row.start.max;
+      return same ? '<td>same</td>' : `<td class="${better ? 'better' : 'worse'}">${better ? '▼ better' : '▲ worse'}</td>`;
+    };
     document.getElementById('optimization-table').innerHTML =
       '<thead><tr><th rowspan="2" scope="col">component</th><th colspan="3" scope="colgroup">start</th>' +
-      '<th colspan="3" scope="colgroup">optimum</th></tr><tr><th>max</th><th>mean</th><th>s</th><th>max</th><th>mean</th><th>s</th></tr></thead>' +
-      `<tbody>${c.table.map((row) => `<tr><th scope="row">${COMPONENTS[row.component]}</th>${stat(row.start)}${stat(row.optimum)}</tr>`).join('')}</tbody>`;
+      '<th colspan="3" scope="colgroup">optimum</th><th rowspan="2" scope="col">max</th></tr><tr><th scope="col">max</th><th scope="col">mean</th><th scope="col">s</th><th scope="col">max</th><th scope="col">mean</th><th scope="col">s</th></tr></thead>' +
+      `<tbody>${c.table.map((row) => `<tr><th scope="row">${COMPONENTS[row.component]}</th>${stat(row.start)}${stat(row.optimum)}${mark(row)}</tr>`).join('')}</tbody>`;
     const optimum = new Map((result.optimum?.constraints || []).map((k) => [k.name, k]));
     document.getElementById('optimization-constraints').innerHTML =
       '<thead><tr><th scope="col">constraint</th><th scope="col">limit</th><th scope="col">start</th>' +

@@ -4,6 +4,7 @@ import { clearFieldErrors } from './field-errors.js';
 import { download, fixed, percent } from './format.js';
 import { describeEnd, followBusy, submitJob } from './job.js';
 import { numberField, readNumber } from './number-field.js';
+import { drawPlot, figurePlot, sharedRange } from './plots.js';
 
 const COMPONENTS = [
   { key: 'dx_mm', title: 'Δx', unit: 'mm' }, { key: 'dy_mm', title: 'Δy', unit: 'mm' },
@@ -35,6 +36,21 @@ export class StudyPanel {
     document.getElementById('download-json').addEventListener('click', () => this.downloadJson());
     document.getElementById('download-csv').addEventListener('click', () => this.downloadCsv());
     document.getElementById('z-layer').addEventListener('change', () => this.drawMaps());
+    const mapComponent = document.getElementById('map-component');
+    mapComponent.innerHTML = COMPONENTS.map((c) => `<option value="${c.key}">${c.title} (${c.unit})</option>`).join('');
+    mapComponent.addEventListener('change', () => this.drawMaps());
+    // An edited tolerance is no longer the paper's table.
+    for (const [key] of TOLERANCES) {
+      this.tolerance[key].addEventListener('input', () => { document.getElementById('paper-source').value = ''; });
+    }
+    // The grid's z follows the editor's home when it was at the old home (e.g. an optimum loaded).
+    document.addEventListener('hexaglide:home', (e) => {
+      const { oldHome, newHome } = /** @type {CustomEvent} */ (e).detail;
+      for (const k of ['min', 'max']) {
+        const input = this.grid.z_mm[k];
+        if (input.value === '' || readNumber(input) === oldHome[2]) input.value = newHome[2];
+      }
+    });
     this.applyPaperSource('combined');
   }
 
@@ -72,6 +88,7 @@ export class StudyPanel {
     if (!source) return;
     const t = this.paper.tables[source].tolerances;
     for (const [key] of TOLERANCES) this.tolerance[key].value = t[key];
+    this.zReference.value = this.paper.z_reference;  // compare like with like: the authors' z reference
   }
 
   request() {
@@ -158,7 +175,9 @@ export class StudyPanel {
       `${result.poses.length} poses × ${result.samples_per_pose} samples, seed ${result.seed}, z reference ` +
       `${result.z_reference}, ${result.failed_samples} samples not converged. Library ${result.library_version}, input ` +
       `${result.input_hash.slice(0, 12)}…` + (paper ? ` Compared with the paper's ${paper.table.title} (the authors used ${this.paper.samples_per_pose} samples ` +
-        `per pose and z reference ${this.paper.z_reference}).` : '');
+        `per pose and z reference ${this.paper.z_reference}).` : '') +
+      (paper && result.z_reference !== this.paper.z_reference ? ` Δz is not comparable: this study measured z against ` +
+        `${result.z_reference}, the paper against ${this.paper.z_reference}.` : '');
     const head = '<tr><th scope="col">component</th><th scope="col">max</th><th scope="col">mean</th><th scope="col">s</th>' +
       (paper ? '<th scope="col">paper max</th><th scope="col">paper mean</th><th scope="col">paper s</th><th scope="col">mean diff</th>' : '') +
       '<th scope="col">first-order bound (max)</th></tr>';
@@ -168,7 +187,9 @@ export class StudyPanel {
       let cells = `<th scope="row">${c.title} (${c.unit})</th><td>${fixed(s.max)}</td><td>${fixed(s.mean)}</td><td>${fixed(s.s)}</td>`;
       if (paper) {
         const t = paper.table[c.key];
-        cells += `<td>${fixed(t.max)}</td><td>${fixed(t.mean)}</td><td>${fixed(t.s)}</td><td>${percent(s.mean / t.mean - 1)}</td>`;
+        const comparable = c.key !== 'dz_mm' || result.z_reference === this.paper.z_reference;
+        cells += `<td>${fixed(t.max)}</td><td>${fixed(t.mean)}</td><td>${fixed(t.s)}</td>` +
+          `<td>${comparable ? percent(s.mean / t.mean - 1) : 'other z reference'}</td>`;
       }
       return `<tr>${cells}<td>${fo ? fixed(fo.max) : '–'}</td></tr>`;
     });
@@ -180,7 +201,9 @@ export class StudyPanel {
     this.drawMaps();
   }
 
-  drawMaps() {
+  // Per component: the mean, the quantile (hover: its confidence interval), the maximum and the
+  // first-order worst-case bound of |deviation| per pose, all four on one colour scale.
+  async drawMaps() {
     const result = this.status.result;
     const [nx, ny] = result.grid_shape;
     const layer = Number(document.getElementById('z-layer').value || 0);
@@ -188,29 +211,49 @@ export class StudyPanel {
     const xs = Array.from({ length: nx }, (_, i) => result.poses[base + i].position_mm[0]);
     const ys = Array.from({ length: ny }, (_, j) => result.poses[base + j * nx].position_mm[1]);
     const field = (value) => ys.map((_, j) => xs.map((_, i) => value(result.poses[base + j * nx + i])));
+    const key = document.getElementById('map-component').value || 'dx_mm';
+    const c = COMPONENTS.find((x) => x.key === key) || COMPONENTS[0];
+    const sampling = result.sampling;
+    const q = sampling ? `${Math.round(sampling.quantile * 100)} %` : 'quantile';
+    const maps = [
+      { name: 'mean', title: `mean |${c.title}| (${c.unit})`, z: field((p) => p.mean_abs_deviation?.[key] ?? null) },
+      { name: 'quantile', title: `${q} quantile of |${c.title}| (${c.unit})`, z: field((p) => p.quantile_abs_deviation?.estimate[key] ?? null),
+        low: field((p) => p.quantile_abs_deviation?.low[key] ?? null), high: field((p) => p.quantile_abs_deviation?.high[key] ?? null) },
+      { name: 'max', title: `max |${c.title}| over ${result.samples_per_pose} samples (${c.unit})`, z: field((p) => p.max_abs_deviation[key]) },
+      { name: 'first_order', title: `first-order worst-case bound of |${c.title}| (${c.unit})`, z: field((p) => p.first_order?.worst_case[key] ?? null) },
+    ];
+    const range = sharedRange(maps.flatMap((m) => m.z));
+    const need = sampling?.samples_for_max_to_bound_quantile;
+    document.getElementById('maps-note').textContent = sampling
+      ? `The four maps share one colour scale. The maximum of n samples is at least the pose's ${q} quantile with ` +
+        `${Math.round(sampling.confidence * 100)} % confidence only from n = ${need} samples; this study took ` +
+        `${result.samples_per_pose}${result.samples_per_pose < need ? ', so its maximum map is speckle: read the mean and quantile maps for the trend' : ''}.`
+      : '';
     const box = document.getElementById('heatmaps');
     box.replaceChildren();
-    const layout = (title, unit) => ({
-      title: { text: title, font: { size: 14 } }, margin: { l: 55, r: 10, t: 36, b: 45 }, height: 340,
-      xaxis: { title: { text: 'x (mm)' } }, yaxis: { title: { text: 'y (mm)' }, scaleanchor: 'x' },
-    });
-    const config = { displaylogo: false, responsive: true };
-    for (const c of COMPONENTS) {
-      const div = document.createElement('div');
-      div.className = 'heatmap';
-      div.dataset.component = c.key;
-      box.append(div);
-      Plotly.newPlot(div, [{
-        type: 'heatmap', x: xs, y: ys, z: field((p) => p.max_abs_deviation[c.key]), colorscale: 'Viridis',
-        colorbar: { title: { text: c.unit } }, hovertemplate: `x %{x} mm, y %{y} mm: %{z:.3f} ${c.unit}<extra></extra>`,
-      }], layout(`max |${c.title}| (${c.unit})`, c.unit), config);
-    }
+    const layout = { xaxis: { title: { text: 'x (mm)' } }, yaxis: { title: { text: 'y (mm)' }, scaleanchor: 'x' } };
+    await Promise.all(maps.map((m) => {
+      const trace = {
+        type: 'heatmap', x: xs, y: ys, z: m.z, colorscale: 'Viridis', colorbar: { title: { text: c.unit } },
+        ...(range ? { zmin: range[0], zmax: range[1] } : {}),
+        hovertemplate: `x %{x} mm, y %{y} mm: %{z:.4f} ${c.unit}` + (m.low ? ' (interval %{customdata})' : '') + '<extra></extra>',
+        ...(m.low ? { customdata: m.z.map((row, j) => row.map((_, i) =>
+          `${m.low[j][i] === null ? '–' : fixed(m.low[j][i], 4)} to ${m.high[j][i] === null ? 'more than the samples show' : fixed(m.high[j][i], 4)}`)) } : {}),
+      };
+      const r = sharedRange([m.z.flat()]);
+      return figurePlot(box, { title: m.title, traces: [trace], layout, dataset: { component: key, statistic: m.name },
+        summary: r ? `Values from ${fixed(r[0], 4)} to ${fixed(r[1], 4)} ${c.unit} over ${nx} × ${ny} poses at this z.` : 'No values.' });
+    }));
     const amp = document.getElementById('amplification-map');
     if (result.poses[0].first_order) {
-      Plotly.newPlot(amp, [{
-        type: 'heatmap', x: xs, y: ys, z: field((p) => p.first_order.horizontal_amplification), colorscale: 'Magma',
+      const z = field((p) => p.first_order.horizontal_amplification);
+      const r = sharedRange([z.flat()]);
+      amp.setAttribute('role', 'img');
+      amp.setAttribute('aria-label', `First-order horizontal amplification: ${r ? `${fixed(r[0], 2)} to ${fixed(r[1], 2)} mm/mm` : 'no values'}.`);
+      await drawPlot(amp, [{
+        type: 'heatmap', x: xs, y: ys, z, colorscale: 'Magma',
         colorbar: { title: { text: 'mm/mm' } }, hovertemplate: 'x %{x} mm, y %{y} mm: %{z:.2f}<extra></extra>',
-      }], layout('first-order horizontal amplification (mm/mm)'), config);
+      }], layout);
     }
   }
 

@@ -42,6 +42,10 @@ struct StudyOptions {
   int threads = 0;  // 0: all cores. Results do not depend on it.
   FkOptions fk;
   bool keep_sample_deviations = false;  // fill PoseStudy::sample_deviations (for quantiles)
+  // The per-pose quantile of |deviation| reported beside the maximum, and the confidence of its
+  // two-sided distribution-free interval; both in (0, 1).
+  double quantile = 0.95;
+  double quantile_confidence = 0.95;
 };
 
 // Statistics of one component's field over the poses: max, mean and sample standard deviation
@@ -62,7 +66,26 @@ struct PoseStudy {
   // With StudyOptions::keep_sample_deviations: every converged sample's signed deviation, in
   // sample order (same units as max_abs_deviation); empty otherwise.
   std::vector<Vector6> sample_deviations;
+  // Over the converged samples, per component (units as max_abs_deviation): the mean of
+  // |deviation|, the StudyOptions::quantile of |deviation| (nearest rank) and the order statistics
+  // that bound it with StudyOptions::quantile_confidence (quantile_confidence_ranks); a bound is
+  // NaN when the samples are too few for it, all are NaN when no sample converged.
+  Vector6 mean_abs_deviation = Vector6::Zero();
+  Vector6 quantile_abs_deviation = Vector6::Zero();
+  Vector6 quantile_low = Vector6::Zero();
+  Vector6 quantile_high = Vector6::Zero();
 };
+
+// 1-based ranks (ascending) of the order statistics X_(low) ≤ X_(high) of n i.i.d. samples that
+// enclose the `quantile` (in (0, 1)) with probability at least `confidence` whatever the
+// distribution, each side missing with at most (1 − confidence)/2: low is the largest r with
+// P(Binomial(n, quantile) < r) ≤ (1 − c)/2, high the smallest r with P(Binomial(n, quantile) ≥ r)
+// ≤ (1 − c)/2. A side is 0 when n samples are too few for it (e.g. high for n < 72 at 0.95/0.95).
+struct QuantileRanks {
+  long long low = 0;
+  long long high = 0;
+};
+QuantileRanks quantile_confidence_ranks(long long n, double quantile, double confidence);
 
 struct StudyResult {
   std::vector<PoseStudy> poses;  // in workspace order
@@ -72,6 +95,7 @@ struct StudyResult {
 };
 
 // Throws InvalidInput for options out of range: samples per pose 1..1e6 (/samples_per_pose),
+// quantile and its confidence in (0, 1) (/quantile, /quantile_confidence),
 // tolerances (validate_tolerances), threads (validate_threads, /threads).
 void validate_study_options(const StudyOptions& options);
 

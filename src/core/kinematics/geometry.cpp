@@ -65,11 +65,11 @@ void validate_geometry(const Geometry& geometry) {
       const Leg& other = geometry.legs[j];
       if ((leg.base_anchor_B_mm - other.base_anchor_B_mm).norm() < kCoincidentMm) {
         throw InvalidInput(leg_pointer(i, "base_anchor_mm"), text(leg.base_anchor_B_mm),
-                           "duplicate joint: coincides with the base anchor of leg " + std::to_string(j));
+                           "duplicate joint: coincides with the base anchor of leg " + std::to_string(j + 1));
       }
       if ((leg.platform_joint_P_mm - other.platform_joint_P_mm).norm() < kCoincidentMm) {
         throw InvalidInput(leg_pointer(i, "platform_joint_mm"), text(leg.platform_joint_P_mm),
-                           "duplicate joint: coincides with the platform joint of leg " + std::to_string(j));
+                           "duplicate joint: coincides with the platform joint of leg " + std::to_string(j + 1));
       }
     }
   }

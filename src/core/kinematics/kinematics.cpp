@@ -102,13 +102,14 @@ IkResult inverse_kinematics(const Geometry& geometry, const Pose& X_BP, bool che
 }
 
 std::string describe(const IkFailure& failure) {
+  // Legs are numbered 1 to 6 in every sentence, as in the page's table and the paper.
   char buf[160];
   if (failure.kind == IkFailure::Kind::unreachable) {
     std::snprintf(buf, sizeof buf, "leg %d has discriminant %.6g mm^2 < 0 (bar too short to reach)",
-                  failure.leg, failure.discriminant_mm2);
+                  failure.leg + 1, failure.discriminant_mm2);
   } else {
     std::snprintf(buf, sizeof buf, "leg %d needs q = %.6g mm, beyond the stroke limit %.6g mm",
-                  failure.leg, failure.q_mm, failure.limit_mm);
+                  failure.leg + 1, failure.q_mm, failure.limit_mm);
   }
   return buf;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "hexaglide/kinematics/geometric_parameters.hpp"
@@ -22,6 +23,39 @@ void validate_study_options(const StudyOptions& options) {
   }
   validate_tolerances(options.tolerances);
   validate_threads(options.threads, "/threads");
+  for (const auto& [pointer, value] : {std::pair<const char*, double>{"/quantile", options.quantile},
+                                       std::pair<const char*, double>{"/quantile_confidence", options.quantile_confidence}}) {
+    if (!(value > 0.0 && value < 1.0)) {
+      throw InvalidInput(pointer, std::to_string(value), "must lie strictly between 0 and 1");
+    }
+  }
+}
+
+QuantileRanks quantile_confidence_ranks(long long n, double quantile, double confidence) {
+  QuantileRanks ranks;
+  if (n < 1) return ranks;
+  const double alpha_half = 0.5 * (1.0 - confidence);
+  const double lp = std::log(quantile), lq = std::log1p(-quantile);
+  const double lgn = std::lgamma(static_cast<double>(n) + 1.0);
+  auto pmf = [&](long long j) {
+    return std::exp(lgn - std::lgamma(static_cast<double>(j) + 1.0) - std::lgamma(static_cast<double>(n - j) + 1.0) +
+                    static_cast<double>(j) * lp + static_cast<double>(n - j) * lq);
+  };
+  // low: the largest r in 1..n with F(r − 1) = P(Bin < r) ≤ α/2 (F accumulated upwards).
+  double below = 0.0;  // F(r − 1)
+  for (long long r = 1; r <= n; ++r) {
+    below += pmf(r - 1);
+    if (below > alpha_half) break;
+    ranks.low = r;
+  }
+  // high: the smallest r in 1..n with P(Bin ≥ r) ≤ α/2 (the upper tail accumulated downwards).
+  double above = 0.0;  // P(Bin ≥ r)
+  for (long long r = n; r >= 1; --r) {
+    above += pmf(r);
+    if (above > alpha_half) break;
+    ranks.high = r;
+  }
+  return ranks;
 }
 
 void validate_tolerances(const Tolerances& t) {
@@ -97,6 +131,39 @@ FieldStatistics field_statistics(const std::vector<double>& values) {
   return s;
 }
 
+namespace {
+
+// The mean, quantile and quantile interval of |deviation| per component (PoseStudy's fields).
+void summarize_samples(std::vector<Vector6>& abs_deviations, const StudyOptions& options, PoseStudy& out) {
+  const long long n = static_cast<long long>(abs_deviations.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (n == 0) {
+    out.mean_abs_deviation = out.quantile_abs_deviation = out.quantile_low = out.quantile_high = Vector6::Constant(nan);
+    return;
+  }
+  const QuantileRanks ranks = quantile_confidence_ranks(n, options.quantile, options.quantile_confidence);
+  long long estimate = static_cast<long long>(std::ceil(options.quantile * static_cast<double>(n) - 1e-9));
+  estimate = std::clamp(estimate, 1LL, n);
+  std::vector<double> values(static_cast<size_t>(n));
+  auto order_statistic = [&](long long rank) {  // 1-based, ascending
+    std::nth_element(values.begin(), values.begin() + (rank - 1), values.end());
+    return values[static_cast<size_t>(rank - 1)];
+  };
+  for (int j = 0; j < 6; ++j) {
+    double sum = 0.0;
+    for (long long i = 0; i < n; ++i) {
+      values[static_cast<size_t>(i)] = abs_deviations[static_cast<size_t>(i)][j];
+      sum += values[static_cast<size_t>(i)];
+    }
+    out.mean_abs_deviation[j] = sum / static_cast<double>(n);
+    out.quantile_abs_deviation[j] = order_statistic(estimate);
+    out.quantile_low[j] = ranks.low > 0 ? order_statistic(ranks.low) : nan;
+    out.quantile_high[j] = ranks.high > 0 ? order_statistic(ranks.high) : nan;
+  }
+}
+
+}  // namespace
+
 StudyResult run_tolerance_study(const Geometry& geometry, const Workspace& workspace,
                                 const StudyOptions& options, const StudyProgress& progress) {
   validate_study_options(options);
@@ -115,6 +182,8 @@ StudyResult run_tolerance_study(const Geometry& geometry, const Workspace& works
     bool have_reference = options.z_reference == ZReference::nominal;
     double worst_horizontal = -1.0;
     JointVector offset_mm = JointVector::Zero();
+    std::vector<Vector6> abs_deviations;  // of the converged samples, for the mean and the quantile
+    abs_deviations.reserve(static_cast<size_t>(samples));
     for (int n = 0; n < samples; ++n) {
       const Geometry sample = sampled_geometry(geometry, options.tolerances, options.seed, k, n, &offset_mm);
       const JointVector q_mm = offsets ? JointVector(commanded_q_mm[k] + offset_mm) : commanded_q_mm[k];
@@ -132,6 +201,7 @@ StudyResult run_tolerance_study(const Geometry& geometry, const Workspace& works
       deviation[2] = actual[2] - z_reference_mm;
       out.max_abs_deviation = out.max_abs_deviation.cwiseMax(deviation.cwiseAbs());
       if (options.keep_sample_deviations) out.sample_deviations.push_back(deviation);
+      abs_deviations.push_back(deviation.cwiseAbs());
       const double horizontal = deviation.head<2>().norm();
       if (horizontal > worst_horizontal) {
         worst_horizontal = horizontal;
@@ -139,6 +209,7 @@ StudyResult run_tolerance_study(const Geometry& geometry, const Workspace& works
         out.worst_sample_deviation = deviation;
       }
     }
+    summarize_samples(abs_deviations, options, out);
   };
 
   const int threads = detail::worker_count(options.threads, pose_count);

@@ -393,7 +393,7 @@ TEST(GeometryJsonBadInput, DuplicateBaseAnchors) {
   EXPECT_EQ(e.pointer(), "/legs/3/base_anchor_mm");
   EXPECT_EQ(e.value(), "[114.04000000000001, -11.523999999999999, 43.5]");
   EXPECT_TRUE(contains(e.reason(), "duplicate")) << e.reason();
-  EXPECT_TRUE(contains(e.reason(), "leg 1")) << e.reason();
+  EXPECT_TRUE(contains(e.reason(), "leg 2")) << e.reason();  // legs[1] is the table's leg 2
 }
 
 TEST(GeometryJsonBadInput, DuplicatePlatformJoints) {
@@ -403,7 +403,7 @@ TEST(GeometryJsonBadInput, DuplicatePlatformJoints) {
   EXPECT_EQ(e.pointer(), "/legs/4/platform_joint_mm");
   EXPECT_TRUE(contains(e.value(), "72.27")) << e.value();
   EXPECT_TRUE(contains(e.reason(), "duplicate")) << e.reason();
-  EXPECT_TRUE(contains(e.reason(), "leg 2")) << e.reason();
+  EXPECT_TRUE(contains(e.reason(), "leg 3")) << e.reason();
 }
 
 TEST(GeometryJsonBadInput, TwoIdenticalLegs) {
@@ -411,7 +411,7 @@ TEST(GeometryJsonBadInput, TwoIdenticalLegs) {
   j["legs"][5] = j["legs"][0];
   const InvalidInput e = geometry_error(j);
   EXPECT_EQ(e.pointer(), "/legs/5/base_anchor_mm");
-  EXPECT_TRUE(contains(e.reason(), "leg 0")) << e.reason();
+  EXPECT_TRUE(contains(e.reason(), "leg 1")) << e.reason();  // legs are numbered from 1 in messages
 }
 
 // --- leg count, unknown fields, ik_branch -------------------------------------------------------------
@@ -484,7 +484,7 @@ TEST(GeometryJsonBadInput, UnreachableHomeWithShortBars) {
   EXPECT_EQ(e.pointer(), "/home/position_mm");
   EXPECT_TRUE(contains(e.value(), "278.25")) << e.value();
   EXPECT_TRUE(contains(e.reason(), "not reachable")) << e.reason();
-  EXPECT_TRUE(contains(e.reason(), "leg 0")) << e.reason();
+  EXPECT_TRUE(contains(e.reason(), "leg 1 has discriminant")) << e.reason();  // the table's leg 1
 }
 
 TEST(GeometryJsonBadInput, HomeOutsideTheStroke) {
@@ -492,7 +492,7 @@ TEST(GeometryJsonBadInput, HomeOutsideTheStroke) {
   j["legs"][2]["stroke_mm"] = json::array({10.0, 100.0});  // home needs q = 0 on every leg
   const InvalidInput e = geometry_error(j);
   EXPECT_EQ(e.pointer(), "/home/position_mm");
-  EXPECT_TRUE(contains(e.reason(), "leg 2")) << e.reason();
+  EXPECT_TRUE(contains(e.reason(), "leg 3 needs q")) << e.reason();  // legs[2] is the table's leg 3
   EXPECT_TRUE(contains(e.reason(), "stroke")) << e.reason();
 }
 

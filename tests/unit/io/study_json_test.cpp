@@ -206,6 +206,25 @@ TEST(StudyResultJson, FirstOrderBoundsAreIncludedWhenGiven) {
   EXPECT_GT(out.at("poses")[0].at("first_order").at("worst_case_horizontal_mm").get<double>(), 0.0);
 }
 
+TEST(StudyResultJson, MeanQuantileAndTheSamplesTheMaximumNeeds) {
+  const io::StudyRequest r = io::study_request_from_json(valid_request());  // 5 samples per pose
+  const StudyResult result = run_tolerance_study(r.geometry, r.workspace, r.options);
+  const json out = io::study_result_to_json(r, result, nullptr);
+  const json& sampling = out.at("sampling");
+  EXPECT_EQ(sampling.at("quantile"), 0.95);
+  EXPECT_EQ(sampling.at("confidence"), 0.95);
+  EXPECT_EQ(sampling.at("samples_for_max_to_bound_quantile"), 59);  // 1 - 0.95^59 >= 0.95 > 1 - 0.95^58
+  const json& p = out.at("poses")[4];
+  EXPECT_DOUBLE_EQ(p.at("mean_abs_deviation").at("dx_mm").get<double>(), result.poses[4].mean_abs_deviation[0]);
+  EXPECT_NEAR(p.at("mean_abs_deviation").at("rz_deg").get<double>(), result.poses[4].mean_abs_deviation[5] * kDegPerRad,
+              1e-12);
+  const json& q = p.at("quantile_abs_deviation");
+  EXPECT_DOUBLE_EQ(q.at("estimate").at("dx_mm").get<double>(), result.poses[4].quantile_abs_deviation[0]);
+  // 5 samples bound the 0.95 quantile on neither side at 95 %: null, not a made-up number.
+  EXPECT_TRUE(q.at("low").at("dx_mm").is_null());
+  EXPECT_TRUE(q.at("high").at("dx_mm").is_null());
+}
+
 // --- geometry: preset or inline ---------------------------------------------------------------------
 
 TEST(StudyRequestBadInput, NeitherPresetNorGeometry) {

@@ -201,3 +201,102 @@ TEST(FieldStatistics, MaxMeanAndSampleStandardDeviation) {
   EXPECT_DOUBLE_EQ(s.mean, 2.5);
   EXPECT_NEAR(s.s, 1.2909944487358056, 1e-15);  // N − 1 denominator
 }
+
+// Issue 14: the per-pose mean and quantile of |deviation| beside the maximum.
+TEST(QuantileConfidenceRanks, MatchTheBinomialTailsAndCoverage) {
+  // Against the binomial tails summed term by term: each side is the extreme rank that keeps its
+  // tail within (1 - 0.95) / 2.
+  auto tail_below = [](long long n, double p, long long r) {  // P(Bin(n, p) < r)
+    double sum = 0.0;
+    for (long long j = 0; j < r; ++j) {
+      sum += std::exp(std::lgamma(n + 1.0) - std::lgamma(j + 1.0) - std::lgamma(n - j + 1.0) + j * std::log(p) +
+                      (n - j) * std::log1p(-p));
+    }
+    return sum;
+  };
+  for (long long n : {20LL, 59LL, 100LL, 300LL, 1000LL}) {
+    for (double p : {0.5, 0.9, 0.95, 0.99}) {
+      const QuantileRanks r = quantile_confidence_ranks(n, p, 0.95);
+      if (r.low > 0) {
+        EXPECT_LE(tail_below(n, p, r.low), 0.025 + 1e-12) << n << " " << p;
+        if (r.low < n) EXPECT_GT(tail_below(n, p, r.low + 1), 0.025) << n << " " << p;  // the largest such rank
+      } else {
+        EXPECT_GT(tail_below(n, p, 1), 0.025);
+      }
+      if (r.high > 0) {
+        EXPECT_LE(1.0 - tail_below(n, p, r.high), 0.025 + 1e-12) << n << " " << p;
+        if (r.high > 1) EXPECT_GT(1.0 - tail_below(n, p, r.high - 1), 0.025) << n << " " << p;  // the smallest
+        EXPECT_LE(r.low, r.high);
+      } else {
+        EXPECT_GT(std::pow(p, static_cast<double>(n)), 0.025) << n << " " << p;  // even X_(n) is not enough
+      }
+    }
+  }
+  // Too few samples for an upper bound of the 0.95 quantile at 95 %: p^n > 0.025 below n = 72.
+  EXPECT_EQ(quantile_confidence_ranks(71, 0.95, 0.95).high, 0);
+  EXPECT_GT(quantile_confidence_ranks(72, 0.95, 0.95).high, 0);
+}
+
+TEST(ToleranceStudy, MeanAndQuantileOfEachPoseAreThoseOfItsSamples) {
+  StudyOptions o = options_for(StudySource::combined, 120);
+  o.keep_sample_deviations = true;
+  o.quantile = 0.9;
+  const Workspace w = small_grid();
+  const StudyResult r = run_tolerance_study(paper_prototype(), w, o);
+  for (const PoseStudy& p : r.poses) {
+    const size_t n = p.sample_deviations.size();
+    ASSERT_EQ(n, 120u);
+    const QuantileRanks ranks = quantile_confidence_ranks(static_cast<long long>(n), 0.9, 0.95);
+    ASSERT_GT(ranks.low, 0);
+    ASSERT_GT(ranks.high, 0);
+    for (int j = 0; j < 6; ++j) {
+      std::vector<double> v;
+      for (const Vector6& d : p.sample_deviations) v.push_back(std::abs(d[j]));
+      std::sort(v.begin(), v.end());
+      double mean = 0.0;
+      for (double x : v) mean += x / static_cast<double>(n);
+      EXPECT_NEAR(p.mean_abs_deviation[j], mean, 1e-12 * (1 + mean));
+      EXPECT_EQ(p.quantile_abs_deviation[j], v[107]);  // ceil(0.9 · 120) = 108th
+      EXPECT_EQ(p.quantile_low[j], v[ranks.low - 1]);
+      EXPECT_EQ(p.quantile_high[j], v[ranks.high - 1]);
+      EXPECT_LE(p.quantile_low[j], p.quantile_abs_deviation[j]);
+      EXPECT_LE(p.quantile_abs_deviation[j], p.quantile_high[j]);
+      EXPECT_LE(p.quantile_high[j], p.max_abs_deviation[j]);
+      EXPECT_LE(p.mean_abs_deviation[j], p.max_abs_deviation[j]);
+    }
+  }
+}
+
+TEST(ToleranceStudy, QuantileIntervalCoversTheTrueQuantileAtItsConfidence) {
+  // The pose's true 0.95 quantile of |dx| from 20,000 samples; then 60 seeds of 100 samples:
+  // the 95 % interval must cover it in about 95 % of them (binomial: at least 50 of 60).
+  WorkspaceGrid grid = paper_grid(278.256);
+  grid.x = {10.0, 10.0, 1.0};
+  grid.y = {-5.0, -5.0, 1.0};
+  const Workspace one = workspace_from_grid(grid);
+  StudyOptions big = options_for(StudySource::bar_length, 20000);
+  big.seed = 1000;
+  const double truth = run_tolerance_study(paper_prototype(), one, big).poses[0].quantile_abs_deviation[0];
+  int covered = 0;
+  for (int seed = 1; seed <= 60; ++seed) {
+    StudyOptions o = options_for(StudySource::bar_length, 100);
+    o.seed = static_cast<std::uint64_t>(seed);
+    const PoseStudy p = run_tolerance_study(paper_prototype(), one, o).poses[0];
+    if (p.quantile_low[0] <= truth && truth <= p.quantile_high[0]) ++covered;
+  }
+  EXPECT_GE(covered, 50);
+}
+
+TEST(ToleranceStudy, QuantileOptionsAreValidated) {
+  StudyOptions o = options_for(StudySource::combined);
+  o.quantile = 1.0;
+  try {
+    validate_study_options(o);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.pointer(), "/quantile");
+  }
+  o.quantile = 0.95;
+  o.quantile_confidence = 0.0;
+  EXPECT_THROW(validate_study_options(o), InvalidInput);
+}

@@ -1,0 +1,86 @@
+// Plots for every section: Plotly is fetched on the first plot (the page works before it
+// arrives), each chart sits in a figure with an HTML caption and a text alternative.
+
+// The vendored bundles (scripts/vendor-web.sh; versioned names are cached as immutable).
+const CARTESIAN = 'vendor/plotly-cartesian-3.1.0.min.js';
+const FULL = 'vendor/plotly-3.1.0.min.js';  // with scatter3d, only for the 3-D path
+
+/** @type {Map<string, Promise<any>>} */
+const loading = new Map();
+
+/** @param {string} src @returns {Promise<any>} the Plotly global once the script has run */
+function loadScript(src) {
+  if (!loading.has(src)) {
+    loading.set(src, new Promise((resolve, reject) => {
+      const script = document.createElement('script');
+      script.src = src;
+      script.onload = () => resolve(/** @type {any} */ (window).Plotly);
+      script.onerror = () => reject(new Error(`the plotting library (${src}) could not be loaded`));
+      document.head.append(script);
+    }));
+  }
+  return /** @type {Promise<any>} */ (loading.get(src));
+}
+
+/** @param {boolean} [needs3d] @returns {Promise<any>} */
+export function plotly(needs3d = false) {
+  return loadScript(needs3d ? FULL : CARTESIAN);
+}
+
+const CONFIG = { displaylogo: false, responsive: true };
+
+/**
+ * A figure with caption `title` and text alternative `summary` appended to `box`; the plot
+ * inside is drawn when the library is there. Resolves with the plot's div.
+ * @param {HTMLElement} box
+ * @param {{title: string, summary: string, traces: any[], layout?: any, className?: string, id?: string,
+ *   needs3d?: boolean, dataset?: Record<string, string>}} spec
+ * @returns {Promise<HTMLDivElement>}
+ */
+export async function figurePlot(box, { title, summary, traces, layout = {}, className = 'heatmap', id, needs3d, dataset }) {
+  const figure = document.createElement('figure');
+  figure.className = 'plot-figure';
+  const caption = document.createElement('figcaption');
+  caption.textContent = title;
+  const div = document.createElement('div');
+  div.className = className;
+  if (id) div.id = id;
+  Object.assign(div.dataset, dataset || {});
+  div.setAttribute('role', 'img');
+  div.setAttribute('aria-label', `${title}. ${summary}`);
+  div.textContent = 'Loading the plot…';
+  figure.append(caption, div);
+  box.append(figure);
+  await drawPlot(div, traces, layout, needs3d);
+  return div;
+}
+
+/**
+ * Draws into an existing div (its caption is the page's), with the shared margins.
+ * @param {HTMLElement} div @param {any[]} traces @param {any} layout @param {boolean} [needs3d]
+ */
+export async function drawPlot(div, traces, layout, needs3d = false) {
+  let P;
+  try {
+    P = await plotly(needs3d);
+  } catch (error) {
+    div.textContent = /** @type {Error} */ (error).message;
+    return;
+  }
+  div.textContent = '';
+  await P.newPlot(div, traces, { height: 320, margin: { l: 60, r: 10, t: 24, b: 45 }, ...layout }, CONFIG);
+}
+
+/**
+ * The range of finite numbers over several arrays (a shared colour scale); null when none.
+ * @param {Array<Array<number|null|undefined>>} arrays @returns {[number, number] | null}
+ */
+export function sharedRange(arrays) {
+  let lo = Infinity, hi = -Infinity;
+  for (const a of arrays) {
+    for (const v of a) {
+      if (typeof v === 'number' && Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+    }
+  }
+  return lo <= hi ? [lo, hi] : null;
+}
