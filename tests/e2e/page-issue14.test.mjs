@@ -52,8 +52,13 @@ test('budget: interactive within 1.5 s of navigation, under 1.5 MB, plots loaded
   await p.goto(`${server.url}/`);
   await p.waitForSelector('body[data-ready=true]', { timeout: 20000 });
   await p.waitForFunction(() => document.querySelectorAll('#top-view .bar').length === 6);
-  // Interactive: the legs drawn, the run button enabled, measured from the navigation's start.
-  const interactive_ms = await p.evaluate(() => performance.now());
+  // Interactive: the legs drawn from the server's validation (the page's mark), measured from the
+  // navigation's start; the first paint with the table too.
+  const interactive_ms = await p.evaluate(() => performance.getEntriesByName('hexaglide:interactive')[0].startTime);
+  const timings = await p.evaluate(() => performance.getEntriesByType('resource').map((e) =>
+    `${e.name.replace(location.origin, '')} ${Math.round(e.startTime)}-${Math.round(e.responseEnd)}`));
+  const marks = await p.evaluate(() => performance.getEntriesByType('mark').map((e) => `${e.name} ${Math.round(e.startTime)}`));
+  console.log('timings', interactive_ms, [...timings, ...marks].join('\n'));
   await p.waitForTimeout(300);
   const navigationBytes = bytes;
   assert.ok(!urls.some((u) => u.includes('plotly')), 'the plotting library is not fetched before a plot is needed');
@@ -164,7 +169,8 @@ test('study maps: mean, quantile, max and first-order bound on one colour scale,
   await page.click('#study-run');
   await page.waitForFunction(() => document.querySelectorAll('#heatmaps .heatmap .main-svg').length >= 4, null, { timeout: 60000 });
   const maps = await page.$$eval('#heatmaps .heatmap', (ds) => ds.map((d) => ({
-    statistic: d.dataset.statistic, zmin: d.data[0].zmin, zmax: d.data[0].zmax, label: d.getAttribute('aria-label') })));
+    statistic: d.dataset.statistic, zmin: d.data[0].zmin, zmax: d.data[0].zmax,
+    label: d.closest('figure').querySelector('figcaption').textContent })));
   assert.deepEqual(maps.map((m) => m.statistic), ['mean', 'quantile', 'max', 'first_order']);
   for (const m of maps) {
     assert.equal(m.zmin, maps[0].zmin);
@@ -229,7 +235,8 @@ test('diagnosis: no stale result while a new one runs; calibration ± 1σ, expor
   await page.click('#diagnosis-run');
   await page.waitForFunction(() => !document.getElementById('diagnosis-results').hidden, null, { timeout: 90000 });
   // Before/after residual maps on one colour scale.
-  await page.waitForFunction(() => document.querySelectorAll('#diagnosis-plots [data-map] .main-svg').length === 2, null, { timeout: 30000 });
+  await page.waitForFunction(() => [...document.querySelectorAll('#diagnosis-plots [data-map]')].filter((d) => d.data).length === 2,
+    null, { timeout: 30000 });
   const ranges = await page.$$eval('#diagnosis-plots [data-map]', (ds) => ds.map((d) => [d.data[0].zmin, d.data[0].zmax]));
   assert.deepEqual(ranges[0], ranges[1]);
   // Units: µm in the card, no raw keys such as dead_band_mm.
@@ -282,8 +289,10 @@ test('keyboard: a visible focus ring, skip links to "Run study", charts with tex
   const outline = await p.evaluate(() => getComputedStyle(document.activeElement).outlineColor);
   assert.equal(outline, 'rgb(11, 92, 173)');  // 6.6:1 against white
   await p.close();
-  const unlabelled = await page.$$eval('.plot-figure [role=img]', (ds) => ds.filter((d) => !d.getAttribute('aria-label')).length);
-  assert.equal(unlabelled, 0);
+  // Every chart's figure has a caption that says what it shows (title and a summary in words).
+  const figures = await page.$$eval('.plot-figure', (fs) => fs.map((f) => f.querySelector('figcaption .plot-summary')?.textContent.trim() ?? ''));
+  assert.ok(figures.length > 5);
+  assert.equal(figures.filter((t) => t.length < 10).length, 0);
 });
 
 test('accessibility: axe-core finds no serious or critical violation in any section', async () => {

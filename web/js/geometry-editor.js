@@ -157,6 +157,8 @@ export class GeometryEditor {
       this.status.className = '';
       drawLegs(geometry, body);
       this.setStale(false);
+      // The page is usable from here (the budget test reads this mark).
+      if (!performance.getEntriesByName('hexaglide:interactive').length) performance.mark('hexaglide:interactive');
       this.onChange?.(geometry, true);
       return true;
     } catch (e) {

@@ -10,8 +10,11 @@ import { OptimizationPanel } from './optimization-panel.js';
 import { StudyPanel } from './study-panel.js';
 
 async function start() {
-  const [{ body: prototype }, { body: paperTables }] = await Promise.all([
-    apiGet('/api/v1/presets/paper-prototype'), apiGet('/api/v1/reference/paper-tables')]);
+  performance.mark('hexaglide:modules');  // marks for the budget test (tests/e2e/page-issue14.test.mjs)
+  const boot = /** @type {any} */ (window).hexaglideBoot;
+  const [{ body: prototype }, { body: paperTables }] = await (boot || Promise.all([
+    apiGet('/api/v1/presets/paper-prototype'), apiGet('/api/v1/reference/paper-tables')]));
+  performance.mark('hexaglide:api');
   const editor = new GeometryEditor({});
   const study = new StudyPanel({ editor, paperTables, prototype });
   new MotionPanel({ editor });
@@ -25,6 +28,7 @@ async function start() {
     document.getElementById('diagnosis-file-name').textContent = `${e.detail.name} (${e.detail.csv.split('\n').length} lines)`;
     document.getElementById('diagnosis-run').disabled = false;
   });
+  performance.mark('hexaglide:sections');
   editor.setGeometry(prototype);
 
   document.getElementById('geometry-reset').addEventListener('click', () => editor.setGeometry(prototype));

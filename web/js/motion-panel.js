@@ -198,7 +198,6 @@ export class MotionPanel {
     const title = field === 'deviation' ? `max deviation of ${this.mapBlend.value} moves from home (mm)` :
       `${label}${result.global_conditioning_index !== undefined ? `, GCI ${fixed(result.global_conditioning_index, 4)}` : ''}`;
     const div = document.getElementById('map-plot');
-    div.setAttribute('role', 'img');
     div.setAttribute('aria-label', title);
     let caption = document.getElementById('map-caption');
     if (!caption) {

@@ -113,7 +113,6 @@ export class OptimizationPanel {
     document.getElementById('optimization-results').hidden = false;  // drawings done; plots need a visible box
     const h = result.history;
     const conv = document.getElementById('optimization-convergence');
-    conv.setAttribute('role', 'img');
     conv.setAttribute('aria-label', `Convergence over ${h.length} evaluations: best feasible objective ` +
       `${fixed(h[h.length - 1]?.best_feasible_objective_mm)} mm at the end.`);
     await drawPlot(conv, [

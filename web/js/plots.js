@@ -30,7 +30,7 @@ export function plotly(needs3d = false) {
 const CONFIG = { displaylogo: false, responsive: true };
 
 /**
- * A figure with caption `title` and text alternative `summary` appended to `box`; the plot
+ * A figure with caption `title` (plus `summary`, visually hidden) appended to `box`; the plot
  * inside is drawn when the library is there. Resolves with the plot's div.
  * @param {HTMLElement} box
  * @param {{title: string, summary: string, traces: any[], layout?: any, className?: string, id?: string,
@@ -40,14 +40,17 @@ const CONFIG = { displaylogo: false, responsive: true };
 export async function figurePlot(box, { title, summary, traces, layout = {}, className = 'heatmap', id, needs3d, dataset }) {
   const figure = document.createElement('figure');
   figure.className = 'plot-figure';
+  // The caption is the chart's text alternative: its title, and (for screen readers) what it shows.
   const caption = document.createElement('figcaption');
   caption.textContent = title;
+  const text = document.createElement('span');
+  text.className = 'visually-hidden plot-summary';
+  text.textContent = ` ${summary}`;
+  caption.append(text);
   const div = document.createElement('div');
   div.className = className;
   if (id) div.id = id;
   Object.assign(div.dataset, dataset || {});
-  div.setAttribute('role', 'img');
-  div.setAttribute('aria-label', `${title}. ${summary}`);
   div.textContent = 'Loading the plot…';
   figure.append(caption, div);
   box.append(figure);

@@ -248,7 +248,6 @@ export class StudyPanel {
     if (result.poses[0].first_order) {
       const z = field((p) => p.first_order.horizontal_amplification);
       const r = sharedRange([z.flat()]);
-      amp.setAttribute('role', 'img');
       amp.setAttribute('aria-label', `First-order horizontal amplification: ${r ? `${fixed(r[0], 2)} to ${fixed(r[1], 2)} mm/mm` : 'no values'}.`);
       await drawPlot(amp, [{
         type: 'heatmap', x: xs, y: ys, z, colorscale: 'Magma',
