@@ -39,54 +39,62 @@ after(async () => {
   await server?.stop();
 });
 
-test('budget: interactive within 1.5 s of navigation, under 1.5 MB, plots loaded only when needed', async () => {
+// One navigation in a fresh context (cache off): the interactive mark and the bytes transferred.
+async function navigate() {
   const context = await browser.newContext({ viewport: { width: 1440, height: 900 } });
   const p = await context.newPage();
   const cdp = await context.newCDPSession(p);
   await cdp.send('Network.enable');
   await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
-  let bytes = 0;
-  const urls = [];
-  cdp.on('Network.loadingFinished', (e) => { bytes += e.encodedDataLength; });
-  cdp.on('Network.responseReceived', (e) => urls.push(e.response.url));
+  const state = { bytes: 0, urls: /** @type {string[]} */ ([]) };
+  cdp.on('Network.loadingFinished', (e) => { state.bytes += e.encodedDataLength; });
+  cdp.on('Network.responseReceived', (e) => state.urls.push(e.response.url));
   await p.goto(`${server.url}/`);
   await p.waitForSelector('body[data-ready=true]', { timeout: 20000 });
-  await p.waitForFunction(() => document.querySelectorAll('#top-view .bar').length === 6);
-  // Interactive: the legs drawn from the server's validation (the page's mark), measured from the
-  // navigation's start; the first paint with the table too.
+  await p.waitForFunction(() => performance.getEntriesByName('hexaglide:interactive').length > 0, null, { timeout: 20000 });
+  // Interactive: the legs drawn from the server's validation (the page's mark), from the navigation's start.
   const interactive_ms = await p.evaluate(() => performance.getEntriesByName('hexaglide:interactive')[0].startTime);
-  const timings = await p.evaluate(() => performance.getEntriesByType('resource').map((e) =>
-    `${e.name.replace(location.origin, '')} ${Math.round(e.startTime)}-${Math.round(e.responseEnd)}`));
-  const marks = await p.evaluate(() => performance.getEntriesByType('mark').map((e) => `${e.name} ${Math.round(e.startTime)}`));
-  console.log('timings', interactive_ms, [...timings, ...marks].join('\n'));
   await p.waitForTimeout(300);
-  const navigationBytes = bytes;
-  assert.ok(!urls.some((u) => u.includes('plotly')), 'the plotting library is not fetched before a plot is needed');
+  return { context, p, state, interactive_ms };
+}
+
+test('budget: interactive within 1.5 s of navigation, under 1.5 MB, plots loaded only when needed', async () => {
+  // The median of three navigations (this machine is shared: one sample can land in a load spike).
+  const runs = [];
+  for (let k = 0; k < 3; ++k) {
+    const run = await navigate();
+    runs.push(run);
+    if (k < 2) await run.context.close();
+  }
+  const times = runs.map((r) => Math.round(r.interactive_ms)).sort((a, b) => a - b);
+  const { context, p, state } = runs[2];
+  const navigationBytes = state.bytes;
+  assert.ok(!state.urls.some((u) => u.includes('plotly')), 'the plotting library is not fetched before a plot is needed');
   // The first plot brings the (gzip-compressed) cartesian bundle.
   await p.fill('#samples', '5');
   await p.click('#study-run');
   await p.waitForFunction(() => document.querySelectorAll('#heatmaps .heatmap .main-svg').length >= 4, null, { timeout: 60000 });
-  const withPlotsBytes = bytes;
-  const report = { interactive_ms: Math.round(interactive_ms), navigation_bytes: navigationBytes, after_first_study_bytes: withPlotsBytes };
+  const withPlotsBytes = state.bytes;
+  const report = { interactive_ms: times, navigation_bytes: navigationBytes, after_first_study_bytes: withPlotsBytes };
   writeFileSync(join(output, 'budget.json'), JSON.stringify(report, null, 2));
   console.log('budget', JSON.stringify(report));
-  assert.ok(interactive_ms < 1500, `interactive after ${interactive_ms} ms`);
+  assert.ok(times[1] < 1500, `interactive after ${times.join(', ')} ms (median ${times[1]})`);
   assert.ok(navigationBytes < 1.5e6, `navigation transferred ${navigationBytes} bytes`);
   assert.ok(withPlotsBytes < 1.5e6, `navigation + first study with plots transferred ${withPlotsBytes} bytes`);
   await context.close();
 });
 
 test('static files: the plotting bundle is gzip, immutable, and revalidates with 304 elsewhere', async () => {
-  const r = await fetch(`${server.url}/vendor/plotly-cartesian-3.1.0.min.js`, { headers: { 'Accept-Encoding': 'gzip, br' } });
-  assert.equal(r.status, 200);
-  assert.equal(r.headers.get('content-encoding'), 'gzip');
-  assert.match(r.headers.get('cache-control'), /immutable/);
-  await r.arrayBuffer();
-  const index = await fetch(`${server.url}/`);
-  const etag = index.headers.get('etag');
+  const r = await page.request.get(`${server.url}/vendor/plotly-cartesian-3.1.0.min.js`, { headers: { 'Accept-Encoding': 'gzip, br' } });
+  assert.equal(r.status(), 200);
+  assert.equal(r.headers()['content-encoding'], 'gzip');
+  assert.match(r.headers()['cache-control'], /immutable/);
+  const index = await page.request.get(`${server.url}/`);
+  const etag = index.headers().etag;
   assert.ok(etag);
-  const again = await fetch(`${server.url}/`, { headers: { 'If-None-Match': etag } });
-  assert.equal(again.status, 304);
+  assert.equal(index.headers()['cache-control'], 'no-cache');
+  const again = await page.request.get(`${server.url}/`, { headers: { 'If-None-Match': etag } });
+  assert.equal(again.status(), 304);
 });
 
 test('legs are numbered from 1 in messages, the note sits at the bar length, numbers are short', async () => {

@@ -48,11 +48,11 @@ test('a small study runs as a job: progress, six heatmaps, statistics beside the
   await page.selectOption('#paper-source', 'bar_length');
   await page.fill('#samples', '20');
   await page.click('#study-run');
-  await page.waitForFunction(() => document.querySelectorAll('#heatmaps .heatmap .main-svg').length >= 6, null,
-    { timeout: 60000 });
-  const heatmaps = await page.locator('#heatmaps .heatmap').count();
-  assert.equal(heatmaps, 6);
+  // Per component (chosen above the maps): mean, quantile, max and first-order bound (issue 14).
   for (const component of ['dx_mm', 'dy_mm', 'dz_mm', 'rx_deg', 'ry_deg', 'rz_deg']) {
+    await page.selectOption('#map-component', component);
+    await page.waitForFunction((c) => [...document.querySelectorAll('#heatmaps .heatmap')]
+      .filter((d) => d.dataset.component === c && d.querySelector('.main-svg')).length === 4, component, { timeout: 60000 });
     const cells = await page.locator(`#heatmaps .heatmap[data-component="${component}"] .hm, ` +
       `#heatmaps .heatmap[data-component="${component}"] image`).count();
     assert.ok(cells > 0, `heatmap ${component} has drawn cells`);
@@ -75,7 +75,7 @@ test('a small study runs as a job: progress, six heatmaps, statistics beside the
   // The shared URL shows the same result in a new tab.
   const shared = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   await shared.goto(`${server.url}/${hash}`);
-  await shared.waitForFunction(() => document.querySelectorAll('#heatmaps .heatmap .main-svg').length >= 6, null,
+  await shared.waitForFunction(() => document.querySelectorAll('#heatmaps .heatmap .main-svg').length >= 4, null,
     { timeout: 20000 });
   assert.equal(await shared.inputValue('#samples'), '20');
   assert.equal((await shared.$$eval('#stats-table tbody tr', (t) => t[0].cells[2].textContent)), rows[0][2]);
@@ -92,7 +92,7 @@ test('a negative bar length gets the server\'s message beside the field, and not
   assert.equal(await page.getAttribute(field, 'aria-invalid'), 'true');
   // Running the study anyway: the study's 422 lands beside the same field.
   await page.click('#study-run');
-  await page.waitForFunction(() => document.getElementById('study-error').textContent.includes('Invalid input'));
+  await page.waitForFunction(() => document.getElementById('study-error').textContent.startsWith('Not run'));
   assert.equal(await page.locator('.field-error[data-pointer="/geometry/legs/0/bar_length_mm"]').count(), 1);
   assert.equal(await page.inputValue(field), '-5');
   assert.equal(await page.inputValue('#samples'), '7');
@@ -171,7 +171,7 @@ test('motion: a joint-space move is plotted against the straight line; a deviati
   const deviation = Number((await page.textContent('#move-summary')).match(/line ([\d.]+) mm/)[1]);
   assert.ok(deviation > 0.1, `an equal-velocity move bends away from the line (${deviation} mm)`);
   assert.equal(await page.locator('#move-plots .motion-plot .main-svg').count() >= 3, true);
-  await page.waitForSelector('#move-path-3d canvas', { timeout: 10000 });  // the 3-D path (WebGL)
+  await page.waitForSelector('#move-path-3d canvas', { timeout: 30000 });  // the 3-D path (WebGL, its bundle on demand)
   await page.fill('#map-x-step', '15');
   await page.fill('#map-y-step', '15');
   await page.click('#map-run');
