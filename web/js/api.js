@@ -117,9 +117,9 @@ async function parse(response) {
   if (response.status === 401 && typeof document !== 'undefined') {
     // Said where the token is entered (the page's header), whatever the server's wording.
     document.dispatchEvent(new CustomEvent('hexaglide:unauthorized'));
-    throw new ProblemError({ type: 'about:blank', title: 'API token needed', status: 401, detail: apiToken()
+    throw new ProblemError(/** @type {Problem} */ ({ type: 'about:blank', title: 'API token needed', status: 401, detail: apiToken()
       ? 'the server refused this API token; enter the right one in the API token field at the top of the page'
-      : 'this server requires an API token; enter it in the API token field at the top of the page' }, 401);
+      : 'this server requires an API token; enter it in the API token field at the top of the page' }), 401);
   }
   if (!response.ok) {
     /** @type {Problem} */

@@ -3,16 +3,35 @@
 import { apiGet, apiPost, ProblemError } from './api.js';
 import { markEmptyInputs, showFieldErrors, tidyNumbers } from './field-errors.js';
 
+/** @typedef {'/api/v1/studies' | '/api/v1/optimizations' | '/api/v1/maps' | '/api/v1/diagnoses'} JobPath */
+/** @typedef {`${JobPath}/${string}`} JobLocation */
+/**
+ * What the page reads of every job's status (JobStatus of the contract), with the per-kind
+ * progress, request and result that the sections read.
+ * @typedef {import('./api-types.js').components['schemas']['JobStatus'] & {progress?: {fraction?: number, stage?: string,
+ *   best_so_far?: {best_objective_mm: number, feasible: boolean}}, result?: any, request?: any}} AnyJobStatus
+ */
+/**
+ * @typedef {{editorSection: HTMLElement, form: HTMLElement, error: HTMLElement}} ProblemUi
+ * @typedef {{runButton: HTMLButtonElement, cancelButton?: HTMLButtonElement, progress: HTMLProgressElement,
+ *   stage: HTMLElement, describe?: (status: AnyJobStatus) => string}} BusyUi
+ */
+
 // onProgress(status) after every poll; resolves with the final status.
+/**
+ * @param {JobLocation} location @param {(status: AnyJobStatus) => void} [onProgress] @param {number} [interval_ms]
+ * @returns {Promise<AnyJobStatus>}
+ */
 export async function followJob(location, onProgress, interval_ms = 200) {
   for (;;) {
-    const { body: status } = await apiGet(location);
+    const status = /** @type {AnyJobStatus} */ ((await apiGet(location)).body);
     onProgress?.(status);
     if (!['queued', 'running'].includes(status.state)) return status;
     await new Promise((r) => setTimeout(r, interval_ms));
   }
 }
 
+/** @param {AnyJobStatus} status @returns {string} */
 export function describeEnd(status) {
   if (status.state === 'failed') return `failed: ${tidyNumbers(status.error?.detail ?? '')}`;
   if (status.state === 'interrupted') return 'the server stopped while this job ran; run it again';
@@ -21,6 +40,7 @@ export function describeEnd(status) {
 
 // A refused request: the errors under /geometry beside the geometry editor's inputs, the others
 // beside the form's, and the problem's title and detail in `error`.
+/** @param {unknown} e @param {ProblemUi} ui */
 export function showProblem(e, { editorSection, form, error }) {
   if (!(e instanceof ProblemError)) throw e;
   const errors = e.problem.errors || [];
@@ -34,10 +54,12 @@ export function showProblem(e, { editorSection, form, error }) {
 }
 
 // POSTs a job request; resolves with its Location, or null when it was refused (shown by showProblem).
+/** @param {JobPath} path @param {any} request @param {ProblemUi} ui @returns {Promise<JobLocation | null>} */
 export async function submitJob(path, request, ui) {
   try {
     const accepted = await apiPost(path, request);
-    return accepted.location || accepted.body.location;
+    // The contract's 202 body names the job's status path (JobAccepted.location).
+    return accepted.location || /** @type {JobLocation} */ (accepted.body.location);
   } catch (e) {
     showProblem(e, ui);
     return null;
@@ -47,6 +69,7 @@ export async function submitJob(path, request, ui) {
 // Follows a job with the run button disabled and the cancel button (if any) enabled, the
 // progress bar and stage line updated (describe(status) adds to the stage); resolves with the
 // final status.
+/** @param {JobLocation} location @param {BusyUi} ui @returns {Promise<AnyJobStatus>} */
 export async function followBusy(location, { runButton, cancelButton, progress, stage, describe }) {
   runButton.disabled = true;
   if (cancelButton) cancelButton.disabled = false;
@@ -63,6 +86,11 @@ export async function followBusy(location, { runButton, cancelButton, progress, 
 
 // submitJob then followBusy; onLocation(location) is called once the job is accepted. Resolves
 // with the final status, or null if the request was refused.
+/**
+ * @param {JobPath} path @param {any} request
+ * @param {ProblemUi & BusyUi & {onLocation?: (location: JobLocation) => void}} ui
+ * @returns {Promise<AnyJobStatus | null>}
+ */
 export async function runJob(path, request, ui) {
   const location = await submitJob(path, request, ui);
   if (!location) return null;
