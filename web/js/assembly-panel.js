@@ -1,5 +1,6 @@
 // Recording assembly: upload a joint trace and an instrument trace, show the report, and hand the
 // assembled recording to the diagnosis section below.
+import { button, el, input, table } from './dom.js';
 import { apiPost, ProblemError } from './api.js';
 import { fixed } from './format.js';
 
@@ -9,14 +10,14 @@ function escape(text) {
 
 export class AssemblyPanel {
   constructor() {
-    this.form = document.getElementById('assembly-form');
-    this.error = document.getElementById('assembly-error');
+    this.form = el('assembly-form');
+    this.error = el('assembly-error');
     this.files = {};
     for (const key of ['joints', 'measurements', 'covariates']) {
       document.getElementById(`assembly-${key}`).addEventListener('change', async (e) => {
         const file = e.target.files[0];
         this.files[key] = file ? { name: file.name, text: await file.text() } : undefined;
-        document.getElementById('assembly-run').disabled = !(this.files.joints && this.files.measurements);
+        button('assembly-run').disabled = !(this.files.joints && this.files.measurements);
       });
     }
     this.form.addEventListener('submit', (e) => { e.preventDefault(); this.run(); });
@@ -24,8 +25,8 @@ export class AssemblyPanel {
 
   async run() {
     this.error.textContent = '';
-    const columns = document.getElementById('assembly-columns').value.trim();
-    const period = Number(document.getElementById('assembly-period').value);
+    const columns = input('assembly-columns').value.trim();
+    const period = Number(input('assembly-period').value);
     const body = {
       joints: { text: this.files.joints.text, name: this.files.joints.name, period_s: period },
       measurements: { text: this.files.measurements.text, name: this.files.measurements.name },
@@ -49,7 +50,7 @@ export class AssemblyPanel {
   }
 
   show(r) {
-    document.getElementById('assembly-results').hidden = false;
+    el('assembly-results').hidden = false;
     const c = r.clock;
     const rows = [
       ['stops', `${r.stops_found} found, ${r.stops_accepted} accepted, ${r.stops_rejected} rejected`],
@@ -57,11 +58,11 @@ export class AssemblyPanel {
       ['settling', `median ${fixed(r.settle_median_s, 3)} s, max ${fixed(r.settle_max_s, 3)} s`],
       ['per-stop spread', `${fixed(r.instrument_noise_mm * 1e3, 2)} µm per coordinate`],
     ];
-    document.getElementById('assembly-report').innerHTML =
+    table('assembly-report').innerHTML =
       '<caption>What the assembly did</caption><tbody>' +
       rows.map(([k, v]) => `<tr><th scope="row">${escape(k)}</th><td>${escape(v)}</td></tr>`).join('') + '</tbody>';
     const rejected = (r.stops || []).filter((s) => !s.accepted);
-    document.getElementById('assembly-rejected').innerHTML = rejected.length
+    el('assembly-rejected').innerHTML = rejected.length
       ? rejected.map((s) => `<li>stop ${s.stop} (${fixed(s.start_s, 3)}–${fixed(s.end_s, 3)} s): ${escape(s.reason)}</li>`).join('')
       : '<li>none</li>';
   }

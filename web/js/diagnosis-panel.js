@@ -1,4 +1,5 @@
 // Recording diagnosis: upload a CSV, run the diagnosis job, show residuals, findings and maps.
+import { button, el, input, progress, table } from './dom.js';
 import { clearFieldErrors } from './field-errors.js';
 import { fixed } from './format.js';
 import { describeEnd, runJob } from './job.js';
@@ -27,14 +28,14 @@ export class DiagnosisPanel {
   constructor({ editor, onResult }) {
     this.editor = editor;
     this.onResult = onResult;
-    this.form = document.getElementById('diagnosis-form');
-    this.error = document.getElementById('diagnosis-error');
-    document.getElementById('diagnosis-file').addEventListener('change', async (e) => {
+    this.form = el('diagnosis-form');
+    this.error = el('diagnosis-error');
+    input('diagnosis-file').addEventListener('change', async (e) => {
       const file = e.target.files[0];
       if (!file) return;
       this.csv = await file.text();
-      document.getElementById('diagnosis-file-name').textContent = `${file.name} (${this.csv.split('\n').length} lines)`;
-      document.getElementById('diagnosis-run').disabled = false;
+      el('diagnosis-file-name').textContent = `${file.name} (${this.csv.split('\n').length} lines)`;
+      button('diagnosis-run').disabled = false;
     });
     this.form.addEventListener('submit', (e) => { e.preventDefault(); this.run(); });
   }
@@ -43,15 +44,15 @@ export class DiagnosisPanel {
     clearFieldErrors(this.form);
     this.error.textContent = '';
     // The previous file's results go at once: never shown beside a new run's stage.
-    document.getElementById('diagnosis-results').hidden = true;
-    document.getElementById('diagnosis-findings').replaceChildren();
-    document.getElementById('diagnosis-plots').replaceChildren();
+    el('diagnosis-results').hidden = true;
+    el('diagnosis-findings').replaceChildren();
+    el('diagnosis-plots').replaceChildren();
     this.onResult?.(null);
     const status = await runJob('/api/v1/diagnoses', { geometry: this.editor.geometry(), recording_csv: this.csv }, {
       editorSection: this.editor.section, form: this.form, error: this.error,
-      runButton: document.getElementById('diagnosis-run'),
-      progress: document.getElementById('diagnosis-progress'),
-      stage: document.getElementById('diagnosis-stage'),
+      runButton: button('diagnosis-run'),
+      progress: progress('diagnosis-progress'),
+      stage: el('diagnosis-stage'),
     });
     if (!status) return;
     if (status.state === 'succeeded') { this.show(status.result); this.onResult?.(status.result); }
@@ -59,23 +60,23 @@ export class DiagnosisPanel {
   }
 
   show(d) {
-    document.getElementById('diagnosis-results').hidden = false;
+    el('diagnosis-results').hidden = false;
     const v = d.verdict;
-    const verdict = document.getElementById('diagnosis-verdict');
+    const verdict = el('diagnosis-verdict');
     verdict.className = v.state === 'explained' ? 'verdict-explained' : 'verdict-unexplained';
     verdict.innerHTML = `<strong>${v.state === 'explained' ? 'Explained' : 'Unexplained residual'}:</strong> ${escape(v.text)}`;
     const nf = d.noise_floor;
-    document.getElementById('diagnosis-noise-floor').textContent =
+    el('diagnosis-noise-floor').textContent =
       `Noise floor ${fixed(nf.position_mm * 1000, 2)} µm per coordinate (${nf.method}): ${nf.text}`;
     const h = d.heldout_rms_mm;
-    document.getElementById('diagnosis-rms').innerHTML =
+    table('diagnosis-rms').innerHTML =
       '<caption>Position residual (µm): all stops, and on the held-out stops no fit has seen</caption>' +
       '<thead><tr><th scope="col">model</th><th scope="col">RMS, all stops</th><th scope="col">held-out RMS</th></tr></thead><tbody>' +
       [['nominal geometry', d.baseline, h.nominal], ['calibrated geometry', d.geometry, h.geometry],
         ['geometry + effects', d.final, h.final]]
         .map(([name, a, held]) => `<tr><th scope="row">${name}</th><td>${fixed(a.rms_mm * 1000, 1)}</td><td>${fixed(held * 1000, 1)}</td></tr>`).join('') +
       '</tbody>';
-    const findings = document.getElementById('diagnosis-findings');
+    const findings = el('diagnosis-findings');
     findings.innerHTML = d.findings.length ? d.findings.map((f) => {
       const params = Object.entries(f.parameters).map(([name, values]) => {
         const l = parameterLabel(name);
@@ -94,7 +95,7 @@ export class DiagnosisPanel {
         (f.plausible ? '' : `<p><strong>Implausible:</strong> ${escape(f.implausibility)}</p>`) +
         `<p>Held-out RMS ${fixed(f.heldout_rms_mm.without * 1000, 1)} → ${fixed(f.heldout_rms_mm.with * 1000, 1)} µm.</p></article>`;
     }).join('') : '<p>No effect kept; see the verdict above for what remains.</p>';
-    const box = document.getElementById('diagnosis-plots');
+    const box = el('diagnosis-plots');
     box.replaceChildren();
     const plots = [];
     for (const f of d.findings) {

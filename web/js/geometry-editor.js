@@ -1,9 +1,15 @@
 // The geometry as an editable table of six legs plus the home pose; validated by the server.
+import { el, input, select, table } from './dom.js';
 import { apiPost, ProblemError } from './api.js';
 import { clearFieldErrors, humanReason, markEmptyInputs, showFieldErrors, tidyNumbers } from './field-errors.js';
 import { readNumber } from './number-field.js';
 import { drawLegs } from './leg-drawing.js';
 
+/** @typedef {import('./api-types.js').components['schemas']['Geometry']} Geometry */
+/** @typedef {import('./api-types.js').components['schemas']['GeometryValidation']} Validation */
+/** @typedef {'base_anchor_mm' | 'axis' | 'platform_joint_mm' | 'bar_length_mm' | 'stroke_mm'} LegKey */
+
+/** @type {{key: LegKey, labels: string[], unit: string}[]} */
 const LEG_COLUMNS = [
   { key: 'base_anchor_mm', labels: ['S x', 'S y', 'S z'], unit: 'mm' },
   { key: 'axis', labels: ['s x', 's y', 's z'], unit: '' },
@@ -13,13 +19,22 @@ const LEG_COLUMNS = [
 ];
 
 export class GeometryEditor {
+  /** @param {{onChange?: (geometry: Geometry, valid: boolean) => void}} options */
   constructor({ onChange }) {
-    this.table = document.getElementById('legs-table');
-    this.section = document.getElementById('geometry-section');
-    this.status = document.getElementById('geometry-status');
+    this.table = table('legs-table');
+    this.section = el('geometry-section');
+    this.status = el('geometry-status');
     this.onChange = onChange;
-    this.validation = null;  // the last successful validation answer
-    this.timer = null;
+    /** @type {Validation | null} the last successful validation answer */
+    this.validation = null;
+    /** @type {ReturnType<typeof setTimeout> | undefined} */
+    this.timer = undefined;
+    /** @type {Record<LegKey, HTMLInputElement[]>[]} */
+    this.legInputs = [];
+    /** @type {HTMLInputElement[]} */
+    this.homePosition = [];
+    /** @type {HTMLInputElement[]} */
+    this.homeRotation = [];
     this.buildTable();
     this.buildHome();
     this.section.addEventListener('input', () => this.scheduleValidation());
@@ -27,18 +42,17 @@ export class GeometryEditor {
   }
 
   buildTable() {
-    const head = this.table.tHead;
+    const head = /** @type {HTMLTableSectionElement} */ (this.table.tHead);
     const row = head.insertRow();
     row.insertCell().outerHTML = '<th scope="col">leg</th>';
     for (const c of LEG_COLUMNS) {
       for (const l of c.labels) row.insertCell().outerHTML = `<th scope="col">${l}${c.unit ? ` (${c.unit})` : ''}</th>`;
     }
     const body = this.table.tBodies[0];
-    this.legInputs = [];
     for (let i = 0; i < 6; ++i) {
       const tr = body.insertRow();
       tr.insertCell().outerHTML = `<th scope="row">${i + 1}</th>`;
-      const inputs = {};
+      const inputs = /** @type {Record<LegKey, HTMLInputElement[]>} */ ({});
       for (const c of LEG_COLUMNS) {
         inputs[c.key] = c.labels.map((l, k) => {
           const td = tr.insertCell();
@@ -57,9 +71,9 @@ export class GeometryEditor {
   }
 
   buildHome() {
-    const box = document.getElementById('home-fields');
+    const box = el('home-fields');
     box.className = 'field-grid';
-    const make = (key, labels) => labels.map((l, k) => {
+    const make = (/** @type {string} */ key, /** @type {string[]} */ labels) => labels.map((l, k) => {
       const wrap = document.createElement('label');
       wrap.className = 'field';
       wrap.textContent = l;
@@ -76,16 +90,18 @@ export class GeometryEditor {
     this.homeRotation = make('rotation_deg', ['rx (deg)', 'ry (deg)', 'rz (deg)']);
   }
 
+  /** @param {Geometry} g a geometry of the contract (a preset, an optimum, a calibrated model's) */
   setGeometry(g) {
     const oldHome = this.homePosition.map(readNumber);
-    document.getElementById('geometry-name').value = g.name || '';
-    document.getElementById('geometry-branch').value = g.ik_branch || 'platform_above_joints';
-    g.home.position_mm.forEach((v, k) => { this.homePosition[k].value = v; });
-    (g.home.rotation_deg || [0, 0, 0]).forEach((v, k) => { this.homeRotation[k].value = v; });
+    input('geometry-name').value = g.name || '';
+    select('geometry-branch').value = g.ik_branch || 'platform_above_joints';
+    g.home.position_mm.forEach((v, k) => { this.homePosition[k].value = String(v); });
+    (g.home.rotation_deg || [0, 0, 0]).forEach((v, k) => { this.homeRotation[k].value = String(v); });
     g.legs.forEach((leg, i) => {
       for (const c of LEG_COLUMNS) {
-        const values = Array.isArray(leg[c.key]) ? leg[c.key] : [leg[c.key]];
-        values.forEach((v, k) => { this.legInputs[i][c.key][k].value = v; });
+        const value = /** @type {number | number[]} */ (leg[c.key]);
+        const values = Array.isArray(value) ? value : [value];
+        values.forEach((v, k) => { this.legInputs[i][c.key][k].value = String(v); });
       }
     });
     // Sections whose inputs follow the home pose (the study's z layer, the move goal) update.
@@ -93,8 +109,12 @@ export class GeometryEditor {
     this.scheduleValidation(0);
   }
 
+  // The table as a geometry; an empty or non-numeric field is sent as null for the server to name,
+  // so the value is a Geometry of the contract only when every field holds a number.
+  /** @returns {Geometry} */
   geometry() {
     const legs = this.legInputs.map((inputs) => {
+      /** @type {Record<string, unknown>} */
       const leg = {};
       for (const c of LEG_COLUMNS) {
         const values = inputs[c.key].map(readNumber);
@@ -102,16 +122,17 @@ export class GeometryEditor {
       }
       return leg;
     });
-    return {
-      name: document.getElementById('geometry-name').value,
-      ik_branch: document.getElementById('geometry-branch').value,
+    return /** @type {Geometry} */ (/** @type {unknown} */ ({
+      name: input('geometry-name').value,
+      ik_branch: select('geometry-branch').value,
       home: { position_mm: this.homePosition.map(readNumber), rotation_deg: this.homeRotation.map(readNumber) },
       legs,
-    };
+    }));
   }
 
   // "home pose is not reachable: leg 2 has discriminant …" is about leg 2's bar (or stroke):
   // the note goes beside that field as well as the home fields.
+  /** @param {import('./field-errors.js').ProblemLike} problem @returns {import('./field-errors.js').ProblemLike} */
   routeLegFailure(problem) {
     const errors = [];
     for (const error of problem.errors || []) {
@@ -126,10 +147,11 @@ export class GeometryEditor {
   }
 
   // The drawings show the last valid geometry: say so when the table no longer is one.
+  /** @param {boolean} stale */
   setStale(stale) {
-    const box = document.getElementById('geometry-drawings');
+    const box = el('geometry-drawings');
     box.classList.toggle('stale', stale);
-    let note = document.getElementById('geometry-stale');
+    let note = el('geometry-stale');
     if (stale && !note) {
       note = document.createElement('p');
       note.id = 'geometry-stale';

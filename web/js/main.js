@@ -1,4 +1,5 @@
 // The page: loads the prototype and the paper's tables, then wires the geometry and the study.
+import { button, el, input } from './dom.js';
 import { apiGet, apiToken, setApiToken } from './api.js';
 import { CommissioningPanel } from './commissioning-panel.js';
 import { download } from './format.js';
@@ -25,21 +26,21 @@ async function start() {
   new AssemblyPanel();
   document.addEventListener('hexaglide:recording', (e) => {
     diagnosis.csv = e.detail.csv;
-    document.getElementById('diagnosis-file-name').textContent = `${e.detail.name} (${e.detail.csv.split('\n').length} lines)`;
-    document.getElementById('diagnosis-run').disabled = false;
+    el('diagnosis-file-name').textContent = `${e.detail.name} (${e.detail.csv.split('\n').length} lines)`;
+    button('diagnosis-run').disabled = false;
   });
   performance.mark('hexaglide:sections');
   editor.setGeometry(prototype);
 
-  document.getElementById('geometry-reset').addEventListener('click', () => editor.setGeometry(prototype));
-  document.getElementById('geometry-export').addEventListener('click', () => {
+  button('geometry-reset').addEventListener('click', () => editor.setGeometry(prototype));
+  button('geometry-export').addEventListener('click', () => {
     const g = editor.geometry();
     download(`${g.name || 'geometry'}.geometry.json`, JSON.stringify(g, null, 2), 'application/json');
   });
-  document.getElementById('geometry-import').addEventListener('change', async (e) => {
+  input('geometry-import').addEventListener('change', async (e) => {
     const file = e.target.files[0];
     if (!file) return;
-    const status = document.getElementById('geometry-status');
+    const status = el('geometry-status');
     try {
       editor.setGeometry(JSON.parse(await file.text()));
     } catch (error) {
@@ -54,7 +55,7 @@ async function start() {
     try {
       await study.load(shared);
     } catch (error) {
-      document.getElementById('study-error').textContent = `Could not load the shared study ${shared}: ${error.message}`;
+      el('study-error').textContent = `Could not load the shared study ${shared}: ${error.message}`;
     }
   }
   document.body.dataset.ready = 'true';
@@ -62,11 +63,11 @@ async function start() {
 
 // The API token field: kept in sessionStorage (this tab only), sent by api.js; a 401 says so here.
 function wireToken() {
-  const input = /** @type {HTMLInputElement} */ (document.getElementById('api-token'));
-  const status = document.getElementById('api-token-status');
+  const input = /** @type {HTMLInputElement} */ (input('api-token'));
+  const status = el('api-token-status');
   input.value = apiToken();
   status.textContent = apiToken() ? 'token set for this tab' : '';
-  document.getElementById('token-form').addEventListener('submit', (e) => {
+  el('token-form').addEventListener('submit', (e) => {
     e.preventDefault();
     setApiToken(input.value.trim());
     if (document.body.dataset.ready !== 'true') location.reload();

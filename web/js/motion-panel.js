@@ -1,4 +1,5 @@
 // Motion quality: one move and its deviation from the straight line; deviation and conditioning maps.
+import { button, el, progress } from './dom.js';
 import { apiDelete, apiPost } from './api.js';
 import { clearFieldErrors, tidyNumbers } from './field-errors.js';
 import { fixed } from './format.js';
@@ -27,15 +28,15 @@ const FIELDS = [['deviation', 'deviation from the straight line (mm)'], ['condit
 export class MotionPanel {
   constructor({ editor }) {
     this.editor = editor;
-    this.section = document.getElementById('motion-section');
-    const m = document.getElementById('move-fields');
+    this.section = el('motion-section');
+    const m = el('move-fields');
     this.goal = ['x', 'y', 'z'].map((a, k) => numberField(m, { label: `goal ${a} (mm)`, pointer: `/goal/position_mm/${k}`,
       value: [20, 10, 278.256][k], id: `move-goal-${a}` }));
     this.space = select(m, { label: 'interpolate in', pointer: '/space', id: 'move-space',
       options: [['joint', 'joint space (point to point)'], ['task', 'task space (straight line)']] });
     this.blend = select(m, { label: 'joint blend', pointer: '/blend', id: 'move-blend', options: BLENDS });
     this.steps = numberField(m, { label: 'steps', pointer: '/steps', value: 50, step: 1, id: 'move-steps' });
-    const f = document.getElementById('map-fields');
+    const f = el('map-fields');
     this.mapField = select(f, { label: 'map', pointer: '/kind', id: 'map-field', options: FIELDS });
     this.mapBlend = select(f, { label: 'joint blend', pointer: '/blends/0', id: 'map-blend', options: BLENDS });
     this.grid = {};
@@ -53,15 +54,15 @@ export class MotionPanel {
       const { oldHome, newHome } = /** @type {CustomEvent} */ (e).detail;
       if (this.goal[2].value === '' || readNumber(this.goal[2]) === oldHome[2]) this.goal[2].value = newHome[2];
     });
-    const sf = document.getElementById('spiral-fields');
+    const sf = el('spiral-fields');
     this.spiralStep = numberField(sf, { label: 'ring spacing (mm)', pointer: '/step_mm', value: 2, id: 'spiral-step' });
     this.spiralRadius = numberField(sf, { label: 'half-width (mm)', pointer: '/max_radius_mm', value: 10, id: 'spiral-radius' });
     this.spiralDirection = select(sf, { label: 'turn', pointer: '/direction', id: 'spiral-direction',
       options: [['ccw', 'counter-clockwise'], ['cw', 'clockwise']] });
-    document.getElementById('spiral-form').addEventListener('submit', (e) => { e.preventDefault(); this.runSpiral(); });
-    document.getElementById('move-form').addEventListener('submit', (e) => { e.preventDefault(); this.runMove(); });
-    document.getElementById('map-form').addEventListener('submit', (e) => { e.preventDefault(); this.runMap(); });
-    document.getElementById('map-cancel').addEventListener('click', () => this.location && apiDelete(this.location));
+    el('spiral-form').addEventListener('submit', (e) => { e.preventDefault(); this.runSpiral(); });
+    el('move-form').addEventListener('submit', (e) => { e.preventDefault(); this.runMove(); });
+    el('map-form').addEventListener('submit', (e) => { e.preventDefault(); this.runMap(); });
+    button('map-cancel').addEventListener('click', () => this.location && apiDelete(this.location));
   }
 
   home() {
@@ -70,8 +71,8 @@ export class MotionPanel {
   }
 
   async runMove() {
-    const form = document.getElementById('move-form');
-    const error = document.getElementById('move-error');
+    const form = el('move-form');
+    const error = el('move-error');
     clearFieldErrors(form);
     error.textContent = '';
     const { geometry, start } = this.home();
@@ -85,8 +86,8 @@ export class MotionPanel {
       showProblem(e, { editorSection: this.editor.section, form, error });
       return;
     }
-    const summary = document.getElementById('move-summary');
-    const box = document.getElementById('move-plots');
+    const summary = el('move-summary');
+    const box = el('move-plots');
     if (r.status !== 'ok') {
       box.replaceChildren();  // never the previous move's plots under a failure
       summary.textContent = `Move failed: ${tidyNumbers(r.reason)}`;
@@ -134,9 +135,9 @@ export class MotionPanel {
   }
 
   async runSpiral() {
-    const form = document.getElementById('spiral-form');
-    const error = document.getElementById('spiral-error');
-    const box = document.getElementById('spiral-plots');
+    const form = el('spiral-form');
+    const error = el('spiral-error');
+    const box = el('spiral-plots');
     clearFieldErrors(form);
     error.textContent = '';
     box.replaceChildren();
@@ -153,7 +154,7 @@ export class MotionPanel {
     const corners = r.corners_mm || [];
     const xy = (r.legs || []).flatMap((l) => l.samples.map((p) => p.position_mm));
     const worst = r.max_deviation;
-    document.getElementById('spiral-summary').textContent = r.status !== 'ok' ? `Spiral failed: ${tidyNumbers(r.reason)}`
+    el('spiral-summary').textContent = r.status !== 'ok' ? `Spiral failed: ${tidyNumbers(r.reason)}`
       : `${corners.length} corners, ${(r.legs || []).length} straight legs` +
         (worst ? `; largest deviation from the straight legs ${fixed(worst.max_mm)} mm on leg ${worst.leg + 1}` : '') + '.';
     if (r.status !== 'ok') return;
@@ -164,8 +165,8 @@ export class MotionPanel {
   }
 
   async runMap() {
-    const form = document.getElementById('map-form');
-    const error = document.getElementById('map-error');
+    const form = el('map-form');
+    const error = el('map-error');
     clearFieldErrors(form);
     error.textContent = '';
     const { geometry, start } = this.home();
@@ -177,10 +178,10 @@ export class MotionPanel {
     if (request.kind === 'deviation') Object.assign(request, { start, blends: [this.mapBlend.value], steps: readNumber(this.mapSteps) });
     const status = await runJob('/api/v1/maps', request, {
       editorSection: this.editor.section, form, error,
-      runButton: document.getElementById('map-run'),
-      cancelButton: document.getElementById('map-cancel'),
-      progress: document.getElementById('map-progress'),
-      stage: document.getElementById('map-stage'),
+      runButton: button('map-run'),
+      cancelButton: button('map-cancel'),
+      progress: progress('map-progress'),
+      stage: el('map-stage'),
       onLocation: (location) => { this.location = location; },
     });
     if (!status) return;
@@ -197,9 +198,9 @@ export class MotionPanel {
     const label = FIELDS.find(([k]) => k === field)[1];
     const title = field === 'deviation' ? `max deviation of ${this.mapBlend.value} moves from home (mm)` :
       `${label}${result.global_conditioning_index !== undefined ? `, GCI ${fixed(result.global_conditioning_index, 4)}` : ''}`;
-    const div = document.getElementById('map-plot');
+    const div = el('map-plot');
     div.setAttribute('aria-label', title);
-    let caption = document.getElementById('map-caption');
+    let caption = el('map-caption');
     if (!caption) {
       caption = document.createElement('p');
       caption.id = 'map-caption';

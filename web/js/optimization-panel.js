@@ -1,5 +1,6 @@
 // Geometry optimization: a search job from the editor's geometry, before/after drawings,
 // convergence, the Monte Carlo comparison and the constraints.
+import { button, el, progress, table } from './dom.js';
 import { apiDelete, apiPost } from './api.js';
 import { clearFieldErrors } from './field-errors.js';
 import { fixed } from './format.js';
@@ -13,20 +14,20 @@ const COMPONENTS = { dx_mm: 'Δx (mm)', dy_mm: 'Δy (mm)', dz_mm: 'Δz (mm)', rx
 export class OptimizationPanel {
   constructor({ editor }) {
     this.editor = editor;
-    const f = document.getElementById('optimization-fields');
+    const f = el('optimization-fields');
     this.starts = numberField(f, { label: 'starts', pointer: '/search/starts', value: 4, step: 1, id: 'opt-starts' });
     this.budget = numberField(f, { label: 'max evaluations', pointer: '/search/max_evaluations', value: 3000, step: 1, id: 'opt-budget' });
     this.seed = numberField(f, { label: 'seed', pointer: '/search/seed', value: 1, step: 1, id: 'opt-seed' });
     this.samples = numberField(f, { label: 'Monte Carlo samples per pose', pointer: '/study/samples_per_pose', value: 50, step: 1, id: 'opt-samples' });
-    document.getElementById('optimization-form').addEventListener('submit', (e) => { e.preventDefault(); this.run(); });
-    document.getElementById('optimization-cancel').addEventListener('click', () => this.location && apiDelete(this.location));
-    document.getElementById('optimization-load').addEventListener('click', () => this.result?.optimum &&
+    el('optimization-form').addEventListener('submit', (e) => { e.preventDefault(); this.run(); });
+    button('optimization-cancel').addEventListener('click', () => this.location && apiDelete(this.location));
+    button('optimization-load').addEventListener('click', () => this.result?.optimum &&
       this.editor.setGeometry(this.result.optimum.geometry));
   }
 
   async run() {
-    const form = document.getElementById('optimization-form');
-    const error = document.getElementById('optimization-error');
+    const form = el('optimization-form');
+    const error = el('optimization-error');
     clearFieldErrors(form);
     error.textContent = '';
     const request = {
@@ -37,10 +38,10 @@ export class OptimizationPanel {
     };
     const status = await runJob('/api/v1/optimizations', request, {
       editorSection: this.editor.section, form, error,
-      runButton: document.getElementById('optimization-run'),
-      cancelButton: document.getElementById('optimization-cancel'),
-      progress: document.getElementById('optimization-progress'),
-      stage: document.getElementById('optimization-stage'),
+      runButton: button('optimization-run'),
+      cancelButton: button('optimization-cancel'),
+      progress: progress('optimization-progress'),
+      stage: el('optimization-stage'),
       describe: (st) => {
         const best = st.progress?.best_so_far;
         return best ? `, best ${fixed(best.best_objective_mm)} mm${best.feasible ? '' : ' (infeasible)'}` : '';
@@ -54,14 +55,14 @@ export class OptimizationPanel {
 
   // What changed in the design: per leg, the fields that differ between start and optimum.
   showChanges(result) {
-    let table = document.getElementById('optimization-changes');
+    let table = el('optimization-changes');
     if (!table) {
       const wrap = document.createElement('div');
       wrap.className = 'table-wrap';
       table = document.createElement('table');
       table.id = 'optimization-changes';
       wrap.append(table);
-      document.getElementById('optimization-table').parentElement.before(wrap);
+      table('optimization-table').parentElement.before(wrap);
     }
     const start = result.start.geometry, best = result.optimum?.geometry;
     if (!best) { table.innerHTML = ''; return; }
@@ -86,15 +87,15 @@ export class OptimizationPanel {
     this.result = result;
     const c = result.comparison;
     const ratio = c.monte_carlo_max_horizontal_mm.start / c.monte_carlo_max_horizontal_mm.optimum;
-    const headline = document.getElementById('optimization-headline') || document.createElement('p');
+    const headline = el('optimization-headline') || document.createElement('p');
     headline.id = 'optimization-headline';
     headline.className = 'headline';
     headline.textContent = Number.isFinite(ratio) && ratio > 0
       ? `The optimum's Monte Carlo max horizontal error is ${ratio >= 1 ? `${fixed(ratio, 1)}× smaller` : `${fixed(1 / ratio, 1)}× larger`} ` +
         `than the start's (${fixed(c.monte_carlo_max_horizontal_mm.start)} → ${fixed(c.monte_carlo_max_horizontal_mm.optimum)} mm).`
       : 'No feasible optimum to compare.';
-    document.getElementById('optimization-summary').before(headline);
-    document.getElementById('optimization-summary').textContent = `${result.status} (${result.stop_reason}) after ` +
+    el('optimization-summary').before(headline);
+    el('optimization-summary').textContent = `${result.status} (${result.stop_reason}) after ` +
       `${result.evaluations} evaluations in ${fixed(result.wall_s, 1)} s. ${result.message} ` +
       `First-order worst-case horizontal: ${fixed(c.objective_mm.start)} → ${fixed(c.objective_mm.optimum)} mm; ` +
       `Monte Carlo max horizontal: ${fixed(c.monte_carlo_max_horizontal_mm.start)} → ` +
@@ -110,9 +111,9 @@ export class OptimizationPanel {
       drawLegs(g, v, { top: `${prefix}-top`, side: `${prefix}-side` }, drawn.filter((d) => d[0] !== g).map((d) => [d[0], d[1]]));
     }
     this.showChanges(result);
-    document.getElementById('optimization-results').hidden = false;  // drawings done; plots need a visible box
+    el('optimization-results').hidden = false;  // drawings done; plots need a visible box
     const h = result.history;
-    const conv = document.getElementById('optimization-convergence');
+    const conv = el('optimization-convergence');
     conv.setAttribute('aria-label', `Convergence over ${h.length} evaluations: best feasible objective ` +
       `${fixed(h[h.length - 1]?.best_feasible_objective_mm)} mm at the end.`);
     await drawPlot(conv, [
@@ -129,12 +130,12 @@ export class OptimizationPanel {
       const same = row.optimum.max === row.start.max;
       return same ? '<td>same</td>' : `<td class="${better ? 'better' : 'worse'}">${better ? '▼ better' : '▲ worse'}</td>`;
     };
-    document.getElementById('optimization-table').innerHTML =
+    table('optimization-table').innerHTML =
       '<thead><tr><th rowspan="2" scope="col">component</th><th colspan="3" scope="colgroup">start</th>' +
       '<th colspan="3" scope="colgroup">optimum</th><th rowspan="2" scope="col">max</th></tr><tr><th scope="col">max</th><th scope="col">mean</th><th scope="col">s</th><th scope="col">max</th><th scope="col">mean</th><th scope="col">s</th></tr></thead>' +
       `<tbody>${c.table.map((row) => `<tr><th scope="row">${COMPONENTS[row.component]}</th>${stat(row.start)}${stat(row.optimum)}${mark(row)}</tr>`).join('')}</tbody>`;
     const optimum = new Map((result.optimum?.constraints || []).map((k) => [k.name, k]));
-    document.getElementById('optimization-constraints').innerHTML =
+    table('optimization-constraints').innerHTML =
       '<thead><tr><th scope="col">constraint</th><th scope="col">limit</th><th scope="col">start</th>' +
       '<th scope="col">optimum</th><th scope="col">active</th></tr></thead><tbody>' +
       result.start.constraints.map((k) => {

@@ -1,4 +1,5 @@
 // The tolerance study: inputs, the job (progress, cancel), statistics, heatmaps, downloads.
+import { button, el, progress, select, table } from './dom.js';
 import { apiDelete, apiGet } from './api.js';
 import { clearFieldErrors } from './field-errors.js';
 import { download, fixed, percent } from './format.js';
@@ -22,26 +23,26 @@ export class StudyPanel {
     this.editor = editor;
     this.paper = paperTables;
     this.prototype = prototype;
-    this.form = document.getElementById('study-form');
-    this.section = document.getElementById('study-section');
-    this.progress = document.getElementById('study-progress');
-    this.stage = document.getElementById('study-stage');
-    this.error = document.getElementById('study-error');
-    this.runButton = document.getElementById('study-run');
-    this.cancelButton = document.getElementById('study-cancel');
+    this.form = el('study-form');
+    this.section = el('study-section');
+    this.progress = progress('study-progress');
+    this.stage = el('study-stage');
+    this.error = el('study-error');
+    this.runButton = button('study-run');
+    this.cancelButton = button('study-cancel');
     this.buildFields();
     this.form.addEventListener('submit', (e) => { e.preventDefault(); this.run(); });
     this.cancelButton.addEventListener('click', () => this.cancel());
-    document.getElementById('paper-source').addEventListener('change', (e) => this.applyPaperSource(e.target.value));
-    document.getElementById('download-json').addEventListener('click', () => this.downloadJson());
-    document.getElementById('download-csv').addEventListener('click', () => this.downloadCsv());
-    document.getElementById('z-layer').addEventListener('change', () => this.drawMaps());
-    const mapComponent = document.getElementById('map-component');
+    select('paper-source').addEventListener('change', (e) => this.applyPaperSource(e.target.value));
+    button('download-json').addEventListener('click', () => this.downloadJson());
+    button('download-csv').addEventListener('click', () => this.downloadCsv());
+    select('z-layer').addEventListener('change', () => this.drawMaps());
+    const mapComponent = select('map-component');
     mapComponent.innerHTML = COMPONENTS.map((c) => `<option value="${c.key}">${c.title} (${c.unit})</option>`).join('');
     mapComponent.addEventListener('change', () => this.drawMaps());
     // An edited tolerance is no longer the paper's table.
     for (const [key] of TOLERANCES) {
-      this.tolerance[key].addEventListener('input', () => { document.getElementById('paper-source').value = ''; });
+      this.tolerance[key].addEventListener('input', () => { select('paper-source').value = ''; });
     }
     // The grid's z follows the editor's home when it was at the old home (e.g. an optimum loaded).
     document.addEventListener('hexaglide:home', (e) => {
@@ -55,10 +56,10 @@ export class StudyPanel {
   }
 
   buildFields() {
-    const t = document.getElementById('tolerance-fields');
+    const t = el('tolerance-fields');
     this.tolerance = Object.fromEntries(TOLERANCES.map(([key, label]) =>
       [key, numberField(t, { label, pointer: `/tolerances/${key}`, value: 0, id: `tol-${key}` })]));
-    const g = document.getElementById('grid-fields');
+    const g = el('grid-fields');
     const paperGrid = this.paper.workspace.grid;
     this.grid = {};
     for (const axis of ['x_mm', 'y_mm', 'z_mm']) {
@@ -69,7 +70,7 @@ export class StudyPanel {
     }
     this.rotation = ['rx', 'ry', 'rz'].map((r, k) =>
       numberField(g, { label: `${r} (deg)`, pointer: `/workspace/grid/rotation_deg/${k}`, value: 0 }));
-    const s = document.getElementById('sampling-fields');
+    const s = el('sampling-fields');
     this.samples = numberField(s, { label: 'samples per pose', pointer: '/samples_per_pose', value: 100, step: 1, id: 'samples' });
     this.seed = numberField(s, { label: 'seed', pointer: '/seed', value: 1, step: 1, id: 'seed' });
     const label = document.createElement('label');
@@ -113,7 +114,7 @@ export class StudyPanel {
     this.samples.value = r.samples_per_pose ?? 100;
     this.seed.value = r.seed ?? 1;
     this.zReference.value = r.z_reference || 'nominal';
-    document.getElementById('paper-source').value = '';
+    select('paper-source').value = '';
   }
 
   async run() {
@@ -169,9 +170,9 @@ export class StudyPanel {
   show(status) {
     this.status = status;
     const result = status.result;
-    document.getElementById('study-results').hidden = false;
+    el('study-results').hidden = false;
     const paper = this.paperTable(status);
-    document.getElementById('study-summary').textContent =
+    el('study-summary').textContent =
       `${result.poses.length} poses × ${result.samples_per_pose} samples, seed ${result.seed}, z reference ` +
       `${result.z_reference}, ${result.failed_samples} samples not converged. Library ${result.library_version}, input ` +
       `${result.input_hash.slice(0, 12)}…` + (paper ? ` Compared with the paper's ${paper.table.title} (the authors used ${this.paper.samples_per_pose} samples ` +
@@ -193,9 +194,9 @@ export class StudyPanel {
       }
       return `<tr>${cells}<td>${fo ? fixed(fo.max) : '–'}</td></tr>`;
     });
-    document.getElementById('stats-table').innerHTML = `<thead>${head}</thead><tbody>${rows.join('')}</tbody>`;
+    table('stats-table').innerHTML = `<thead>${head}</thead><tbody>${rows.join('')}</tbody>`;
     const [nx, ny, nz] = result.grid_shape;
-    const layer = document.getElementById('z-layer');
+    const layer = select('z-layer');
     layer.innerHTML = Array.from({ length: nz }, (_, k) =>
       `<option value="${k}">z = ${fixed(result.poses[k * nx * ny].position_mm[2])} mm</option>`).join('');
     this.drawMaps();
@@ -206,12 +207,12 @@ export class StudyPanel {
   async drawMaps() {
     const result = this.status.result;
     const [nx, ny] = result.grid_shape;
-    const layer = Number(document.getElementById('z-layer').value || 0);
+    const layer = Number(select('z-layer').value || 0);
     const base = layer * nx * ny;
     const xs = Array.from({ length: nx }, (_, i) => result.poses[base + i].position_mm[0]);
     const ys = Array.from({ length: ny }, (_, j) => result.poses[base + j * nx].position_mm[1]);
     const field = (value) => ys.map((_, j) => xs.map((_, i) => value(result.poses[base + j * nx + i])));
-    const key = document.getElementById('map-component').value || 'dx_mm';
+    const key = select('map-component').value || 'dx_mm';
     const c = COMPONENTS.find((x) => x.key === key) || COMPONENTS[0];
     const sampling = result.sampling;
     const q = sampling ? `${Math.round(sampling.quantile * 100)} %` : 'quantile';
@@ -224,12 +225,12 @@ export class StudyPanel {
     ];
     const range = sharedRange(maps.flatMap((m) => m.z));
     const need = sampling?.samples_for_max_to_bound_quantile;
-    document.getElementById('maps-note').textContent = sampling
+    el('maps-note').textContent = sampling
       ? `The four maps share one colour scale. The maximum of n samples is at least the pose's ${q} quantile with ` +
         `${Math.round(sampling.confidence * 100)} % confidence only from n = ${need} samples; this study took ` +
         `${result.samples_per_pose}${result.samples_per_pose < need ? ', so its maximum map is speckle: read the mean and quantile maps for the trend' : ''}.`
       : '';
-    const box = document.getElementById('heatmaps');
+    const box = el('heatmaps');
     box.replaceChildren();
     const layout = { xaxis: { title: { text: 'x (mm)' } }, yaxis: { title: { text: 'y (mm)' }, scaleanchor: 'x' } };
     await Promise.all(maps.map((m) => {
@@ -244,7 +245,7 @@ export class StudyPanel {
       return figurePlot(box, { title: m.title, traces: [trace], layout, dataset: { component: key, statistic: m.name },
         summary: r ? `Values from ${fixed(r[0], 4)} to ${fixed(r[1], 4)} ${c.unit} over ${nx} × ${ny} poses at this z.` : 'No values.' });
     }));
-    const amp = document.getElementById('amplification-map');
+    const amp = el('amplification-map');
     if (result.poses[0].first_order) {
       const z = field((p) => p.first_order.horizontal_amplification);
       const r = sharedRange([z.flat()]);
