@@ -220,8 +220,9 @@ TEST(StudyResultJson, MeanQuantileAndTheSamplesTheMaximumNeeds) {
               1e-12);
   const json& q = p.at("quantile_abs_deviation");
   EXPECT_DOUBLE_EQ(q.at("estimate").at("dx_mm").get<double>(), result.poses[4].quantile_abs_deviation[0]);
-  // 5 samples bound the 0.95 quantile on neither side at 95 %: null, not a made-up number.
-  EXPECT_TRUE(q.at("low").at("dx_mm").is_null());
+  // 5 samples bound the 0.95 quantile from below (P(Bin(5, 0.95) < r) <= 0.025 for small r) but
+  // not from above (0.95^5 > 0.025): the upper side is null, not a made-up number.
+  EXPECT_DOUBLE_EQ(q.at("low").at("dx_mm").get<double>(), result.poses[4].quantile_low[0]);
   EXPECT_TRUE(q.at("high").at("dx_mm").is_null());
 }
 
