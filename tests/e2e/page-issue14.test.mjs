@@ -265,6 +265,7 @@ test('diagnosis: no stale result while a new one runs; calibration ± 1σ, expor
   // A new diagnosis: the previous results disappear at once.
   await page.click('#diagnosis-run');
   assert.equal(await page.isHidden('#diagnosis-results'), true);
+  assert.doesNotMatch(await page.textContent('#diagnosis-stage'), /succeeded/);
   assert.equal(await page.isHidden('#calibration-results'), true);
   await page.waitForFunction(() => !document.getElementById('diagnosis-results').hidden, null, { timeout: 90000 });
   await page.click('#geometry-reset');

@@ -92,6 +92,9 @@ export async function followBusy(location, { runButton, cancelButton, progress, 
  * @returns {Promise<AnyJobStatus | null>}
  */
 export async function runJob(path, request, ui) {
+  // Nothing of the previous run's end ("succeeded: done") stays while this one starts.
+  ui.stage.textContent = 'submitting…';
+  ui.progress.value = 0;
   const location = await submitJob(path, request, ui);
   if (!location) return null;
   ui.onLocation?.(location);

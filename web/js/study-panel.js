@@ -121,6 +121,8 @@ export class StudyPanel {
     clearFieldErrors(this.section);
     clearFieldErrors(this.editor.section);
     this.error.textContent = '';
+    this.stage.textContent = 'submitting…';
+    this.progress.value = 0;
     const request = this.request();
     this.location = await submitJob('/api/v1/studies', request,
       { editorSection: this.editor.section, form: this.section, error: this.error });
