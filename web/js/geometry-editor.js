@@ -151,7 +151,7 @@ export class GeometryEditor {
   setStale(stale) {
     const box = el('geometry-drawings');
     box.classList.toggle('stale', stale);
-    let note = el('geometry-stale');
+    let note = document.getElementById('geometry-stale');  // made here, may not exist yet
     if (stale && !note) {
       note = document.createElement('p');
       note.id = 'geometry-stale';

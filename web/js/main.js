@@ -63,20 +63,20 @@ async function start() {
 
 // The API token field: kept in sessionStorage (this tab only), sent by api.js; a 401 says so here.
 function wireToken() {
-  const input = /** @type {HTMLInputElement} */ (input('api-token'));
+  const tokenInput = input('api-token');
   const status = el('api-token-status');
-  input.value = apiToken();
+  tokenInput.value = apiToken();
   status.textContent = apiToken() ? 'token set for this tab' : '';
   el('token-form').addEventListener('submit', (e) => {
     e.preventDefault();
-    setApiToken(input.value.trim());
+    setApiToken(tokenInput.value.trim());
     if (document.body.dataset.ready !== 'true') location.reload();
     status.textContent = apiToken() ? 'token set for this tab' : 'no token';
   });
   document.addEventListener('hexaglide:unauthorized', () => {
     status.textContent = apiToken() ? 'the server refused this token: enter the right one' : 'this server needs an API token: enter it here';
     status.className = 'form-error';
-    input.focus();
+    tokenInput.focus();
   });
 }
 

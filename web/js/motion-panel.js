@@ -200,7 +200,7 @@ export class MotionPanel {
       `${label}${result.global_conditioning_index !== undefined ? `, GCI ${fixed(result.global_conditioning_index, 4)}` : ''}`;
     const div = el('map-plot');
     div.setAttribute('aria-label', title);
-    let caption = el('map-caption');
+    let caption = document.getElementById('map-caption');  // made here, may not exist yet
     if (!caption) {
       caption = document.createElement('p');
       caption.id = 'map-caption';

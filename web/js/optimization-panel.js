@@ -55,17 +55,17 @@ export class OptimizationPanel {
 
   // What changed in the design: per leg, the fields that differ between start and optimum.
   showChanges(result) {
-    let table = el('optimization-changes');
-    if (!table) {
+    let changes = document.getElementById('optimization-changes');  // made here, may not exist yet
+    if (!changes) {
       const wrap = document.createElement('div');
       wrap.className = 'table-wrap';
-      table = document.createElement('table');
-      table.id = 'optimization-changes';
-      wrap.append(table);
-      table('optimization-table').parentElement.before(wrap);
+      changes = document.createElement('table');
+      changes.id = 'optimization-changes';
+      wrap.append(changes);
+      table('optimization-table').parentElement?.before(wrap);
     }
     const start = result.start.geometry, best = result.optimum?.geometry;
-    if (!best) { table.innerHTML = ''; return; }
+    if (!best) { changes.innerHTML = ''; return; }
     const rows = [];
     const add = (what, a, b, unit) => {
       if (Math.abs(a - b) > 1e-9) rows.push(`<tr><th scope="row">${what}</th><td>${fixed(a)}</td><td>${fixed(b)}</td><td>${fixed(b - a)} ${unit}</td></tr>`);
@@ -78,7 +78,7 @@ export class OptimizationPanel {
       }
       add(`leg ${i + 1} bar length L`, leg.bar_length_mm, best.legs[i].bar_length_mm, 'mm');
     });
-    table.innerHTML = '<caption>What changed in the design (start → optimum)</caption><thead><tr><th scope="col">field</th>' +
+    changes.innerHTML = '<caption>What changed in the design (start → optimum)</caption><thead><tr><th scope="col">field</th>' +
       '<th scope="col">start</th><th scope="col">optimum</th><th scope="col">change</th></tr></thead><tbody>' +
       (rows.length ? rows.join('') : '<tr><td colspan="4">nothing changed</td></tr>') + '</tbody>';
   }
@@ -87,7 +87,7 @@ export class OptimizationPanel {
     this.result = result;
     const c = result.comparison;
     const ratio = c.monte_carlo_max_horizontal_mm.start / c.monte_carlo_max_horizontal_mm.optimum;
-    const headline = el('optimization-headline') || document.createElement('p');
+    const headline = document.getElementById('optimization-headline') || document.createElement('p');
     headline.id = 'optimization-headline';
     headline.className = 'headline';
     headline.textContent = Number.isFinite(ratio) && ratio > 0
