@@ -4,18 +4,26 @@ import { button, el, input, table } from './dom.js';
 import { apiPost, ProblemError } from './api.js';
 import { fixed } from './format.js';
 
+/** @type {Record<string, string>} */
+const ENTITIES = { '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' };
+/** @param {unknown} text @returns {string} */
 function escape(text) {
-  return String(text).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
+  return String(text).replace(/[&<>"]/g, (c) => ENTITIES[c]);
 }
+
+/** @typedef {{name: string, text: string}} LoadedFile */
+/** @typedef {import('./api-types.js').components['schemas']['AssemblyReport']} Report */
 
 export class AssemblyPanel {
   constructor() {
     this.form = el('assembly-form');
     this.error = el('assembly-error');
+    /** @type {{joints?: LoadedFile, measurements?: LoadedFile, covariates?: LoadedFile}} */
     this.files = {};
-    for (const key of ['joints', 'measurements', 'covariates']) {
-      document.getElementById(`assembly-${key}`).addEventListener('change', async (e) => {
-        const file = e.target.files[0];
+    for (const key of /** @type {const} */ (['joints', 'measurements', 'covariates'])) {
+      const picker = input(`assembly-${key}`);
+      picker.addEventListener('change', async () => {
+        const file = picker.files?.[0];
         this.files[key] = file ? { name: file.name, text: await file.text() } : undefined;
         button('assembly-run').disabled = !(this.files.joints && this.files.measurements);
       });
@@ -25,14 +33,16 @@ export class AssemblyPanel {
 
   async run() {
     this.error.textContent = '';
+    const { joints, measurements, covariates } = this.files;
+    if (!joints || !measurements) return;
     const columns = input('assembly-columns').value.trim();
     const period = Number(input('assembly-period').value);
     const body = {
-      joints: { text: this.files.joints.text, name: this.files.joints.name, period_s: period },
-      measurements: { text: this.files.measurements.text, name: this.files.measurements.name },
+      joints: { text: joints.text, name: joints.name, period_s: period,
+        ...(columns ? { columns: columns.split(',').map((c) => c.trim()) } : {}) },
+      measurements: { text: measurements.text, name: measurements.name },
+      ...(covariates ? { covariates: { text: covariates.text, name: covariates.name } } : {}),
     };
-    if (columns) body.joints.columns = columns.split(',').map((c) => c.trim());
-    if (this.files.covariates) body.covariates = { text: this.files.covariates.text, name: this.files.covariates.name };
     let answer;
     try {
       answer = await apiPost('/api/v1/recordings/assemble', body);
@@ -45,10 +55,11 @@ export class AssemblyPanel {
     this.show(answer.body.report);
     // Hand the recording to the diagnosis form below.
     const csv = answer.body.recording_csv;
-    window.hexaglideAssembledRecording = csv;
+    /** @type {any} */ (window).hexaglideAssembledRecording = csv;
     document.dispatchEvent(new CustomEvent('hexaglide:recording', { detail: { csv, name: 'assembled recording' } }));
   }
 
+  /** @param {Report} r */
   show(r) {
     el('assembly-results').hidden = false;
     const c = r.clock;

@@ -21,12 +21,13 @@ async function start() {
   new MotionPanel({ editor });
   new OptimizationPanel({ editor });
   const commissioning = new CommissioningPanel({ editor });
-  const diagnosis = new DiagnosisPanel({ editor, onResult: (d) => commissioning.setDiagnosis(d) });
+  const diagnosis = new DiagnosisPanel({ editor, onResult: (/** @type {any} */ d) => commissioning.setDiagnosis(d) });
   // An assembled recording (from the raw traces) becomes the diagnosis' recording.
   new AssemblyPanel();
-  document.addEventListener('hexaglide:recording', (e) => {
-    diagnosis.csv = e.detail.csv;
-    el('diagnosis-file-name').textContent = `${e.detail.name} (${e.detail.csv.split('\n').length} lines)`;
+  document.addEventListener('hexaglide:recording', (event) => {
+    const { csv, name } = /** @type {CustomEvent<{csv: string, name: string}>} */ (event).detail;
+    diagnosis.csv = csv;
+    el('diagnosis-file-name').textContent = `${name} (${csv.split('\n').length} lines)`;
     button('diagnosis-run').disabled = false;
   });
   performance.mark('hexaglide:sections');
@@ -37,17 +38,18 @@ async function start() {
     const g = editor.geometry();
     download(`${g.name || 'geometry'}.geometry.json`, JSON.stringify(g, null, 2), 'application/json');
   });
-  input('geometry-import').addEventListener('change', async (e) => {
-    const file = e.target.files[0];
+  const importInput = input('geometry-import');
+  importInput.addEventListener('change', async () => {
+    const file = importInput.files?.[0];
     if (!file) return;
     const status = el('geometry-status');
     try {
       editor.setGeometry(JSON.parse(await file.text()));
     } catch (error) {
-      status.textContent = `Could not import ${file.name}: ${error.message}`;
+      status.textContent = `Could not import ${file.name}: ${/** @type {Error} */ (error).message}`;
       status.className = 'form-error';
     }
-    e.target.value = '';
+    importInput.value = '';
   });
 
   const shared = new URLSearchParams(location.hash.slice(1)).get('study');
@@ -55,7 +57,7 @@ async function start() {
     try {
       await study.load(shared);
     } catch (error) {
-      el('study-error').textContent = `Could not load the shared study ${shared}: ${error.message}`;
+      el('study-error').textContent = `Could not load the shared study ${shared}: ${/** @type {Error} */ (error).message}`;
     }
   }
   document.body.dataset.ready = 'true';
