@@ -124,7 +124,8 @@ add_library(hexaglide_service
   src/service/fronted_server.cpp
   src/service/access_control.cpp
   src/service/commissioning_routes.cpp
-  src/service/recording_routes.cpp)
+  src/service/recording_routes.cpp
+  src/service/static_assets.cpp)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)  # the shared job store (issue 16)
 target_link_libraries(hexaglide_service PUBLIC hexaglide::io PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto ZLIB::ZLIB

@@ -16,6 +16,7 @@ class JobRunner;
 class JobWorkers;
 class AccessControl;
 class FrontedServer;
+class StaticAssets;
 struct RouteContext;
 class RouteTable;
 
@@ -85,6 +86,7 @@ class Service {
   std::unique_ptr<RouteTable> routes_;
   std::unique_ptr<RouteContext> context_;
   std::unique_ptr<AccessControl> access_;
+  std::unique_ptr<StaticAssets> assets_;  // the page (web_dir), when set
   std::unique_ptr<FrontedServer> server_;
   int port_ = -1;
   int interrupted_at_start_ = 0;

@@ -1219,6 +1219,37 @@ export interface components {
             /** @description Samples whose FK did not converge (left out of the maxima). */
             failed_samples: number;
             first_order: components["schemas"]["FirstOrderPose"];
+            /** @description Mean over the converged samples of |deviation| per component. */
+            mean_abs_deviation?: components["schemas"]["Components6"];
+            /**
+             * @description The `sampling.quantile` of |deviation| per component over the converged samples
+             *     (nearest rank) and the order statistics that enclose it with `sampling.confidence`
+             *     whatever the distribution (null where the samples are too few for that side).
+             */
+            quantile_abs_deviation?: {
+                estimate: components["schemas"]["Components6"];
+                low: components["schemas"]["NullableComponents6"];
+                high: components["schemas"]["NullableComponents6"];
+            };
+        };
+        /** @description Components6 where a component may be null (not available from the samples taken). */
+        NullableComponents6: {
+            dx_mm: number | null;
+            dy_mm: number | null;
+            dz_mm: number | null;
+            rx_deg: number | null;
+            ry_deg: number | null;
+            rz_deg: number | null;
+        };
+        /** @description The per-pose quantile reported beside the maximum, and how many samples make the maximum trustworthy. */
+        StudySampling: {
+            quantile: number;
+            confidence: number;
+            /**
+             * @description The fewest samples per pose for which the per-pose maximum is at least the quantile
+             *     with the stated confidence, whatever the distribution (Wilks: 1 − quantile^n ≥ confidence).
+             */
+            samples_for_max_to_bound_quantile: number;
         };
         /**
          * @description Everything needed to reproduce and read a study: the options echoed, statistics over the
@@ -1247,6 +1278,7 @@ export interface components {
             /** @description In workspace order. */
             poses: components["schemas"]["PoseStudy"][];
             first_order: components["schemas"]["FirstOrderSummary"];
+            sampling?: components["schemas"]["StudySampling"];
             input_hash?: components["schemas"]["InputHash"];
         };
         /**

@@ -93,13 +93,26 @@ export function setApiBase(url) {
   base = url;
 }
 
+// The API token (docs/security.md): needed when the server is reached off loopback; kept in this
+// tab's sessionStorage (the page's token field) and sent as `Authorization: Bearer`.
+const TOKEN_KEY = 'hexaglide-api-token';
+/** @returns {string} the token of this tab, '' when none */
+export function apiToken() {
+  return (typeof sessionStorage === 'undefined' ? null : sessionStorage.getItem(TOKEN_KEY)) || '';
+}
+/** @param {string} token '' forgets it */
+export function setApiToken(token) {
+  if (token) sessionStorage.setItem(TOKEN_KEY, token); else sessionStorage.removeItem(TOKEN_KEY);
+}
+
 /**
  * The headers every request carries.
  * @param {Record<string, string>} extra
  * @returns {Record<string, string>}
  */
 function requestHeaders(extra) {
-  return { Accept: 'application/json', ...extra };
+  const token = apiToken();
+  return { Accept: 'application/json', ...(token ? { Authorization: `Bearer ${token}` } : {}), ...extra };
 }
 
 /**
@@ -111,6 +124,13 @@ async function parse(response) {
   const text = await response.text();
   let body = null;
   try { body = text ? JSON.parse(text) : null; } catch { body = null; }
+  if (response.status === 401 && typeof document !== 'undefined') {
+    // Said where the token is entered (the page's header), whatever the server's wording.
+    document.dispatchEvent(new CustomEvent('hexaglide:unauthorized'));
+    throw new ProblemError(/** @type {Problem} */ ({ type: 'about:blank', title: 'API token needed', status: 401, detail: apiToken()
+      ? 'the server refused this API token; enter the right one in the API token field at the top of the page'
+      : 'this server requires an API token; enter it in the API token field at the top of the page' }), 401);
+  }
   if (!response.ok) {
     /** @type {Problem} */
     const problem = body && type.includes('problem+json') ? body

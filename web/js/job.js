@@ -1,39 +1,65 @@
 // Jobs of the service: submit (field errors beside their inputs), follow while the buttons say
 // busy, end. Every section that runs a job uses these.
 import { apiGet, apiPost, ProblemError } from './api.js';
-import { showFieldErrors } from './field-errors.js';
+import { markEmptyInputs, showFieldErrors, tidyNumbers } from './field-errors.js';
+
+/** @typedef {'/api/v1/studies' | '/api/v1/optimizations' | '/api/v1/maps' | '/api/v1/diagnoses'} JobPath */
+/** @typedef {`${JobPath}/${string}`} JobLocation */
+/**
+ * What the page reads of every job's status (JobStatus of the contract), with the per-kind
+ * progress, request and result that the sections read.
+ * @typedef {import('./api-types.js').components['schemas']['JobStatus'] & {progress?: {fraction?: number, stage?: string,
+ *   best_so_far?: {best_objective_mm: number, feasible: boolean}}, result?: any, request?: any}} AnyJobStatus
+ */
+/**
+ * @typedef {{editorSection: HTMLElement, form: HTMLElement, error: HTMLElement}} ProblemUi
+ * @typedef {{runButton: HTMLButtonElement, cancelButton?: HTMLButtonElement, progress: HTMLProgressElement,
+ *   stage: HTMLElement, describe?: (status: AnyJobStatus) => string}} BusyUi
+ */
 
 // onProgress(status) after every poll; resolves with the final status.
+/**
+ * @param {JobLocation} location @param {(status: AnyJobStatus) => void} [onProgress] @param {number} [interval_ms]
+ * @returns {Promise<AnyJobStatus>}
+ */
 export async function followJob(location, onProgress, interval_ms = 200) {
   for (;;) {
-    const { body: status } = await apiGet(location);
+    const status = /** @type {AnyJobStatus} */ ((await apiGet(location)).body);
     onProgress?.(status);
     if (!['queued', 'running'].includes(status.state)) return status;
     await new Promise((r) => setTimeout(r, interval_ms));
   }
 }
 
+/** @param {AnyJobStatus} status @returns {string} */
 export function describeEnd(status) {
-  if (status.state === 'failed') return `failed: ${status.error?.detail}`;
+  if (status.state === 'failed') return `failed: ${tidyNumbers(status.error?.detail ?? '')}`;
   if (status.state === 'interrupted') return 'the server stopped while this job ran; run it again';
   return status.state;
 }
 
 // A refused request: the errors under /geometry beside the geometry editor's inputs, the others
 // beside the form's, and the problem's title and detail in `error`.
+/** @param {unknown} e @param {ProblemUi} ui */
 export function showProblem(e, { editorSection, form, error }) {
   if (!(e instanceof ProblemError)) throw e;
   const errors = e.problem.errors || [];
   showFieldErrors(editorSection, { ...e.problem, errors: errors.filter((x) => x.pointer.startsWith('/geometry')) });
-  showFieldErrors(form, { ...e.problem, errors: errors.filter((x) => !x.pointer.startsWith('/geometry')) });
-  error.textContent = `${e.problem.title}: ${e.problem.detail}`;
+  const unplaced = showFieldErrors(form, { ...e.problem, errors: errors.filter((x) => !x.pointer.startsWith('/geometry')) });
+  const empty = markEmptyInputs(form) + markEmptyInputs(editorSection);
+  const marked = errors.length - unplaced.length + empty;
+  error.textContent = e.status === 401 ? `${e.problem.title}: ${e.problem.detail}` : marked > 0
+    ? `Not run: correct the ${marked === 1 ? 'marked field' : `${marked} marked fields`}${unplaced.length ? ` (${unplaced.join('; ')})` : ''}.`
+    : `Not run: ${tidyNumbers(e.problem.detail || e.problem.title)}`;
 }
 
 // POSTs a job request; resolves with its Location, or null when it was refused (shown by showProblem).
+/** @param {JobPath} path @param {any} request @param {ProblemUi} ui @returns {Promise<JobLocation | null>} */
 export async function submitJob(path, request, ui) {
   try {
     const accepted = await apiPost(path, request);
-    return accepted.location || accepted.body.location;
+    // The contract's 202 body names the job's status path (JobAccepted.location).
+    return accepted.location || /** @type {JobLocation} */ (accepted.body.location);
   } catch (e) {
     showProblem(e, ui);
     return null;
@@ -43,6 +69,7 @@ export async function submitJob(path, request, ui) {
 // Follows a job with the run button disabled and the cancel button (if any) enabled, the
 // progress bar and stage line updated (describe(status) adds to the stage); resolves with the
 // final status.
+/** @param {JobLocation} location @param {BusyUi} ui @returns {Promise<AnyJobStatus>} */
 export async function followBusy(location, { runButton, cancelButton, progress, stage, describe }) {
   runButton.disabled = true;
   if (cancelButton) cancelButton.disabled = false;
@@ -59,7 +86,15 @@ export async function followBusy(location, { runButton, cancelButton, progress, 
 
 // submitJob then followBusy; onLocation(location) is called once the job is accepted. Resolves
 // with the final status, or null if the request was refused.
+/**
+ * @param {JobPath} path @param {any} request
+ * @param {ProblemUi & BusyUi & {onLocation?: (location: JobLocation) => void}} ui
+ * @returns {Promise<AnyJobStatus | null>}
+ */
 export async function runJob(path, request, ui) {
+  // Nothing of the previous run's end ("succeeded: done") stays while this one starts.
+  ui.stage.textContent = 'submitting…';
+  ui.progress.value = 0;
   const location = await submitJob(path, request, ui);
   if (!location) return null;
   ui.onLocation?.(location);

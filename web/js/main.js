@@ -1,5 +1,7 @@
 // The page: loads the prototype and the paper's tables, then wires the geometry and the study.
-import { apiGet } from './api.js';
+import { button, el, input } from './dom.js';
+import { apiGet, apiToken, setApiToken } from './api.js';
+import { CommissioningPanel } from './commissioning-panel.js';
 import { download } from './format.js';
 import { AssemblyPanel } from './assembly-panel.js';
 import { DiagnosisPanel } from './diagnosis-panel.js';
@@ -9,38 +11,45 @@ import { OptimizationPanel } from './optimization-panel.js';
 import { StudyPanel } from './study-panel.js';
 
 async function start() {
-  const [{ body: prototype }, { body: paperTables }] = await Promise.all([
-    apiGet('/api/v1/presets/paper-prototype'), apiGet('/api/v1/reference/paper-tables')]);
+  performance.mark('hexaglide:modules');  // marks for the budget test (tests/e2e/page-issue14.test.mjs)
+  const boot = /** @type {any} */ (window).hexaglideBoot;
+  const [{ body: prototype }, { body: paperTables }] = await (boot || Promise.all([
+    apiGet('/api/v1/presets/paper-prototype'), apiGet('/api/v1/reference/paper-tables')]));
+  performance.mark('hexaglide:api');
   const editor = new GeometryEditor({});
   const study = new StudyPanel({ editor, paperTables, prototype });
   new MotionPanel({ editor });
   new OptimizationPanel({ editor });
-  const diagnosis = new DiagnosisPanel({ editor });
+  const commissioning = new CommissioningPanel({ editor });
+  const diagnosis = new DiagnosisPanel({ editor, onResult: (/** @type {any} */ d) => commissioning.setDiagnosis(d) });
   // An assembled recording (from the raw traces) becomes the diagnosis' recording.
   new AssemblyPanel();
-  document.addEventListener('hexaglide:recording', (e) => {
-    diagnosis.csv = e.detail.csv;
-    document.getElementById('diagnosis-file-name').textContent = `${e.detail.name} (${e.detail.csv.split('\n').length} lines)`;
-    document.getElementById('diagnosis-run').disabled = false;
+  document.addEventListener('hexaglide:recording', (event) => {
+    const { csv, name } = /** @type {CustomEvent<{csv: string, name: string}>} */ (event).detail;
+    diagnosis.csv = csv;
+    el('diagnosis-file-name').textContent = `${name} (${csv.split('\n').length} lines)`;
+    button('diagnosis-run').disabled = false;
   });
+  performance.mark('hexaglide:sections');
   editor.setGeometry(prototype);
 
-  document.getElementById('geometry-reset').addEventListener('click', () => editor.setGeometry(prototype));
-  document.getElementById('geometry-export').addEventListener('click', () => {
+  button('geometry-reset').addEventListener('click', () => editor.setGeometry(prototype));
+  button('geometry-export').addEventListener('click', () => {
     const g = editor.geometry();
     download(`${g.name || 'geometry'}.geometry.json`, JSON.stringify(g, null, 2), 'application/json');
   });
-  document.getElementById('geometry-import').addEventListener('change', async (e) => {
-    const file = e.target.files[0];
+  const importInput = input('geometry-import');
+  importInput.addEventListener('change', async () => {
+    const file = importInput.files?.[0];
     if (!file) return;
-    const status = document.getElementById('geometry-status');
+    const status = el('geometry-status');
     try {
       editor.setGeometry(JSON.parse(await file.text()));
     } catch (error) {
-      status.textContent = `Could not import ${file.name}: ${error.message}`;
+      status.textContent = `Could not import ${file.name}: ${/** @type {Error} */ (error).message}`;
       status.className = 'form-error';
     }
-    e.target.value = '';
+    importInput.value = '';
   });
 
   const shared = new URLSearchParams(location.hash.slice(1)).get('study');
@@ -48,12 +57,37 @@ async function start() {
     try {
       await study.load(shared);
     } catch (error) {
-      document.getElementById('study-error').textContent = `Could not load the shared study ${shared}: ${error.message}`;
+      el('study-error').textContent = `Could not load the shared study ${shared}: ${/** @type {Error} */ (error).message}`;
     }
   }
   document.body.dataset.ready = 'true';
 }
 
+// The API token field: kept in sessionStorage (this tab only), sent by api.js; a 401 says so here.
+function wireToken() {
+  const tokenInput = input('api-token');
+  const status = el('api-token-status');
+  tokenInput.value = apiToken();
+  status.textContent = apiToken() ? 'token set for this tab' : '';
+  el('token-form').addEventListener('submit', (e) => {
+    e.preventDefault();
+    setApiToken(tokenInput.value.trim());
+    if (document.body.dataset.ready !== 'true') location.reload();
+    status.textContent = apiToken() ? 'token set for this tab' : 'no token';
+  });
+  document.addEventListener('hexaglide:unauthorized', () => {
+    status.textContent = apiToken() ? 'the server refused this token: enter the right one' : 'this server needs an API token: enter it here';
+    status.className = 'form-error';
+    tokenInput.focus();
+  });
+}
+
+wireToken();
 start().catch((error) => {
-  document.body.insertAdjacentHTML('afterbegin', `<p class="form-error" role="alert">The page could not start: ${error.message}</p>`);
+  const p = document.createElement('p');
+  p.className = 'form-error';
+  p.setAttribute('role', 'alert');
+  p.id = 'start-error';
+  p.textContent = `The page could not start: ${error.message}`;
+  document.querySelector('main')?.prepend(p);
 });

@@ -1,31 +1,33 @@
 // Geometry optimization: a search job from the editor's geometry, before/after drawings,
 // convergence, the Monte Carlo comparison and the constraints.
+import { button, el, progress, table } from './dom.js';
 import { apiDelete, apiPost } from './api.js';
 import { clearFieldErrors } from './field-errors.js';
 import { fixed } from './format.js';
 import { describeEnd, runJob } from './job.js';
 import { drawLegs } from './leg-drawing.js';
 import { numberField, readNumber } from './number-field.js';
+import { drawPlot } from './plots.js';
 
 const COMPONENTS = { dx_mm: 'Δx (mm)', dy_mm: 'Δy (mm)', dz_mm: 'Δz (mm)', rx_deg: 'Δθx (°)', ry_deg: 'Δθy (°)', rz_deg: 'Δθz (°)' };
 
 export class OptimizationPanel {
   constructor({ editor }) {
     this.editor = editor;
-    const f = document.getElementById('optimization-fields');
+    const f = el('optimization-fields');
     this.starts = numberField(f, { label: 'starts', pointer: '/search/starts', value: 4, step: 1, id: 'opt-starts' });
     this.budget = numberField(f, { label: 'max evaluations', pointer: '/search/max_evaluations', value: 3000, step: 1, id: 'opt-budget' });
     this.seed = numberField(f, { label: 'seed', pointer: '/search/seed', value: 1, step: 1, id: 'opt-seed' });
     this.samples = numberField(f, { label: 'Monte Carlo samples per pose', pointer: '/study/samples_per_pose', value: 50, step: 1, id: 'opt-samples' });
-    document.getElementById('optimization-form').addEventListener('submit', (e) => { e.preventDefault(); this.run(); });
-    document.getElementById('optimization-cancel').addEventListener('click', () => this.location && apiDelete(this.location));
-    document.getElementById('optimization-load').addEventListener('click', () => this.result?.optimum &&
+    el('optimization-form').addEventListener('submit', (e) => { e.preventDefault(); this.run(); });
+    button('optimization-cancel').addEventListener('click', () => this.location && apiDelete(this.location));
+    button('optimization-load').addEventListener('click', () => this.result?.optimum &&
       this.editor.setGeometry(this.result.optimum.geometry));
   }
 
   async run() {
-    const form = document.getElementById('optimization-form');
-    const error = document.getElementById('optimization-error');
+    const form = el('optimization-form');
+    const error = el('optimization-error');
     clearFieldErrors(form);
     error.textContent = '';
     const request = {
@@ -36,10 +38,10 @@ export class OptimizationPanel {
     };
     const status = await runJob('/api/v1/optimizations', request, {
       editorSection: this.editor.section, form, error,
-      runButton: document.getElementById('optimization-run'),
-      cancelButton: document.getElementById('optimization-cancel'),
-      progress: document.getElementById('optimization-progress'),
-      stage: document.getElementById('optimization-stage'),
+      runButton: button('optimization-run'),
+      cancelButton: button('optimization-cancel'),
+      progress: progress('optimization-progress'),
+      stage: el('optimization-stage'),
       describe: (st) => {
         const best = st.progress?.best_so_far;
         return best ? `, best ${fixed(best.best_objective_mm)} mm${best.feasible ? '' : ' (infeasible)'}` : '';
@@ -51,34 +53,89 @@ export class OptimizationPanel {
     else error.textContent = `Optimization ${describeEnd(status)}.`;
   }
 
+  // What changed in the design: per leg, the fields that differ between start and optimum.
+  showChanges(result) {
+    let changes = document.getElementById('optimization-changes');  // made here, may not exist yet
+    if (!changes) {
+      const wrap = document.createElement('div');
+      wrap.className = 'table-wrap';
+      changes = document.createElement('table');
+      changes.id = 'optimization-changes';
+      wrap.append(changes);
+      table('optimization-table').parentElement?.before(wrap);
+    }
+    const start = result.start.geometry, best = result.optimum?.geometry;
+    if (!best) { changes.innerHTML = ''; return; }
+    const rows = [];
+    const add = (what, a, b, unit) => {
+      if (Math.abs(a - b) > 1e-9) rows.push(`<tr><th scope="row">${what}</th><td>${fixed(a)}</td><td>${fixed(b)}</td><td>${fixed(b - a)} ${unit}</td></tr>`);
+    };
+    add('home elevation z', start.home.position_mm[2], best.home.position_mm[2], 'mm');
+    const names = { base_anchor_mm: 'base anchor S', axis: 'axis s', platform_joint_mm: 'platform joint P' };
+    start.legs.forEach((leg, i) => {
+      for (const [key, label] of Object.entries(names)) {
+        leg[key].forEach((v, k) => add(`leg ${i + 1} ${label} ${'xyz'[k]}`, v, best.legs[i][key][k], key === 'axis' ? '' : 'mm'));
+      }
+      add(`leg ${i + 1} bar length L`, leg.bar_length_mm, best.legs[i].bar_length_mm, 'mm');
+    });
+    changes.innerHTML = '<caption>What changed in the design (start → optimum)</caption><thead><tr><th scope="col">field</th>' +
+      '<th scope="col">start</th><th scope="col">optimum</th><th scope="col">change</th></tr></thead><tbody>' +
+      (rows.length ? rows.join('') : '<tr><td colspan="4">nothing changed</td></tr>') + '</tbody>';
+  }
+
   async show(result) {
     this.result = result;
     const c = result.comparison;
-    document.getElementById('optimization-summary').textContent = `${result.status} (${result.stop_reason}) after ` +
+    const ratio = c.monte_carlo_max_horizontal_mm.start / c.monte_carlo_max_horizontal_mm.optimum;
+    const headline = document.getElementById('optimization-headline') || document.createElement('p');
+    headline.id = 'optimization-headline';
+    headline.className = 'headline';
+    headline.textContent = Number.isFinite(ratio) && ratio > 0
+      ? `The optimum's Monte Carlo max horizontal error is ${ratio >= 1 ? `${fixed(ratio, 1)}× smaller` : `${fixed(1 / ratio, 1)}× larger`} ` +
+        `than the start's (${fixed(c.monte_carlo_max_horizontal_mm.start)} → ${fixed(c.monte_carlo_max_horizontal_mm.optimum)} mm).`
+      : 'No feasible optimum to compare.';
+    el('optimization-summary').before(headline);
+    el('optimization-summary').textContent = `${result.status} (${result.stop_reason}) after ` +
       `${result.evaluations} evaluations in ${fixed(result.wall_s, 1)} s. ${result.message} ` +
       `First-order worst-case horizontal: ${fixed(c.objective_mm.start)} → ${fixed(c.objective_mm.optimum)} mm; ` +
       `Monte Carlo max horizontal: ${fixed(c.monte_carlo_max_horizontal_mm.start)} → ` +
       `${fixed(c.monte_carlo_max_horizontal_mm.optimum)} mm.`;
+    // Both designs at one scale, so that a smaller platform looks smaller.
+    const drawn = [];
     for (const [design, prefix] of [[result.start, 'opt-start'], [result.optimum, 'opt-best']]) {
       if (!design) continue;
       const { body } = await apiPost('/api/v1/geometries/validate', design.geometry);
-      drawLegs(design.geometry, body, { top: `${prefix}-top`, side: `${prefix}-side` });
+      drawn.push([design.geometry, body, prefix]);
     }
-    document.getElementById('optimization-results').hidden = false;  // drawings done; plots need a visible box
+    for (const [g, v, prefix] of drawn) {
+      drawLegs(g, v, { top: `${prefix}-top`, side: `${prefix}-side` }, drawn.filter((d) => d[0] !== g).map((d) => [d[0], d[1]]));
+    }
+    this.showChanges(result);
+    el('optimization-results').hidden = false;  // drawings done; plots need a visible box
     const h = result.history;
-    Plotly.newPlot(document.getElementById('optimization-convergence'), [
+    const conv = el('optimization-convergence');
+    conv.setAttribute('aria-label', `Convergence over ${h.length} evaluations: best feasible objective ` +
+      `${fixed(h[h.length - 1]?.best_feasible_objective_mm)} mm at the end.`);
+    await drawPlot(conv, [
       { x: h.map((p) => p.evaluations), y: h.map((p) => p.objective_mm), mode: 'markers', name: 'evaluated', marker: { size: 3 } },
       { x: h.map((p) => p.evaluations), y: h.map((p) => p.best_feasible_objective_mm), mode: 'lines', name: 'best feasible' }],
-    { title: { text: 'Convergence: objective (mm) per evaluation', font: { size: 14 } }, height: 320,
-      margin: { l: 60, r: 10, t: 36, b: 45 }, xaxis: { title: { text: 'evaluations' } },
-      yaxis: { title: { text: 'worst-case horizontal (mm)' } } }, { displaylogo: false, responsive: true });
+    { xaxis: { title: { text: 'evaluations' } },
+      // Logarithmic: one evaluation near 3000 mm no longer flattens the descent.
+      yaxis: { title: { text: 'worst-case horizontal (mm, log)' }, type: 'log' } });
     const stat = (s) => (s ? `<td>${fixed(s.max)}</td><td>${fixed(s.mean)}</td><td>${fixed(s.s)}</td>` : '<td>–</td><td>–</td><td>–</td>');
-    document.getElementById('optimization-table').innerHTML =
+    // Better / worse on the maximum: smaller is better.
+    const mark = (row) => {
+      if (!row.start || !row.optimum) return '<td>–</td>';
+      const better = row.optimum.max < row.start.max;
+      const same = row.optimum.max === row.start.max;
+      return same ? '<td>same</td>' : `<td class="${better ? 'better' : 'worse'}">${better ? '▼ better' : '▲ worse'}</td>`;
+    };
+    table('optimization-table').innerHTML =
       '<thead><tr><th rowspan="2" scope="col">component</th><th colspan="3" scope="colgroup">start</th>' +
-      '<th colspan="3" scope="colgroup">optimum</th></tr><tr><th>max</th><th>mean</th><th>s</th><th>max</th><th>mean</th><th>s</th></tr></thead>' +
-      `<tbody>${c.table.map((row) => `<tr><th scope="row">${COMPONENTS[row.component]}</th>${stat(row.start)}${stat(row.optimum)}</tr>`).join('')}</tbody>`;
+      '<th colspan="3" scope="colgroup">optimum</th><th rowspan="2" scope="col">max</th></tr><tr><th scope="col">max</th><th scope="col">mean</th><th scope="col">s</th><th scope="col">max</th><th scope="col">mean</th><th scope="col">s</th></tr></thead>' +
+      `<tbody>${c.table.map((row) => `<tr><th scope="row">${COMPONENTS[row.component]}</th>${stat(row.start)}${stat(row.optimum)}${mark(row)}</tr>`).join('')}</tbody>`;
     const optimum = new Map((result.optimum?.constraints || []).map((k) => [k.name, k]));
-    document.getElementById('optimization-constraints').innerHTML =
+    table('optimization-constraints').innerHTML =
       '<thead><tr><th scope="col">constraint</th><th scope="col">limit</th><th scope="col">start</th>' +
       '<th scope="col">optimum</th><th scope="col">active</th></tr></thead><tbody>' +
       result.start.constraints.map((k) => {
