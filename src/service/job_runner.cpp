@@ -143,14 +143,19 @@ void LocalJobRunner::run(Entry& entry) {
     std::lock_guard<std::mutex> lock(mutex_);
     return stopping_;
   });
-  store_.finish(entry.id, outcome.state, outcome.result, outcome.error);
+  {
+    // The job's end is stored and the job forgotten under one lock: a DELETE in between would
+    // otherwise see a stored "succeeded" and still answer 202 "cancelling" (cancel() reads
+    // running_ under the same lock).
+    std::lock_guard<std::mutex> lock(mutex_);
+    store_.finish(entry.id, outcome.state, outcome.result, outcome.error);
+    running_.erase(entry.id);
+    live_.erase(entry.id);
+  }
   outcome.result.clear();
   outcome.result.shrink_to_fit();
   // A job's result document is millions of small allocations; give the freed heap back.
   malloc_trim(0);
-  std::lock_guard<std::mutex> lock(mutex_);
-  running_.erase(entry.id);
-  live_.erase(entry.id);
 }
 
 bool SharedJobRunner::submit(JobRecord record, JobFunction) {

@@ -53,25 +53,18 @@ async function finished(location) {
 }
 
 /**
- * DELETE of a job that has ended: 409 (a ProblemError), the job already finished.
- * The job runner records a job's end in the store before it forgets the job as running
- * (src/service/job_runner.cpp, `run`: store_.finish, then malloc_trim, then running_.erase), so
- * for a moment a job whose status says succeeded is still cancellable and a DELETE answers 202
- * "cancelling". That window is retried here (up to 5 s), not taken for the contract's answer.
+ * DELETE of a job that has ended: 409 (a ProblemError), the job already finished. The job runner
+ * stores a job's end and forgets it as running under one lock (src/service/job_runner.cpp, `run`),
+ * so a job whose status says it ended is never answered 202 "cancelling".
  * @param {() => Promise<{ body: { state: string } }>} cancel
  */
 async function expectAlreadyFinished(cancel) {
-  for (let attempt = 0; attempt < 50; ++attempt) {
-    try {
-      const answer = await cancel();
-      expect(answer.body.state === 'cancelling', `cancelling an ended job answered ${answer.body.state}`);
-    } catch (e) {
-      expect(e instanceof ProblemError && e.status === 409, `cancelling an ended job is 409 (got ${e})`);
-      return;
-    }
-    await new Promise((ok) => setTimeout(ok, 100));
+  try {
+    const answer = await cancel();
+    throw new Error(`cancelling an ended job answered ${answer.body.state}, not 409`);
+  } catch (e) {
+    expect(e instanceof ProblemError && e.status === 409, `cancelling an ended job is 409 (got ${e})`);
   }
-  throw new Error('contract client: cancelling an ended job still answers 202 after 5 s');
 }
 
 /**
