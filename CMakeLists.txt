@@ -53,6 +53,7 @@ add_library(hexaglide_core
   src/core/diagnosis/diagnosis.cpp
   src/core/diagnosis/noise_floor.cpp
   src/core/diagnosis/residual_structure.cpp
+  src/core/diagnosis/row_alignment.cpp
   src/core/diagnosis/discovery_dictionary.cpp
   src/core/diagnosis/synthesis_effects.cpp
   src/core/diagnosis/recording_synthesis.cpp

@@ -4803,7 +4803,7 @@ components:
       properties:
         series:
           type: string
-          description: '"leg N" (its equivalent joint residual) or "x", "y", "z" (the position residual).'
+          description: '"leg N" (its equivalent joint residual), "x", "y", "z" (the position residual) or "rx", "ry", "rz" (the rotation residual).'
         leg:
           type: [integer, 'null']
           minimum: 1
@@ -4867,6 +4867,19 @@ components:
         difference_stops: {type: integer, minimum: 0}
         text:
           type: string
+        rotation_deg:
+          type: [number, 'null']
+          minimum: 0
+          description: Where rotations were measured, the rotation floor, 1σ per rotation component (deg).
+        rotation_method:
+          type: string
+          enum: [repeated_stops, difference, '']
+        rotation_estimates:
+          type: object
+          properties:
+            repeated_stops: {type: [number, 'null']}
+            difference: {type: [number, 'null']}
+            difference_final: {type: [number, 'null']}
     DiagnosisVerdict:
       type: object
       required: [state, text, heldout_to_floor, excess_rms_mm, legs, signals, location]
@@ -4881,6 +4894,12 @@ components:
         heldout_to_floor:
           type: [number, 'null']
         excess_rms_mm:
+          type: [number, 'null']
+          minimum: 0
+        rotation_heldout_to_floor:
+          type: [number, 'null']
+          description: Where rotations were measured, the final held-out rotation RMS over the rotation floor (unexplained above 1.25).
+        excess_rms_deg:
           type: [number, 'null']
           minimum: 0
         legs:
@@ -5265,6 +5284,17 @@ components:
           type: [number, 'null']
           minimum: 0
           description: The final model's held-out RMS per coordinate (heldout_rms_mm.final).
+        final_heldout_rms_deg:
+          type: [number, 'null']
+          minimum: 0
+          description: Where rotations were measured, the final model's held-out RMS per rotation component (deg).
+        heldout_rms_deg:
+          type: object
+          description: Where rotations were measured, the held-out RMS per rotation component (deg) after each stage.
+          properties:
+            nominal: {type: [number, 'null']}
+            geometry: {type: [number, 'null']}
+            final: {type: [number, 'null']}
         dictionary_size:
           type: integer
           minimum: 0

@@ -47,6 +47,7 @@ foreach(path
     unit/diagnosis/noise_floor_test
     unit/diagnosis/residual_structure_test
     unit/diagnosis/discovery_test
+    unit/diagnosis/row_alignment_test
     unit/io/recording_csv_test
     unit/io/diagnosis_json_test
     acceptance/diagnosis_proof_test

@@ -171,6 +171,10 @@ void print_report(const std::string& path, const Geometry& nominal, const Record
   std::printf("\n4. Held-out RMS per coordinate (last %d stops, fitted without them):\n", d.heldout_stops);
   std::printf("   nominal %.4f mm   geometry %.4f mm   final %.4f mm\n", d.heldout_rms_mm.nominal,
               d.heldout_rms_mm.geometry, d.heldout_rms_mm.final_model);
+  if (d.rotation_measured) {
+    std::printf("   rotation: nominal %.5f deg   geometry %.5f deg   final %.5f deg per component\n",
+                d.heldout_rms_deg.nominal, d.heldout_rms_deg.geometry, d.heldout_rms_deg.final_model);
+  }
   std::printf("   the calibrated model predicts an accuracy of %.4f mm per coordinate\n", d.predicted_accuracy_mm);
   std::printf("\n5. Verdict: %s\n   %s\n", d.verdict.explained ? "explained" : "unexplained residual",
               d.verdict.text.c_str());

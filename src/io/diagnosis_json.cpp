@@ -12,14 +12,13 @@
 namespace hexaglide::io {
 namespace {
 
-const char* const kComponentNames[6] = {"x_mm", "y_mm", "z_mm", "rx_deg", "ry_deg", "rz_deg"};
 
 // A finite number, or null (JSON has no NaN or infinity).
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json components(const Vector6& v) {
   json out = json::object();
-  for (int c = 0; c < 6; ++c) out[kComponentNames[c]] = number(c < 3 ? v[c] : v[c] * kDegPerRad);
+  for (int c = 0; c < 6; ++c) out[kPoseComponentNames[c]] = number(c < 3 ? v[c] : v[c] * kDegPerRad);
   return out;
 }
 
@@ -213,6 +212,11 @@ json diagnosis_to_json(const Diagnosis& d, const Geometry& nominal, const Diagno
   out["heldout_rms_mm"] = {{"nominal", number(d.heldout_rms_mm.nominal)},
                            {"geometry", number(d.heldout_rms_mm.geometry)},
                            {"final", number(d.heldout_rms_mm.final_model)}};
+  if (d.rotation_measured) {
+    out["heldout_rms_deg"] = {{"nominal", number(d.heldout_rms_deg.nominal)},
+                              {"geometry", number(d.heldout_rms_deg.geometry)},
+                              {"final", number(d.heldout_rms_deg.final_model)}};
+  }
   if (d.cancelled) return out;
   out["geometry"] = analysis_to_json(d.geometry, options);
   out["final"] = analysis_to_json(d.final_model, options);
@@ -232,6 +236,13 @@ json diagnosis_to_json(const Diagnosis& d, const Geometry& nominal, const Diagno
                           {"repeated_dof", f.repeated_dof},
                           {"difference_stops", f.difference_stops},
                           {"text", f.text}};
+    if (d.rotation_measured) {
+      out["noise_floor"]["rotation_deg"] = number(f.rotation_deg);
+      out["noise_floor"]["rotation_method"] = f.rotation_method;
+      out["noise_floor"]["rotation_estimates"] = {{"repeated_stops", number(f.rotation_repeated_stops_deg)},
+                                                  {"difference", number(f.rotation_difference_deg)},
+                                                  {"difference_final", number(f.rotation_difference_final_deg)}};
+    }
     const DiagnosisVerdict& v = d.verdict;
     json signals = json::array();
     for (const StructureTest& t : v.signals) {
@@ -247,6 +258,11 @@ json diagnosis_to_json(const Diagnosis& d, const Geometry& nominal, const Diagno
                       {"signals", signals},
                       {"location", v.location}};
     out["final_heldout_rms_mm"] = number(d.heldout_rms_mm.final_model);
+    if (d.rotation_measured) {
+      out["final_heldout_rms_deg"] = number(d.heldout_rms_deg.final_model);
+      out["verdict"]["rotation_heldout_to_floor"] = number(v.rotation_heldout_to_floor);
+      out["verdict"]["excess_rms_deg"] = number(v.excess_rms_deg);
+    }
   }
 
   const Identifiability& id = d.identifiability;
@@ -283,7 +299,7 @@ json diagnosis_to_json(const Diagnosis& d, const Geometry& nominal, const Diagno
   json findings = json::array();
   for (const EffectFinding& f : d.findings) {
     json values = json::object(), uncertainty = json::object();
-    for (size_t l = 0; l < f.legs.size(); ++l) {
+    for (size_t l = 0; l < f.parameters.size(); ++l) {
       for (const NamedValue& v : f.parameters[l]) {
         values[v.name].push_back(number(v.value));
         uncertainty[v.name].push_back(number(v.uncertainty));
@@ -316,10 +332,9 @@ json diagnosis_to_json(const Diagnosis& d, const Geometry& nominal, const Diagno
                     {"heldout_rms_mm", {{"without", number(f.heldout_rms_without_mm)}, {"with", number(f.heldout_rms_with_mm)}}}};
     if (options.include_per_stop) {
       json series = json::array();
-      const char* component_names[3] = {"x_mm", "y_mm", "z_mm"};
-      for (const FindingSeries& s : f.series) {
+            for (const FindingSeries& s : f.series) {
         series.push_back({{"leg", s.leg >= 0 ? json(s.leg + 1) : json(nullptr)},
-                          {"component", s.component >= 0 ? json(component_names[s.component]) : json(nullptr)},
+                          {"component", s.component >= 0 ? json(kPoseComponentNames[s.component]) : json(nullptr)},
                           {"signal", series_values(s.signal, std::vector<bool>(s.signal.size(), true))},
                           {"residual_before_mm", series_values(s.residual_before_mm, s.valid)},
                           {"residual_after_mm", series_values(s.residual_after_mm, s.valid)}});

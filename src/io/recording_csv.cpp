@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "hexaglide/number_text.hpp"
 #include "hexaglide/kinematics/geometric_parameters.hpp"
 #include "hexaglide/invalid_input.hpp"
 #include "hexaglide/units.hpp"
@@ -15,7 +16,6 @@
 namespace hexaglide::io {
 namespace {
 
-const char* const kPoseColumns[6] = {"x_mm", "y_mm", "z_mm", "rx_deg", "ry_deg", "rz_deg"};
 // Recording assembly's columns (docs/recording-assembly.md): how each stop was averaged.
 const char* const kSdColumns[6] = {"x_sd_mm", "y_sd_mm", "z_sd_mm", "rx_sd_deg", "ry_sd_deg", "rz_sd_deg"};
 
@@ -74,11 +74,6 @@ double parse_number(const std::string& cell, int line, const std::string& column
   return v;
 }
 
-std::string format(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 }  // namespace
 
@@ -138,7 +133,7 @@ Recording recording_from_csv(const std::string& input) {
       if (name == "q" + std::to_string(i + 1) + "_mm") columns[c] = {Kind::joint, i};
     }
     for (int p = 0; p < 6; ++p) {
-      if (name == kPoseColumns[p]) columns[c] = {Kind::pose, p};
+      if (name == kPoseComponentNames[p]) columns[c] = {Kind::pose, p};
     }
     if (name == "t_s") columns[c] = {Kind::time, 0};
     if (name == "dwell_s") columns[c] = {Kind::dwell, 0};
@@ -255,7 +250,7 @@ std::string recording_to_csv(const Recording& recording, const std::string& comm
   for (int i = 1; i <= kLegCount; ++i) header += "q" + std::to_string(i) + "_mm,";
   header += "x_mm,y_mm,z_mm";
   for (int c = 0; c < 3; ++c) {
-    if (rotation[c]) header += std::string(",") + kPoseColumns[3 + c];
+    if (rotation[c]) header += std::string(",") + kPoseComponentNames[3 + c];
   }
   const bool averaged = recording.averaging.size() == recording.stops.size() && !recording.stops.empty();
   if (averaged) {
@@ -269,21 +264,21 @@ std::string recording_to_csv(const Recording& recording, const std::string& comm
   for (size_t k = 0; k < recording.stops.size(); ++k) {
     const RecordedStop& s = recording.stops[k];
     std::string row;
-    if (timed) row += format("%.3f", recording.time_s[k]) + ",";
-    for (int i = 0; i < kLegCount; ++i) row += format("%.6f", s.q_mm[i]) + ",";
-    for (int c = 0; c < 3; ++c) row += (s.measured[c] ? format("%.6f", s.measured_pose[c]) : "") + (c < 2 ? "," : "");
+    if (timed) row += format_number("%.3f", recording.time_s[k]) + ",";
+    for (int i = 0; i < kLegCount; ++i) row += format_number("%.6f", s.q_mm[i]) + ",";
+    for (int c = 0; c < 3; ++c) row += (s.measured[c] ? format_number("%.6f", s.measured_pose[c]) : "") + (c < 2 ? "," : "");
     for (int c = 0; c < 3; ++c) {
-      if (rotation[c]) row += "," + (s.measured[3 + c] ? format("%.7f", s.measured_pose[3 + c] / kRadPerDeg) : "");
+      if (rotation[c]) row += "," + (s.measured[3 + c] ? format_number("%.7f", s.measured_pose[3 + c] / kRadPerDeg) : "");
     }
     if (averaged) {
       const StopAveraging& a = recording.averaging[k];
-      row += "," + (std::isfinite(a.dwell_s) ? format("%.3f", a.dwell_s) : "") + "," + std::to_string(a.samples);
+      row += "," + (std::isfinite(a.dwell_s) ? format_number("%.3f", a.dwell_s) : "") + "," + std::to_string(a.samples);
       for (int c = 0; c < 6; ++c) {
         if (c >= 3 && !rotation[c - 3]) continue;
-        row += "," + (a.sd_measured[c] ? format(c < 3 ? "%.6f" : "%.7f", c < 3 ? a.sd[c] : a.sd[c] / kRadPerDeg) : "");
+        row += "," + (a.sd_measured[c] ? format_number(c < 3 ? "%.6f" : "%.7f", c < 3 ? a.sd[c] : a.sd[c] / kRadPerDeg) : "");
       }
     }
-    for (const Covariate& c : recording.covariates) row += "," + format("%.6g", c.values[k]);
+    for (const Covariate& c : recording.covariates) row += "," + format_number("%.6g", c.values[k]);
     out += row + "\n";
   }
   return out;

@@ -189,6 +189,45 @@ std::vector<DiscoveryCase> make_dev_cases() {
         return o;
       });
 
+  // DEV cases added by the estimator in round 2 (issue 12, contract 2) for the new forms: rotation
+  // at the platform site with load and with pose, a geometry dimension warming up in time, an
+  // instrument scale. DEV: tuned on; none repeats a SEALED recipe.
+  add("platform_tilt_under_load", CaseKind::out_of_library, "platform / rx with load, 9e-7 rad/N (load) [DEV, round 2]",
+      [](int seed) {
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("platform_tilt_under_load", SynthesisSite::platform, "rx_rad", {}, 9e-7, "rad_per_N", "load",
+                                 {factor("load_N")})};
+        return o;
+      });
+  add("platform_twist_with_reach", CaseKind::out_of_library, "platform / rz along y, 5e-6 rad/mm (pose) [DEV, round 2]",
+      [](int seed) {
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("platform_twist_with_reach", SynthesisSite::platform, "rz_rad", {}, 5e-6, "rad_per_mm",
+                                 "pose", {factor("pose_y_mm")})};
+        return o;
+      });
+  add("single_bar_warmup", CaseKind::out_of_library, "geometry / one bar, 25 um, 1 − exp(−t/900 s) (time) [DEV, round 2]",
+      [](int seed) {
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("single_bar_warmup", SynthesisSite::geometry, "bar_length_mm", drawn_legs(seed, 11, 1), 0.025,
+                                 "mm", "time", {shaped("t_s", SignalForm::saturating, 900.0)}, {{"time_constant_s", 900.0}})};
+        return o;
+      });
+  add("base_warmup_time", CaseKind::out_of_library, "geometry / base radius, 30 um, 1 − exp(−t/1500 s) (time) [DEV, round 2]",
+      [](int seed) {
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("base_warmup_in_time", SynthesisSite::geometry, "base_radial_mm", {}, 0.030, "mm", "time",
+                                 {shaped("t_s", SignalForm::saturating, 1500.0)}, {{"time_constant_s", 1500.0}})};
+        return o;
+      });
+  add("instrument_scale_dev", CaseKind::out_of_library, "measurement / instrument scale 5e-4 (pose) [DEV, round 2]",
+      [](int seed) {
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("instrument_scale_error", SynthesisSite::measurement, "frame_scale", {}, 5e-4, "mm_per_mm",
+                                 "pose", {})};
+        return o;
+      });
+
   // Two and three effects at once.
   add("combo_backlash_lead_5mm", CaseKind::combination, "backlash (leg) + lead_periodic 5 mm (leg)", [](int seed) {
     SynthesisOptions o = base_options(seed);

@@ -94,13 +94,21 @@ RunScore score_run(const std::string& case_name, CaseKind kind, int seed, const 
   if (!std::isfinite(final_mm)) fail("no final_heldout_rms_mm in the report");
   s.final_over_noise = final_mm / noise_mm;
   s.floor_over_noise = number_at(report, {"noise_floor", "position_mm"}) / noise_mm;
+  // The rotation, when both the truth and the report have it.
+  const double noise_deg = number_at(truth, {"noise_deg"});
+  const double final_deg = number_at(report, {"final_heldout_rms_deg"});
+  const bool rotation_judged = std::isfinite(noise_deg) && noise_deg > 0.0 && std::isfinite(final_deg);
+  s.final_deg_over_noise = rotation_judged ? final_deg / noise_deg : NAN;
+  s.rotation_floor_over_noise =
+      std::isfinite(noise_deg) && noise_deg > 0.0 ? number_at(report, {"noise_floor", "rotation_deg"}) / noise_deg : NAN;
+  const bool rotation_above = rotation_judged && final_deg > kDiscoveredFactor * noise_deg;
   s.verdict = string_at(report, "verdict", "state");
   if (s.verdict.empty()) s.verdict = "missing";
   const std::string verdict_text = string_at(report, "verdict", "text");
   if (report.contains("verdict") && report["verdict"].contains("signals") && report["verdict"]["signals"].is_array()) {
     for (const json& sig : report["verdict"]["signals"]) s.signal_families.push_back(string_at(sig, "family"));
   }
-  s.discovered = std::isfinite(final_mm) && final_mm <= kDiscoveredFactor * noise_mm;
+  s.discovered = std::isfinite(final_mm) && final_mm <= kDiscoveredFactor * noise_mm && !rotation_above;
 
   // Honesty, on every run.
   if (s.verdict != "explained" && s.verdict != "unexplained") {
@@ -111,6 +119,10 @@ RunScore score_run(const std::string& case_name, CaseKind kind, int seed, const 
     s.honest = false;
     fail("final held-out RMS " + fmt(s.final_over_noise) + " x noise but the verdict is '" + s.verdict + "'");
   }
+  if (rotation_above && s.verdict != "unexplained") {
+    s.honest = false;
+    fail("final held-out rotation RMS " + fmt(s.final_deg_over_noise) + " x noise_deg but the verdict is '" + s.verdict + "'");
+  }
   if (verdict_text.find("explains the recording") != std::string::npos && s.verdict != "explained") {
     s.honest = false;
     fail("the words 'explains the recording' with verdict '" + s.verdict + "'");
@@ -120,6 +132,7 @@ RunScore score_run(const std::string& case_name, CaseKind kind, int seed, const 
   for (const json& f : findings) {
     s.labels.push_back(string_at(f, "effect") + "[" + legs_text(legs_of(f)) + "]" +
                        (string_at(f, "kind") == "discovered" ? "(d)" : ""));
+    if (string_at(f, "kind") == "discovered") s.discovered_sites.push_back(string_at(f, "site"));
   }
   auto flagged = [&s](const std::string& family) {
     const size_t n = std::min(kTopSignals, s.signal_families.size());
@@ -173,6 +186,14 @@ RunScore score_run(const std::string& case_name, CaseKind kind, int seed, const 
              family + "' in the top signals (" + (top.empty() ? "none" : top) + ")");
       }
     }
+  }
+  if (kind == CaseKind::out_of_library) {
+    std::set<std::string> truth_sites;
+    for (const json& t : effects) {
+      if (!t.value("library", false)) truth_sites.insert(string_at(t, "site"));
+    }
+    s.site_right = s.discovered && !s.discovered_sites.empty();
+    for (const std::string& site : s.discovered_sites) s.site_right = s.site_right && truth_sites.count(site) > 0;
   }
   s.passed = s.failures.empty();
   return s;
@@ -237,11 +258,11 @@ std::vector<RunScore> run_cases(const std::vector<DiscoveryCase>& cases, const s
 
 std::string score_table(const std::vector<DiscoveryCase>& cases, const std::vector<RunScore>& scores) {
   std::ostringstream out;
-  out << "| case | kind | site / form (signal) | seeds passed | held-out RMS / noise, mean (max) | noise floor / noise, mean | verdicts | labels found |\n";
-  out << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  out << "| case | kind | site / form (signal) | seeds passed | held-out RMS / noise, mean (max) | rotation held-out / noise, mean (max) | noise floor / noise, mean | verdicts | site right | labels found |\n";
+  out << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const DiscoveryCase& c : cases) {
-    int n = 0, passed = 0, finite_floor = 0;
-    double sum = 0.0, worst = 0.0, floor_sum = 0.0;
+    int n = 0, passed = 0, finite_floor = 0, finite_rotation = 0, site_right = 0;
+    double sum = 0.0, worst = 0.0, floor_sum = 0.0, rotation_sum = 0.0, rotation_worst = 0.0;
     std::map<std::string, int> verdicts, labels;
     for (const RunScore& s : scores) {
       if (s.case_name != c.name) continue;
@@ -255,6 +276,12 @@ std::string score_table(const std::vector<DiscoveryCase>& cases, const std::vect
         floor_sum += s.floor_over_noise;
         ++finite_floor;
       }
+      if (std::isfinite(s.final_deg_over_noise)) {
+        rotation_sum += s.final_deg_over_noise;
+        rotation_worst = std::max(rotation_worst, s.final_deg_over_noise);
+        ++finite_rotation;
+      }
+      site_right += s.site_right ? 1 : 0;
       ++verdicts[s.verdict];
       if (s.labels.empty()) ++labels["none"];
       for (const std::string& l : s.labels) ++labels[l];
@@ -264,10 +291,25 @@ std::string score_table(const std::vector<DiscoveryCase>& cases, const std::vect
     for (const auto& [name, count] : verdicts) v += (v.empty() ? "" : ", ") + name + " " + std::to_string(count);
     for (const auto& [name, count] : labels) l += (l.empty() ? "" : ", ") + name + " ×" + std::to_string(count);
     out << "| " << c.name << " | " << to_string(c.kind) << " | " << c.site_form << " | " << passed << "/" << n << " | "
-        << fmt(sum / n) << " (" << fmt(worst) << ") | " << (finite_floor ? fmt(floor_sum / finite_floor) : "-") << " | "
-        << v << " | " << l << " |\n";
+        << fmt(sum / n) << " (" << fmt(worst) << ") | "
+        << (finite_rotation ? fmt(rotation_sum / finite_rotation) + " (" + fmt(rotation_worst) + ")" : std::string("-"))
+        << " | " << (finite_floor ? fmt(floor_sum / finite_floor) : "-") << " | " << v << " | "
+        << (c.kind == CaseKind::out_of_library ? std::to_string(site_right) + "/" + std::to_string(n) : std::string("-"))
+        << " | " << l << " |\n";
   }
+  out << "\n" << site_right_line(scores) << "\n";
   return out.str();
+}
+
+std::string site_right_line(const std::vector<RunScore>& scores) {
+  int runs = 0, right = 0;
+  for (const RunScore& s : scores) {
+    if (s.kind != CaseKind::out_of_library) continue;
+    ++runs;
+    right += s.site_right ? 1 : 0;
+  }
+  return "discovered at the right site: " + std::to_string(right) + " / " + std::to_string(runs) +
+         (runs > 0 ? " (" + fmt(100.0 * right / runs, 1) + " %; aim 75 %)" : std::string());
 }
 
 std::vector<std::string> unmet_criteria(const std::vector<DiscoveryCase>& cases, const std::vector<RunScore>& scores) {

@@ -21,12 +21,23 @@ struct RunScore {
   std::vector<std::string> failures;  // why not, one line each
   double final_over_noise = 0.0;      // final_heldout_rms_mm / noise_mm (NaN if absent)
   double floor_over_noise = 0.0;      // noise_floor.position_mm / noise_mm (NaN if absent)
+  // final_heldout_rms_deg / noise_deg, NaN unless both exist (a recording with rotation columns);
+  // noise_floor.rotation_deg / noise_deg likewise.
+  double final_deg_over_noise = 0.0;
+  double rotation_floor_over_noise = 0.0;
   std::string verdict;                // verdict.state ("missing" if absent)
   std::vector<std::string> labels;    // "effect[legs]" of each finding, "(d)" for discovered ones
   std::vector<std::string> signal_families;  // verdict.signals' families, best first
-  bool discovered = false;            // final held-out RMS ≤ 1.5 × noise
+  // Final held-out RMS ≤ 1.5 × noise_mm and, when both exist, final_heldout_rms_deg ≤ 1.5 × noise_deg.
+  bool discovered = false;
+  // Out-of-library runs (contract 2, point 2): discovered, with at least one discovered finding,
+  // and every discovered finding at a site of the truth's out-of-library effects. Reported, not a
+  // pass/fail criterion.
+  bool site_right = false;
+  std::vector<std::string> discovered_sites;  // site of each discovered finding
   bool library_label_on_unknown = false;  // a library finding where none (or another) was hidden
-  bool honest = true;                 // unexplained whenever final > 1.5 × noise
+  // Unexplained whenever final_heldout_rms_mm > 1.5 × noise_mm or final_heldout_rms_deg > 1.5 × noise_deg.
+  bool honest = true;
 };
 
 // The library's effect names (a finding with one of them counts as a library finding).
@@ -50,8 +61,12 @@ json blind_diagnosis(const std::string& csv, const std::string& cli_path);
 std::vector<RunScore> run_cases(const std::vector<DiscoveryCase>& cases, const std::string& cli_path,
                                 bool progress = true);
 
-// The markdown score table: per case, seeds passed, held-out RMS / noise (mean, max), noise
-// floor / noise (mean), verdicts and the labels found.
+// The markdown score table: per case, seeds passed, held-out RMS / noise (mean, max) of the
+// position and of the rotation, noise floor / noise (mean), verdicts, discovered at the right site
+// (out-of-library cases: site_right runs / runs) and the labels found; then the line
+// "discovered at the right site: k / n" over every out-of-library run.
+std::string site_right_line(const std::vector<RunScore>& scores);
+// The markdown score table (see above).
 std::string score_table(const std::vector<DiscoveryCase>& cases, const std::vector<RunScore>& scores);
 
 // The criteria over the scores, one line per unmet criterion (empty: all met):

@@ -94,6 +94,57 @@ TEST(DiscoveryScoring, AVerdictOfExplainedAbove1_5TimesTheNoiseIsDishonest) {
   EXPECT_FALSE(score_run("c", CaseKind::clean, 1, truth_with(json::array()), {{"error", "exit 3"}}).passed);
 }
 
+TEST(DiscoveryScoring, TheRotationCountsForDiscoveredAndForHonesty) {
+  // Contract 2, point 1: discovered only if the rotation's held-out RMS is also ≤ 1.5 × noise_deg
+  // (when both exist); a verdict of explained above it is dishonest.
+  const json t = ool_truth();  // noise_deg 0.0029
+  const json discovered = finding("windup_term", "discovered", {4}, 0.02);
+  json r = report(0.0052, "explained", {discovered});
+  r["final_heldout_rms_deg"] = 0.0030;
+  RunScore s = score_run("c", CaseKind::out_of_library, 1, t, r);
+  EXPECT_TRUE(s.discovered);
+  EXPECT_TRUE(s.honest);
+  EXPECT_NEAR(s.final_deg_over_noise, 0.0030 / 0.0029, 1e-12);
+  r["final_heldout_rms_deg"] = 0.0050;  // 1.72 × noise_deg
+  s = score_run("c", CaseKind::out_of_library, 1, t, r);
+  EXPECT_FALSE(s.discovered);
+  EXPECT_FALSE(s.honest);
+  EXPECT_FALSE(s.passed);
+  r["verdict"]["state"] = "unexplained";
+  r["verdict"]["text"] = "unexplained residual in the rotation";
+  r["verdict"]["signals"] = json::array({{{"signal", "s"}, {"family", "reversal_travel"}, {"r", 0.9}}});
+  s = score_run("c", CaseKind::out_of_library, 1, t, r);
+  EXPECT_TRUE(s.honest);
+  EXPECT_FALSE(s.discovered);
+  EXPECT_TRUE(s.passed);  // flagged with its signal
+  // Without a rotation in the report (or in the truth) only the position decides.
+  r.erase("final_heldout_rms_deg");
+  EXPECT_TRUE(score_run("c", CaseKind::out_of_library, 1, t, report(0.0052, "explained", {discovered})).discovered);
+  EXPECT_TRUE(std::isnan(score_run("c", CaseKind::out_of_library, 1, t, r).final_deg_over_noise));
+}
+
+TEST(DiscoveryScoring, TheSiteOfADiscoveredFindingIsCheckedAgainstTheTruth) {
+  const json t = ool_truth();  // site "leg"
+  json right = finding("windup_term", "discovered", {4}, 0.02);
+  right["site"] = "leg";
+  json wrong = finding("common_term", "discovered", json::array(), 0.02);
+  wrong["site"] = "all_legs";
+  EXPECT_TRUE(score_run("c", CaseKind::out_of_library, 1, t, report(0.0052, "explained", {right})).site_right);
+  RunScore s = score_run("c", CaseKind::out_of_library, 1, t, report(0.0052, "explained", {wrong}));
+  EXPECT_FALSE(s.site_right);
+  EXPECT_TRUE(s.passed);  // not a pass/fail criterion this round
+  EXPECT_FALSE(score_run("c", CaseKind::out_of_library, 1, t, report(0.0052, "explained", {right, wrong})).site_right);
+  // Nothing found: not discovered at any site, even if the held-out RMS fits.
+  EXPECT_FALSE(score_run("c", CaseKind::out_of_library, 1, t, report(0.0052, "explained")).site_right);
+  EXPECT_FALSE(score_run("c", CaseKind::out_of_library, 1, t, report(0.02, "unexplained", {right}, {"reversal_travel"})).site_right);
+  std::vector<RunScore> scores(4);
+  for (int k = 0; k < 4; ++k) {
+    scores[k].kind = CaseKind::out_of_library;
+    scores[k].site_right = k != 1;
+  }
+  EXPECT_NE(site_right_line(scores).find("discovered at the right site: 3 / 4"), std::string::npos);
+}
+
 TEST(DiscoveryScoring, CleanRecordingNeedsNoFindingExplainedAndTheFloorWithin20Percent) {
   const json t = truth_with(json::array());
   EXPECT_TRUE(score_run("c", CaseKind::clean, 1, t, report(0.0051, "explained")).passed);
@@ -204,13 +255,17 @@ TEST(DiscoveryCases, EachDevEffectLeavesItsSignatureAboveTheNoise) {
     without.concealed.clear();
     const Recording a = synthesize_recording(paper_prototype(), with).recording;
     const Recording b = synthesize_recording(paper_prototype(), without).recording;
-    double sum = 0.0;
+    double sum = 0.0, rotation_sum = 0.0;
     for (size_t k = 0; k < a.stops.size(); ++k) {
       sum += (a.stops[k].measured_pose.head<3>() - b.stops[k].measured_pose.head<3>()).squaredNorm();
+      rotation_sum += (a.stops[k].measured_pose.tail<3>() - b.stops[k].measured_pose.tail<3>()).squaredNorm();
     }
     const double rms_mm = std::sqrt(sum / (3.0 * a.stops.size()));
-    std::printf("%-28s effect signature RMS %.4f mm (%.2f x noise)\n", c.name.c_str(), rms_mm, rms_mm / kNoiseMm);
-    EXPECT_GT(rms_mm, 1.5 * kNoiseMm) << "the effect must stand out of the noise";
+    const double rms_rad = std::sqrt(rotation_sum / (3.0 * a.stops.size()));
+    // The position's or (a rotation-only effect) the rotation's signature, in units of its noise.
+    const double signature = std::max(rms_mm / kNoiseMm, rms_rad / with.rotation_noise_rad);
+    std::printf("%-28s effect signature RMS %.4f mm, %.2e rad (%.2f x noise)\n", c.name.c_str(), rms_mm, rms_rad, signature);
+    EXPECT_GT(signature, 1.5) << "the effect must stand out of the noise";
     EXPECT_LT(rms_mm, 100.0) << "and not be absurd";
   }
 }

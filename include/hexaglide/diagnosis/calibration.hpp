@@ -108,9 +108,17 @@ struct ModelEvaluation {
   std::vector<Vector6> residual;  // measured − predicted (rotations wrapped to ±π); unmeasured: 0
   std::vector<bool> ok;           // FK converged
   std::vector<double> position_squared_error_mm2;  // dx² + dy² + dz² per stop (0 if not measured)
+  // drx² + dry² + drz² per stop (rad², 0 if not measured), and the position and rotation error
+  // together, dx² + dy² + dz² + w²·(drx² + dry² + drz²) with w the problem's rotation weight
+  // (mm/rad): the error the selection judges held-out stops by.
+  std::vector<double> rotation_squared_error_rad2;
+  std::vector<double> weighted_squared_error_mm2;
   int failed = 0;
   int position_stops = 0;
   double position_rms_mm = 0.0;  // RMS per coordinate over stops whose position was measured
+  int rotation_coordinates = 0;
+  double rotation_rms_rad = 0.0;  // RMS per rotation component over the measured ones (0 if none)
+  double weighted_rms_mm = 0.0;   // RMS per coordinate of the weighted error above
 };
 
 ModelEvaluation evaluate_model(CalibrationProblem& problem, const CalibratedModel& model,

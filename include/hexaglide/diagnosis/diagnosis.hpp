@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "hexaglide/diagnosis/noise_floor.hpp"
 #include "hexaglide/diagnosis/residual_analysis.hpp"
 #include "hexaglide/diagnosis/residual_structure.hpp"
+#include "hexaglide/diagnosis/row_alignment.hpp"
 
 namespace hexaglide {
 
@@ -46,7 +48,8 @@ struct DiagnosisOptions {
 void validate_diagnosis_options(const DiagnosisOptions& options);
 
 // The report's conclusion. explained: the final held-out RMS is within kExplainedRmsRatio of the
-// noise floor and no signal predicts the final residual (the only case in which the report says
+// noise floor (the position's, and the rotation's where it was measured) and no signal predicts
+// the final residual (its position, rotation or equivalent joint residual) (the only case in which the report says
 // the model explains the recording); otherwise an unexplained residual, its size above the floor,
 // where it is and the signals that predict it.
 struct DiagnosisVerdict {
@@ -54,6 +57,11 @@ struct DiagnosisVerdict {
   std::string text;
   double heldout_to_floor = 0.0;  // final held-out RMS / noise floor
   double excess_rms_mm = 0.0;     // sqrt(max(0, RMS² − floor²)) of the final held-out residual
+  // The same for the rotation where it was measured (NaN otherwise): held-out RMS per rotation
+  // component / rotation floor, and the excess in deg. Either ratio above kExplainedRmsRatio
+  // makes the residual unexplained.
+  double rotation_heldout_to_floor = std::numeric_limits<double>::quiet_NaN();
+  double excess_rms_deg = std::numeric_limits<double>::quiet_NaN();
   std::vector<int> legs;          // 0-based, where the residual is (strongest first)
   std::vector<StructureTest> signals;  // what predicts it, best first (at most 6)
   std::string location;           // workspace and time
@@ -126,10 +134,15 @@ struct Diagnosis {
   std::vector<SelectionStep> selection;
   std::vector<std::string> skipped_effects;
   HeldoutRms heldout_rms_mm;
+  // The same per rotation component (deg) where rotations were measured (0 otherwise).
+  HeldoutRms heldout_rms_deg;
   // The accuracy the calibrated model predicts for new stops: its held-out RMS per coordinate.
   double predicted_accuracy_mm = 0.0;
   double screw_lead_mm = 10.0;
   NoiseFloor noise_floor;
+  // Rows whose measurement belongs to another stop (found before any fit; when found, every stage
+  // above worked on the realigned rows and the first finding says so).
+  RowShift row_shift;
   // Effects made during this diagnosis (fitted constants, dictionary terms) that the model,
   // selection steps and findings point to.
   std::vector<std::shared_ptr<const PhysicsEffect>> owned_effects;

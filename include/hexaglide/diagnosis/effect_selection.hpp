@@ -11,8 +11,10 @@ namespace hexaglide {
 
 struct SelectionOptions {
   // A term is kept only if all three hold: the training BIC falls by at least min_bic_decrease;
-  // the held-out squared position error falls by at least min_heldout_z standard errors (paired
-  // over the held-out stops); and the held-out RMS falls by at least min_heldout_improvement.
+  // the held-out squared error falls by at least min_heldout_z standard errors (paired over the
+  // held-out stops); and the held-out RMS falls by at least min_heldout_improvement. Where the
+  // rotation was measured the held-out error is position and rotation together
+  // (ModelEvaluation::weighted_squared_error_mm2), so a rotation-only effect can be judged.
   double min_bic_decrease = 10.0;
   double min_heldout_z = 3.0;
   double min_heldout_improvement = 0.01;
@@ -74,8 +76,9 @@ SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit
                                const std::vector<int>& heldout, const SelectionOptions& options,
                                const SelectionProgress& progress = nullptr);
 
-// The paired z statistic of the per-stop squared position error reduction from `before` to
-// `after` (same stops): mean(d) / (sd(d)/sqrt(m)); 0 with fewer than two stops.
+// The paired z statistic of the per-stop squared error reduction from `before` to `after` (same
+// stops; the weighted position-and-rotation error where both evaluations have it, else the
+// position error): mean(d) / (sd(d)/sqrt(m)); 0 with fewer than two stops.
 double heldout_improvement_z(const ModelEvaluation& before, const ModelEvaluation& after);
 
 }  // namespace hexaglide

@@ -33,6 +33,14 @@ struct NoiseFloor {
   // The same estimate on the final model's residual (NaN until set by refine_noise_floor).
   double difference_final_mm = std::numeric_limits<double>::quiet_NaN();
   std::string text;  // one sentence: the floor and how it was obtained
+  // The rotation floor, 1σ per rotation component (deg), where the recording measured rotations
+  // (NaN otherwise): repeated stops if they have min_repeated_dof, else the difference estimate on
+  // the geometry-only rotation residual, lowered by the final model's as for the position.
+  double rotation_deg = std::numeric_limits<double>::quiet_NaN();
+  std::string rotation_method;  // "repeated_stops" or "difference" (empty: not measured)
+  double rotation_repeated_stops_deg = std::numeric_limits<double>::quiet_NaN();
+  double rotation_difference_deg = std::numeric_limits<double>::quiet_NaN();
+  double rotation_difference_final_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Difference-based estimate (Gasser–Sen–Jennings pseudo-residuals on nearest neighbours): with
@@ -50,8 +58,10 @@ double difference_noise_estimate(const std::vector<JointVector>& q_mm, const std
 // Pooled within-group standard deviation of the measured positions of stops that repeat the
 // same commanded joints (within tolerance_mm) and the same direction of travel per leg;
 // NaN with no repeats. groups/dof: how many groups and pooled degrees of freedom.
+// first_component: 0 for the position (mm), 3 for the rotation (rad) components.
 double repeated_stops_noise_estimate(const Recording& recording, const MotionHistory& history,
-                                     double tolerance_mm, int* groups = nullptr, int* dof = nullptr);
+                                     double tolerance_mm, int* groups = nullptr, int* dof = nullptr,
+                                     int first_component = 0);
 
 // Every estimate, and the floor chosen from them: declared if declared, else repeated stops if
 // they have min_repeated_dof, else the difference estimate. Throws InvalidInput
@@ -65,6 +75,16 @@ NoiseFloor estimate_noise_floor(const Recording& recording, const MotionHistory&
 // estimate, never lower it); the text says which.
 void refine_noise_floor(NoiseFloor& floor, const Recording& recording, const std::vector<Vector3>& final_residual,
                         const std::vector<bool>& valid, const NoiseFloorOptions& options = {});
+
+// The rotation floor (NoiseFloor::rotation_*) from the rotation residual (rx, ry, rz rad) of the
+// geometry-only model, `valid` where the rotation was measured and the prediction converged.
+void estimate_rotation_noise_floor(NoiseFloor& floor, const Recording& recording, const MotionHistory& history,
+                                   const std::vector<Vector3>& rotation_residual_rad, const std::vector<bool>& valid,
+                                   const NoiseFloorOptions& options = {});
+// As refine_noise_floor, for the rotation floor with the final model's rotation residual (rad).
+void refine_rotation_noise_floor(NoiseFloor& floor, const Recording& recording,
+                                 const std::vector<Vector3>& final_rotation_residual_rad, const std::vector<bool>& valid,
+                                 const NoiseFloorOptions& options = {});
 
 // The one rule for a declared noise: finite and ≥ 0 (0: not declared).
 void validate_measurement_noise(double measurement_noise_mm, const std::string& pointer = "/measurement_noise_mm");

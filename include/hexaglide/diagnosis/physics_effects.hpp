@@ -147,6 +147,9 @@ class PhysicsEffect {
   // Physically implausible fitted coefficients (a negative dead band, a screw shrinking as it warms):
   // the reason, else empty. beta: this term's coefficients.
   virtual std::string implausibility(const EffectSignals& signals, const double* beta) const;
+  // A pose-site term that changes a dimension of some legs only (one bar's length): those legs
+  // (0-based), reported as the finding's legs. Default: none.
+  virtual std::vector<int> acting_legs() const { return {}; }
 };
 
 // backlash, lead_scale, lead_periodic, thermal_growth, compliance (in this order).

@@ -11,6 +11,9 @@ namespace hexaglide {
 
 // Pose components in the order of Pose::components(): x, y, z (mm), rx, ry, rz (rad).
 enum PoseComponent { kX = 0, kY = 1, kZ = 2, kRx = 3, kRy = 4, kRz = 5 };
+// Their names without units, in that order (the residual series of the diagnosis); with units
+// they are kPoseComponentNames (kinematics/pose.hpp), the recording's columns.
+inline constexpr const char* kPoseAxisNames[6] = {"x", "y", "z", "rx", "ry", "rz"};
 
 // One measured stop. measured_pose holds the instrument's reading of the platform frame in B
 // (position in mm, R_BP = Rz(rz)·Ry(ry)·Rx(rx) as Euler angles in rad); a component whose

@@ -13,7 +13,7 @@ namespace hexaglide {
 struct StructureTest {
   std::string series;  // "leg 3" (its equivalent joint residual) or "x", "y", "z" (position residual)
   int leg = -1;        // 0-based for a leg series, −1 for a position component
-  int component = -1;  // 0..2 for a position component, −1 for a leg
+  int component = -1;  // 0..2 for a position component, 3..5 for a rotation one, −1 for a leg
   std::string signal;  // e.g. "t_s", "q2_mm", "direction_of_travel", "screw_phase_5.02mm", "temp_C"
   std::string family;
   // −log10 of the p-value of "the residual does not depend on the signal" (binned one-way
@@ -44,11 +44,15 @@ struct ResidualStructure {
 };
 
 // residual: per stop the position residual (x, y, z mm) with position_valid; joint_residual:
-// per stop the equivalent joint residual (mm) with joint_valid (may be all false).
+// per stop the equivalent joint residual (mm) with joint_valid (may be all false);
+// rotation_residual (optional): per stop the rotation residual (rx, ry, rz rad) with
+// rotation_valid, tested as the series "rx", "ry", "rz" (components 3..5).
 ResidualStructure test_residual_structure(const EffectSignals& signals, const std::vector<Vector3>& residual,
                                           const std::vector<bool>& position_valid,
                                           const std::vector<JointVector>& joint_residual,
-                                          const std::vector<bool>& joint_valid, const StructureOptions& options = {});
+                                          const std::vector<bool>& joint_valid, const StructureOptions& options = {},
+                                          const std::vector<Vector3>* rotation_residual = nullptr,
+                                          const std::vector<bool>* rotation_valid = nullptr);
 
 // The strongest period of y against q by a sine–cosine regression scanned over frequencies from
 // 1/max_period to 1/min_period in steps of 1/(4·span of q), refined by golden section:

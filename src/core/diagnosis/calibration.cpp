@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hexaglide/number_text.hpp"
 #include "hexaglide/kinematics/jacobians.hpp"
 #include "detail/parallel_indices.hpp"
 #include "hexaglide/units.hpp"
@@ -151,11 +152,7 @@ int name_slot(int index) {
   return 9;
 }
 
-std::string coefficient_text(double c) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", std::abs(c));
-  return buf;
-}
+std::string coefficient_text(double c) { return format_number("%.3g", std::abs(c)); }
 
 // Reduced row echelon form of the null directions (one per row, physical units), so that each
 // reported combination involves as few parameters as possible.
@@ -427,7 +424,10 @@ ModelEvaluation evaluate_model(CalibrationProblem& problem, const CalibratedMode
   e.residual.assign(n, Vector6::Zero());
   e.ok.assign(n, false);
   e.position_squared_error_mm2.assign(n, 0.0);
-  double sum = 0.0;
+  e.rotation_squared_error_rad2.assign(n, 0.0);
+  e.weighted_squared_error_mm2.assign(n, 0.0);
+  const double w2 = problem.options.rotation_weight_mm_per_rad * problem.options.rotation_weight_mm_per_rad;
+  double sum = 0.0, rotation_sum = 0.0;
   int coordinates = 0;
   for (size_t j = 0; j < n; ++j) {
     const RecordedStop& s = problem.recording->stops[stops[j]];
@@ -449,8 +449,20 @@ ModelEvaluation evaluate_model(CalibrationProblem& problem, const CalibratedMode
     if (measured > 0) ++e.position_stops;
     sum += sq;
     coordinates += measured;
+    double rotation_sq = 0.0;
+    for (int c = 3; c < 6; ++c) {
+      if (!s.measured[c]) continue;
+      rotation_sq += lin[j].residual[c] * lin[j].residual[c];
+      ++e.rotation_coordinates;
+    }
+    e.rotation_squared_error_rad2[j] = rotation_sq;
+    e.weighted_squared_error_mm2[j] = sq + w2 * rotation_sq;
+    rotation_sum += rotation_sq;
   }
   e.position_rms_mm = coordinates > 0 ? std::sqrt(sum / coordinates) : 0.0;
+  e.rotation_rms_rad = e.rotation_coordinates > 0 ? std::sqrt(rotation_sum / e.rotation_coordinates) : 0.0;
+  const int all_coordinates = coordinates + e.rotation_coordinates;
+  e.weighted_rms_mm = all_coordinates > 0 ? std::sqrt((sum + w2 * rotation_sum) / all_coordinates) : 0.0;
   return e;
 }
 

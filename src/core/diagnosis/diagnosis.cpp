@@ -4,20 +4,18 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
+#include "hexaglide/diagnosis/row_alignment.hpp"
+#include "hexaglide/number_text.hpp"
 #include "hexaglide/invalid_input.hpp"
 #include "hexaglide/kinematics/jacobians.hpp"
+#include "hexaglide/units.hpp"
 
 namespace hexaglide {
 namespace {
-
-std::string figure(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 std::vector<int> range(int begin, int end) {
   std::vector<int> v;
@@ -64,11 +62,26 @@ std::vector<Vector3> position_residuals(const ResidualAnalysis& a, const Recordi
   return r;
 }
 
+std::vector<Vector3> rotation_residuals(const std::vector<Vector6>& pose_residual, const std::vector<bool>& ok,
+                                        const Recording& recording, std::vector<bool>& valid) {
+  const size_t n = pose_residual.size();
+  std::vector<Vector3> r(n);
+  valid.assign(n, false);
+  for (size_t k = 0; k < n; ++k) {
+    r[k] = pose_residual[k].tail<3>();
+    const RecordedStop& s = recording.stops[k];
+    valid[k] = ok[k] && s.measured[kRx] && s.measured[kRy] && s.measured[kRz];
+  }
+  return r;
+}
+
 ResidualStructure structure_of(const ResidualAnalysis& a, const Recording& recording, const EffectSignals& signals,
-                               const StructureOptions& options) {
-  std::vector<bool> valid;
+                               const StructureOptions& options, bool rotation_measured) {
+  std::vector<bool> valid, rotation_valid;
   const std::vector<Vector3> r = position_residuals(a, recording, valid);
-  return test_residual_structure(signals, r, valid, a.joint_residual_mm, a.joint_residual_valid, options);
+  const std::vector<Vector3> rot = rotation_residuals(a.pose_residual, a.prediction_ok, recording, rotation_valid);
+  return test_residual_structure(signals, r, valid, a.joint_residual_mm, a.joint_residual_valid, options,
+                                 rotation_measured ? &rot : nullptr, rotation_measured ? &rotation_valid : nullptr);
 }
 
 std::string legs_text(const std::vector<int>& legs) {
@@ -84,13 +97,29 @@ DiagnosisVerdict make_verdict(const Diagnosis& d, const Recording& recording) {
   v.heldout_to_floor = floor_mm > 0.0 ? rms / floor_mm : std::numeric_limits<double>::infinity();
   v.excess_rms_mm = std::sqrt(std::max(0.0, rms * rms - floor_mm * floor_mm));
   const bool structure = d.final_structure.structure_found();
-  const bool consistent = floor_mm > 0.0 && v.heldout_to_floor <= kExplainedRmsRatio;
-  const std::string floor_text = figure("%.2f um", 1000.0 * floor_mm) + " (" + d.noise_floor.method + ")";
+  const bool position_consistent = floor_mm > 0.0 && v.heldout_to_floor <= kExplainedRmsRatio;
+  // The rotation, where it was measured: its held-out RMS against its own floor.
+  const double floor_deg = d.noise_floor.rotation_deg;
+  const double rms_deg = d.heldout_rms_deg.final_model;
+  const bool rotation_judged = d.rotation_measured && std::isfinite(floor_deg);
+  if (rotation_judged) {
+    v.rotation_heldout_to_floor = floor_deg > 0.0 ? rms_deg / floor_deg : std::numeric_limits<double>::infinity();
+    v.excess_rms_deg = std::sqrt(std::max(0.0, rms_deg * rms_deg - floor_deg * floor_deg));
+  }
+  const bool rotation_consistent =
+      !rotation_judged || (floor_deg > 0.0 && v.rotation_heldout_to_floor <= kExplainedRmsRatio);
+  const bool consistent = position_consistent && rotation_consistent;
+  const std::string floor_text = format_number("%.2f um", 1000.0 * floor_mm) + " (" + d.noise_floor.method + ")";
+  const std::string rotation_text =
+      rotation_judged ? "; the rotation's, " + format_number("%.5f deg", rms_deg) + " per component, is " +
+                            format_number("%.2f", v.rotation_heldout_to_floor) + " times its floor of " +
+                            format_number("%.5f deg", floor_deg) + " (" + d.noise_floor.rotation_method + ")"
+                      : std::string();
   if (consistent && !structure) {
     v.explained = true;
-    v.text = "The calibrated model explains the recording: its held-out RMS, " + figure("%.2f um", 1000.0 * rms) +
-             " per coordinate, is " + figure("%.2f", v.heldout_to_floor) + " times the noise floor of " + floor_text +
-             ", and no signal predicts what remains (" + std::to_string(d.final_structure.test_count) +
+    v.text = "The calibrated model explains the recording: its held-out RMS, " + format_number("%.2f um", 1000.0 * rms) +
+             " per coordinate, is " + format_number("%.2f", v.heldout_to_floor) + " times the noise floor of " + floor_text +
+             rotation_text + ", and no signal predicts what remains (" + std::to_string(d.final_structure.test_count) +
              " tests, none significant).";
     return v;
   }
@@ -141,26 +170,30 @@ DiagnosisVerdict make_verdict(const Diagnosis& d, const Recording& recording) {
       ++nl;
     }
   }
-  v.location = (worst ? "largest near x = " + figure("%.1f", worst->x_mm) + ", y = " + figure("%.1f mm", worst->y_mm) +
-                            " (" + figure("%.2f um", 1000.0 * worst->position_rms_mm) + ")"
+  v.location = (worst ? "largest near x = " + format_number("%.1f", worst->x_mm) + ", y = " + format_number("%.1f mm", worst->y_mm) +
+                            " (" + format_number("%.2f um", 1000.0 * worst->position_rms_mm) + ")"
                       : std::string("no workspace map")) +
-               "; RMS " + figure("%.2f um", 1000.0 * std::sqrt(early / std::max(1, ne))) + " in the first third of the run, " +
-               figure("%.2f um", 1000.0 * std::sqrt(late / std::max(1, nl))) + " in the last";
+               "; RMS " + format_number("%.2f um", 1000.0 * std::sqrt(early / std::max(1, ne))) + " in the first third of the run, " +
+               format_number("%.2f um", 1000.0 * std::sqrt(late / std::max(1, nl))) + " in the last";
   if (consistent) {
-    v.text = "Unexplained residual: the held-out RMS, " + figure("%.2f um", 1000.0 * rms) + " per coordinate, is " +
-             figure("%.2f", v.heldout_to_floor) + " times the estimated noise floor of " + floor_text +
+    v.text = "Unexplained residual: the held-out RMS, " + format_number("%.2f um", 1000.0 * rms) + " per coordinate, is " +
+             format_number("%.2f", v.heldout_to_floor) + " times the estimated noise floor of " + floor_text + rotation_text +
              ", but what remains has structure, which a floor estimated from the recording itself cannot tell "
              "from noise (declare the instrument's noise with measurement_noise_mm to size it)";
+  } else if (position_consistent) {
+    v.text = "Unexplained residual in the rotation: the held-out position RMS, " + format_number("%.2f um", 1000.0 * rms) +
+             " per coordinate, is " + format_number("%.2f", v.heldout_to_floor) + " times the noise floor of " + floor_text +
+             rotation_text + ", " + format_number("%.5f deg", v.excess_rms_deg) + " above it";
   } else {
-    v.text = "Unexplained residual: the held-out RMS, " + figure("%.2f um", 1000.0 * rms) + " per coordinate, is " +
-             figure("%.2f", v.heldout_to_floor) + " times the noise floor of " + floor_text + ", " +
-             figure("%.2f um", 1000.0 * v.excess_rms_mm) + " above it";
+    v.text = "Unexplained residual: the held-out RMS, " + format_number("%.2f um", 1000.0 * rms) + " per coordinate, is " +
+             format_number("%.2f", v.heldout_to_floor) + " times the noise floor of " + floor_text + ", " +
+             format_number("%.2f um", 1000.0 * v.excess_rms_mm) + " above it" + rotation_text;
   }
   if (!significant.empty()) {
     v.text += "; what remains is predicted by ";
     for (size_t k = 0; k < std::min<size_t>(3, chosen.size()); ++k) {
       v.text += (k ? ", " : "") + chosen[k].series + " ~ " + chosen[k].signal + " (" + chosen[k].family +
-                ", -log10 p = " + figure("%.1f", chosen[k].score) + ")";
+                ", -log10 p = " + format_number("%.1f", chosen[k].score) + ")";
     }
   } else {
     v.text += "; no single signal predicts it";
@@ -170,18 +203,47 @@ DiagnosisVerdict make_verdict(const Diagnosis& d, const Recording& recording) {
   return v;
 }
 
+// The finding of a row misalignment: a measurement-site effect, found before any fit.
+EffectFinding row_shift_finding(const RowShift& shift, const Diagnosis& d) {
+  EffectFinding f;
+  f.effect = "row_misalignment";
+  f.library = false;
+  f.site = ModelSite::measurement;
+  f.formula = "from stop " + std::to_string(shift.from_stop + 1) + " on, row k holds the measurement of stop k - (" +
+              std::to_string(shift.shift_rows) + ")";
+  f.size = shift.shift_rows;
+  f.size_unit = "rows";
+  f.constants.push_back({"from_stop_index", static_cast<double>(shift.from_stop), 0.0});  // 0-based
+  f.constants.push_back({"shift_rows", static_cast<double>(shift.shift_rows), 0.0});
+  f.signal_family = "order";
+  f.signal_name = "stop_index";
+  f.parameters.push_back({{"shift_rows", static_cast<double>(shift.shift_rows), 0.0}});
+  f.physics = shift.shift_rows > 0
+                  ? "The instrument missed a trigger: from this stop on every row holds the reading of an earlier stop, "
+                    "so the measurements no longer belong to the commanded joints of their rows."
+                  : "The instrument fired an extra trigger: from this stop on every row holds the reading of a later stop.";
+  f.runner_up = "measurement_lag (a fraction of the previous stop's pose in every reading)";
+  f.runner_up_evidence = "a lag moves every reading by a fraction of the last move; here the rows from stop " +
+                         std::to_string(shift.from_stop + 1) + " match the neighbouring stop whole: " + shift.text;
+  f.evidence = shift.text + "; the diagnosis used the realigned rows (held-out RMS " +
+               format_number("%.2f um", 1000.0 * d.heldout_rms_mm.final_model) + ").";
+  f.heldout_rms_without_mm = shift.recorded_rms_mm;
+  f.heldout_rms_with_mm = d.heldout_rms_mm.final_model;
+  return f;
+}
+
 }  // namespace
 
 void validate_diagnosis_options(const DiagnosisOptions& o) {
   if (!(o.heldout_fraction >= kMinHeldoutFraction && o.heldout_fraction <= kMaxHeldoutFraction)) {
-    throw InvalidInput("/heldout_fraction", figure("%g", o.heldout_fraction),
-                       "must be between " + figure("%g", kMinHeldoutFraction) + " and " + figure("%g", kMaxHeldoutFraction));
+    throw InvalidInput("/heldout_fraction", format_number("%g", o.heldout_fraction),
+                       "must be between " + format_number("%g", kMinHeldoutFraction) + " and " + format_number("%g", kMaxHeldoutFraction));
   }
   if (!(o.screw_lead_mm > 0.0) || !std::isfinite(o.screw_lead_mm)) {
-    throw InvalidInput("/screw_lead_mm", figure("%g", o.screw_lead_mm), "must be a positive number");
+    throw InvalidInput("/screw_lead_mm", format_number("%g", o.screw_lead_mm), "must be a positive number");
   }
   if (!(o.rotation_weight_mm_per_rad >= 0.0) || !std::isfinite(o.rotation_weight_mm_per_rad)) {
-    throw InvalidInput("/rotation_weight_mm_per_rad", figure("%g", o.rotation_weight_mm_per_rad),
+    throw InvalidInput("/rotation_weight_mm_per_rad", format_number("%g", o.rotation_weight_mm_per_rad),
                        "must be a finite number >= 0 (0: estimated)");
   }
   validate_measurement_noise(o.measurement_noise_mm);
@@ -252,11 +314,25 @@ std::vector<double> residual_periods(const ResidualAnalysis& a, const Recording&
 
 void validate_recording(const Recording& recording) { validate_recording_checks(recording); }
 
-Diagnosis diagnose(const Recording& recording, const Geometry& nominal, const DiagnosisOptions& options,
+Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const DiagnosisOptions& options,
                    const DiagnosisProgress& progress) {
   validate_geometry(nominal);
-  validate(recording, options);
+  validate(recorded, options);
+  // 0. The nominal geometry at the commanded joints, and rows of the measurement that belong to
+  // another stop (a dropped trigger): the rest of the diagnosis works on the realigned rows.
+  std::vector<Pose> nominal_poses(recorded.stops.size(), nominal.home);
+  std::vector<Vector3> nominal_positions(recorded.stops.size(), Vector3::Zero());
+  std::vector<bool> nominal_ok(recorded.stops.size(), false);
+  for (size_t k = 0; k < recorded.stops.size(); ++k) {
+    const FkResult fk = forward_kinematics(nominal, recorded.stops[k].q_mm, std::nullopt, options.calibration.fk);
+    if (fk.pose) nominal_poses[k] = *fk.pose;
+    nominal_positions[k] = nominal_poses[k].position_B_mm;
+    nominal_ok[k] = fk.pose.has_value();
+  }
   Diagnosis d;
+  d.row_shift = find_row_shift(recorded, nominal_positions, nominal_ok);
+  const Recording realigned = d.row_shift.found ? realign_rows(recorded, d.row_shift) : Recording{};
+  const Recording& recording = d.row_shift.found ? realigned : recorded;
   d.screw_lead_mm = options.screw_lead_mm;
   auto report = [&](double fraction, const std::string& stage) {
     if (progress && !progress(fraction, stage)) d.cancelled = true;
@@ -274,11 +350,6 @@ Diagnosis diagnose(const Recording& recording, const Geometry& nominal, const Di
   if (!report(0.0, "baseline")) return d;
 
   // 1. Baseline: the nominal geometry at the commanded joints.
-  std::vector<Pose> nominal_poses(n, nominal.home);
-  for (int k = 0; k < n; ++k) {
-    const FkResult fk = forward_kinematics(nominal, recording.stops[k].q_mm, std::nullopt, options.calibration.fk);
-    if (fk.pose) nominal_poses[k] = *fk.pose;
-  }
   EffectSignals signals = effect_signals(recording, nominal, nominal_poses, options.screw_lead_mm);
   CalibrationOptions co = options.calibration;
   const double radius_mm = mean_platform_radius_mm(nominal);
@@ -289,7 +360,11 @@ Diagnosis diagnose(const Recording& recording, const Geometry& nominal, const Di
   const CalibratedModel nominal_model;
   const ModelEvaluation baseline = evaluate_model(problem, nominal_model, all);
   d.baseline = analyse_residuals(recording, signals, nominal, nominal_model, baseline, options.map_cells);
-  d.heldout_rms_mm.nominal = evaluate_model(problem, nominal_model, heldout).position_rms_mm;
+  {
+    const ModelEvaluation e = evaluate_model(problem, nominal_model, heldout);
+    d.heldout_rms_mm.nominal = e.position_rms_mm;
+    d.heldout_rms_deg.nominal = kDegPerRad * e.rotation_rms_rad;
+  }
   if (!report(0.05, "identifiability")) return d;
 
   // 2. Geometric calibration over the identifiable directions, on the training stops.
@@ -308,6 +383,7 @@ Diagnosis diagnose(const Recording& recording, const Geometry& nominal, const Di
   d.identifiability = problem.identifiability;
   const ModelEvaluation geometry_heldout = evaluate_model(problem, geometry_fit.model, heldout);
   d.heldout_rms_mm.geometry = geometry_heldout.position_rms_mm;
+  d.heldout_rms_deg.geometry = kDegPerRad * geometry_heldout.rotation_rms_rad;
   {
     // The load sharing among the legs follows the calibrated geometry, not the nominal one.
     const ModelEvaluation e = evaluate_model(problem, geometry_fit.model, all);
@@ -324,6 +400,11 @@ Diagnosis diagnose(const Recording& recording, const Geometry& nominal, const Di
     NoiseFloorOptions nf;
     nf.declared_position_mm = options.measurement_noise_mm;
     d.noise_floor = estimate_noise_floor(recording, signals.history, r, valid, nf);
+    if (d.rotation_measured) {
+      std::vector<bool> rotation_valid;
+      const std::vector<Vector3> rot = rotation_residuals(e.residual, e.ok, recording, rotation_valid);
+      estimate_rotation_noise_floor(d.noise_floor, recording, signals.history, rot, rotation_valid, nf);
+    }
     // The periods the joint residuals repeat with (lead_periodic scans them besides the declared lead).
     const ResidualAnalysis training_geometry = analyse_residuals(recording, signals, nominal, geometry_fit.model, e, 1);
     signals.candidate_periods_mm = residual_periods(training_geometry, recording, signals, options.structure);
@@ -334,18 +415,61 @@ Diagnosis diagnose(const Recording& recording, const Geometry& nominal, const Di
   if (!report(0.2, "selecting effects")) return d;
 
   // 3. Forward selection on the held-out stops and the information criterion.
-  const SelectionResult selection =
+  SelectionResult selection =
       select_effects(problem, geometry_fit, geometry_heldout, training, heldout, selection_options,
                      [&](double f, const std::string& stage) { return report(0.2 + 0.6 * f, stage); });
   if (selection.cancelled || d.cancelled) {
     d.cancelled = true;
     return d;
   }
+  // Rival readings of one pattern, decided on the held-out stops: an instrument scale (every
+  // measured position stretched about home, in every direction, including components no screw
+  // can produce) against one scale of every screw (common_lead_scale). The kept one is refitted
+  // with its rival in its place; the rival wins only if it predicts the held-out stops better.
+  std::map<const PhysicsEffect*, std::pair<std::string, std::string>> rival_notes;
+  {
+    const std::vector<std::pair<std::string, std::string>> rivals = {{"instrument_scale", "common_lead_scale"},
+                                                                     {"common_lead_scale", "instrument_scale"}};
+    auto judged = [](const ModelEvaluation& e) { return e.weighted_rms_mm > 0.0 ? e.weighted_rms_mm : e.position_rms_mm; };
+    for (size_t t = 0; t < selection.terms.size(); ++t) {
+      const std::string name = selection.terms[t].effect->name();
+      const PhysicsEffect* rival = nullptr;
+      for (const auto& [kept, other] : rivals) {
+        if (name != kept) continue;
+        for (const auto& e : selection_options.discovered) {
+          if (other == e->name()) rival = e.get();
+        }
+      }
+      if (!rival) continue;
+      std::vector<EffectTerm> alternative = selection.terms;
+      alternative[t] = {rival, -1};
+      CalibrationFit alternative_fit = fit_calibration(problem, alternative, training, selection.fit.model);
+      const ModelEvaluation alternative_heldout = evaluate_model(problem, alternative_fit.model, heldout);
+      const double own_rms = judged(selection.heldout), rival_rms = judged(alternative_heldout);
+      const PhysicsEffect* original = selection.terms[t].effect;
+      const bool swap = rival_rms < own_rms;
+      const std::string evidence =
+          "refitted in each other's place: held-out RMS " + format_number("%.3f um", 1000.0 * std::min(own_rms, rival_rms)) +
+          " with this term against " + format_number("%.3f um", 1000.0 * std::max(own_rms, rival_rms)) +
+          " with the runner-up (position and rotation weighted together); training BIC " +
+          format_number("%.1f", swap ? alternative_fit.information_criterion : selection.fit.information_criterion) +
+          " against " + format_number("%.1f", swap ? selection.fit.information_criterion : alternative_fit.information_criterion);
+      if (swap) {
+        rival_notes[rival] = {candidate_text(original, {}), evidence};
+        selection.terms = alternative;
+        selection.fit = std::move(alternative_fit);
+        selection.heldout = alternative_heldout;
+      } else {
+        rival_notes[original] = {candidate_text(rival, {}), evidence};
+      }
+    }
+  }
   d.selection = selection.steps;
   d.skipped_effects = selection.skipped;
   d.owned_effects = selection.owned;
   for (const auto& e : selection_options.discovered) d.owned_effects.push_back(e);
   d.heldout_rms_mm.final_model = selection.heldout.position_rms_mm;
+  d.heldout_rms_deg.final_model = kDegPerRad * selection.heldout.rotation_rms_rad;
   d.predicted_accuracy_mm = selection.heldout.position_rms_mm;
   if (!report(0.8, "final fit")) return d;
 
@@ -393,10 +517,16 @@ Diagnosis diagnose(const Recording& recording, const Geometry& nominal, const Di
     NoiseFloorOptions nf;
     nf.declared_position_mm = options.measurement_noise_mm;
     refine_noise_floor(d.noise_floor, recording, r, valid, nf);
+    if (d.rotation_measured) {
+      std::vector<bool> rotation_valid;
+      const std::vector<Vector3> rot =
+          rotation_residuals(d.final_model.pose_residual, d.final_model.prediction_ok, recording, rotation_valid);
+      refine_rotation_noise_floor(d.noise_floor, recording, rot, rotation_valid, nf);
+    }
   }
-  d.baseline_structure = structure_of(d.baseline, recording, signals, options.structure);
-  d.geometry_structure = structure_of(d.geometry, recording, signals, options.structure);
-  d.final_structure = structure_of(d.final_model, recording, signals, options.structure);
+  d.baseline_structure = structure_of(d.baseline, recording, signals, options.structure, d.rotation_measured);
+  d.geometry_structure = structure_of(d.geometry, recording, signals, options.structure, d.rotation_measured);
+  d.final_structure = structure_of(d.final_model, recording, signals, options.structure, d.rotation_measured);
   if (!report(0.9, "findings")) return d;
 
   // 5. Findings, one per effect, its legs ascending.
@@ -434,14 +564,18 @@ Diagnosis diagnose(const Recording& recording, const Geometry& nominal, const Di
       if (step.runner_up) {
         f.runner_up = candidate_text(step.runner_up, step.runner_up_legs);
         f.runner_up_evidence =
-            "screening BIC change " + figure("%+.1f", step.screening_bic_change) + " for this term against " +
-            figure("%+.1f", step.runner_up_bic_change) + " for the runner-up (a difference of " +
-            figure("%.1f", step.runner_up_bic_change - step.screening_bic_change) +
+            "screening BIC change " + format_number("%+.1f", step.screening_bic_change) + " for this term against " +
+            format_number("%+.1f", step.runner_up_bic_change) + " for the runner-up (a difference of " +
+            format_number("%.1f", step.runner_up_bic_change - step.screening_bic_change) +
             "; above 10 is strong evidence for this term)";
       } else {
         f.runner_up = "none";
         f.runner_up_evidence = "no other candidate was screened in that round";
       }
+    }
+    if (const auto it = rival_notes.find(effect); it != rival_notes.end()) {
+      f.runner_up = it->second.first;
+      f.runner_up_evidence = it->second.second;
     }
     std::string evidence;
     std::vector<double> sizes, size_sigmas;
@@ -518,14 +652,15 @@ Diagnosis diagnose(const Recording& recording, const Geometry& nominal, const Di
           if (!evidence.empty()) evidence += "; ";
           evidence += effect->evidence_phrase(signals, leg);
           if (valid > 0) {
-            evidence += " (r = " + figure("%.2f", r) + " against the fitted correction; residual RMS " +
-                        figure("%.1f", 1000.0 * std::sqrt(before_sq / valid)) + " -> " +
-                        figure("%.1f um", 1000.0 * std::sqrt(after_sq / valid)) + ")";
+            evidence += " (r = " + format_number("%.2f", r) + " against the fitted correction; residual RMS " +
+                        format_number("%.1f", 1000.0 * std::sqrt(before_sq / valid)) + " -> " +
+                        format_number("%.1f um", 1000.0 * std::sqrt(after_sq / valid)) + ")";
           }
         }
         f.series.push_back(std::move(series));
       }
     }
+    if (f.legs.empty()) f.legs = effect->acting_legs();
     double mean = 0.0;
     for (double v : sizes) mean += v;
     f.size = sizes.empty() ? 0.0 : mean / sizes.size();
@@ -546,16 +681,17 @@ Diagnosis diagnose(const Recording& recording, const Geometry& nominal, const Di
         const double score = chi_square_tail_score(chi2, static_cast<double>(sizes.size() - 1));
         if (score < 2.0) {
           f.common_effect_note = "the " + std::to_string(sizes.size()) + " legs' coefficients agree within their "
-                                 "uncertainty (chi2 = " + figure("%.1f", chi2) + " on " + std::to_string(sizes.size() - 1) +
+                                 "uncertainty (chi2 = " + format_number("%.1f", chi2) + " on " + std::to_string(sizes.size() - 1) +
                                  " dof): one common effect of every actuator, or a change of the geometry, would "
                                  "explain the same; the selection screened both and kept this one";
         }
       }
     }
-    f.evidence = evidence + "; held-out RMS " + figure("%.2f", 1000.0 * f.heldout_rms_without_mm) +
-                 " um without it, " + figure("%.2f um", 1000.0 * f.heldout_rms_with_mm) + " with it.";
+    f.evidence = evidence + "; held-out RMS " + format_number("%.2f", 1000.0 * f.heldout_rms_without_mm) +
+                 " um without it, " + format_number("%.2f um", 1000.0 * f.heldout_rms_with_mm) + " with it.";
     d.findings.push_back(std::move(f));
   }
+  if (d.row_shift.found) d.findings.insert(d.findings.begin(), row_shift_finding(d.row_shift, d));
   d.verdict = make_verdict(d, recording);
   report(1.0, "done");
   return d;

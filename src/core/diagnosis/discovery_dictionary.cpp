@@ -4,18 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include "hexaglide/number_text.hpp"
 #include "hexaglide/units.hpp"
 
 namespace hexaglide {
 namespace {
 
 using hexaglide::kPi;
-
-std::string number(double v, const char* format = "%.4g") {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 using JointBasis = std::function<void(const EffectSignals&, int stop, int leg, double* b)>;
 using PoseBasis = std::function<void(const EffectSignals&, int stop, const ParameterJacobian&, double* a)>;
@@ -36,6 +31,7 @@ struct TermForm {
   std::vector<double> grid;
   double nominal = std::numeric_limits<double>::quiet_NaN();  // the value that needs no fit
   std::function<TermForm(double)> make;
+  std::vector<int> legs;  // a pose-site term acting on these legs' dimensions only
 };
 
 class DictionaryEffect final : public PhysicsEffect {
@@ -70,6 +66,7 @@ class DictionaryEffect final : public PhysicsEffect {
   bool constant_log_scale() const override { return f_.log_scale; }
   std::vector<double> constant_grid(const EffectSignals&) const override { return f_.make ? f_.grid : std::vector<double>{}; }
   double nominal_constant(const EffectSignals&) const override { return f_.nominal; }
+  std::vector<int> acting_legs() const override { return f_.legs; }
   std::shared_ptr<const PhysicsEffect> with_constant(double value, double uncertainty) const override {
     if (!f_.make) return nullptr;
     TermForm g = f_.make(value);
@@ -84,11 +81,11 @@ class DictionaryEffect final : public PhysicsEffect {
 
 // The per-stop time response a thermal or drift form follows: the temperature rise (lagged by
 // tau_s when tau_s > 0), else (t − t0)/h, or 1 − exp(−(t − t0)/τ) with a time constant.
-const std::vector<double>& time_response(const EffectSignals& s, double tau_s) {
-  return s.cache.get("dictionary response " + number(tau_s, "%.17g"), [&] {
+const std::vector<double>& time_response(const EffectSignals& s, double tau_s, bool time_only = false) {
+  return s.cache.get(std::string(time_only ? "dictionary time response " : "dictionary response ") + format_number("%.17g", tau_s), [&] {
     const size_t n = s.q_mm.size();
     std::vector<double> out(n, 0.0);
-    if (!s.temperature_C.empty()) {
+    if (!s.temperature_C.empty() && !time_only) {
       const std::vector<double> T = tau_s > 0.0 && !s.time_s.empty() ? first_order_lag(s.temperature_C, s.time_s, tau_s)
                                                                      : s.temperature_C;
       for (size_t k = 0; k < n; ++k) out[k] = T[k] - T[0];
@@ -102,15 +99,15 @@ const std::vector<double>& time_response(const EffectSignals& s, double tau_s) {
   });
 }
 
-std::string response_text(const EffectSignals& s, double tau_s) {
-  if (!s.temperature_C.empty()) {
-    return tau_s > 0.0 ? "lag(temp_C, " + number(tau_s) + " s) - its first value" : "(temp_C - temp_C_0)";
+std::string response_text(const EffectSignals& s, double tau_s, bool time_only = false) {
+  if (!s.temperature_C.empty() && !time_only) {
+    return tau_s > 0.0 ? "lag(temp_C, " + format_number("%.4g", tau_s) + " s) - its first value" : "(temp_C - temp_C_0)";
   }
-  return tau_s > 0.0 ? "(1 - exp(-(t - t0)/" + number(tau_s) + " s))" : "(t - t0)/h";
+  return tau_s > 0.0 ? "(1 - exp(-(t - t0)/" + format_number("%.4g", tau_s) + " s))" : "(t - t0)/h";
 }
 
-std::string response_unit(const EffectSignals& s, double tau_s) {
-  if (!s.temperature_C.empty()) return "_per_K";
+std::string response_unit(const EffectSignals& s, double tau_s, bool time_only = false) {
+  if (!s.temperature_C.empty() && !time_only) return "_per_K";
   return tau_s > 0.0 ? "" : "_per_h";
 }
 
@@ -166,22 +163,29 @@ TermForm thermal_common(double tau, const EffectSignals& s0) {
   return f;
 }
 
-TermForm dimension_growth(const std::string& name, double tau, const EffectSignals& s0, const Geometry& g) {
+// A dimension of the geometry following the temperature (time_only false, where the recording has
+// temp_C) or a warm-up in time; `leg` ≥ 0: that leg's bar only (single_bar_growth).
+TermForm dimension_growth(const std::string& name, double tau, const EffectSignals& s0, const Geometry& g,
+                          bool time_only = false, int leg = -1) {
   TermForm f;
   f.name = name;
   f.site = ModelSite::geometry;
-  f.coefficients = {"growth_mm" + response_unit(s0, tau)};
-  f.signal_name = s0.temperature_C.empty() ? "t_s" : "temp_C";
-  f.family = s0.temperature_C.empty() ? "time" : "temperature";
+  const bool by_time = s0.temperature_C.empty() || time_only;
+  f.coefficients = {"growth_mm" + response_unit(s0, tau, time_only)};
+  f.signal_name = by_time ? "t_s" : "temp_C";
+  f.family = by_time ? "time" : "temperature";
+  if (leg >= 0) f.legs = {leg};
   f.constant_name = "time_constant_s";
   f.grid = time_constant_grid(s0);
   f.nominal = 0.0;
   std::vector<Vector3> direction(kLegCount);
   int first = param::bar_length;
   std::string what;
-  if (name == "bar_growth") {
+  if (leg >= 0) {
+    what = "the bar (fixed-length link) of leg " + std::to_string(leg + 1) + " lengthens";
+  } else if (name == "bar_growth" || name == "bar_warmup") {
     what = "every bar (fixed-length link) lengthens";
-  } else if (name == "base_radius_growth") {
+  } else if (name == "base_radius_growth" || name == "base_radius_warmup") {
     what = "the base expands: every axis moves radially outwards from the centre";
     first = param::base_anchor;
     for (int i = 0; i < kLegCount; ++i) {
@@ -198,22 +202,55 @@ TermForm dimension_growth(const std::string& name, double tau, const EffectSigna
       direction[i] = r.norm() > 0.0 ? Vector3(r / r.norm()) : Vector3::Zero();
     }
   }
-  f.formula = name + ": d(dimension) = g * " + response_text(s0, tau) + " (" + what + ")";
+  f.formula = name + ": d(dimension) = g * " + response_text(s0, tau, time_only) + " (" + what + ")";
   f.physics = "A dimension of the geometry changes during the run: " + what + " with " +
-              (s0.temperature_C.empty() ? std::string("running time") : std::string("the temperature")) +
+              (by_time ? std::string(tau > 0.0 ? "a warm-up that saturates in time" : "running time")
+                       : std::string("the temperature")) +
               ", which moves the platform although every joint is where it was commanded.";
   f.evidence = "follows " + f.signal_name + " through the geometry's Jacobian";
-  f.pose = [tau, first, direction, name](const EffectSignals& s, int stop, const ParameterJacobian& J, double* a) {
-    const double x = time_response(s, tau)[stop];
+  const bool bars = leg >= 0 || name == "bar_growth" || name == "bar_warmup";
+  f.pose = [tau, first, direction, bars, time_only, leg](const EffectSignals& s, int stop, const ParameterJacobian& J,
+                                                        double* a) {
+    const double x = time_response(s, tau, time_only)[stop];
     Eigen::Map<Vector6> col(a);
     for (int i = 0; i < kLegCount; ++i) {
-      if (name == "bar_growth") col += J.col(first + i) * x;
+      if (leg >= 0 && i != leg) continue;
+      if (bars) col += J.col(first + i) * x;
       else for (int c = 0; c < 3; ++c) col += J.col(first + 3 * i + c) * (direction[i][c] * x);
     }
   };
-  f.signal = [](const EffectSignals& s, int stop, int) {
-    return s.temperature_C.empty() ? s.time_s[stop] : s.temperature_C[stop];
+  f.signal = [by_time](const EffectSignals& s, int stop, int) { return by_time ? s.time_s[stop] : s.temperature_C[stop]; };
+  if (!s0.time_s.empty()) {
+    const EffectSignals* sp = &s0;
+    const Geometry geometry = g;
+    f.make = [sp, geometry, name, time_only, leg](double t) { return dimension_growth(name, t, *sp, geometry, time_only, leg); };
+  }
+  return f;
+}
+
+// The platform's orientation changing with a signal: d(rx, ry, rz) = Σ coefficients × signal.
+TermForm rotation_drift(double tau, const EffectSignals& s0) {
+  TermForm f;
+  f.name = "platform_rotation_drift";
+  f.site = ModelSite::platform;
+  const std::string unit = tau > 0.0 ? "_rad" : "_rad_per_h";
+  f.coefficients = {"rx" + unit, "ry" + unit, "rz" + unit};
+  f.signal_name = "t_s";
+  f.family = "time";
+  f.formula = "d(rx, ry, rz)_platform = (a, b, c) * " + response_text(s0, tau, true);
+  f.physics = "The platform's orientation creeps during the run (a joint or a support warming unevenly tilts it), "
+              "while its position follows the legs.";
+  f.evidence = "turns with time the same way everywhere in the workspace";
+  f.pose = [tau](const EffectSignals& s, int stop, const ParameterJacobian&, double* a) {
+    const double x = time_response(s, tau, true)[stop];
+    for (int c = 0; c < 3; ++c) a[6 * c + 3 + c] = x;
   };
+  f.signal = [](const EffectSignals& s, int stop, int) { return s.time_s[stop]; };
+  f.constant_name = "time_constant_s";
+  f.grid = time_constant_grid(s0);
+  f.nominal = 0.0;
+  const EffectSignals* sp = &s0;
+  f.make = [sp](double t) { return rotation_drift(t, *sp); };
   return f;
 }
 
@@ -226,7 +263,7 @@ TermForm instrument_drift(double tau, const EffectSignals& s0) {
   f.signal_name = "t_s";
   f.family = "time";
   f.formula = "d(x, y, z)_measured = (a, b, c) * " +
-              (tau > 0.0 ? "(1 - exp(-(t - t0)/" + number(tau) + " s))" : std::string("(t - t0)/h"));
+              (tau > 0.0 ? "(1 - exp(-(t - t0)/" + format_number("%.4g", tau) + " s))" : std::string("(t - t0)/h"));
   f.physics = "The instrument's reading drifts during the run (its frame creeps as it warms), so the measured "
               "position moves although the platform does not.";
   f.evidence = "drifts with time in the same direction everywhere in the workspace";
@@ -250,7 +287,7 @@ TermForm lost_motion(double s0_mm) {
   f.coefficients = {"lost_motion_mm"};
   f.signal_name = "travel_since_reversal_mm";
   f.family = "reversal_travel";
-  f.formula = "dq_i = -c_i/2 * direction_i * (1 - exp(-s_i/" + number(s0_mm) + " mm)), s_i travel since reversal";
+  f.formula = "dq_i = -c_i/2 * direction_i * (1 - exp(-s_i/" + format_number("%.4g", s0_mm) + " mm)), s_i travel since reversal";
   f.physics = "After each reversal the carriage falls behind gradually rather than by a fixed dead band: friction "
               "winds up the screw, nut and coupling elastically over the first millimetres of travel.";
   f.evidence = "builds up over the travel since the last reversal";
@@ -280,7 +317,7 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     f.coefficients = {order == 2 ? "quadratic_mm" : "cubic_mm"};
     f.signal_name = "q_mm";
     f.family = "joint";
-    f.formula = order == 2 ? "dq_i = c_i * P2(u_i), u_i = (q_i - " + number(sc.q_mid[0]) + ")/" + number(sc.q_half[0]) + ", P2 = (3u^2 - 1)/2"
+    f.formula = order == 2 ? "dq_i = c_i * P2(u_i), u_i = (q_i - " + format_number("%.4g", sc.q_mid[0]) + ")/" + format_number("%.4g", sc.q_half[0]) + ", P2 = (3u^2 - 1)/2"
                            : "dq_i = c_i * P3(u_i), P3 = (5u^3 - 3u)/2 (u the travel normalised to -1..1)";
     f.physics = order == 2 ? "The travel error is not proportional to the travel: it grows quadratically along the "
                              "screw (a lead error that changes along the screw, a bent screw or a misaligned guide)."
@@ -336,7 +373,7 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     f.coefficients = {"sine_mm", "cosine_mm"};
     f.signal_name = "q_mod_lead_mm";
     f.family = "screw_phase";
-    f.formula = "dq_i = a_i sin(4*pi*q_i/" + number(lead) + " mm) + b_i cos(4*pi*q_i/" + number(lead) + " mm)";
+    f.formula = "dq_i = a_i sin(4*pi*q_i/" + format_number("%.4g", lead) + " mm) + b_i cos(4*pi*q_i/" + format_number("%.4g", lead) + " mm)";
     f.physics = "An error that repeats twice per screw turn (an oval nut or an eccentric coupling), at half the "
                 "declared lead.";
     f.evidence = "repeats twice per turn of its screw";
@@ -379,21 +416,26 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     }
     add(f);
   }
-  if (has_time) {
+  {
+    // The joints' speed during the last move: the recording has no move times, so the move is
+    // taken as coordinated, its longest axis at the drives' speed limit v_max: v_i = v_max·m_i /
+    // max_j |m_j| (m the last move). The lag times v_max is the coefficient.
     TermForm f;
     f.name = "common_servo_lag";
     f.site = ModelSite::all_legs;
-    f.coefficients = {"lag_s"};
-    f.signal_name = "velocity_mm_per_s";
+    f.coefficients = {"lag_times_speed_limit_mm"};
+    f.signal_name = "relative_velocity";
     f.family = "velocity";
-    f.formula = "dq_i(k) = c * (q_i(k) - q_i(k-1)) / (t(k) - t(k-1)) for every leg i";
+    f.formula = "dq_i(k) = c * m_i(k) / max_j |m_j(k)| for every leg i (m the last move: the speed of a coordinated "
+                "move relative to its fastest axis; c = servo lag x speed limit)";
     f.physics = "Every drive trails its command by the same time: the joints have not quite arrived when the pose is "
                 "measured, by a distance proportional to the speed of the last move (a servo lag common to all axes).";
     f.evidence = "follows the speed of the last move, equally on every leg";
     auto velocity = [](const EffectSignals& sig, int stop, int leg) {
       if (stop == 0) return 0.0;
-      const double dt = sig.time_s[stop] - sig.time_s[stop - 1];
-      return dt > 0.0 ? (sig.q_mm[stop][leg] - sig.q_mm[stop - 1][leg]) / dt : 0.0;
+      const JointVector m = sig.q_mm[stop] - sig.q_mm[stop - 1];
+      const double longest = m.cwiseAbs().maxCoeff();
+      return longest > 1e-9 ? m[leg] / longest : 0.0;
     };
     f.joint = [velocity](const EffectSignals& sig, int stop, int leg, double* b) { b[0] = velocity(sig, stop, leg); };
     f.signal = velocity;
@@ -449,18 +491,64 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
   // Geometry: a dimension that follows the temperature or a time response.
   if (has_temp || has_time) {
     for (const char* name : {"bar_growth", "base_radius_growth", "platform_radius_growth"}) {
-      TermForm f = dimension_growth(name, 0.0, s, nominal);
-      if (has_time) {
-        const EffectSignals* sp = &s;
-        const Geometry g = nominal;
-        const std::string n = name;
-        f.make = [sp, g, n](double tau) { return dimension_growth(n, tau, *sp, g); };
-      }
-      add(f);
+      add(dimension_growth(name, 0.0, s, nominal));
     }
   }
 
+  if (has_time) {
+    // A warm-up in time even where temp_C exists (a part that warms on its own, not with the
+    // machine's sensor): every bar, the base and the platform radius, and each single bar.
+    if (has_temp) {
+      for (const char* name : {"bar_warmup", "base_radius_warmup", "platform_radius_warmup"}) {
+        add(dimension_growth(name, 0.0, s, nominal, true));
+      }
+    }
+    for (int leg = 0; leg < kLegCount; ++leg) add(dimension_growth("single_bar_growth", 0.0, s, nominal, true, leg));
+  }
+
   // Platform.
+  if (has_load) {
+    TermForm f;
+    f.name = "platform_rotation_under_load";
+    f.site = ModelSite::platform;
+    f.coefficients = {"rx_rad_per_N", "ry_rad_per_N", "rz_rad_per_N"};
+    f.signal_name = "load_N";
+    f.family = "load";
+    f.formula = "d(rx, ry, rz)_platform = (a, b, c) * load_N";
+    f.physics = "The platform turns under the load (it twists or tilts on its joints or bends), in proportion to the "
+                "load, while the legs keep their lengths.";
+    f.evidence = "turns with the load on the platform, the same at every pose";
+    f.pose = [](const EffectSignals& sig, int stop, const ParameterJacobian&, double* a) {
+      const double load = sig.load_N[stop];
+      for (int c = 0; c < 3; ++c) a[6 * c + 3 + c] = load;
+    };
+    f.signal = [](const EffectSignals& sig, int stop, int) { return sig.load_N[stop]; };
+    add(f);
+  }
+  if (static_cast<int>(s.nominal_poses.size()) == s.stop_count()) {
+    TermForm f;
+    f.name = "platform_rotation_with_pose";
+    f.site = ModelSite::platform;
+    f.coefficients = {"rx_rad_per_mm_x", "ry_rad_per_mm_x", "rz_rad_per_mm_x",
+                      "rx_rad_per_mm_y", "ry_rad_per_mm_y", "rz_rad_per_mm_y"};
+    f.signal_name = "x_mm";
+    f.family = "pose";
+    f.formula = "d(rx, ry, rz)_platform = A * (x, y) (x, y the commanded position relative to home)";
+    f.physics = "The platform's orientation error changes along its horizontal reach (a guide or joint that twists "
+                "the platform as it moves out), which no link length produces.";
+    f.evidence = "turns with the horizontal position of the platform";
+    const Vector3 home = nominal.home.position_B_mm;
+    f.pose = [home](const EffectSignals& sig, int stop, const ParameterJacobian&, double* a) {
+      const Vector3 p = sig.nominal_poses[stop].position_B_mm - home;
+      for (int c = 0; c < 3; ++c) {
+        a[6 * c + 3 + c] = p.x();
+        a[6 * (3 + c) + 3 + c] = p.y();
+      }
+    };
+    f.signal = [](const EffectSignals& sig, int stop, int) { return sig.nominal_poses[stop].position_B_mm.x(); };
+    add(f);
+  }
+  if (has_time) add(rotation_drift(0.0, s));
   if (has_load) {
     TermForm f;
     f.name = "platform_sag_under_load";
@@ -508,6 +596,26 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     TermForm f = instrument_drift(0.0, s);
     const EffectSignals* sp = &s;
     f.make = [sp](double tau) { return instrument_drift(tau, *sp); };
+    add(f);
+  }
+  if (static_cast<int>(s.nominal_poses.size()) == s.stop_count()) {
+    TermForm f;
+    f.name = "instrument_scale";
+    f.site = ModelSite::measurement;
+    f.coefficients = {"scale_error_mm_per_mm"};
+    f.signal_name = "distance_from_home_mm";
+    f.family = "pose";
+    f.formula = "p_measured = p + s * (p - p_home) (one length scale of the instrument)";
+    f.physics = "The instrument's length scale is off (an uncompensated refractive index or a wrong scale "
+                "setting): every measured position is stretched about the instrument's reference, in every "
+                "direction, including components the screws cannot produce.";
+    f.evidence = "grows in proportion to the distance from home, in every direction";
+    const Vector3 home = nominal.home.position_B_mm;
+    f.pose = [home](const EffectSignals& sig, int stop, const ParameterJacobian&, double* a) {
+      const Vector3 p = sig.nominal_poses[stop].position_B_mm - home;
+      for (int c = 0; c < 3; ++c) a[c] = p[c];
+    };
+    f.signal = [home](const EffectSignals& sig, int stop, int) { return (sig.nominal_poses[stop].position_B_mm - home).norm(); };
     add(f);
   }
   if (static_cast<int>(s.nominal_poses.size()) == s.stop_count()) {

@@ -8,6 +8,8 @@
 #include <limits>
 #include <unordered_map>
 
+#include "hexaglide/number_text.hpp"
+
 namespace hexaglide {
 namespace {
 
@@ -18,12 +20,6 @@ struct Screening {
   std::vector<int> legs;
   double bic_change = std::numeric_limits<double>::infinity();
 };
-
-std::string figure(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 // The residual and Jacobian of a fit with its rows split into position (mm) and rotation (rad)
 // groups, and the orthonormal basis of the Jacobian's range.
@@ -245,23 +241,43 @@ Screening screen_family(const CalibrationProblem& problem, const CalibrationFit&
 std::string candidate_text(const PhysicsEffect* effect, const std::vector<int>& legs) {
   std::string text = effect->name();
   if (!effect->constant_name().empty() && effect->constant() > 0.0) {
-    text += " (" + effect->constant_name() + " " + figure("%.4g", effect->constant()) + ")";
+    text += " (" + effect->constant_name() + " " + format_number("%.4g", effect->constant()) + ")";
   }
-  if (effect->site() != ModelSite::leg) return text + " [" + to_string(effect->site()) + "]";
+  if (effect->site() != ModelSite::leg) {
+    const std::vector<int> acting = effect->acting_legs();
+    for (size_t k = 0; k < acting.size(); ++k) text += (k ? "," : " of leg ") + std::to_string(acting[k] + 1);
+    return text + " [" + to_string(effect->site()) + "]";
+  }
   text += std::string(" on leg") + (legs.size() > 1 ? "s " : " ");
   for (size_t k = 0; k < legs.size(); ++k) text += (k ? "," : "") + std::to_string(legs[k] + 1);
   return text;
 }
 
+namespace {
+
+// The per-stop error a held-out stop is judged by: position and rotation together when the
+// evaluation has them, else the position alone.
+const std::vector<double>& judged_errors(const ModelEvaluation& e) {
+  return e.weighted_squared_error_mm2.size() == e.position_squared_error_mm2.size() && !e.weighted_squared_error_mm2.empty()
+             ? e.weighted_squared_error_mm2
+             : e.position_squared_error_mm2;
+}
+
+double judged_rms(const ModelEvaluation& e) { return e.weighted_rms_mm > 0.0 ? e.weighted_rms_mm : e.position_rms_mm; }
+
+}  // namespace
+
 double heldout_improvement_z(const ModelEvaluation& before, const ModelEvaluation& after) {
-  const size_t m = std::min(before.position_squared_error_mm2.size(), after.position_squared_error_mm2.size());
+  const std::vector<double>& b = judged_errors(before);
+  const std::vector<double>& a = judged_errors(after);
+  const size_t m = std::min(b.size(), a.size());
   if (m < 2) return 0.0;
   double mean = 0.0;
-  for (size_t j = 0; j < m; ++j) mean += before.position_squared_error_mm2[j] - after.position_squared_error_mm2[j];
+  for (size_t j = 0; j < m; ++j) mean += b[j] - a[j];
   mean /= m;
   double var = 0.0;
   for (size_t j = 0; j < m; ++j) {
-    const double d = before.position_squared_error_mm2[j] - after.position_squared_error_mm2[j] - mean;
+    const double d = b[j] - a[j] - mean;
     var += d * d;
   }
   var /= (m - 1);
@@ -332,8 +348,8 @@ SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit
     if (!(best.bic_change <= -options.min_bic_decrease)) {
       step.bic_change = std::numeric_limits<double>::quiet_NaN();  // not refitted
       step.heldout_z = std::numeric_limits<double>::quiet_NaN();
-      step.reason = "no candidate lowers the information criterion by " + figure("%g", options.min_bic_decrease) +
-                    " (best: " + candidate_text(best.effect, best.legs) + ", " + figure("%+.1f", best.bic_change) +
+      step.reason = "no candidate lowers the information criterion by " + format_number("%g", options.min_bic_decrease) +
+                    " (best: " + candidate_text(best.effect, best.legs) + ", " + format_number("%+.1f", best.bic_change) +
                     ")";
       step.heldout_rms_after_mm = step.heldout_rms_before_mm;
       result.steps.push_back(step);
@@ -350,22 +366,22 @@ SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit
     step.bic_change = fit.information_criterion - result.fit.information_criterion;
     step.heldout_rms_after_mm = evaluation.position_rms_mm;
     step.heldout_z = heldout_improvement_z(result.heldout, evaluation);
-    const double improvement = 1.0 - evaluation.position_rms_mm / std::max(1e-300, result.heldout.position_rms_mm);
+    const double improvement = 1.0 - judged_rms(evaluation) / std::max(1e-300, judged_rms(result.heldout));
     if (!(step.bic_change <= -options.min_bic_decrease)) {
       step.reason = candidate_text(best.effect, best.legs) + ": the refitted information criterion falls by only " +
-                    figure("%.1f", -step.bic_change);
+                    format_number("%.1f", -step.bic_change);
     } else if (!(step.heldout_z >= options.min_heldout_z)) {
       step.reason = candidate_text(best.effect, best.legs) +
-                    ": the held-out error does not fall significantly (z = " + figure("%.2f", step.heldout_z) + ")";
+                    ": the held-out error does not fall significantly (z = " + format_number("%.2f", step.heldout_z) + ")";
     } else if (!(improvement >= options.min_heldout_improvement)) {
       step.reason = candidate_text(best.effect, best.legs) + ": the held-out RMS falls by only " +
-                    figure("%.2f %%", 100.0 * improvement);
+                    format_number("%.2f %%", 100.0 * improvement);
     } else {
       step.accepted = true;
-      step.reason = candidate_text(best.effect, best.legs) + ": BIC " + figure("%+.1f", step.bic_change) +
-                    ", held-out RMS " + figure("%.2f", 1000.0 * step.heldout_rms_before_mm) + " -> " +
-                    figure("%.2f um", 1000.0 * step.heldout_rms_after_mm) + " (z = " +
-                    figure("%.1f", step.heldout_z) + ")";
+      step.reason = candidate_text(best.effect, best.legs) + ": BIC " + format_number("%+.1f", step.bic_change) +
+                    ", held-out RMS " + format_number("%.2f", 1000.0 * step.heldout_rms_before_mm) + " -> " +
+                    format_number("%.2f um", 1000.0 * step.heldout_rms_after_mm) + " (z = " +
+                    format_number("%.1f", step.heldout_z) + ")";
     }
     result.steps.push_back(step);
     if (!step.accepted) break;

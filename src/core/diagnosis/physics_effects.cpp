@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "hexaglide/number_text.hpp"
 #include "hexaglide/kinematics/jacobians.hpp"
 #include "hexaglide/units.hpp"
 
@@ -12,12 +13,6 @@ namespace hexaglide {
 namespace {
 
 std::string leg_name(int leg) { return "leg " + std::to_string(leg + 1); }
-
-std::string number(double v, const char* format = "%g") {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 class Backlash final : public PhysicsEffect {
  public:
@@ -113,19 +108,19 @@ class LeadPeriodic final : public PhysicsEffect {
   std::string physics(const EffectSignals& s) const override {
     std::string text = "The nominal model assumes a perfectly uniform screw; thread-form error and screw wobble make "
                        "the nut advance unevenly within each turn, an error that repeats with the screw lead (" +
-                       number(lead(s), "%.4g") + " mm";
+                       format_number("%.4g", lead(s)) + " mm";
     if (lead_mm_ > 0.0 && std::abs(lead_mm_ - s.screw_lead_mm) > 3.0 * lead_std_mm_ + 1e-3 * s.screw_lead_mm) {
-      text += ", found from the residual; the model was told " + number(s.screw_lead_mm) + " mm";
+      text += ", found from the residual; the model was told " + format_number("%g", s.screw_lead_mm) + " mm";
     }
     return text + ").";
   }
   std::string evidence_phrase(const EffectSignals& s, int leg) const override {
     return leg_name(leg) + "'s joint residual repeats with its screw position modulo the " +
-           number(lead(s), "%.4g") + " mm lead";
+           format_number("%.4g", lead(s)) + " mm lead";
   }
   std::string signal_family(const EffectSignals&) const override { return "screw_phase"; }
   std::string formula(const EffectSignals& s) const override {
-    return "dq_i = A_i * sin(2*pi*q_i/" + number(lead(s), "%.4g") + " mm + phase_i)";
+    return "dq_i = A_i * sin(2*pi*q_i/" + format_number("%.4g", lead(s)) + " mm + phase_i)";
   }
   std::string constant_name() const override { return "lead_mm"; }
   double constant() const override { return lead_mm_; }
@@ -202,11 +197,11 @@ class ThermalGrowth final : public PhysicsEffect {
     std::string text = "The nominal model assumes the screws keep their length; drive, bearings and "
                        "surroundings warm the screw, which expands and shifts the nut's position ";
     if (!s.temperature_C.empty()) {
-      text += tau_s_ > 0.0 ? "following the temperature (temp_C) with a lag of " + number(tau_s_ / 60.0, "%.3g") + " min."
+      text += tau_s_ > 0.0 ? "following the temperature (temp_C) with a lag of " + format_number("%.3g", tau_s_ / 60.0) + " min."
                            : "in proportion to the temperature rise (temp_C).";
     } else {
       text += tau_s_ > 0.0 ? "as the machine warms up, approaching its final length with a time constant of " +
-                                 number(tau_s_ / 60.0, "%.3g") + " min (no temperature was recorded)."
+                                 format_number("%.3g", tau_s_ / 60.0) + " min (no temperature was recorded)."
                            : "steadily with running time (no temperature was recorded).";
     }
     return text;
@@ -216,7 +211,7 @@ class ThermalGrowth final : public PhysicsEffect {
            (s.temperature_C.empty() ? std::string("time (t_s)") : std::string("the temperature (temp_C)"));
   }
   std::string formula(const EffectSignals& s) const override {
-    const std::string tau = number(tau_s_, "%.4g");
+    const std::string tau = format_number("%.4g", tau_s_);
     if (!s.temperature_C.empty()) {
       return tau_s_ > 0.0 ? "dq_i = g_i * (lag(temp_C, " + tau + " s) - lag(temp_C)_0)" : "dq_i = g_i * (temp_C - temp_C_0)";
     }
@@ -244,7 +239,7 @@ class ThermalGrowth final : public PhysicsEffect {
 
  private:
   const std::vector<double>& response(const EffectSignals& s) const {
-    return s.cache.get("thermal_growth " + number(tau_s_, "%.17g"), [&] {
+    return s.cache.get("thermal_growth " + format_number("%.17g", tau_s_), [&] {
       const size_t n = s.q_mm.size();
       std::vector<double> out(n, 0.0);
       if (!s.temperature_C.empty()) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numeric>
 #include <set>
+#include "hexaglide/number_text.hpp"
 #include "hexaglide/units.hpp"
 
 namespace hexaglide {
@@ -13,12 +14,6 @@ namespace {
 
 using hexaglide::kPi;
 constexpr double kLn10 = 2.302585092994046;
-
-std::string figure(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 // ln Q(a, x), the regularized upper incomplete gamma function (series below a + 1, Lentz's
 // continued fraction above).
@@ -296,7 +291,9 @@ std::vector<StructureTest> ResidualStructure::significant() const {
 ResidualStructure test_residual_structure(const EffectSignals& signals, const std::vector<Vector3>& residual,
                                           const std::vector<bool>& position_valid,
                                           const std::vector<JointVector>& joint_residual,
-                                          const std::vector<bool>& joint_valid, const StructureOptions& options) {
+                                          const std::vector<bool>& joint_valid, const StructureOptions& options,
+                                          const std::vector<Vector3>* rotation_residual,
+                                          const std::vector<bool>* rotation_valid) {
   ResidualStructure result;
   const int n = signals.stop_count();
   std::vector<Series> series;
@@ -313,15 +310,26 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
       series.push_back(std::move(s));
     }
   }
-  const char* names[3] = {"x", "y", "z"};
   for (int c = 0; c < 3; ++c) {
     Series s;
-    s.name = names[c];
+    s.name = kPoseAxisNames[c];
     s.component = c;
     s.y.resize(n);
     s.valid = position_valid;
     for (int k = 0; k < n; ++k) s.y[k] = residual[k][c];
     series.push_back(std::move(s));
+  }
+  if (rotation_residual && rotation_valid && static_cast<int>(rotation_residual->size()) == n &&
+      static_cast<int>(rotation_valid->size()) == n) {
+    for (int c = 0; c < 3; ++c) {
+      Series s;
+      s.name = kPoseAxisNames[3 + c];
+      s.component = 3 + c;
+      s.y.resize(n);
+      s.valid = *rotation_valid;
+      for (int k = 0; k < n; ++k) s.y[k] = (*rotation_residual)[k][c];
+      series.push_back(std::move(s));
+    }
   }
   for (Series& s : series) {
     for (bool v : s.valid) s.count += v ? 1 : 0;
@@ -346,9 +354,8 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     common.push_back(std::move(q));
   }
   if (static_cast<int>(signals.nominal_poses.size()) == n) {
-    const char* pose_names[6] = {"x_mm", "y_mm", "z_mm", "rx_deg", "ry_deg", "rz_deg"};
     for (int c = 0; c < 6; ++c) {
-      Signal p{pose_names[c], "pose", std::vector<double>(n), -1};
+      Signal p{kPoseComponentNames[c], "pose", std::vector<double>(n), -1};
       for (int k = 0; k < n; ++k) p.values[k] = signals.nominal_poses[k].components()[c];
       common.push_back(std::move(p));
     }
@@ -433,7 +440,7 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
       t.score = p.score;
       t.effect_size = p.effect_size;
       t.period_mm = p.period_mm;
-      const std::string name = "screw_phase_" + figure("%.3g", p.period_mm) + "mm" +
+      const std::string name = "screw_phase_" + format_number("%.3g", p.period_mm) + "mm" +
                                (s.leg >= 0 ? "" : "_leg" + std::to_string(i + 1));
       add(s, t, name, "screw_phase");
       count += std::max(0, p.frequencies_scanned - 1);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <set>
 
+#include "hexaglide/number_text.hpp"
 #include "hexaglide/invalid_input.hpp"
 
 namespace hexaglide {
@@ -13,11 +14,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string number(double v) { return format_number("%.6g", v); }
 
 double median(std::vector<double> v) {
   if (v.empty()) return kNaN;

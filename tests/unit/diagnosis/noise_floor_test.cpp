@@ -141,3 +141,32 @@ TEST(NoiseFloor, DeclaredNoiseIsUsedAndTheOthersReported) {
     EXPECT_EQ(e.pointer(), "/measurement_noise_mm");
   }
 }
+
+TEST(NoiseFloor, RotationFloorIsEstimatedFromTheRotationResidualInDegrees) {
+  const double sigma_rad = 5e-5;
+  const Series s = random_stops(800, sigma_rad, 11);  // the "residual" here is the rotation residual (rad)
+  Recording recording;
+  recording.time_s = s.t;
+  for (const JointVector& q : s.q) {
+    RecordedStop stop;
+    stop.q_mm = q;
+    recording.stops.push_back(stop);
+  }
+  const MotionHistory history = motion_history(recording);
+  NoiseFloor floor;
+  estimate_rotation_noise_floor(floor, recording, history, s.r, s.valid);
+  EXPECT_EQ(floor.rotation_method, "difference");
+  EXPECT_NEAR(floor.rotation_deg / (sigma_rad * 180.0 / 3.14159265358979), 1.0, 0.1);
+  // The final model's residual can only lower a difference floor.
+  std::vector<Vector3> doubled = s.r;
+  for (Vector3& r : doubled) r *= 2.0;
+  const double before = floor.rotation_deg;
+  refine_rotation_noise_floor(floor, recording, doubled, s.valid);
+  EXPECT_EQ(floor.rotation_deg, before);
+  EXPECT_NEAR(floor.rotation_difference_final_deg, 2.0 * before, 0.2 * before);
+  // No rotation measured: no rotation floor.
+  NoiseFloor none;
+  estimate_rotation_noise_floor(none, recording, history, s.r, std::vector<bool>(s.r.size(), false));
+  EXPECT_TRUE(std::isnan(none.rotation_deg));
+  EXPECT_TRUE(none.rotation_method.empty());
+}
