@@ -447,13 +447,28 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
       const ModelEvaluation alternative_heldout = evaluate_model(problem, alternative_fit.model, heldout);
       const double own_rms = judged(selection.heldout), rival_rms = judged(alternative_heldout);
       const PhysicsEffect* original = selection.terms[t].effect;
-      const bool swap = rival_rms < own_rms;
-      const std::string evidence =
-          "refitted in each other's place: held-out RMS " + format_number("%.3f um", 1000.0 * std::min(own_rms, rival_rms)) +
-          " with this term against " + format_number("%.3f um", 1000.0 * std::max(own_rms, rival_rms)) +
+      // With the geometry free the two are nearly the same motion (a common screw scale plus a
+      // geometry scaled alike is a scale of the measured positions): when the held-out stops
+      // cannot tell them apart (within 0.5 %), the reading whose calibrated geometry departs less
+      // from the nominal one is kept (the other needs every dimension off by the same proportion).
+      const double own_departure = selection.fit.model.geometry_delta.squaredNorm();
+      const double rival_departure = alternative_fit.model.geometry_delta.squaredNorm();
+      const bool tie = std::abs(rival_rms - own_rms) <= 0.005 * own_rms;
+      const bool swap = tie ? rival_departure < own_departure : rival_rms < own_rms;
+      std::string evidence =
+          "refitted in each other's place: held-out RMS " + format_number("%.3f um", 1000.0 * (swap ? rival_rms : own_rms)) +
+          " with this term against " + format_number("%.3f um", 1000.0 * (swap ? own_rms : rival_rms)) +
           " with the runner-up (position and rotation weighted together); training BIC " +
           format_number("%.1f", swap ? alternative_fit.information_criterion : selection.fit.information_criterion) +
           " against " + format_number("%.1f", swap ? selection.fit.information_criterion : alternative_fit.information_criterion);
+      if (tie) {
+        evidence += "; the held-out stops cannot tell them apart (with the geometry free they are nearly the same "
+                    "motion), so the reading with the smaller geometric correction is kept: RMS of the calibrated "
+                    "geometry's deviations " +
+                    format_number("%.4f", std::sqrt((swap ? rival_departure : own_departure) / param::count)) +
+                    " against " + format_number("%.4f", std::sqrt((swap ? own_departure : rival_departure) / param::count)) +
+                    " (mm, rad)";
+      }
       if (swap) {
         rival_notes[rival] = {candidate_text(original, {}), evidence};
         selection.terms = alternative;
