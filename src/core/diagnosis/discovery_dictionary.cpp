@@ -1,5 +1,6 @@
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -278,6 +279,40 @@ TermForm instrument_drift(double tau, const EffectSignals& s0) {
   f.grid.erase(std::remove(f.grid.begin(), f.grid.end(), 0.0), f.grid.end());
   f.grid.insert(f.grid.begin(), 0.0);
   f.nominal = 0.0;
+  return f;
+}
+
+// The instrument's frame turning about the home point as it warms: every measured pose rotated by
+// ω·response(t), so its orientation and (through the lever arm p − p_home) its position move.
+TermForm instrument_rotation_drift(double tau, const EffectSignals& s0, const Vector3& home) {
+  TermForm f;
+  f.name = "instrument_rotation_drift";
+  f.site = ModelSite::measurement;
+  const std::string unit = tau > 0.0 ? "_rad" : "_rad_per_h";
+  f.coefficients = {"wx" + unit, "wy" + unit, "wz" + unit};
+  f.signal_name = "t_s";
+  f.family = "time";
+  f.formula = "pose_measured = R(w * " + response_text(s0, tau, true) + ") about p_home applied to the pose: "
+              "d(rx, ry, rz) = w * r(t), dp = (w x (p - p_home)) * r(t)";
+  f.physics = "The instrument's frame turns during the run (its stand or mount warming): every reading is rotated "
+              "about the instrument's reference, its orientation and, through the lever arm, its position.";
+  f.evidence = "turns with time, the position moving with the distance from home";
+  f.pose = [tau, home](const EffectSignals& s, int stop, const ParameterJacobian&, double* a) {
+    const double x = time_response(s, tau, true)[stop];
+    const Vector3 r = s.nominal_poses[stop].position_B_mm - home;
+    for (int c = 0; c < 3; ++c) {
+      const Vector3 axis = Vector3::Unit(c);
+      const Vector3 dp = axis.cross(r) * x;
+      for (int k = 0; k < 3; ++k) a[6 * c + k] = dp[k];
+      a[6 * c + 3 + c] = x;
+    }
+  };
+  f.signal = [](const EffectSignals& s, int stop, int) { return s.time_s[stop]; };
+  f.constant_name = "time_constant_s";
+  f.grid = time_constant_grid(s0);
+  f.nominal = 0.0;
+  const EffectSignals* sp = &s0;
+  f.make = [sp, home](double t) { return instrument_rotation_drift(t, *sp, home); };
   return f;
 }
 
@@ -597,6 +632,9 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     const EffectSignals* sp = &s;
     f.make = [sp](double tau) { return instrument_drift(tau, *sp); };
     add(f);
+  }
+  if (has_time && static_cast<int>(s.nominal_poses.size()) == s.stop_count()) {
+    add(instrument_rotation_drift(0.0, s, nominal.home.position_B_mm));
   }
   if (static_cast<int>(s.nominal_poses.size()) == s.stop_count()) {
     TermForm f;
