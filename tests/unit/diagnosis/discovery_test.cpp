@@ -117,3 +117,64 @@ TEST(Discovery, AnEffectNoTermCanModelIsCalledUnexplainedWithItsSignal) {
   EXPECT_GT(declared.verdict.excess_rms_mm, 0.005) << declared.verdict.text;
   EXPECT_GT(declared.verdict.heldout_to_floor, 1.5);
 }
+
+TEST(Discovery, ARotationOnlyPlatformErrorIsJudgedByTheRotationAndDiscovered) {
+  // The platform turns about y under the load (no position change): the rotation residual
+  // carries it, so the verdict must read it and the selection must be able to keep a term for it.
+  SynthesisOptions o;
+  o.stops = 600;
+  o.seed = 5;
+  o.geometric_errors = paper_tolerances(StudySource::combined);
+  ConcealedEffect e;
+  e.effect = "platform_tilt_under_load";
+  e.site = SynthesisSite::platform;
+  e.target = "ry_rad";
+  e.size = 1e-6;  // rad per N: 250 µrad at 250 N, 5 × the rotation noise
+  e.size_unit = "rad_per_N";
+  SignalFactor load;
+  load.signal = "load_N";
+  e.factors = {load};
+  o.concealed = {e};
+  const SynthesizedRecording r = synthesize_recording(paper_prototype(), o);
+  DiagnosisOptions without_discovery;
+  without_discovery.discover = false;
+  const Diagnosis blind = diagnose(r.recording, paper_prototype(), without_discovery);
+  // Without a term for it, the residual is unexplained, and the rotation series says why (a floor
+  // estimated from random stops absorbs part of it, so the structure test decides).
+  EXPECT_FALSE(blind.verdict.explained) << blind.verdict.text;
+  bool rotation_signal = false;
+  for (const StructureTest& t : blind.verdict.signals) rotation_signal = rotation_signal || (t.component >= 3 && t.family == "load");
+  EXPECT_TRUE(rotation_signal) << blind.verdict.text;
+  const Diagnosis d = diagnose(r.recording, paper_prototype());
+  ASSERT_FALSE(d.findings.empty());
+  EXPECT_EQ(d.findings.front().site, ModelSite::platform);
+  EXPECT_FALSE(d.findings.front().library);
+  EXPECT_LT(d.heldout_rms_deg.final_model, 1.25 * o.rotation_noise_rad * 180.0 / 3.14159265358979);
+  EXPECT_TRUE(d.verdict.explained) << d.verdict.text;
+}
+
+TEST(Discovery, ShiftedRowsAreRealignedAndReportedAtTheMeasurementSite) {
+  SynthesisOptions o;
+  o.stops = 400;
+  o.seed = 2;
+  o.geometric_errors = paper_tolerances(StudySource::combined);
+  ConcealedEffect e;
+  e.effect = "row_shift";
+  e.site = SynthesisSite::measurement;
+  e.target = "row_shift";
+  e.size = 1.0;
+  SignalFactor step;
+  step.signal = "stop_index";
+  step.form = SignalForm::step;
+  step.threshold = 150.0;
+  e.factors = {step};
+  o.concealed = {e};
+  const Diagnosis d = diagnose(synthesize_recording(paper_prototype(), o).recording, paper_prototype());
+  ASSERT_TRUE(d.row_shift.found) << d.row_shift.text;
+  EXPECT_EQ(d.row_shift.shift_rows, 1);
+  EXPECT_EQ(d.row_shift.from_stop, 150);
+  ASSERT_FALSE(d.findings.empty());
+  EXPECT_EQ(d.findings.front().effect, "row_misalignment");
+  EXPECT_EQ(d.findings.front().site, ModelSite::measurement);
+  EXPECT_LT(d.heldout_rms_mm.final_model, 1.25 * o.position_noise_mm);
+}
