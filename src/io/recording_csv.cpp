@@ -112,7 +112,7 @@ Recording recording_from_csv(const std::string& input) {
   }
   std::vector<std::string> required;
   for (int i = 1; i <= kLegCount; ++i) required.push_back("q" + std::to_string(i) + "_mm");
-  required.insert(required.end(), {"x_mm", "y_mm", "z_mm"});
+  required.insert(required.end(), kPoseComponentNames.begin(), kPoseComponentNames.begin() + 3);  // x, y, z
   for (const std::string& r : required) {
     if (!column_of.count(r)) {
       throw InvalidInput(where(header_line, r), "", "missing required column " + r);
