@@ -20,7 +20,7 @@ json legs_json(const std::vector<int>& legs) {
 
 SignalFactor factor_from_json(const json& value, const std::string& pointer) {
   require_object(value, pointer);
-  reject_unknown_fields(value, {"signal", "form", "period", "phase_deg", "time_constant", "threshold", "scale"},
+  reject_unknown_fields(value, {"signal", "form", "period", "phase_deg", "time_constant", "threshold", "scale", "centre"},
                         pointer);
   SignalFactor f;
   f.signal = read_string(require_field(value, "signal", pointer), child(pointer, "signal"));
@@ -44,6 +44,7 @@ SignalFactor factor_from_json(const json& value, const std::string& pointer) {
   }
   if (value.contains("threshold")) f.threshold = read_number(value["threshold"], child(pointer, "threshold"));
   if (value.contains("scale")) f.scale = read_number(value["scale"], child(pointer, "scale"));
+  if (value.contains("centre")) f.centre = read_number(value["centre"], child(pointer, "centre"));
   return f;
 }
 
@@ -110,7 +111,8 @@ json factor_to_json(const SignalFactor& f, const JointVector* phases_rad, bool p
     out["time_constant"] = f.time_constant;
   }
   if (f.form == SignalForm::step) out["threshold"] = f.threshold;
-  if (f.form == SignalForm::tanh) out["scale"] = f.scale;
+  if (f.form == SignalForm::tanh || f.form == SignalForm::gaussian) out["scale"] = f.scale;
+  if (f.centre != 0.0) out["centre"] = f.centre;
   return out;
 }
 

@@ -23,7 +23,7 @@ const char* to_string(SynthesisSite site);
 // Throws InvalidInput(pointer, name, ...) for an unknown name.
 SynthesisSite synthesis_site_from_string(const std::string& name, const std::string& pointer);
 
-// Shaping functions f(s) of a signal s.
+// Shaping functions f(s) of a signal s (each reads s − centre; centre 0 unless given).
 enum class SignalForm {
   linear,      // s
   square,      // s²
@@ -37,6 +37,7 @@ enum class SignalForm {
   lag,         // first-order low-pass of s in time: dy/dt = (s − y)/time_constant (s); y = 0 at t = 0
   step,        // 1 where s ≥ threshold, else 0
   tanh,        // tanh(s/scale)
+  gaussian,    // exp(−(s/scale)²): a bump of half-width `scale` about the centre
 };
 const char* to_string(SignalForm form);
 SignalForm signal_form_from_string(const std::string& name, const std::string& pointer);
@@ -49,14 +50,16 @@ struct SignalFactor {
   bool draw_phase = false;     // sine, cosine: draw the phase from the seed (per leg at the leg site)
   double time_constant = 0.0;  // saturating, decay: in the signal's unit; lag: seconds
   double threshold = 0.0;      // step
-  double scale = 1.0;          // tanh
+  double scale = 1.0;          // tanh, gaussian
+  double centre = 0.0;         // every form: f(s − centre), in the signal's unit
 };
 
 // One concealed effect. Its value at a stop (and leg) is size · Π factors; what the value moves
 // depends on the site's target:
 //   leg, all_legs: "joint_mm" (mm along the actuator axis);
 //   geometry: "bar_length_mm", "base_radial_mm" (anchor moved away from the anchors' centroid in
-//     x, y), "base_anchor_{x,y,z}_mm", "platform_radial_mm" (platform joint moved away from the
+//     x, y), "base_tangential_mm" (anchor moved about that centroid: z × radial, counter-clockwise
+//     seen from above), "base_anchor_{x,y,z}_mm", "platform_radial_mm" (platform joint moved away from the
 //     platform origin in x, y), "platform_joint_{x,y,z}_mm";
 //   platform: "{x,y,z}_mm" (along the platform's axes), "{rx,ry,rz}_rad" (about them);
 //   measurement: "frame_{x,y,z}_mm" (instrument frame offset in B), "frame_{rx,ry,rz}_rad"
@@ -90,10 +93,12 @@ struct StopSignals {
   JointVector velocity_mm_per_s = JointVector::Zero();     // move / move time
   JointVector accumulated_travel_mm = JointVector::Zero(); // Σ |move| since the start
   Vector6 pose_offset = Vector6::Zero();  // commanded pose − home (x, y, z mm; rx, ry, rz rad)
+  Vector6 pose_move = Vector6::Zero();    // commanded pose − the previous stop's (home before the first)
 };
 
 // t_s, t_h, stop_index, temperature_rise_K, load_N, q_mm, direction, reversal_travel_mm, move_mm,
-// velocity_mm_per_s, accumulated_travel_mm, pose_{x,y,z}_mm, pose_{rx,ry,rz}_rad, one.
+// velocity_mm_per_s, accumulated_travel_mm, pose_{x,y,z}_mm, pose_{rx,ry,rz}_rad,
+// pose_move_{x,y,z}_mm, pose_move_{rx,ry,rz}_rad, one.
 const std::vector<std::string>& synthesis_signal_names();
 // The contract's signal family of a signal name ("time", "joint", ...).
 std::string signal_family_of(const std::string& signal);

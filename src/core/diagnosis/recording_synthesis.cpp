@@ -100,6 +100,9 @@ Geometry stop_geometry(const Geometry& real, const std::vector<ConcealedEffect>&
       Leg& leg = g.legs[i];
       if (c.target == "bar_length_mm") leg.bar_length_mm += v;
       else if (c.target == "base_radial_mm") leg.base_anchor_B_mm += v * radial_xy(real.legs[i].base_anchor_B_mm, anchor_centre);
+      else if (c.target == "base_tangential_mm") {
+        leg.base_anchor_B_mm += v * Vector3::UnitZ().cross(radial_xy(real.legs[i].base_anchor_B_mm, anchor_centre));
+      }
       else if (c.target == "base_anchor_x_mm") leg.base_anchor_B_mm.x() += v;
       else if (c.target == "base_anchor_y_mm") leg.base_anchor_B_mm.y() += v;
       else if (c.target == "base_anchor_z_mm") leg.base_anchor_B_mm.z() += v;
@@ -340,6 +343,7 @@ SynthesizedRecording synthesize_recording(const Geometry& nominal, const Synthes
   readings.reserve(q_cmd.size());
   Vector6 previous_true = truth.geometry.home.components();
   std::vector<JointVector> values(o.concealed.size(), JointVector::Zero());
+  Vector6 previous_pose_offset = Vector6::Zero();  // home
   for (size_t k = 0; k < q_cmd.size(); ++k) {
     const JointVector& q = q_cmd[k];
     const double move_time_s = (q - previous).cwiseAbs().maxCoeff() / kSpeedMmPerS;
@@ -373,6 +377,8 @@ SynthesizedRecording synthesize_recording(const Geometry& nominal, const Synthes
     if (!o.concealed.empty()) {
       const FkResult commanded = forward_kinematics(nominal, q);
       if (commanded.pose) signals.pose_offset = commanded.pose->components() - nominal.home.components();
+      signals.pose_move = signals.pose_offset - previous_pose_offset;
+      previous_pose_offset = signals.pose_offset;
       for (size_t e = 0; e < runs.size(); ++e) values[e] = runs[e].value(signals);
     }
     const Geometry stop_real = any_geometry ? stop_geometry(truth.geometry, o.concealed, values) : Geometry();

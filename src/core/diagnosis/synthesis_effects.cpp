@@ -24,7 +24,8 @@ std::string joined(const std::vector<std::string>& names) {
   return t;
 }
 
-double form_value(const SignalFactor& f, double s, double phase_rad, double* lag_state, double dt_s) {
+double form_value(const SignalFactor& f, double signal, double phase_rad, double* lag_state, double dt_s) {
+  const double s = signal - f.centre;
   switch (f.form) {
     case SignalForm::linear: return s;
     case SignalForm::square: return s * s;
@@ -42,6 +43,7 @@ double form_value(const SignalFactor& f, double s, double phase_rad, double* lag
     }
     case SignalForm::step: return s >= f.threshold ? 1.0 : 0.0;
     case SignalForm::tanh: return std::tanh(s / f.scale);
+    case SignalForm::gaussian: return std::exp(-(s / f.scale) * (s / f.scale));
   }
   return 0.0;
 }
@@ -81,17 +83,18 @@ const char* to_string(SignalForm form) {
     case SignalForm::lag: return "lag";
     case SignalForm::step: return "step";
     case SignalForm::tanh: return "tanh";
+    case SignalForm::gaussian: return "gaussian";
   }
   return "unknown";
 }
 
 SignalForm signal_form_from_string(const std::string& name, const std::string& pointer) {
-  for (int k = 0; k <= static_cast<int>(SignalForm::tanh); ++k) {
+  for (int k = 0; k <= static_cast<int>(SignalForm::gaussian); ++k) {
     if (name == to_string(static_cast<SignalForm>(k))) return static_cast<SignalForm>(k);
   }
   throw InvalidInput(pointer, name,
                      "unknown form; known: linear, square, cube, abs, sign, sine, cosine, saturating, decay, lag, "
-                     "step, tanh");
+                     "step, tanh, gaussian");
 }
 
 const std::vector<std::string>& synthesis_signal_names() {
@@ -99,7 +102,8 @@ const std::vector<std::string>& synthesis_signal_names() {
       "t_s",         "t_h",         "stop_index", "temperature_rise_K", "load_N",       "q_mm",
       "direction",   "reversal_travel_mm",        "move_mm",            "velocity_mm_per_s",
       "accumulated_travel_mm",     "pose_x_mm",  "pose_y_mm",          "pose_z_mm",    "pose_rx_rad",
-      "pose_ry_rad", "pose_rz_rad", "one"};
+      "pose_ry_rad", "pose_rz_rad", "pose_move_x_mm", "pose_move_y_mm", "pose_move_z_mm", "pose_move_rx_rad",
+      "pose_move_ry_rad", "pose_move_rz_rad", "one"};
   return names;
 }
 
@@ -111,7 +115,7 @@ std::string signal_family_of(const std::string& signal) {
   if (signal == "q_mm" || signal == "accumulated_travel_mm") return "joint";
   if (signal == "direction") return "direction";
   if (signal == "reversal_travel_mm") return "reversal_travel";
-  if (signal == "move_mm" || signal == "velocity_mm_per_s") return "velocity";
+  if (signal == "move_mm" || signal == "velocity_mm_per_s" || signal.rfind("pose_move_", 0) == 0) return "velocity";
   if (signal.rfind("pose_", 0) == 0) return "pose";
   return "";
 }
@@ -142,8 +146,11 @@ double synthesis_signal(const StopSignals& s, const std::string& signal, int leg
   if (signal == "accumulated_travel_mm") return s.accumulated_travel_mm[leg];
   static const std::vector<std::string> pose = {"pose_x_mm",   "pose_y_mm",   "pose_z_mm",
                                                 "pose_rx_rad", "pose_ry_rad", "pose_rz_rad"};
+  static const std::vector<std::string> pose_move = {"pose_move_x_mm",   "pose_move_y_mm",   "pose_move_z_mm",
+                                                     "pose_move_rx_rad", "pose_move_ry_rad", "pose_move_rz_rad"};
   for (int j = 0; j < 6; ++j) {
     if (signal == pose[j]) return s.pose_offset[j];
+    if (signal == pose_move[j]) return s.pose_move[j];
   }
   return 1.0;  // "one"
 }
@@ -151,7 +158,7 @@ double synthesis_signal(const StopSignals& s, const std::string& signal, int leg
 const std::vector<std::string>& effect_targets(SynthesisSite site) {
   static const std::vector<std::string> joint = {"joint_mm"};
   static const std::vector<std::string> geometry = {
-      "bar_length_mm",      "base_radial_mm",      "base_anchor_x_mm",    "base_anchor_y_mm",   "base_anchor_z_mm",
+      "bar_length_mm",      "base_radial_mm",      "base_tangential_mm",  "base_anchor_x_mm",    "base_anchor_y_mm",   "base_anchor_z_mm",
       "platform_radial_mm", "platform_joint_x_mm", "platform_joint_y_mm", "platform_joint_z_mm"};
   static const std::vector<std::string> platform = {"x_mm", "y_mm", "z_mm", "rx_rad", "ry_rad", "rz_rad"};
   static const std::vector<std::string> measurement = {
@@ -224,9 +231,10 @@ void validate_concealed_effect(const ConcealedEffect& e, const std::string& poin
         !(f.time_constant > 0.0 && std::isfinite(f.time_constant))) {
       throw InvalidInput(p + "/time_constant", text(f.time_constant), "this form needs a positive time constant");
     }
-    if (f.form == SignalForm::tanh && !(f.scale > 0.0 && std::isfinite(f.scale))) {
-      throw InvalidInput(p + "/scale", text(f.scale), "tanh needs a positive scale");
+    if ((f.form == SignalForm::tanh || f.form == SignalForm::gaussian) && !(f.scale > 0.0 && std::isfinite(f.scale))) {
+      throw InvalidInput(p + "/scale", text(f.scale), std::string(to_string(f.form)) + " needs a positive scale");
     }
+    if (!std::isfinite(f.centre)) throw InvalidInput(p + "/centre", text(f.centre), "must be a finite number");
     if (!std::isfinite(f.phase_rad) || !std::isfinite(f.threshold)) {
       throw InvalidInput(p + "/phase_deg", text(f.phase_rad), "must be a finite number");
     }

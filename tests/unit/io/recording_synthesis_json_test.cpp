@@ -51,6 +51,21 @@ TEST(RecordingSynthesisJson, ReadsAnEffectSpec) {
   EXPECT_EQ(io::concealed_effects_from_json(json::parse(kSpec)["concealed"]).size(), 2u);
 }
 
+TEST(RecordingSynthesisJson, ReadsAndWritesTheCentreOfAForm) {
+  const std::vector<ConcealedEffect> e = io::concealed_effects_from_json(json::parse(R"([{"effect": "x",
+      "site": "leg", "legs": [1], "size": 1, "factors": [{"signal": "q_mm", "form": "gaussian", "scale": 12,
+      "centre": -4}]}])"));
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].factors[0].form, SignalForm::gaussian);
+  EXPECT_EQ(e[0].factors[0].scale, 12.0);
+  EXPECT_EQ(e[0].factors[0].centre, -4.0);
+  const json out = io::concealed_effect_to_json(e[0]);
+  EXPECT_EQ(out["factors"][0]["centre"], -4.0);
+  EXPECT_EQ(out["factors"][0]["scale"], 12.0);
+  EXPECT_EQ(pointer_of(R"([{"effect": "x", "site": "leg", "legs": [1], "size": 1,
+            "factors": [{"signal": "q_mm", "centre": "middle"}]}])"), "/0/factors/0/centre");
+}
+
 TEST(RecordingSynthesisJson, BadSpecsNameTheField) {
   EXPECT_EQ(pointer_of(R"({"concealed": [{"effect": "x", "site": "hip", "size": 1}]})"), "/concealed/0/site");
   EXPECT_EQ(pointer_of(R"({"concealed": [{"effect": "x", "site": "leg", "legs": [7], "size": 1}]})"),
