@@ -106,6 +106,13 @@ add_executable(discovery_sealed_scores acceptance/discovery_sealed_scores.cpp ac
 target_link_libraries(discovery_sealed_scores PRIVATE discovery_proof_support)
 target_compile_definitions(discovery_sealed_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
 add_dependencies(discovery_sealed_scores hexaglide)
+# The second SEALED set (issue 12, round 2): built only when asked for (never by default, never in ctest);
+# the coordinator runs build/tests/discovery_sealed2_scores once, after the merge.
+add_executable(discovery_sealed2_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed2_scores.cpp
+  acceptance/discovery_sealed2_cases.cpp)
+target_link_libraries(discovery_sealed2_scores PRIVATE discovery_proof_support)
+target_compile_definitions(discovery_sealed2_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
+add_dependencies(discovery_sealed2_scores hexaglide)
 add_test(NAME example.synth_effect_spec COMMAND hexaglide synth --stops 200 --effect-spec
   ${PROJECT_SOURCE_DIR}/examples/recordings/concealed-effects.spec.json --out ${CMAKE_CURRENT_BINARY_DIR}/concealed.csv
   --truth ${CMAKE_CURRENT_BINARY_DIR}/concealed.truth.json)
