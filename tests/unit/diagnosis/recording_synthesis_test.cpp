@@ -372,76 +372,73 @@ TEST(RecordingSynthesis, MeasurementSiteOffsetsScalesLagsAndShiftsTheReadings) {
   EXPECT_GT(0.025 * drift.recording.time_s.back() / 3600.0, 0.02);
 }
 
-TEST(RecordingSynthesis, GaussianFormIsABumpAboutItsCentreOfTheSignal) {
-  // size · direction · exp(−((q − centre)/scale)²) on one leg: largest at the centre of the travel.
-  SynthesisOptions o = quiet(150);
-  SignalFactor bump = signal_factor("q_mm", SignalForm::gaussian);
-  bump.centre = 10.0;
-  bump.scale = 15.0;
-  o.concealed = {concealed_effect("bump", SynthesisSite::leg, "joint_mm", {2}, -0.01, {signal_factor("direction"), bump})};
+TEST(RecordingSynthesis, GaussianFormIsABumpAboutItsCentreAndEveryFormReadsTheSignalFromItsCentre) {
+  // Leg 2: size · exp(−((t − 1500 s)/400 s)²), a bump in time; leg 5: size · (q − 10 mm).
+  SynthesisOptions o = quiet(200);
+  SignalFactor bump = signal_factor("t_s", SignalForm::gaussian);
+  bump.centre = 1500.0;
+  bump.scale = 400.0;
+  SignalFactor shifted = signal_factor("q_mm");
+  shifted.centre = 10.0;
+  o.concealed = {concealed_effect("bump", SynthesisSite::leg, "joint_mm", {2}, 0.01, {bump}),
+                 concealed_effect("shifted", SynthesisSite::leg, "joint_mm", {5}, 2e-4, {shifted})};
   const Geometry g = paper_prototype();
   const SynthesizedRecording s = synthesize_recording(g, o);
-  JointVector previous = JointVector::Zero(), direction = JointVector::Ones();
   double near_centre = 0.0, far = 0.0;
-  for (const RecordedStop& stop : s.recording.stops) {
-    for (int i = 0; i < kLegCount; ++i) {
-      const double move = stop.q_mm[i] - previous[i];
-      if (std::abs(move) > 1e-9) direction[i] = move > 0.0 ? 1.0 : -1.0;
-    }
-    previous = stop.q_mm;
-    const double u = (stop.q_mm[2] - 10.0) / 15.0;
-    const double expected = -0.01 * direction[2] * std::exp(-u * u);
+  for (size_t k = 0; k < s.recording.stops.size(); ++k) {
+    const RecordedStop& stop = s.recording.stops[k];
+    const double u = (s.recording.time_s[k] - 1500.0) / 400.0;
     const JointVector e = joint_error(g, stop);
-    EXPECT_NEAR(e[2], expected, 1e-9);
-    for (int i : {0, 1, 3, 4, 5}) EXPECT_NEAR(e[i], 0.0, 1e-9);
-    (std::abs(u) < 0.3 ? near_centre : far) = std::max(std::abs(u) < 0.3 ? near_centre : far, std::abs(expected));
+    EXPECT_NEAR(e[2], 0.01 * std::exp(-u * u), 1e-9);
+    EXPECT_NEAR(e[5], 2e-4 * (stop.q_mm[5] - 10.0), 1e-9);
+    for (int i : {0, 1, 3, 4}) EXPECT_NEAR(e[i], 0.0, 1e-9);
+    double& slot = std::abs(u) < 0.3 ? near_centre : far;
+    slot = std::max(slot, std::abs(e[2]));
   }
   EXPECT_GT(near_centre, 0.009);  // the bump is visited, and it is a bump
   EXPECT_LT(far, near_centre);
 }
 
 TEST(RecordingSynthesis, PoseMoveSignalsAreTheCommandedPoseChangeIntoTheStop) {
-  // A platform rotation set by the sign of the commanded rz change (a torsional play).
+  // The instrument's y reading shifted by c times the commanded z move into the stop.
   SynthesisOptions o = quiet(60);
-  o.concealed = {concealed_effect("play", SynthesisSite::platform, "rz_rad", {}, -2e-4,
-                                  {signal_factor("pose_move_rz_rad", SignalForm::sign)})};
+  o.concealed = {concealed_effect("cross_talk", SynthesisSite::measurement, "frame_y_mm", {}, 1e-3,
+                                  {signal_factor("pose_move_z_mm")})};
   const Geometry g = paper_prototype();
   const SynthesizedRecording s = synthesize_recording(g, o);
   Vector6 previous = g.home.components();
-  int positive = 0, negative = 0;
+  double largest = 0.0;
   for (const RecordedStop& stop : s.recording.stops) {
     const Pose X = *forward_kinematics(g, stop.q_mm).pose;
-    const double move_rz = X.components()[5] - previous[5];
+    const double move_z = X.components()[2] - previous[2];
     previous = X.components();
-    const Vector6 m = stop.measured_pose;
-    const Matrix3 R_play = X.R_BP.transpose() * Pose::from_euler(m.head<3>(), m.tail<3>()).R_BP;
-    EXPECT_NEAR(std::atan2(R_play(1, 0), R_play(0, 0)), move_rz > 0.0 ? -2e-4 : 2e-4, 1e-9);
-    EXPECT_LT((m.head<3>() - X.position_B_mm).norm(), 1e-9);  // rotation only
-    (move_rz > 0.0 ? positive : negative) += 1;
+    const Vector3 expected = X.position_B_mm + Vector3(0.0, 1e-3 * move_z, 0.0);
+    EXPECT_LT((stop.measured_pose.head<3>() - expected).norm(), 1e-9);
+    largest = std::max(largest, std::abs(1e-3 * move_z));
   }
-  EXPECT_GT(positive, 10);
-  EXPECT_GT(negative, 10);
+  EXPECT_GT(largest, 0.02);
 }
 
-TEST(RecordingSynthesis, GeometrySiteMovesABaseAnchorTangentiallyWithItsJointTravel) {
-  // One rail bowed sideways: its anchor moves about the anchors' centroid by c·q².
-  SynthesisOptions o = quiet(80);
-  o.concealed = {concealed_effect("bow", SynthesisSite::geometry, "base_tangential_mm", {3}, 2e-5,
-                                  {signal_factor("q_mm", SignalForm::square)})};
+TEST(RecordingSynthesis, GeometrySiteMovesTheBaseAnchorsTangentially) {
+  // Every anchor turned about the anchors' centroid (z × radial) by c·ΔT.
+  SynthesisOptions o = quiet(120);
+  o.concealed = {concealed_effect("turn", SynthesisSite::geometry, "base_tangential_mm", {}, 0.01,
+                                  {signal_factor("temperature_rise_K")})};
   const Geometry g = paper_prototype();
   const SynthesizedRecording s = synthesize_recording(g, o);
   Vector3 centre = Vector3::Zero();
   for (const Leg& leg : g.legs) centre += leg.base_anchor_B_mm / kLegCount;
   double largest = 0.0;
-  for (const RecordedStop& stop : s.recording.stops) {
-    Geometry bowed = g;
-    Vector3 out = g.legs[3].base_anchor_B_mm - centre;
-    out.z() = 0.0;
-    const Vector3 along = Vector3::UnitZ().cross(out.normalized());
-    bowed.legs[3].base_anchor_B_mm += 2e-5 * stop.q_mm[3] * stop.q_mm[3] * along;
-    const Vector3 expected = fk_position(bowed, stop.q_mm);
-    EXPECT_LT((stop.measured_pose.head<3>() - expected).norm(), 1e-9);
-    largest = std::max(largest, (expected - fk_position(g, stop.q_mm)).norm());
+  for (size_t k = 0; k < s.recording.stops.size(); ++k) {
+    Geometry turned = g;
+    for (Leg& leg : turned.legs) {
+      Vector3 out = leg.base_anchor_B_mm - centre;
+      out.z() = 0.0;
+      leg.base_anchor_B_mm += 0.01 * true_temperature_rise_K(s.recording.time_s[k]) * Vector3::UnitZ().cross(out.normalized());
+    }
+    const Vector3 expected = fk_position(turned, s.recording.stops[k].q_mm);
+    EXPECT_LT((s.recording.stops[k].measured_pose.head<3>() - expected).norm(), 1e-9);
+    largest = std::max(largest, (expected - fk_position(g, s.recording.stops[k].q_mm)).norm());
   }
   EXPECT_GT(largest, 0.002);
 }
