@@ -75,7 +75,7 @@ TEST(CalibrationPlanProof, RealizedErrorsMatchThePredictionAndBeatRandomPlans) {
   const PlanPrediction planned = predict_plan(nominal, o, plan.program, candidates);
   EXPECT_NEAR(planned.predicted_accuracy_mm, plan.predicted_accuracy_mm, 1e-12);
 
-  const int seeds = 6;
+  const int seeds = 20;
   double d_sq = 0, r_sq = 0, r_pred_sq = 0, d_chi2 = 0, r_chi2 = 0;
   std::mt19937_64 rng(11);
   for (int seed = 1; seed <= seeds; ++seed) {
@@ -117,11 +117,13 @@ TEST(CalibrationPlanProof, RealizedErrorsMatchThePredictionAndBeatRandomPlans) {
               r_rms, r_pred, r_rms / r_pred, r_chi2 / seeds, r_rms / d_rms, r_pred / plan.predicted_accuracy_mm);
   EXPECT_GT(d_rms / plan.predicted_accuracy_mm, 0.7);
   EXPECT_LT(d_rms / plan.predicted_accuracy_mm, 1.4);
-  // The parameter-level chi2/dof is reported, not asserted: it came out at 1.9 (6 machines), i.e.
-  // the weakest identifiable combinations err about 1.4x more than the linear prediction at the
-  // nominal geometry says (docs/commissioning.md); the pose accuracy, which the plan promises,
-  // matches.
-  EXPECT_GT(d_chi2 / seeds, 0.6);
+  // The parameter errors against the predicted covariance (the linear one plus its nonlinear part,
+  // PlanOptions::nonlinear_draws): χ²/dof over 20 machines × 51 identifiable directions has a
+  // standard deviation of sqrt(2/1020) = 0.044 when the prediction is right. With the linear
+  // prediction alone it was 1.86 (D-optimal) and 3.33 (random); now 1.04 and 1.12
+  // (docs/commissioning.md).
+  EXPECT_NEAR(d_chi2 / seeds, 1.0, 0.2);
+  EXPECT_NEAR(r_chi2 / seeds, 1.0, 0.3);
   EXPECT_GT(r_rms, d_rms);
 }
 

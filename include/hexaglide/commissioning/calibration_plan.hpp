@@ -41,6 +41,10 @@ struct PlanOptions {
                              // when backlash or thermal_growth is planned; 0: none
   int order_trials = 24;   // orderings tried for backlash/thermal identifiability
   double screw_lead_mm = 10.0;
+  // Noise draws (antithetic pairs) of the nonlinear part of the predicted covariance: the fit's
+  // errors along weakly identified directions are large enough that the model's curvature moves
+  // the best-determined ones beyond the linear prediction. 0: linear prediction only.
+  int nonlinear_draws = 100;
   double speed_mm_per_s = 20.0;  // the planned time of a stop: slowest joint's move + dwell
   double dwell_s = 8.0;
   std::uint64_t seed = 1;
@@ -108,6 +112,9 @@ CalibrationPlan plan_calibration(const Geometry& nominal, const PlanOptions& opt
 
 // The prediction for any given program (e.g. a random plan of the same size): indices, 1σ,
 // predicted accuracy over `evaluation` poses, with the identifiable subspace of the program itself.
+// The covariance is the linear one (AᵀA)⁻¹ at the nominal plus the second moment of what the model's
+// nonlinearity adds to the least-squares error, by options.nonlinear_draws noise draws (seeded by
+// options.seed); the observability indices are those of the linear A.
 struct PlanPrediction {
   ObservabilityIndices indices;
   std::vector<PlannedParameter> parameters;

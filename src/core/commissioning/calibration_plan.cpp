@@ -76,6 +76,9 @@ void validate(const PlanOptions& o, bool plan_request = true) {
     throw InvalidInput("/exchange_passes", std::to_string(o.exchange_passes), "must be 0 to 10");
   }
   if (o.reference_every < 0) throw InvalidInput("/reference_every", std::to_string(o.reference_every), "must be >= 0");
+  if (o.nonlinear_draws < 0 || o.nonlinear_draws > 10000) {
+    throw InvalidInput("/nonlinear_draws", std::to_string(o.nonlinear_draws), "must be 0 to 10000");
+  }
   if (o.order_trials < 1 || o.order_trials > 1000) {
     throw InvalidInput("/order_trials", std::to_string(o.order_trials), "must be 1 to 1000");
   }
@@ -268,6 +271,96 @@ std::vector<PlannedParameter> parameters_of(const Eigen::MatrixXd& C, const Subs
   return out;
 }
 
+// The measured components of the program (rows weighted by the noise, as in stop_rows) predicted
+// for the parameters z = [α | effect coefficients in their scales]: FK of the perturbed geometry at
+// the commanded joints plus the joint zeros and the effects' joint corrections. Exact, not linearised.
+class ProgramMeasurement {
+ public:
+  ProgramMeasurement(const Geometry& nominal, const PlanOptions& o, const std::vector<PlannedStop>& program,
+                     const Subspace& sub, const std::vector<EffectColumns>& effects)
+      : nominal_(nominal), o_(o), program_(program), sub_(sub), effects_(effects), rows_(measured_rows(o.instrument)) {}
+
+  // False when the perturbed machine cannot be assembled at a stop.
+  bool operator()(const Eigen::VectorXd& z, Eigen::VectorXd& f) const {
+    const ParameterVector theta = sub_.basis_scaled * z.head(sub_.r);
+    JointVector offset_mm = JointVector::Zero();
+    const Geometry g = perturbed_geometry(nominal_, theta, &offset_mm);
+    const double t0 = program_.empty() ? 0.0 : program_.front().t_s;
+    f.resize(static_cast<Eigen::Index>(program_.size() * rows_.size()));
+    for (size_t k = 0; k < program_.size(); ++k) {
+      const PlannedStop& s = program_[k];
+      JointVector travel = s.q_mm + offset_mm;
+      int col = sub_.r;
+      for (const EffectColumns& e : effects_) {
+        for (int leg = 0; leg < kLegCount; ++leg) {
+          for (size_t j = 0; j < e.names.size(); ++j) {
+            travel[leg] += z[col++] * e.scales[j] *
+                           effect_basis(e, static_cast<int>(j), s.q_mm[leg], s.direction[leg], (s.t_s - t0) / 3600.0,
+                                        o_.screw_lead_mm);
+          }
+        }
+      }
+      const FkResult fk = forward_kinematics(g, travel, s.target);
+      if (fk.status != FkStatus::converged) return false;
+      const Vector6 c = fk.pose->components();
+      for (size_t r = 0; r < rows_.size(); ++r) {
+        const int component = rows_[r];
+        const double w = component < 3 ? 1.0 / o_.instrument.position_noise_mm : 1.0 / o_.instrument.rotation_noise_rad;
+        f[static_cast<Eigen::Index>(k * rows_.size() + r)] = w * c[component];
+      }
+    }
+    return true;
+  }
+
+ private:
+  const Geometry& nominal_;
+  const PlanOptions& o_;
+  const std::vector<PlannedStop>& program_;
+  const Subspace& sub_;
+  const std::vector<EffectColumns>& effects_;
+  std::vector<int> rows_;
+};
+
+// The second moment E[δ·δᵀ] of the least-squares error beyond the linear prediction C = (AᵀA)⁻¹.
+// Linear theory: δ₁ = C·Aᵀ·ε (ε the weighted noise). The fit really solves Aᵀ(ε − A·δ − g(δ)) = 0
+// (to the order kept here), g(δ) = f(δ) − f(0) − A·δ the model's exact nonlinear remainder along
+// its own error; solved for drawn ε (antithetic pairs ±ε) by the fixed point δ = δ₁ − C·Aᵀ·g(δ).
+// The weakly identified directions' errors (tens of tolerances with a position-only instrument)
+// leak through the curvature into the best-determined ones, whose linear σ is a few thousandths of
+// a tolerance: that leak is what the linear prediction omits. The change of the Jacobian along the
+// error, times the residual, is left out: including it (Gauss–Newton with ∂A/∂v along the weak
+// directions) changed the realized χ²/dof of calibration_plan_proof_test by less than 0.01.
+// Returns E[δδᵀ] − C (zeros when draws is 0).
+Eigen::MatrixXd nonlinear_correction(const ProgramMeasurement& measure, const Eigen::MatrixXd& A,
+                                     const Eigen::MatrixXd& C, int draws, std::uint64_t seed) {
+  const Eigen::Index p = A.cols();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(p, p);
+  if (draws == 0) return M;
+  Eigen::VectorXd f0;
+  if (!measure(Eigen::VectorXd::Zero(p), f0)) return M;
+  const Eigen::MatrixXd G = C * A.transpose();  // δ₁ = G·ε
+  detail::SplitMixStream rng(seed, {33});
+  int used = 0;
+  Eigen::VectorXd eps(A.rows()), f;
+  for (int d = 0; d < draws; ++d) {
+    for (Eigen::Index i = 0; i < eps.size(); ++i) eps[i] = rng.gaussian();
+    for (double sign : {1.0, -1.0}) {
+      const Eigen::VectorXd delta1 = sign * (G * eps);
+      Eigen::VectorXd delta = delta1;
+      bool ok = true;
+      for (int iteration = 0; iteration < 4 && ok; ++iteration) {
+        ok = measure(delta, f);
+        if (ok) delta = delta1 - G * (f - f0 - A * delta);
+      }
+      if (!ok) continue;
+      const Eigen::VectorXd change = delta - delta1;
+      M += delta1 * change.transpose() + change * delta1.transpose() + change * change.transpose();
+      ++used;
+    }
+  }
+  return used > 0 ? Eigen::MatrixXd(M / used) : M;
+}
+
 }  // namespace
 
 void time_and_direction(std::vector<PlannedStop>& program, const PlanOptions& o) {
@@ -294,9 +387,10 @@ std::vector<Pose> plan_candidates(const Geometry& nominal, const PlanOptions& op
   return draw_candidates(nominal, options).poses;
 }
 
-PlanPrediction predict_plan(const Geometry& nominal, const PlanOptions& o, const std::vector<PlannedStop>& program,
-                            const std::vector<Pose>& evaluation) {
-  validate(o, false);
+namespace {
+
+PlanPrediction predict_program(const Geometry& nominal, const PlanOptions& o, const std::vector<PlannedStop>& program,
+                               const std::vector<Pose>& evaluation, bool nonlinear) {
   const std::vector<EffectColumns> effects = planned_effects(o);
   std::vector<StopJacobian> J;
   for (const PlannedStop& s : program) {
@@ -329,7 +423,12 @@ PlanPrediction predict_plan(const Geometry& nominal, const PlanOptions& o, const
                            std::to_string(p) + " parameters");
   }
   const Eigen::MatrixXd information = A.transpose() * A;
-  const Eigen::MatrixXd C = information.ldlt().solve(Eigen::MatrixXd::Identity(p, p));
+  const Eigen::MatrixXd C_linear = information.ldlt().solve(Eigen::MatrixXd::Identity(p, p));
+  Eigen::MatrixXd C = C_linear;
+  if (nonlinear && o.nonlinear_draws > 0) {
+    const ProgramMeasurement measure(nominal, o, program, sub, effects);
+    C += nonlinear_correction(measure, A, C_linear, o.nonlinear_draws, o.seed);
+  }
   out.parameters = parameters_of(C, sub, effects);
   std::vector<StopJacobian> Je;
   std::vector<JointVector> qe;
@@ -342,12 +441,23 @@ PlanPrediction predict_plan(const Geometry& nominal, const PlanOptions& o, const
     qe.push_back(ik.q_mm);
   }
   const Eigen::MatrixXd S = evaluation_matrix(Je, qe, sub, effects, true, o);
-  // Thermal columns are not part of the evaluation (the drift is zero at the reference).
-  out.predicted_accuracy_mm = std::sqrt(std::max(0.0, (C * S).trace() / 3.0));
+  // Thermal columns are not part of the evaluation (the drift is zero at the reference). The pose
+  // accuracy is the first-order propagation of the linear covariance: the nonlinear part moves the
+  // parameters along combinations that compensate one another in the measured (and so in every)
+  // pose, which a linear evaluation of the pose would not see.
+  out.predicted_accuracy_mm = std::sqrt(std::max(0.0, (C_linear * S).trace() / 3.0));
   out.basis = sub.basis_scaled;
   out.projection = sub.projection;
   out.alpha_covariance = C.topLeftCorner(sub.r, sub.r);
   return out;
+}
+
+}  // namespace
+
+PlanPrediction predict_plan(const Geometry& nominal, const PlanOptions& o, const std::vector<PlannedStop>& program,
+                            const std::vector<Pose>& evaluation) {
+  validate(o, false);
+  return predict_program(nominal, o, program, evaluation, true);
 }
 
 CalibrationPlan plan_calibration(const Geometry& nominal, const PlanOptions& o) {
@@ -523,13 +633,15 @@ CalibrationPlan plan_calibration(const Geometry& nominal, const PlanOptions& o) 
   double best_criterion = -INFINITY;
   for (const std::vector<int>& order : orders) {
     std::vector<PlannedStop> program = build(order);
-    PlanPrediction prediction = predict_plan(nominal, o, program, cand.poses);
+    PlanPrediction prediction = predict_program(nominal, o, program, cand.poses, false);
     if (prediction.indices.log_det_information > best_criterion) {
       best_criterion = prediction.indices.log_det_information;
       best_program = std::move(program);
       best_prediction = std::move(prediction);
     }
   }
+  // The chosen order's prediction with what linearisation omits (the criterion above is linear).
+  best_prediction = predict_program(nominal, o, best_program, cand.poses, true);
   plan.program = best_program;
   plan.measured_stops = static_cast<int>(selected.size());
   plan.reference_stops = static_cast<int>(plan.program.size()) - plan.measured_stops;

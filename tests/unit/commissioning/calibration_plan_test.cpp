@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "hexaglide/invalid_input.hpp"
@@ -145,6 +147,42 @@ TEST(CalibrationPlan, BadInputNamesTheField) {
   o = small_plan();
   o.stops = 0;
   EXPECT_EQ(pointer_of(g, o), "/stops");
+  o = small_plan();
+  o.nonlinear_draws = -1;
+  EXPECT_EQ(pointer_of(g, o), "/nonlinear_draws");
+}
+
+TEST(CalibrationPlan, NonlinearPartWidensOnlyTheCovarianceAndIsReproducible) {
+  // Position-only: the weakest directions err by tens of tolerances, and through the model's
+  // curvature they move the best-determined ones well beyond their linear σ.
+  const Geometry g = paper_prototype();
+  const PlanOptions o = small_plan();
+  const CalibrationPlan plan = plan_calibration(g, o);
+  const std::vector<Pose> candidates = plan_candidates(g, o);
+  PlanOptions linear = o;
+  linear.nonlinear_draws = 0;
+  const PlanPrediction lin = predict_plan(g, linear, plan.program, candidates);
+  const PlanPrediction full = predict_plan(g, o, plan.program, candidates);
+  const PlanPrediction again = predict_plan(g, o, plan.program, candidates);
+  EXPECT_EQ(full.alpha_covariance, again.alpha_covariance);  // seeded
+  EXPECT_EQ(full.predicted_accuracy_mm, lin.predicted_accuracy_mm);  // the pose accuracy is first order
+  EXPECT_NEAR(full.predicted_accuracy_mm, plan.predicted_accuracy_mm, 1e-12);
+  ASSERT_EQ(full.parameters.size(), plan.parameters.size());
+  for (size_t k = 0; k < full.parameters.size(); ++k) EXPECT_EQ(full.parameters[k].sigma, plan.parameters[k].sigma);
+  // In the eigenbasis of the linear covariance: the largest directions stay (they are linear), the
+  // smallest grow by more than the Monte Carlo could by chance.
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(lin.alpha_covariance);
+  double smallest_growth = 0.0, largest_growth = 0.0;
+  const Eigen::Index r = es.eigenvalues().size();
+  for (Eigen::Index j = 0; j < 2; ++j) {
+    const Eigen::VectorXd v = es.eigenvectors().col(j);
+    smallest_growth = std::max(smallest_growth, v.dot(full.alpha_covariance * v) / es.eigenvalues()[j]);
+  }
+  const Eigen::VectorXd top = es.eigenvectors().col(r - 1);
+  largest_growth = top.dot(full.alpha_covariance * top) / es.eigenvalues()[r - 1];
+  EXPECT_GT(smallest_growth, 3.0);
+  EXPECT_NEAR(largest_growth, 1.0, 0.05);
+  std::printf("best-determined direction's variance x%.1f, weakest's x%.3f\n", smallest_growth, largest_growth);
 }
 
 TEST(CalibrationPlan, FullPoseInstrumentSeesMoreDirections) {
