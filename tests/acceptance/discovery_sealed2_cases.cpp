@@ -46,7 +46,7 @@ std::vector<DiscoveryCase> make_sealed2_cases() {
                              "joint", {factor("q_mm", SignalForm::cube)})};
     return o;
   });
-  add("sealed2_geometry", CaseKind::out_of_library, "geometry / base anchor sideways with q² (joint)", [](int seed) {
+  add("sealed2_geometry", CaseKind::out_of_library, "geometry / base anchor radial with q² (joint)", [](int seed) {
     SynthesisOptions o = base_options(seed);
     o.concealed = {bowed_rail(drawn_legs(seed, 203, 1))};
     return o;
@@ -70,14 +70,14 @@ std::vector<DiscoveryCase> make_sealed2_cases() {
   });
 
   // In the library, with constants the tool is not told (other values than the DEV cases').
-  add("sealed2_lead_4mm", CaseKind::library_untold, "leg / sin(2πq/4 mm) (screw_phase; 10 mm assumed)", [](int seed) {
+  add("sealed2_library_screw", CaseKind::library_untold, "leg / sin(2πq/4 mm) (screw_phase; 10 mm assumed)", [](int seed) {
     SynthesisOptions o = base_options(seed);
     // A 16 × 4 ball screw (lead 4 mm) with a once-per-turn lead error of 7 µm.
     o.concealed = {concealed("lead_periodic", SynthesisSite::leg, "joint_mm", drawn_legs(seed, 206, 1), 0.007,
                              "amplitude_mm", "screw_phase", {periodic("q_mm", 4.0)}, {{"period_mm", 4.0}}, true)};
     return o;
   });
-  add("sealed2_warmup_600s", CaseKind::library_untold, "leg / 1 − exp(−t/600 s), no temp_C (time)", [](int seed) {
+  add("sealed2_library_thermal", CaseKind::library_untold, "leg / 1 − exp(−t/600 s), no temp_C (time)", [](int seed) {
     SynthesisOptions o = base_options(seed);
     o.record_temperature = false;
     // A screw whose nut and bearings warm quickly (a small, fast-running drive): 20 µm with a 10 min
@@ -90,7 +90,7 @@ std::vector<DiscoveryCase> make_sealed2_cases() {
   });
 
   // Two at once: a library backlash on one leg and a bowed rail (geometry) under another.
-  add("sealed2_combo_backlash_bowed_rail", CaseKind::combination, "backlash (leg) + base anchor sideways with q² (geometry)",
+  add("sealed2_combination", CaseKind::combination, "backlash (leg) + base anchor radial with q² (geometry)",
       [](int seed) {
         SynthesisOptions o = base_options(seed);
         const std::vector<int> legs = drawn_legs(seed, 208, 2);
