@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -370,6 +372,77 @@ TEST(RecordingSynthesis, MeasurementSiteOffsetsScalesLagsAndShiftsTheReadings) {
   EXPECT_GT(0.025 * drift.recording.time_s.back() / 3600.0, 0.02);
 }
 
+TEST(RecordingSynthesis, GaussianFormIsABumpAboutItsCentreAndEveryFormReadsTheSignalFromItsCentre) {
+  // Leg 2: size · exp(−((t − 1500 s)/400 s)²), a bump in time; leg 5: size · (q − 10 mm).
+  SynthesisOptions o = quiet(200);
+  SignalFactor bump = signal_factor("t_s", SignalForm::gaussian);
+  bump.centre = 1500.0;
+  bump.scale = 400.0;
+  SignalFactor shifted = signal_factor("q_mm");
+  shifted.centre = 10.0;
+  o.concealed = {concealed_effect("bump", SynthesisSite::leg, "joint_mm", {2}, 0.01, {bump}),
+                 concealed_effect("shifted", SynthesisSite::leg, "joint_mm", {5}, 2e-4, {shifted})};
+  const Geometry g = paper_prototype();
+  const SynthesizedRecording s = synthesize_recording(g, o);
+  double near_centre = 0.0, far = 0.0;
+  for (size_t k = 0; k < s.recording.stops.size(); ++k) {
+    const RecordedStop& stop = s.recording.stops[k];
+    const double u = (s.recording.time_s[k] - 1500.0) / 400.0;
+    const JointVector e = joint_error(g, stop);
+    EXPECT_NEAR(e[2], 0.01 * std::exp(-u * u), 1e-9);
+    EXPECT_NEAR(e[5], 2e-4 * (stop.q_mm[5] - 10.0), 1e-9);
+    for (int i : {0, 1, 3, 4}) EXPECT_NEAR(e[i], 0.0, 1e-9);
+    double& slot = std::abs(u) < 0.3 ? near_centre : far;
+    slot = std::max(slot, std::abs(e[2]));
+  }
+  EXPECT_GT(near_centre, 0.009);  // the bump is visited, and it is a bump
+  EXPECT_LT(far, near_centre);
+}
+
+TEST(RecordingSynthesis, PoseMoveSignalsAreTheCommandedPoseChangeIntoTheStop) {
+  // The instrument's y reading shifted by c times the commanded z move into the stop.
+  SynthesisOptions o = quiet(60);
+  o.concealed = {concealed_effect("cross_talk", SynthesisSite::measurement, "frame_y_mm", {}, 1e-3,
+                                  {signal_factor("pose_move_z_mm")})};
+  const Geometry g = paper_prototype();
+  const SynthesizedRecording s = synthesize_recording(g, o);
+  Vector6 previous = g.home.components();
+  double largest = 0.0;
+  for (const RecordedStop& stop : s.recording.stops) {
+    const Pose X = *forward_kinematics(g, stop.q_mm).pose;
+    const double move_z = X.components()[2] - previous[2];
+    previous = X.components();
+    const Vector3 expected = X.position_B_mm + Vector3(0.0, 1e-3 * move_z, 0.0);
+    EXPECT_LT((stop.measured_pose.head<3>() - expected).norm(), 1e-9);
+    largest = std::max(largest, std::abs(1e-3 * move_z));
+  }
+  EXPECT_GT(largest, 0.02);
+}
+
+TEST(RecordingSynthesis, GeometrySiteMovesTheBaseAnchorsTangentially) {
+  // Every anchor turned about the anchors' centroid (z × radial) by c·ΔT.
+  SynthesisOptions o = quiet(120);
+  o.concealed = {concealed_effect("turn", SynthesisSite::geometry, "base_tangential_mm", {}, 0.01,
+                                  {signal_factor("temperature_rise_K")})};
+  const Geometry g = paper_prototype();
+  const SynthesizedRecording s = synthesize_recording(g, o);
+  Vector3 centre = Vector3::Zero();
+  for (const Leg& leg : g.legs) centre += leg.base_anchor_B_mm / kLegCount;
+  double largest = 0.0;
+  for (size_t k = 0; k < s.recording.stops.size(); ++k) {
+    Geometry turned = g;
+    for (Leg& leg : turned.legs) {
+      Vector3 out = leg.base_anchor_B_mm - centre;
+      out.z() = 0.0;
+      leg.base_anchor_B_mm += 0.01 * true_temperature_rise_K(s.recording.time_s[k]) * Vector3::UnitZ().cross(out.normalized());
+    }
+    const Vector3 expected = fk_position(turned, s.recording.stops[k].q_mm);
+    EXPECT_LT((s.recording.stops[k].measured_pose.head<3>() - expected).norm(), 1e-9);
+    largest = std::max(largest, (expected - fk_position(g, s.recording.stops[k].q_mm)).norm());
+  }
+  EXPECT_GT(largest, 0.002);
+}
+
 TEST(RecordingSynthesis, WithoutConcealedEffectsTheExampleRecordingsAreReproducedExactly) {
   // examples/recordings/recording-d.csv and -e.csv were written by the synthesizer before the
   // concealed effects existed (scripts/make-example-recordings.sh): same options, same numbers.
@@ -428,6 +501,15 @@ TEST(RecordingSynthesis, BadConcealedEffectsNameTheirField) {
   EXPECT_EQ(pointer_of(o), "/concealed/0/factors/0/time_constant");
   o.concealed = {concealed_effect("s", SynthesisSite::leg, "joint_mm", {0}, NAN, {})};
   EXPECT_EQ(pointer_of(o), "/concealed/0/size");
+  o.concealed = {concealed_effect("s", SynthesisSite::leg, "joint_mm", {0}, 0.01, {signal_factor("q_mm", SignalForm::gaussian)})};
+  o.concealed[0].factors[0].scale = 0.0;
+  EXPECT_EQ(pointer_of(o), "/concealed/0/factors/0/scale");
+  o.concealed[0].factors[0].scale = 5.0;
+  o.concealed[0].factors[0].centre = INFINITY;
+  EXPECT_EQ(pointer_of(o), "/concealed/0/factors/0/centre");
+  o.concealed = {concealed_effect("p", SynthesisSite::measurement, "frame_x_mm", {}, 0.01, {signal_factor("pose_move_x_mm")})};
+  EXPECT_EQ(pointer_of(o), "(no error)");  // a pose signal of no particular leg
+  EXPECT_EQ(signal_family_of("pose_move_rz_rad"), "velocity");
   EXPECT_THROW(synthesis_site_from_string("frame", "/site"), InvalidInput);
   EXPECT_THROW(signal_form_from_string("exp", "/form"), InvalidInput);
 }
