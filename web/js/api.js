@@ -54,6 +54,16 @@
  */
 
 /**
+ * A request as the page's forms hold it: every number may be null (an empty or non-numeric entry,
+ * see number-field.js readNumber), which the server refuses naming the field; names and shape are
+ * the contract's.
+ * @template T
+ * @typedef {T extends number ? T | null
+ *   : T extends readonly unknown[] ? { [K in keyof T]: Draft<T[K]> }
+ *   : T extends object ? { [K in keyof T]: Draft<T[K]> } : T} Draft
+ */
+
+/**
  * The `Location` of the job a POST to path S creates, when the contract has `S/{id}`.
  * @template {string} S
  * @typedef {`${S}/{id}` extends PathOf<'get'> ? Concrete<`${S}/{id}`> : string} LocationOf
@@ -117,11 +127,12 @@ function requestHeaders(extra) {
 
 /**
  * @param {Response} response
- * @returns {Promise<Answer<any>>}
+ * @returns {Promise<Answer<unknown>>} the body as parsed; the callers type it from the contract
  */
 async function parse(response) {
   const type = response.headers.get('Content-Type') || '';
   const text = await response.text();
+  /** @type {unknown} */
   let body = null;
   try { body = text ? JSON.parse(text) : null; } catch { body = null; }
   if (response.status === 401 && typeof document !== 'undefined') {
@@ -133,7 +144,7 @@ async function parse(response) {
   }
   if (!response.ok) {
     /** @type {Problem} */
-    const problem = body && type.includes('problem+json') ? body
+    const problem = body && type.includes('problem+json') ? /** @type {Problem} */ (body)
       : { type: 'about:blank', title: `HTTP ${response.status}`, status: response.status, detail: text.slice(0, 200) };
     throw new ProblemError(problem, response.status);
   }
@@ -148,7 +159,7 @@ async function parse(response) {
  * @returns {Promise<Answer<SuccessBody<OperationOf<S, 'get'>>>>}
  */
 export async function apiGet(path) {
-  return parse(await fetch(base + path, { headers: requestHeaders({}) }));
+  return /** @type {Answer<SuccessBody<OperationOf<S, 'get'>>>} */ (await parse(await fetch(base + path, { headers: requestHeaders({}) })));
 }
 
 /**
@@ -160,11 +171,23 @@ export async function apiGet(path) {
  * @returns {Promise<Answer<SuccessBody<OperationOf<S, 'post'>>, LocationOf<S>>>}
  */
 export async function apiPost(path, body) {
-  return parse(await fetch(base + path, {
+  return /** @type {Answer<SuccessBody<OperationOf<S, 'post'>>, LocationOf<S>>} */ (await parse(await fetch(base + path, {
     method: 'POST',
     headers: requestHeaders({ 'Content-Type': 'application/json' }),
     body: JSON.stringify(body),
-  }));
+  })));
+}
+
+/**
+ * POST a request from the page's forms (numbers may be null: the server's 400 then names the
+ * field); otherwise apiPost.
+ * @template {string} S
+ * @param {S & Concrete<PathOf<'post'>>} path
+ * @param {Draft<RequestBody<OperationOf<S, 'post'>>>} body
+ * @returns {Promise<Answer<SuccessBody<OperationOf<S, 'post'>>, LocationOf<S>>>}
+ */
+export async function apiPostForm(path, body) {
+  return apiPost(path, /** @type {RequestBody<OperationOf<S, 'post'>>} */ (/** @type {unknown} */ (body)));
 }
 
 /**
@@ -174,5 +197,5 @@ export async function apiPost(path, body) {
  * @returns {Promise<Answer<SuccessBody<OperationOf<S, 'delete'>>>>}
  */
 export async function apiDelete(path) {
-  return parse(await fetch(base + path, { method: 'DELETE', headers: requestHeaders({}) }));
+  return /** @type {Answer<SuccessBody<OperationOf<S, 'delete'>>>} */ (await parse(await fetch(base + path, { method: 'DELETE', headers: requestHeaders({}) })));
 }

@@ -2,7 +2,9 @@
 // loaded, while the other modules are still arriving; main.js awaits them.
 import { apiGet } from './api.js';
 
-/** @type {any} */ (window).hexaglideBoot = Promise.all([
+const boot = Promise.all([
   apiGet('/api/v1/presets/paper-prototype'), apiGet('/api/v1/reference/paper-tables')]);
+/** @typedef {typeof boot} Boot the two answers main.js starts from */
+/** @type {Window & {hexaglideBoot?: Boot}} */ (window).hexaglideBoot = boot;
 // A refusal (e.g. 401) is reported by main.js when it awaits this; not an unhandled rejection here.
-/** @type {any} */ (window).hexaglideBoot.catch(() => {});
+boot.catch(() => {});

@@ -7,6 +7,10 @@ import { drawLegs } from './leg-drawing.js';
 
 /** @typedef {import('./api-types.js').components['schemas']['Geometry']} Geometry */
 /** @typedef {import('./api-types.js').components['schemas']['GeometryValidation']} Validation */
+/**
+ * The document event 'hexaglide:home': the home position before (as its inputs held it) and after setGeometry.
+ * @typedef {CustomEvent<{oldHome: (number | null)[], newHome: number[]}>} HomeEvent
+ */
 /** @typedef {'base_anchor_mm' | 'axis' | 'platform_joint_mm' | 'bar_length_mm' | 'stroke_mm'} LegKey */
 
 /** @type {{key: LegKey, labels: string[], unit: string}[]} */

@@ -1,30 +1,45 @@
 // Jobs of the service: submit (field errors beside their inputs), follow while the buttons say
 // busy, end. Every section that runs a job uses these.
-import { apiGet, apiPost, ProblemError } from './api.js';
+import { apiGet, apiPostForm, ProblemError } from './api.js';
 import { markEmptyInputs, showFieldErrors, tidyNumbers } from './field-errors.js';
 
 /** @typedef {'/api/v1/studies' | '/api/v1/optimizations' | '/api/v1/maps' | '/api/v1/diagnoses'} JobPath */
 /** @typedef {`${JobPath}/${string}`} JobLocation */
 /**
- * What the page reads of every job's status (JobStatus of the contract), with the per-kind
- * progress, request and result that the sections read.
- * @typedef {import('./api-types.js').components['schemas']['JobStatus'] & {progress?: {fraction?: number, stage?: string,
- *   best_so_far?: {best_objective_mm: number, feasible: boolean}}, result?: any, request?: any}} AnyJobStatus
+ * The status of the job at location L, as the contract's GET of that route answers it
+ * (StudyJobStatus for `/api/v1/studies/${id}`, ...).
+ * @template {JobLocation} L
+ * @typedef {import('./api.js').SuccessBody<import('./api.js').OperationOf<L, 'get'>>} StatusAt
+ */
+/**
+ * What the page reads of every job's status (JobStatus of the contract, with the part of the
+ * progress that every kind has).
+ * @typedef {import('./api-types.js').components['schemas']['JobStatus'] &
+ *   {progress?: Pick<import('./api-types.js').components['schemas']['JobProgress'], 'fraction' | 'stage'>}} AnyJobStatus
+ */
+/**
+ * The request a POST to path P takes, as the page's forms hold it (numbers may be null).
+ * @template {JobPath} P
+ * @typedef {import('./api.js').Draft<import('./api.js').RequestBody<import('./api.js').OperationOf<P, 'post'>>>} JobRequest
  */
 /**
  * @typedef {{editorSection: HTMLElement, form: HTMLElement, error: HTMLElement}} ProblemUi
+ */
+/**
+ * @template {JobLocation} L
  * @typedef {{runButton: HTMLButtonElement, cancelButton?: HTMLButtonElement, progress: HTMLProgressElement,
- *   stage: HTMLElement, describe?: (status: AnyJobStatus) => string}} BusyUi
+ *   stage: HTMLElement, describe?: (status: StatusAt<L>) => string}} BusyUi
  */
 
 // onProgress(status) after every poll; resolves with the final status.
 /**
- * @param {JobLocation} location @param {(status: AnyJobStatus) => void} [onProgress] @param {number} [interval_ms]
- * @returns {Promise<AnyJobStatus>}
+ * @template {JobLocation} L
+ * @param {L} location @param {(status: StatusAt<L> & AnyJobStatus) => void} [onProgress] @param {number} [interval_ms]
+ * @returns {Promise<StatusAt<L>>}
  */
 export async function followJob(location, onProgress, interval_ms = 200) {
   for (;;) {
-    const status = /** @type {AnyJobStatus} */ ((await apiGet(location)).body);
+    const status = /** @type {StatusAt<L> & AnyJobStatus} */ ((await apiGet(location)).body);
     onProgress?.(status);
     if (!['queued', 'running'].includes(status.state)) return status;
     await new Promise((r) => setTimeout(r, interval_ms));
@@ -54,12 +69,15 @@ export function showProblem(e, { editorSection, form, error }) {
 }
 
 // POSTs a job request; resolves with its Location, or null when it was refused (shown by showProblem).
-/** @param {JobPath} path @param {any} request @param {ProblemUi} ui @returns {Promise<JobLocation | null>} */
+/**
+ * @template {JobPath} P
+ * @param {P} path @param {JobRequest<P>} request @param {ProblemUi} ui @returns {Promise<`${P}/${string}` | null>}
+ */
 export async function submitJob(path, request, ui) {
   try {
-    const accepted = await apiPost(path, request);
+    const accepted = await apiPostForm(path, request);
     // The contract's 202 body names the job's status path (JobAccepted.location).
-    return accepted.location || /** @type {JobLocation} */ (accepted.body.location);
+    return /** @type {`${P}/${string}`} */ (accepted.location || /** @type {{location: string}} */ (accepted.body).location);
   } catch (e) {
     showProblem(e, ui);
     return null;
@@ -69,7 +87,10 @@ export async function submitJob(path, request, ui) {
 // Follows a job with the run button disabled and the cancel button (if any) enabled, the
 // progress bar and stage line updated (describe(status) adds to the stage); resolves with the
 // final status.
-/** @param {JobLocation} location @param {BusyUi} ui @returns {Promise<AnyJobStatus>} */
+/**
+ * @template {JobLocation} L
+ * @param {L} location @param {BusyUi<L>} ui @returns {Promise<StatusAt<L>>}
+ */
 export async function followBusy(location, { runButton, cancelButton, progress, stage, describe }) {
   runButton.disabled = true;
   if (cancelButton) cancelButton.disabled = false;
@@ -87,9 +108,10 @@ export async function followBusy(location, { runButton, cancelButton, progress, 
 // submitJob then followBusy; onLocation(location) is called once the job is accepted. Resolves
 // with the final status, or null if the request was refused.
 /**
- * @param {JobPath} path @param {any} request
- * @param {ProblemUi & BusyUi & {onLocation?: (location: JobLocation) => void}} ui
- * @returns {Promise<AnyJobStatus | null>}
+ * @template {JobPath} P
+ * @param {P} path @param {JobRequest<P>} request
+ * @param {ProblemUi & BusyUi<`${P}/${string}`> & {onLocation?: (location: `${P}/${string}`) => void}} ui
+ * @returns {Promise<StatusAt<`${P}/${string}`> | null>}
  */
 export async function runJob(path, request, ui) {
   // Nothing of the previous run's end ("succeeded: done") stays while this one starts.

@@ -12,7 +12,7 @@ import { StudyPanel } from './study-panel.js';
 
 async function start() {
   performance.mark('hexaglide:modules');  // marks for the budget test (tests/e2e/page-issue14.test.mjs)
-  const boot = /** @type {any} */ (window).hexaglideBoot;
+  const boot = /** @type {Window & {hexaglideBoot?: import('./boot.js').Boot}} */ (window).hexaglideBoot;
   const [{ body: prototype }, { body: paperTables }] = await (boot || Promise.all([
     apiGet('/api/v1/presets/paper-prototype'), apiGet('/api/v1/reference/paper-tables')]));
   performance.mark('hexaglide:api');
@@ -21,7 +21,7 @@ async function start() {
   new MotionPanel({ editor });
   new OptimizationPanel({ editor });
   const commissioning = new CommissioningPanel({ editor });
-  const diagnosis = new DiagnosisPanel({ editor, onResult: (/** @type {any} */ d) => commissioning.setDiagnosis(d) });
+  const diagnosis = new DiagnosisPanel({ editor, onResult: (d) => commissioning.setDiagnosis(d) });
   // An assembled recording (from the raw traces) becomes the diagnosis' recording.
   new AssemblyPanel();
   document.addEventListener('hexaglide:recording', (event) => {

@@ -1,12 +1,22 @@
 // Motion quality: one move and its deviation from the straight line; deviation and conditioning maps.
 import { button, el, progress } from './dom.js';
-import { apiDelete, apiPost } from './api.js';
+import { apiDelete, apiPostForm } from './api.js';
 import { clearFieldErrors, tidyNumbers } from './field-errors.js';
 import { fixed } from './format.js';
 import { describeEnd, runJob, showProblem } from './job.js';
-import { numberField, readNumber } from './number-field.js';
+import { numberField, readNumber, readTriple } from './number-field.js';
 import { drawPlot, figurePlot } from './plots.js';
 
+/** @typedef {import('./api-types.js').components['schemas']} Schemas */
+/** @typedef {import('./api.js').Draft<Schemas['MapRequest']>} MapRequestDraft */
+/** @typedef {'deviation' | keyof Schemas['ConditioningMapResult']['fields']} MapField */
+/** @typedef {{min: HTMLInputElement, max: HTMLInputElement, step: HTMLInputElement}} GridInputs */
+
+/**
+ * @param {HTMLElement} container
+ * @param {{label: string, pointer: string, options: [string, string][], id: string}} spec
+ * @returns {HTMLSelectElement}
+ */
 function select(container, { label, pointer, options, id }) {
   const wrap = document.createElement('label');
   wrap.className = 'field';
@@ -20,14 +30,19 @@ function select(container, { label, pointer, options, id }) {
   return el;
 }
 
+/** @type {[Schemas['JointBlend'], string][]} */
 const BLENDS = [['linear', 'linear'], ['smoothstep', 'smoothstep'], ['equal_velocity', 'equal velocity']];
+/** @type {[MapField, string][]} */
 const FIELDS = [['deviation', 'deviation from the straight line (mm)'], ['condition_number', 'condition number'],
   ['horizontal_amplification', 'horizontal amplification (mm/mm)'], ['manipulability', 'manipulability'],
   ['nonlinearity_index', 'nonlinearity index']];
 
 export class MotionPanel {
+  /** @param {{editor: import('./geometry-editor.js').GeometryEditor}} options */
   constructor({ editor }) {
     this.editor = editor;
+    /** @type {`/api/v1/maps/${string}` | undefined} the running map job's status path */
+    this.location = undefined;
     this.section = el('motion-section');
     const m = el('move-fields');
     this.goal = ['x', 'y', 'z'].map((a, k) => numberField(m, { label: `goal ${a} (mm)`, pointer: `/goal/position_mm/${k}`,
@@ -39,11 +54,13 @@ export class MotionPanel {
     const f = el('map-fields');
     this.mapField = select(f, { label: 'map', pointer: '/kind', id: 'map-field', options: FIELDS });
     this.mapBlend = select(f, { label: 'joint blend', pointer: '/blends/0', id: 'map-blend', options: BLENDS });
-    this.grid = {};
-    for (const a of ['x', 'y']) {
-      this.grid[a] = Object.fromEntries([['min', -30], ['max', 30], ['step', 2]].map(([k, v]) =>
-        [k, numberField(f, { label: `${a} ${k} (mm)`, pointer: `/workspace/grid/${a}_mm/${k}`, value: v, id: `map-${a}-${k}` })]));
-    }
+    /** @param {'x' | 'y'} a @returns {GridInputs} */
+    const axisInputs = (a) => {
+      /** @param {'min' | 'max' | 'step'} k @param {number} v */
+      const field = (k, v) => numberField(f, { label: `${a} ${k} (mm)`, pointer: `/workspace/grid/${a}_mm/${k}`, value: v, id: `map-${a}-${k}` });
+      return { min: field('min', -30), max: field('max', 30), step: field('step', 2) };
+    };
+    this.grid = { x: axisInputs('x'), y: axisInputs('y') };
     this.mapSteps = numberField(f, { label: 'steps per move', pointer: '/steps', value: 50, step: 1, id: 'map-steps' });
     // The joint blend only applies to joint-space moves.
     const syncBlend = () => { this.blend.disabled = this.space.value !== 'joint'; };
@@ -51,8 +68,9 @@ export class MotionPanel {
     syncBlend();
     // The goal follows the editor's home when it was at the old home's z.
     document.addEventListener('hexaglide:home', (e) => {
-      const { oldHome, newHome } = /** @type {CustomEvent} */ (e).detail;
-      if (this.goal[2].value === '' || readNumber(this.goal[2]) === oldHome[2]) this.goal[2].value = newHome[2];
+      const { oldHome, newHome } = /** @type {import('./geometry-editor.js').HomeEvent} */ (e).detail;
+      const goalZ = this.goal[2];
+      if (goalZ.value === '' || readNumber(goalZ) === oldHome[2]) goalZ.value = String(newHome[2]);
     });
     const sf = el('spiral-fields');
     this.spiralStep = numberField(sf, { label: 'ring spacing (mm)', pointer: '/step_mm', value: 2, id: 'spiral-step' });
@@ -76,16 +94,18 @@ export class MotionPanel {
     clearFieldErrors(form);
     error.textContent = '';
     const { geometry, start } = this.home();
-    const request = { geometry, start, goal: { position_mm: this.goal.map(readNumber), rotation_deg: start.rotation_deg },
-      space: this.space.value, steps: readNumber(this.steps) };
-    if (request.space === 'joint') request.blend = this.blend.value;
-    let r;
+    /** @type {import('./api.js').Draft<Schemas['MotionRequest']>} */
+    const request = { geometry, start, goal: { position_mm: readTriple(this.goal), rotation_deg: start.rotation_deg },
+      space: /** @type {Schemas['MoveSpace']} */ (this.space.value), steps: readNumber(this.steps) };
+    if (request.space === 'joint') request.blend = /** @type {Schemas['JointBlend']} */ (this.blend.value);
+    let answer;
     try {
-      ({ body: r } = await apiPost('/api/v1/motions', request));
+      answer = await apiPostForm('/api/v1/motions', request);
     } catch (e) {
       showProblem(e, { editorSection: this.editor.section, form, error });
       return;
     }
+    const r = answer.body;
     const summary = el('move-summary');
     const box = el('move-plots');
     if (r.status !== 'ok') {
@@ -99,8 +119,11 @@ export class MotionPanel {
       `${fixed(100 * d.time_fraction, 1)} % of the move.`;
     box.replaceChildren();
     const s = r.samples;
+    /** @param {0 | 1 | 2} k */
     const line = (k) => [s[0].position_mm[k], s[s.length - 1].position_mm[k]];
+    /** @param {0 | 1 | 2} k */
     const span = (k) => Math.max(...s.map((p) => p.position_mm[k])) - Math.min(...s.map((p) => p.position_mm[k]));
+    /** @param {string} xTitle @param {string} yTitle @param {boolean} square */
     const lines = (xTitle, yTitle, square) => ({ xaxis: { title: { text: xTitle } },
       yaxis: { title: { text: yTitle }, ...(square ? { scaleanchor: 'x' } : {}) } });
     const plots = [
@@ -142,15 +165,17 @@ export class MotionPanel {
     error.textContent = '';
     box.replaceChildren();
     const { geometry, start } = this.home();
+    /** @type {import('./api.js').Draft<Schemas['SpiralRequest']>} */
     const request = { geometry, center: start, step_mm: readNumber(this.spiralStep), max_radius_mm: readNumber(this.spiralRadius),
-      direction: this.spiralDirection.value };
-    let r;
+      direction: /** @type {'ccw' | 'cw'} */ (this.spiralDirection.value) };
+    let answer;
     try {
-      ({ body: r } = await apiPost('/api/v1/motions/spirals', request));
+      answer = await apiPostForm('/api/v1/motions/spirals', request);
     } catch (e) {
       showProblem(e, { editorSection: this.editor.section, form, error });
       return;
     }
+    const r = answer.body;
     const corners = r.corners_mm || [];
     const xy = (r.legs || []).flatMap((l) => l.samples.map((p) => p.position_mm));
     const worst = r.max_deviation;
@@ -171,11 +196,18 @@ export class MotionPanel {
     error.textContent = '';
     const { geometry, start } = this.home();
     const z = start.position_mm[2];
-    const axis = (a) => Object.fromEntries(Object.entries(this.grid[a]).map(([k, input]) => [k, readNumber(input)]));
-    const field = this.mapField.value;
+    /** @param {'x' | 'y'} a */
+    const axis = (a) => {
+      const g = this.grid[a];
+      return { min: readNumber(g.min), max: readNumber(g.max), step: readNumber(g.step) };
+    };
+    const field = /** @type {MapField} */ (this.mapField.value);
+    // The blend of this run: the selector may change while the job runs.
+    const blend = /** @type {Schemas['JointBlend']} */ (this.mapBlend.value);
+    /** @type {MapRequestDraft} */
     const request = { geometry, kind: field === 'deviation' ? 'deviation' : 'conditioning',
       workspace: { grid: { x_mm: axis('x'), y_mm: axis('y'), z_mm: { min: z, max: z }, rotation_deg: start.rotation_deg } } };
-    if (request.kind === 'deviation') Object.assign(request, { start, blends: [this.mapBlend.value], steps: readNumber(this.mapSteps) });
+    if (request.kind === 'deviation') Object.assign(request, { start, blends: [blend], steps: readNumber(this.mapSteps) });
     const status = await runJob('/api/v1/maps', request, {
       editorSection: this.editor.section, form, error,
       runButton: button('map-run'),
@@ -185,19 +217,25 @@ export class MotionPanel {
       onLocation: (location) => { this.location = location; },
     });
     if (!status) return;
-    if (status.state === 'succeeded') this.drawMap(status.result, field);
+    if (status.state === 'succeeded' && status.result) this.drawMap(status.result, field, blend);
     else error.textContent = `Map ${describeEnd(status)}.`;
   }
 
-  drawMap(result, field) {
+  /**
+   * @param {Schemas['DeviationMapResult'] | Schemas['ConditioningMapResult']} result
+   * @param {MapField} field the map asked for @param {Schemas['JointBlend']} blend the joint blend asked for
+   */
+  drawMap(result, field, blend) {
     const [nx, ny] = result.grid_shape;
-    const values = field === 'deviation' ? result.by_blend[this.mapBlend.value].max_mm : result.fields[field];
+    /** @type {(number | null)[]} */
+    const values = result.kind === 'deviation' ? result.by_blend[blend]?.max_mm ?? []
+      : field === 'deviation' ? [] : result.fields[field];
     const xs = Array.from({ length: nx }, (_, i) => result.positions_mm[i][0]);
     const ys = Array.from({ length: ny }, (_, j) => result.positions_mm[j * nx][1]);
     const z = ys.map((_, j) => xs.map((_, i) => values[j * nx + i]));
-    const label = FIELDS.find(([k]) => k === field)[1];
-    const title = field === 'deviation' ? `max deviation of ${this.mapBlend.value} moves from home (mm)` :
-      `${label}${result.global_conditioning_index !== undefined ? `, GCI ${fixed(result.global_conditioning_index, 4)}` : ''}`;
+    const label = FIELDS.find(([k]) => k === field)?.[1] ?? field;
+    const title = field === 'deviation' ? `max deviation of ${blend} moves from home (mm)` :
+      `${label}${result.kind === 'conditioning' && result.global_conditioning_index !== undefined ? `, GCI ${fixed(result.global_conditioning_index, 4)}` : ''}`;
     const div = el('map-plot');
     div.setAttribute('aria-label', title);
     let caption = document.getElementById('map-caption');  // made here, may not exist yet

@@ -28,3 +28,8 @@ export function readNumber(input) {
   const n = Number(v);
   return Number.isFinite(n) ? n : null;
 }
+
+/** @param {HTMLInputElement[]} inputs three inputs (x, y, z) @returns {[number | null, number | null, number | null]} */
+export function readTriple(inputs) {
+  return [readNumber(inputs[0]), readNumber(inputs[1]), readNumber(inputs[2])];
+}

@@ -9,11 +9,20 @@ import { drawLegs } from './leg-drawing.js';
 import { numberField, readNumber } from './number-field.js';
 import { drawPlot } from './plots.js';
 
+/** @typedef {import('./api-types.js').components['schemas']} Schemas */
+/** @typedef {Schemas['OptimizationResult']} Result */
+
+/** @type {Record<Result['comparison']['table'][number]['component'], string>} */
 const COMPONENTS = { dx_mm: 'Δx (mm)', dy_mm: 'Δy (mm)', dz_mm: 'Δz (mm)', rx_deg: 'Δθx (°)', ry_deg: 'Δθy (°)', rz_deg: 'Δθz (°)' };
 
 export class OptimizationPanel {
+  /** @param {{editor: import('./geometry-editor.js').GeometryEditor}} options */
   constructor({ editor }) {
     this.editor = editor;
+    /** @type {`/api/v1/optimizations/${string}` | undefined} the running job's status path */
+    this.location = undefined;
+    /** @type {Result | undefined} the shown result */
+    this.result = undefined;
     const f = el('optimization-fields');
     this.starts = numberField(f, { label: 'starts', pointer: '/search/starts', value: 4, step: 1, id: 'opt-starts' });
     this.budget = numberField(f, { label: 'max evaluations', pointer: '/search/max_evaluations', value: 3000, step: 1, id: 'opt-budget' });
@@ -49,13 +58,14 @@ export class OptimizationPanel {
       onLocation: (location) => { this.location = location; },
     });
     if (!status) return;
-    if (status.state === 'succeeded') await this.show(status.result);
+    if (status.state === 'succeeded' && status.result) await this.show(status.result);
     else error.textContent = `Optimization ${describeEnd(status)}.`;
   }
 
   // What changed in the design: per leg, the fields that differ between start and optimum.
+  /** @param {Result} result */
   showChanges(result) {
-    let changes = document.getElementById('optimization-changes');  // made here, may not exist yet
+    let changes = /** @type {HTMLTableElement | null} */ (document.getElementById('optimization-changes'));  // made here, may not exist yet
     if (!changes) {
       const wrap = document.createElement('div');
       wrap.className = 'table-wrap';
@@ -66,27 +76,34 @@ export class OptimizationPanel {
     }
     const start = result.start.geometry, best = result.optimum?.geometry;
     if (!best) { changes.innerHTML = ''; return; }
+    /** @type {string[]} */
     const rows = [];
+    /** @param {string} what @param {number} a @param {number} b @param {string} unit */
     const add = (what, a, b, unit) => {
       if (Math.abs(a - b) > 1e-9) rows.push(`<tr><th scope="row">${what}</th><td>${fixed(a)}</td><td>${fixed(b)}</td><td>${fixed(b - a)} ${unit}</td></tr>`);
     };
     add('home elevation z', start.home.position_mm[2], best.home.position_mm[2], 'mm');
-    const names = { base_anchor_mm: 'base anchor S', axis: 'axis s', platform_joint_mm: 'platform joint P' };
+    /** @type {[('base_anchor_mm' | 'axis' | 'platform_joint_mm'), string][]} */
+    const names = [['base_anchor_mm', 'base anchor S'], ['axis', 'axis s'], ['platform_joint_mm', 'platform joint P']];
     start.legs.forEach((leg, i) => {
-      for (const [key, label] of Object.entries(names)) {
-        leg[key].forEach((v, k) => add(`leg ${i + 1} ${label} ${'xyz'[k]}`, v, best.legs[i][key][k], key === 'axis' ? '' : 'mm'));
+      const bestLeg = best.legs[i];
+      for (const [key, label] of names) {
+        leg[key].forEach((v, k) => add(`leg ${i + 1} ${label} ${'xyz'[k]}`, v, bestLeg[key][k], key === 'axis' ? '' : 'mm'));
       }
-      add(`leg ${i + 1} bar length L`, leg.bar_length_mm, best.legs[i].bar_length_mm, 'mm');
+      add(`leg ${i + 1} bar length L`, leg.bar_length_mm, bestLeg.bar_length_mm, 'mm');
     });
     changes.innerHTML = '<caption>What changed in the design (start → optimum)</caption><thead><tr><th scope="col">field</th>' +
       '<th scope="col">start</th><th scope="col">optimum</th><th scope="col">change</th></tr></thead><tbody>' +
       (rows.length ? rows.join('') : '<tr><td colspan="4">nothing changed</td></tr>') + '</tbody>';
   }
 
+  /** @param {Result} result */
   async show(result) {
     this.result = result;
     const c = result.comparison;
-    const ratio = c.monte_carlo_max_horizontal_mm.start / c.monte_carlo_max_horizontal_mm.optimum;
+    const mc = c.monte_carlo_max_horizontal_mm;
+    // No value on either side (no feasible optimum): no ratio.
+    const ratio = mc.start === null || mc.optimum === null ? NaN : mc.start / mc.optimum;
     const headline = document.getElementById('optimization-headline') || document.createElement('p');
     headline.id = 'optimization-headline';
     headline.className = 'headline';
@@ -101,8 +118,11 @@ export class OptimizationPanel {
       `Monte Carlo max horizontal: ${fixed(c.monte_carlo_max_horizontal_mm.start)} → ` +
       `${fixed(c.monte_carlo_max_horizontal_mm.optimum)} mm.`;
     // Both designs at one scale, so that a smaller platform looks smaller.
+    /** @type {[Schemas['Geometry'], Schemas['GeometryValidation'], string][]} */
     const drawn = [];
-    for (const [design, prefix] of [[result.start, 'opt-start'], [result.optimum, 'opt-best']]) {
+    /** @type {[Schemas['OptimizationDesign'] | null, string][]} */
+    const designs = [[result.start, 'opt-start'], [result.optimum, 'opt-best']];
+    for (const [design, prefix] of designs) {
       if (!design) continue;
       const { body } = await apiPost('/api/v1/geometries/validate', design.geometry);
       drawn.push([design.geometry, body, prefix]);
@@ -122,8 +142,10 @@ export class OptimizationPanel {
     { xaxis: { title: { text: 'evaluations' } },
       // Logarithmic: one evaluation near 3000 mm no longer flattens the descent.
       yaxis: { title: { text: 'worst-case horizontal (mm, log)' }, type: 'log' } });
+    /** @param {Schemas['OptimizationStatistics']} s */
     const stat = (s) => (s ? `<td>${fixed(s.max)}</td><td>${fixed(s.mean)}</td><td>${fixed(s.s)}</td>` : '<td>–</td><td>–</td><td>–</td>');
     // Better / worse on the maximum: smaller is better.
+    /** @param {Result['comparison']['table'][number]} row */
     const mark = (row) => {
       if (!row.start || !row.optimum) return '<td>–</td>';
       const better = row.optimum.max < row.start.max;

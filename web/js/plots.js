@@ -5,24 +5,34 @@
 const CARTESIAN = 'vendor/plotly-cartesian-3.1.0.min.js';
 const FULL = 'vendor/plotly-3.1.0.min.js';  // with scatter3d, only for the 3-D path
 
-/** @type {Map<string, Promise<any>>} */
+// Plotly's own types are not installed: the page's traces, layouts and config are plain data
+// (Plotly checks them), and of the library the page calls newPlot only.
+/** @typedef {Record<string, unknown>} PlotSpec a trace, layout or config as Plotly's docs describe it */
+/**
+ * @typedef {{newPlot: (div: HTMLElement, traces: PlotSpec[], layout: PlotSpec, config: PlotSpec) => Promise<unknown>}} Plotly
+ */
+
+/** @type {Map<string, Promise<Plotly>>} */
 const loading = new Map();
 
-/** @param {string} src @returns {Promise<any>} the Plotly global once the script has run */
+/** @param {string} src @returns {Promise<Plotly>} the Plotly global once the script has run */
 function loadScript(src) {
   if (!loading.has(src)) {
     loading.set(src, new Promise((resolve, reject) => {
       const script = document.createElement('script');
       script.src = src;
-      script.onload = () => resolve(/** @type {any} */ (window).Plotly);
+      script.onload = () => {
+        const P = /** @type {Window & {Plotly?: Plotly}} */ (window).Plotly;
+        if (P) resolve(P); else reject(new Error(`the plotting library (${src}) did not define Plotly`));
+      };
       script.onerror = () => reject(new Error(`the plotting library (${src}) could not be loaded`));
       document.head.append(script);
     }));
   }
-  return /** @type {Promise<any>} */ (loading.get(src));
+  return /** @type {Promise<Plotly>} */ (loading.get(src));
 }
 
-/** @param {boolean} [needs3d] @returns {Promise<any>} */
+/** @param {boolean} [needs3d] @returns {Promise<Plotly>} */
 export function plotly(needs3d = false) {
   return loadScript(needs3d ? FULL : CARTESIAN);
 }
@@ -33,7 +43,7 @@ const CONFIG = { displaylogo: false, responsive: true };
  * A figure with caption `title` (plus `summary`, visually hidden) appended to `box`; the plot
  * inside is drawn when the library is there. Resolves with the plot's div.
  * @param {HTMLElement} box
- * @param {{title: string, summary: string, traces: any[], layout?: any, className?: string, id?: string,
+ * @param {{title: string, summary: string, traces: PlotSpec[], layout?: PlotSpec, className?: string, id?: string,
  *   needs3d?: boolean, dataset?: Record<string, string>}} spec
  * @returns {Promise<HTMLDivElement>}
  */
@@ -60,7 +70,7 @@ export async function figurePlot(box, { title, summary, traces, layout = {}, cla
 
 /**
  * Draws into an existing div (its caption is the page's), with the shared margins.
- * @param {HTMLElement} div @param {any[]} traces @param {any} layout @param {boolean} [needs3d]
+ * @param {HTMLElement} div @param {PlotSpec[]} traces @param {PlotSpec} layout @param {boolean} [needs3d]
  */
 export async function drawPlot(div, traces, layout, needs3d = false) {
   let P;

@@ -4,14 +4,25 @@ import { apiDelete, apiGet } from './api.js';
 import { clearFieldErrors } from './field-errors.js';
 import { download, fixed, percent } from './format.js';
 import { describeEnd, followBusy, submitJob } from './job.js';
-import { numberField, readNumber } from './number-field.js';
+import { numberField, readNumber, readTriple } from './number-field.js';
 import { drawPlot, figurePlot, sharedRange } from './plots.js';
 
+/** @typedef {import('./api-types.js').components['schemas']} Schemas */
+/** @typedef {`/api/v1/studies/${string}`} StudyLocation */
+/** @typedef {import('./job.js').StatusAt<StudyLocation>} StudyStatus */
+/** @typedef {keyof Schemas['Components6']} ComponentKey */
+/** @typedef {keyof Schemas['Tolerances']} ToleranceKey */
+/** @typedef {keyof Schemas['PaperTables']['tables']} PaperSource */
+/** @typedef {'x_mm' | 'y_mm' | 'z_mm'} GridAxisName */
+/** @typedef {{min: HTMLInputElement, max: HTMLInputElement, step: HTMLInputElement}} GridInputs */
+
+/** @type {{key: ComponentKey, title: string, unit: string}[]} */
 const COMPONENTS = [
   { key: 'dx_mm', title: 'Δx', unit: 'mm' }, { key: 'dy_mm', title: 'Δy', unit: 'mm' },
   { key: 'dz_mm', title: 'Δz', unit: 'mm' }, { key: 'rx_deg', title: 'Δθx', unit: '°' },
   { key: 'ry_deg', title: 'Δθy', unit: '°' }, { key: 'rz_deg', title: 'Δθz', unit: '°' },
 ];
+/** @type {[ToleranceKey, string][]} */
 const TOLERANCES = [
   ['bar_length_mm', 'bar length ± (mm)'], ['axis_position_mm', 'axis position ± (mm)'],
   ['axis_orientation_arcmin', 'axis cone (arcmin)'], ['platform_joint_mm', 'platform joint ± (mm)'],
@@ -19,6 +30,10 @@ const TOLERANCES = [
 ];
 
 export class StudyPanel {
+  /**
+   * @param {{editor: import('./geometry-editor.js').GeometryEditor, paperTables: Schemas['PaperTables'],
+   *   prototype: Schemas['Geometry']}} options
+   */
   constructor({ editor, paperTables, prototype }) {
     this.editor = editor;
     this.paper = paperTables;
@@ -30,10 +45,24 @@ export class StudyPanel {
     this.error = el('study-error');
     this.runButton = button('study-run');
     this.cancelButton = button('study-cancel');
-    this.buildFields();
+    /** @type {StudyLocation | null | undefined} the running or shown study's status path */
+    this.location = undefined;
+    /** @type {StudyStatus | undefined} the shown study */
+    this.status = undefined;
+    const paperGrid = paperTables.workspace.grid;
+    if (!paperGrid) throw new Error('the paper tables have no workspace grid');
+    this.paperGrid = paperGrid;
+    const fields = this.buildFields();
+    this.tolerance = fields.tolerance;
+    this.grid = fields.grid;
+    this.rotation = fields.rotation;
+    this.samples = fields.samples;
+    this.seed = fields.seed;
+    this.zReference = fields.zReference;
     this.form.addEventListener('submit', (e) => { e.preventDefault(); this.run(); });
     this.cancelButton.addEventListener('click', () => this.cancel());
-    select('paper-source').addEventListener('change', (e) => this.applyPaperSource(e.target.value));
+    const paperSource = select('paper-source');
+    paperSource.addEventListener('change', () => this.applyPaperSource(/** @type {PaperSource | ''} */ (paperSource.value)));
     button('download-json').addEventListener('click', () => this.downloadJson());
     button('download-csv').addEventListener('click', () => this.downloadCsv());
     select('z-layer').addEventListener('change', () => this.drawMaps());
@@ -46,10 +75,10 @@ export class StudyPanel {
     }
     // The grid's z follows the editor's home when it was at the old home (e.g. an optimum loaded).
     document.addEventListener('hexaglide:home', (e) => {
-      const { oldHome, newHome } = /** @type {CustomEvent} */ (e).detail;
-      for (const k of ['min', 'max']) {
+      const { oldHome, newHome } = /** @type {import('./geometry-editor.js').HomeEvent} */ (e).detail;
+      for (const k of /** @type {const} */ (['min', 'max'])) {
         const input = this.grid.z_mm[k];
-        if (input.value === '' || readNumber(input) === oldHome[2]) input.value = newHome[2];
+        if (input.value === '' || readNumber(input) === oldHome[2]) input.value = String(newHome[2]);
       }
     });
     this.applyPaperSource('combined');
@@ -57,62 +86,77 @@ export class StudyPanel {
 
   buildFields() {
     const t = el('tolerance-fields');
-    this.tolerance = Object.fromEntries(TOLERANCES.map(([key, label]) =>
-      [key, numberField(t, { label, pointer: `/tolerances/${key}`, value: 0, id: `tol-${key}` })]));
+    const tolerance = /** @type {Record<ToleranceKey, HTMLInputElement>} */ (Object.fromEntries(TOLERANCES.map(([key, label]) =>
+      [key, numberField(t, { label, pointer: `/tolerances/${key}`, value: 0, id: `tol-${key}` })])));
     const g = el('grid-fields');
-    const paperGrid = this.paper.workspace.grid;
-    this.grid = {};
-    for (const axis of ['x_mm', 'y_mm', 'z_mm']) {
+    const paperGrid = this.paperGrid;
+    /** @param {GridAxisName} axis @returns {GridInputs} */
+    const axisInputs = (axis) => {
       const name = axis[0];
-      this.grid[axis] = Object.fromEntries(['min', 'max', 'step'].map((k) =>
-        [k, numberField(g, { label: `${name} ${k} (mm)`, pointer: `/workspace/grid/${axis}/${k}`,
-          value: paperGrid[axis][k], id: `grid-${name}-${k}` })]));
-    }
-    this.rotation = ['rx', 'ry', 'rz'].map((r, k) =>
+      /** @param {'min' | 'max' | 'step'} k */
+      const field = (k) => numberField(g, { label: `${name} ${k} (mm)`, pointer: `/workspace/grid/${axis}/${k}`,
+        value: paperGrid[axis][k], id: `grid-${name}-${k}` });
+      return { min: field('min'), max: field('max'), step: field('step') };
+    };
+    /** @type {Record<GridAxisName, GridInputs>} */
+    const grid = { x_mm: axisInputs('x_mm'), y_mm: axisInputs('y_mm'), z_mm: axisInputs('z_mm') };
+    const rotation = ['rx', 'ry', 'rz'].map((r, k) =>
       numberField(g, { label: `${r} (deg)`, pointer: `/workspace/grid/rotation_deg/${k}`, value: 0 }));
     const s = el('sampling-fields');
-    this.samples = numberField(s, { label: 'samples per pose', pointer: '/samples_per_pose', value: 100, step: 1, id: 'samples' });
-    this.seed = numberField(s, { label: 'seed', pointer: '/seed', value: 1, step: 1, id: 'seed' });
+    const samples = numberField(s, { label: 'samples per pose', pointer: '/samples_per_pose', value: 100, step: 1, id: 'samples' });
+    const seed = numberField(s, { label: 'seed', pointer: '/seed', value: 1, step: 1, id: 'seed' });
     const label = document.createElement('label');
     label.className = 'field';
     label.textContent = 'z reference';
-    this.zReference = document.createElement('select');
-    this.zReference.dataset.pointer = '/z_reference';
-    this.zReference.id = 'z-reference';
-    this.zReference.innerHTML = '<option value="nominal">nominal (correct)</option>' +
+    const zReference = document.createElement('select');
+    zReference.dataset.pointer = '/z_reference';
+    zReference.id = 'z-reference';
+    zReference.innerHTML = '<option value="nominal">nominal (correct)</option>' +
       '<option value="first_sample">first sample (as the authors\' notebook)</option>';
-    label.append(this.zReference);
+    label.append(zReference);
     s.append(label);
+    return { tolerance, grid, rotation, samples, seed, zReference };
   }
 
+  /** @param {PaperSource | ''} source '' for custom tolerances */
   applyPaperSource(source) {
     if (!source) return;
     const t = this.paper.tables[source].tolerances;
-    for (const [key] of TOLERANCES) this.tolerance[key].value = t[key];
+    for (const [key] of TOLERANCES) this.tolerance[key].value = t[key] === undefined ? '' : String(t[key]);
     this.zReference.value = this.paper.z_reference;  // compare like with like: the authors' z reference
   }
 
+  /** @returns {import('./job.js').JobRequest<'/api/v1/studies'>} */
   request() {
-    const axis = (a) => Object.fromEntries(Object.entries(this.grid[a]).map(([k, input]) => [k, readNumber(input)]));
+    /** @param {GridAxisName} a */
+    const axis = (a) => {
+      const g = this.grid[a];
+      return { min: readNumber(g.min), max: readNumber(g.max), step: readNumber(g.step) };
+    };
     return {
       geometry: this.editor.geometry(),
       tolerances: Object.fromEntries(TOLERANCES.map(([key]) => [key, readNumber(this.tolerance[key])])),
-      workspace: { grid: { x_mm: axis('x_mm'), y_mm: axis('y_mm'), z_mm: axis('z_mm'), rotation_deg: this.rotation.map(readNumber) } },
+      workspace: { grid: { x_mm: axis('x_mm'), y_mm: axis('y_mm'), z_mm: axis('z_mm'), rotation_deg: readTriple(this.rotation) } },
       samples_per_pose: readNumber(this.samples),
       seed: readNumber(this.seed),
-      z_reference: this.zReference.value,
+      z_reference: /** @type {Schemas['ZReference']} */ (this.zReference.value),
     };
   }
 
+  /** @param {Schemas['StudyRequest']} r a study's request as the service stored it */
   setRequest(r) {
+    const grid = r.workspace.grid;
+    // The page's form holds a geometry and a grid; a study by preset name or pose list is not shown.
+    if (!r.geometry) throw new Error('the study names a preset, not a geometry; the page shows only studies of a geometry');
+    if (!grid) throw new Error('the study lists poses, not a grid; the page shows only studies of a grid');
     this.editor.setGeometry(r.geometry);
-    for (const [key] of TOLERANCES) this.tolerance[key].value = r.tolerances?.[key] ?? 0;
-    for (const a of ['x_mm', 'y_mm', 'z_mm']) {
-      for (const k of ['min', 'max', 'step']) this.grid[a][k].value = r.workspace.grid[a][k] ?? '';
+    for (const [key] of TOLERANCES) this.tolerance[key].value = String(r.tolerances?.[key] ?? 0);
+    for (const a of /** @type {const} */ (['x_mm', 'y_mm', 'z_mm'])) {
+      for (const k of /** @type {const} */ (['min', 'max', 'step'])) this.grid[a][k].value = String(grid[a][k] ?? '');
     }
-    (r.workspace.grid.rotation_deg || [0, 0, 0]).forEach((v, k) => { this.rotation[k].value = v; });
-    this.samples.value = r.samples_per_pose ?? 100;
-    this.seed.value = r.seed ?? 1;
+    (grid.rotation_deg || [0, 0, 0]).forEach((v, k) => { this.rotation[k].value = String(v); });
+    this.samples.value = String(r.samples_per_pose ?? 100);
+    this.seed.value = String(r.seed ?? 1);
     this.zReference.value = r.z_reference || 'nominal';
     select('paper-source').value = '';
   }
@@ -129,6 +173,7 @@ export class StudyPanel {
     if (this.location) await this.follow(this.location);
   }
 
+  /** @param {StudyLocation} location */
   async follow(location) {
     try {
       const status = await followBusy(location,
@@ -140,44 +185,53 @@ export class StudyPanel {
         this.error.textContent = `Study ${describeEnd(status)}.`;
       }
     } catch (e) {
-      this.error.textContent = e.message;
+      this.error.textContent = /** @type {Error} */ (e).message;
     }
   }
 
   async cancel() {
     if (!this.location) return;
-    try { await apiDelete(this.location); } catch (e) { this.error.textContent = e.message; }
+    try { await apiDelete(this.location); } catch (e) { this.error.textContent = /** @type {Error} */ (e).message; }
   }
 
+  /** @param {string} id a study's id (from a shared #study= link) */
   async load(id) {
-    const { body } = await apiGet(`/api/v1/studies/${id}`);
-    this.location = body.location;
+    /** @type {StudyLocation} */
+    const path = `/api/v1/studies/${id}`;
+    const { body } = await apiGet(path);
+    // The contract's `location` of a study is its status path.
+    const location = /** @type {StudyLocation} */ (body.location);
+    this.location = location;
     this.setRequest(body.request);
     if (body.state === 'succeeded') this.show(body);
-    else if (['queued', 'running'].includes(body.state)) await this.follow(body.location);
+    else if (['queued', 'running'].includes(body.state)) await this.follow(location);
   }
 
   // The paper's table when the study is the paper's set-up for one of its sources.
+  /** @param {StudyStatus} status @returns {{source: string, table: Schemas['PaperTable']} | null} */
   paperTable(status) {
     const r = status.request;
     if (!r.geometry || JSON.stringify(r.geometry.legs) !== JSON.stringify(this.prototype.legs)) return null;
-    const g = r.workspace.grid, p = this.paper.workspace.grid;
-    if (!g || ['x_mm', 'y_mm'].some((a) => ['min', 'max', 'step'].some((k) => g[a][k] !== p[a][k]))) return null;
+    const g = r.workspace.grid, p = this.paperGrid;
+    if (!g || /** @type {const} */ (['x_mm', 'y_mm']).some((a) =>
+      /** @type {const} */ (['min', 'max', 'step']).some((k) => g[a][k] !== p[a][k]))) return null;
     for (const [source, table] of Object.entries(this.paper.tables)) {
       if (TOLERANCES.every(([key]) => (r.tolerances[key] ?? 0) === table.tolerances[key])) return { source, table };
     }
     return null;
   }
 
+  /** @param {StudyStatus} status a succeeded study */
   show(status) {
-    this.status = status;
     const result = status.result;
+    if (!result) throw new Error(`study ${status.id} succeeded without a result`);
+    this.status = status;
     el('study-results').hidden = false;
     const paper = this.paperTable(status);
     el('study-summary').textContent =
       `${result.poses.length} poses × ${result.samples_per_pose} samples, seed ${result.seed}, z reference ` +
       `${result.z_reference}, ${result.failed_samples} samples not converged. Library ${result.library_version}, input ` +
-      `${result.input_hash.slice(0, 12)}…` + (paper ? ` Compared with the paper's ${paper.table.title} (the authors used ${this.paper.samples_per_pose} samples ` +
+      `${(result.input_hash ?? '').slice(0, 12)}…` + (paper ? ` Compared with the paper's ${paper.table.title} (the authors used ${this.paper.samples_per_pose} samples ` +
         `per pose and z reference ${this.paper.z_reference}).` : '') +
       (paper && result.z_reference !== this.paper.z_reference ? ` Δz is not comparable: this study measured z against ` +
         `${result.z_reference}, the paper against ${this.paper.z_reference}.` : '');
@@ -207,14 +261,16 @@ export class StudyPanel {
   // Per component: the mean, the quantile (hover: its confidence interval), the maximum and the
   // first-order worst-case bound of |deviation| per pose, all four on one colour scale.
   async drawMaps() {
-    const result = this.status.result;
+    const result = this.status?.result;
+    if (!result) return;
     const [nx, ny] = result.grid_shape;
     const layer = Number(select('z-layer').value || 0);
     const base = layer * nx * ny;
     const xs = Array.from({ length: nx }, (_, i) => result.poses[base + i].position_mm[0]);
     const ys = Array.from({ length: ny }, (_, j) => result.poses[base + j * nx].position_mm[1]);
+    /** @param {(pose: Schemas['PoseStudy']) => number | null} value @returns {(number | null)[][]} */
     const field = (value) => ys.map((_, j) => xs.map((_, i) => value(result.poses[base + j * nx + i])));
-    const key = select('map-component').value || 'dx_mm';
+    const key = /** @type {ComponentKey} */ (select('map-component').value || 'dx_mm');
     const c = COMPONENTS.find((x) => x.key === key) || COMPONENTS[0];
     const sampling = result.sampling;
     const q = sampling ? `${Math.round(sampling.quantile * 100)} %` : 'quantile';
@@ -226,7 +282,7 @@ export class StudyPanel {
       { name: 'first_order', title: `first-order worst-case bound of |${c.title}| (${c.unit})`, z: field((p) => p.first_order?.worst_case[key] ?? null) },
     ];
     const range = sharedRange(maps.flatMap((m) => m.z));
-    const need = sampling?.samples_for_max_to_bound_quantile;
+    const need = sampling?.samples_for_max_to_bound_quantile ?? 0;
     el('maps-note').textContent = sampling
       ? `The four maps share one colour scale. The maximum of n samples is at least the pose's ${q} quantile with ` +
         `${Math.round(sampling.confidence * 100)} % confidence only from n = ${need} samples; this study took ` +
@@ -260,12 +316,14 @@ export class StudyPanel {
   }
 
   downloadJson() {
+    if (!this.status) return;  // the buttons are shown with a study's results
     download(`hexaglide-study-${this.status.id}.json`, JSON.stringify(this.status.result, null, 2), 'application/json');
   }
 
   downloadCsv() {
     const header = ['x_mm', 'y_mm', 'z_mm', ...COMPONENTS.map((c) => `max_abs_${c.key}`), 'worst_sample',
       ...COMPONENTS.map((c) => `first_order_worst_${c.key}`), 'first_order_horizontal_amplification'];
+    if (!this.status?.result) return;
     const lines = this.status.result.poses.map((p) => [
       ...p.position_mm, ...COMPONENTS.map((c) => p.max_abs_deviation[c.key]), p.worst_sample,
       ...COMPONENTS.map((c) => p.first_order?.worst_case[c.key] ?? ''), p.first_order?.horizontal_amplification ?? '',
