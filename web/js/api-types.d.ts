@@ -2385,7 +2385,7 @@ export interface components {
             };
         };
         DiagnosisStructureTest: {
-            /** @description "leg N" (its equivalent joint residual) or "x", "y", "z" (the position residual). */
+            /** @description "leg N" (its equivalent joint residual), "x", "y", "z" (the position residual) or "rx", "ry", "rz" (the rotation residual). */
             series: string;
             leg: number | null;
             /** @description e.g. t_s, q2_mm, direction_of_travel, screw_phase_5.01mm, temp_C, lag1_autocorrelation. */
@@ -2425,6 +2425,15 @@ export interface components {
             repeated_dof: number;
             difference_stops: number;
             text: string;
+            /** @description Where rotations were measured, the rotation floor, 1σ per rotation component (deg). */
+            rotation_deg?: number | null;
+            /** @enum {string} */
+            rotation_method?: "repeated_stops" | "difference" | "";
+            rotation_estimates?: {
+                repeated_stops?: number | null;
+                difference?: number | null;
+                difference_final?: number | null;
+            };
         };
         DiagnosisVerdict: {
             /**
@@ -2436,6 +2445,9 @@ export interface components {
             text: string;
             heldout_to_floor: number | null;
             excess_rms_mm: number | null;
+            /** @description Where rotations were measured, the final held-out rotation RMS over the rotation floor (unexplained above 1.25). */
+            rotation_heldout_to_floor?: number | null;
+            excess_rms_deg?: number | null;
             legs: components["schemas"]["DiagnosisLegList"];
             signals: components["schemas"]["DiagnosisStructureTest"][];
             location: string;
@@ -2613,6 +2625,14 @@ export interface components {
             verdict: components["schemas"]["DiagnosisVerdict"];
             /** @description The final model's held-out RMS per coordinate (heldout_rms_mm.final). */
             final_heldout_rms_mm: number | null;
+            /** @description Where rotations were measured, the final model's held-out RMS per rotation component (deg). */
+            final_heldout_rms_deg?: number | null;
+            /** @description Where rotations were measured, the held-out RMS per rotation component (deg) after each stage. */
+            heldout_rms_deg?: {
+                nominal?: number | null;
+                geometry?: number | null;
+                final?: number | null;
+            };
             /** @description Discovered candidates screened with the library. */
             dictionary_size?: number;
             identifiability: components["schemas"]["DiagnosisIdentifiability"];
@@ -3328,10 +3348,10 @@ export interface components {
         ProgressFraction: number;
         /** @description What is being computed ("queued", "starting", "Monte Carlo study: pose 776 of 3721", "candidate 2 of 3 (name): reachability", "deviation map: point 16 of 27", "geometry search: 120 evaluations", "selecting effects", "done", ...). */
         ProgressStage: string;
-        /** @description A failed job's problem (as Problem but without instance); 422 with errors for refused input, or 500. */
+        /** @description A failed job's problem (as Problem but without instance); 422 with errors for refused input, or 500 (job-abandoned: on a shared job store, every worker that claimed the job stopped before finishing it). */
         JobError: {
             /** @enum {string} */
-            type: "/problems/invalid-input" | "/problems/internal-error";
+            type: "/problems/invalid-input" | "/problems/internal-error" | "/problems/job-abandoned";
             title: string;
             /** @enum {integer} */
             status: 422 | 500;
