@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <nlopt.hpp>
 
@@ -11,6 +12,7 @@
 #include "hexaglide/threads.hpp"
 #include "detail/epigraph.hpp"
 #include "detail/parallel_indices.hpp"
+#include "detail/search_ledger.hpp"
 #include "hexaglide/study/paper_reference.hpp"
 
 namespace hexaglide {
@@ -27,7 +29,6 @@ constexpr int kPolishRounds = 3;
 // The feasibility search (no feasible point found) stops once every row is this far inside.
 constexpr double kFeasibilityLower = -0.01;
 constexpr double kEpigraphUpper = 20.0;         // τ's upper bound (entries are soft-capped near 17)
-constexpr size_t kHistoryLimit = 4096;
 
 std::uint64_t mix64(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -77,11 +78,6 @@ void require_integer_in(long long v, long long min, long long max, const char* p
   }
 }
 
-struct Candidate {
-  Eigen::VectorXd values;
-  DesignCriteria criteria;
-};
-
 // The violated enabled constraints of a candidate, worst (normalized) first, as
 // "name: value against limit_name limit (where)"; `name` receives the worst one's name.
 std::string violated_constraints_text(const DesignCriteria& c, std::string* name) {
@@ -109,62 +105,126 @@ std::string violated_constraints_text(const DesignCriteria& c, std::string* name
   return out;
 }
 
-// What the search has seen: the best feasible and the least infeasible candidate (overall and,
-// for the start summaries, the best objective of the current start) and the convergence history
-// (thinned by halves beyond kHistoryLimit). No NLopt, no evaluation: the search offers it points.
-class SearchLedger {
- public:
-  const std::optional<Candidate>& best_feasible() const { return best_feasible_; }
-  const std::optional<Candidate>& least_infeasible() const { return least_infeasible_; }
-  std::vector<ConvergencePoint>& history() { return history_; }
-  double start_best() const { return start_best_; }
-  void reset_best() {
-    best_feasible_.reset();
-    least_infeasible_.reset();
-  }
-  void begin_start(int index) {
-    start_best_ = kInf;
-    start_index_ = index;
-  }
-  void set_start_index(int index) { start_index_ = index; }
-  void record_history(bool on) { record_history_ = on; }
+using detail::Candidate;
+using detail::SearchLedger;
+using detail::SearchStops;
+using detail::optimization_status;
+using detail::stop_reason;
 
-  // One visited candidate, after `evaluations` evaluations in all.
-  void record(const Eigen::VectorXd& values, const DesignCriteria& c, long evaluations) {
-    if (c.feasible()) {
-      if (!best_feasible_ || c.objective < best_feasible_->criteria.objective) best_feasible_ = Candidate{values, c};
-      start_best_ = std::min(start_best_, c.objective);
-    } else if (!least_infeasible_ || c.worst_violation < least_infeasible_->criteria.worst_violation) {
-      least_infeasible_ = Candidate{values, c};
-    }
-    if (record_history_ && ++history_counter_ % history_stride_ == 0) {
-      history_.push_back({evaluations, start_index_, c.objective, c.worst_violation,
-                          best_feasible_ ? best_feasible_->criteria.objective : kInf});
-      if (history_.size() >= kHistoryLimit) {
-        std::vector<ConvergencePoint> kept;
-        for (size_t k = 1; k < history_.size(); k += 2) kept.push_back(history_[k]);
-        history_ = std::move(kept);
-        history_stride_ *= 2;
-      }
+// The free variables scaled to [0, 1] by their bounds (y), the fixed ones held at their start.
+class NormalizedVariables {
+ public:
+  explicit NormalizedVariables(const DesignSpace& space)
+      : free_(space.free_indices()), base_(space.start_values()) {
+    const int n = dimension();
+    lo_.resize(n);
+    range_.resize(n);
+    for (int j = 0; j < n; ++j) {
+      const DesignVariable& v = space.variables[free_[j]];
+      lo_[j] = v.min;
+      range_[j] = v.max - v.min;
     }
   }
-  // The progress report's figure: the best feasible objective, else the least infeasible one's.
-  double best_so_far_mm() const {
-    return best_feasible_ ? best_feasible_->criteria.objective
-                          : (least_infeasible_ ? least_infeasible_->criteria.objective : kInf);
+  int dimension() const { return static_cast<int>(free_.size()); }
+  // Every design variable for y (dimension() values; more are ignored).
+  Eigen::VectorXd values(const double* y) const {
+    Eigen::VectorXd v = base_;
+    for (int j = 0; j < dimension(); ++j) v[free_[j]] = lo_[j] + y[j] * range_[j];
+    return v;
+  }
+  // y of a design (clamped into the bounds).
+  std::vector<double> normalized(const Eigen::VectorXd& values) const {
+    std::vector<double> y(dimension());
+    for (int j = 0; j < dimension(); ++j) {
+      y[j] = std::clamp((values[free_[j]] - lo_[j]) / range_[j], 0.0, 1.0);
+    }
+    return y;
   }
 
  private:
-  std::optional<Candidate> best_feasible_;
-  std::optional<Candidate> least_infeasible_;
-  double start_best_ = kInf;
-  std::vector<ConvergencePoint> history_;
-  long history_counter_ = 0;
-  long history_stride_ = 1;
-  int start_index_ = 0;
-  bool record_history_ = true;
+  std::vector<int> free_;
+  Eigen::VectorXd base_, lo_, range_;
 };
 
+// ---- NLopt plumbing: nothing about designs, criteria or budgets ----------------------------------
+
+// What the constraint rows say after filling them: carry on, stop because the evaluation budget is
+// spent (NLopt's result then reads maxeval_reached), or stop for another reason (forced_stop).
+enum class RowsVerdict { go_on, budget_reached, stop };
+using EpigraphRows =
+    std::function<RowsVerdict(unsigned count, double* result, unsigned dim, const double* x, double* grad)>;
+
+struct NloptSettings {
+  SearchMethod method = SearchMethod::slsqp;
+  double tau_lower = 0.0, tau_upper = 1.0;
+  std::size_t rows = 0;          // the constraint vector's size
+  double row_tolerance = 0.0;    // each row ≤ this counts as satisfied
+  double relative_tolerance = 1e-6;
+  int max_calls = 1;             // NLopt's own evaluation count (a backstop)
+  double max_time_s = 1.0;
+};
+
+// min τ over (y, τ) in [0, 1]^n × [tau_lower, tau_upper] subject to rows(y, τ) ≤ row_tolerance,
+// from y (n + 1 values, τ last), which receives the point NLopt returns. Returns NLopt's result
+// as its name ("xtol_reached", "maxeval_reached", "forced_stop", "roundoff_limited", "failure").
+std::string minimize_epigraph(const NloptSettings& s, std::vector<double>& y, const EpigraphRows& rows) {
+  const unsigned n = static_cast<unsigned>(y.size()) - 1;
+  nlopt::opt opt(nlopt_algorithm(s.method), n + 1);
+  std::vector<double> lower(n + 1, 0.0), upper(n + 1, 1.0);
+  lower[n] = s.tau_lower;
+  upper[n] = s.tau_upper;
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_min_objective(
+      [](unsigned dim, const double* x, double* grad, void*) {
+        if (grad) {
+          std::fill(grad, grad + dim, 0.0);
+          grad[dim - 1] = 1.0;
+        }
+        return x[dim - 1];
+      },
+      nullptr);
+  struct Callback {
+    const EpigraphRows* rows;
+    nlopt::opt* opt;
+    bool budget_reached = false;
+  } callback{&rows, &opt};
+  opt.add_inequality_mconstraint(
+      [](unsigned count, double* result, unsigned dim, const double* x, double* grad, void* data) {
+        Callback& c = *static_cast<Callback*>(data);
+        const RowsVerdict verdict = (*c.rows)(count, result, dim, x, grad);
+        if (verdict == RowsVerdict::budget_reached) c.budget_reached = true;
+        if (verdict != RowsVerdict::go_on) c.opt->force_stop();
+      },
+      &callback, std::vector<double>(s.rows, s.row_tolerance));
+  opt.set_ftol_rel(s.relative_tolerance);
+  opt.set_xtol_rel(s.relative_tolerance);
+  opt.set_maxeval(s.max_calls);
+  opt.set_maxtime(s.max_time_s);
+  if (s.method == SearchMethod::cobyla) {  // derivative-free: its first simplex
+    std::vector<double> step(n + 1, 0.05);
+    step[n] = std::max(0.05, 0.1 * y[n]);
+    opt.set_initial_step(step);
+  }
+  double f = 0.0;
+  try {
+    return result_name(opt.optimize(y, f));
+  } catch (const nlopt::forced_stop&) {
+    return callback.budget_reached ? "maxeval_reached" : "forced_stop";
+  } catch (const nlopt::roundoff_limited&) {
+    return "roundoff_limited";
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception&) {
+    return "failure";
+  }
+}
+
+// ---- The search: evaluations, their budget and the ledger -------------------------------------
+
+// Evaluates designs for the request (counting every evaluation against the budget, offering each
+// visited one to the ledger and the progress callback) and runs local searches of the epigraph
+// form (detail/epigraph.hpp) through minimize_epigraph, with central-difference gradients.
 class Search {
  public:
   Search(const OptimizationRequest& request, const OptimizationProgress& progress, Clock::time_point deadline,
@@ -174,19 +234,9 @@ class Search {
         deadline_(deadline),
         threads_(threads),
         constraints_(request.constraints),
-        free_(request.space.free_indices()),
-        base_(request.space.start_values()) {
-    const int n = static_cast<int>(free_.size());
-    lo_.resize(n);
-    range_.resize(n);
-    for (int j = 0; j < n; ++j) {
-      const DesignVariable& v = request.space.variables[free_[j]];
-      lo_[j] = v.min;
-      range_[j] = v.max - v.min;
-    }
-  }
+        variables_(request.space) {}
 
-  int dimension() const { return static_cast<int>(free_.size()); }
+  int dimension() const { return variables_.dimension(); }
   long evaluations() const { return evaluations_; }
   bool stopped() const { return cancelled_ || timed_out_; }
   bool cancelled() const { return cancelled_; }
@@ -197,19 +247,12 @@ class Search {
   DesignConstraints& constraints() { return constraints_; }
   void set_objective_scale(double s) { form_.objective_scale = s; }
   void reset_best() { ledger_.reset_best(); }
+  double start_best() const { return ledger_.start_best(); }
+  void begin_start(int index) { ledger_.begin_start(index); }
+  void record_history(bool on) { ledger_.record_history(on); }
 
-  Eigen::VectorXd values(const double* y) const {
-    Eigen::VectorXd v = base_;
-    for (int j = 0; j < dimension(); ++j) v[free_[j]] = lo_[j] + y[j] * range_[j];
-    return v;
-  }
-  std::vector<double> normalized(const Eigen::VectorXd& values) const {
-    std::vector<double> y(dimension());
-    for (int j = 0; j < dimension(); ++j) {
-      y[j] = std::clamp((values[free_[j]] - lo_[j]) / range_[j], 0.0, 1.0);
-    }
-    return y;
-  }
+  Eigen::VectorXd values(const double* y) const { return variables_.values(y); }
+  std::vector<double> normalized(const Eigen::VectorXd& values) const { return variables_.normalized(values); }
 
   DesignCriteria evaluate(const Eigen::VectorXd& values) const {
     const Geometry g = design_geometry(request_.space, values);
@@ -217,19 +260,10 @@ class Search {
                            request_.objective, constraints_);
   }
 
-  // The search's problem in epigraph form (detail/epigraph.hpp): rows, τ and their Jacobian.
+  // The search's problem in epigraph form: minimize τ, or (feasibility) the largest violation.
   void set_feasibility(bool on) {
     form_.feasibility = on;
     form_.tau_lower = on ? kFeasibilityLower : 0.0;
-  }
-
-  // Counts, records and offers one candidate the search visited (not the finite differences).
-  void offer(const Eigen::VectorXd& values, const DesignCriteria& c) {
-    ledger_.record(values, c, evaluations_);
-    if (progress_ && !cancelled_) {
-      if (!progress_(evaluations_, ledger_.best_so_far_mm(), ledger_.best_feasible().has_value())) cancelled_ = true;
-    }
-    if (Clock::now() >= deadline_) timed_out_ = true;
   }
 
   struct LocalResult {
@@ -260,103 +294,74 @@ class Search {
     last_criteria_ = c0;
     offer(x0, c0);
     y[n] = form_.tau_of(c0);
-    const size_t m = form_.rows(c0);
+    rows_ = form_.rows(c0);
     if (stopped() || budget < 1 + per_call) {
       out.nlopt_result = stopped() ? "forced_stop" : "maxeval_reached";
       out.budget_hit = !stopped();
       out.returned = x0;
       return out;
     }
-    nlopt::opt opt(nlopt_algorithm(request_.search.method), n + 1);
-    std::vector<double> lower(n + 1, 0.0), upper(n + 1, 1.0);
-    lower[n] = form_.tau_lower;
-    upper[n] = form_.tau_upper;
-    opt.set_lower_bounds(lower);
-    opt.set_upper_bounds(upper);
-    opt.set_min_objective(
-        [](unsigned dim, const double* x, double* grad, void*) {
-          if (grad) {
-            std::fill(grad, grad + dim, 0.0);
-            grad[dim - 1] = 1.0;
-          }
-          return x[dim - 1];
-        },
-        nullptr);
-    opt.add_inequality_mconstraint(
-        [](unsigned count, double* result, unsigned dim, const double* x, double* grad, void* self) {
-          static_cast<Search*>(self)->constraint_values(count, result, dim, x, grad);
-        },
-        this, std::vector<double>(m, std::max(0.0, kFeasibilityTolerance - target)));
-    opt.set_ftol_rel(request_.search.relative_tolerance);
-    opt.set_xtol_rel(request_.search.relative_tolerance);
-    // The budget is enforced in constraint_values (exactly); NLopt's own count is a backstop.
-    opt.set_maxeval(static_cast<int>(std::min(1000000000L, budget / per_call + 10)));
-    const double remaining_s = std::chrono::duration<double>(deadline_ - Clock::now()).count();
-    opt.set_maxtime(std::max(1e-3, remaining_s));
-    if (!gradient) {
-      std::vector<double> step(n + 1, 0.05);
-      step[n] = std::max(0.05, 0.1 * y[n]);
-      opt.set_initial_step(step);
-    }
-    opt_ = &opt;
-    m_ = m;
-    double f = 0.0;
-    try {
-      out.nlopt_result = result_name(opt.optimize(y, f));
-    } catch (const nlopt::forced_stop&) {
-      out.nlopt_result = budget_hit_ ? "maxeval_reached" : "forced_stop";
-    } catch (const nlopt::roundoff_limited&) {
-      out.nlopt_result = "roundoff_limited";
-    } catch (const std::bad_alloc&) {
-      throw;
-    } catch (const std::exception&) {
-      out.nlopt_result = "failure";
-    }
-    opt_ = nullptr;
+    NloptSettings settings;
+    settings.method = request_.search.method;
+    settings.tau_lower = form_.tau_lower;
+    settings.tau_upper = form_.tau_upper;
+    settings.rows = rows_;
+    settings.row_tolerance = std::max(0.0, kFeasibilityTolerance - target);
+    settings.relative_tolerance = request_.search.relative_tolerance;
+    // The budget is enforced in constraint_rows (exactly); NLopt's own count is a backstop.
+    settings.max_calls = static_cast<int>(std::min(1000000000L, budget / per_call + 10));
+    settings.max_time_s = std::max(1e-3, std::chrono::duration<double>(deadline_ - Clock::now()).count());
+    out.nlopt_result = minimize_epigraph(settings, y, [this](unsigned count, double* result, unsigned dim,
+                                                             const double* x, double* grad) {
+      return constraint_rows(count, result, dim, x, grad);
+    });
     if (out.nlopt_result == "maxeval_reached") out.budget_hit = true;
-    budget_hit_ = false;
     out.returned = values(y.data());
     out.last = last_values_;
     out.last_criteria = last_criteria_;
     return out;
   }
 
-  double start_best() const { return ledger_.start_best(); }
-  void begin_start(int index) { ledger_.begin_start(index); }
-
-  // Evaluates a point NLopt returned again, counts and offers it.
+  // Evaluates a point again (one NLopt returned, a random start), counts and offers it.
   DesignCriteria revisit(const Eigen::VectorXd& values) {
     ++evaluations_;
     DesignCriteria c = evaluate(values);
     offer(values, c);
     return c;
   }
-  void record_history(bool on) { ledger_.record_history(on); }
 
  private:
-  void constraint_values(unsigned count, double* result, unsigned dim, const double* y, double* grad) {
+  // Counts, records and offers one candidate the search visited (not the finite differences).
+  void offer(const Eigen::VectorXd& values, const DesignCriteria& c) {
+    ledger_.record(values, c, evaluations_);
+    if (progress_ && !cancelled_) {
+      if (!progress_(evaluations_, ledger_.best_so_far_mm(), ledger_.best_feasible().has_value())) cancelled_ = true;
+    }
+    if (Clock::now() >= deadline_) timed_out_ = true;
+  }
+
+  // The epigraph rows at (y, τ) and, with grad, their Jacobian from central differences.
+  RowsVerdict constraint_rows(unsigned count, double* result, unsigned dim, const double* y, double* grad) {
     const int n = dimension();
-    if (count != m_ || static_cast<int>(dim) != n + 1) {
+    if (count != rows_ || static_cast<int>(dim) != n + 1) {
       std::fill(result, result + count, soft_cap(1000.0));
-      opt_->force_stop();
-      return;
+      return RowsVerdict::stop;
     }
     const Eigen::VectorXd x = values(y);
     ++evaluations_;
     const DesignCriteria c = evaluate(x);
     form_.fill(c, y[n], result);
     if (grad) {
-      // Central differences over the free variables (normalized), each side evaluated on a worker.
-      std::vector<std::vector<double>> plus(n, std::vector<double>(count)), minus(n, std::vector<double>(count));
-      detail::for_each_index(2 * n, detail::worker_count(threads_, 2 * n), 1, [&](int p, int) {
-        const int j = p / 2;
-        std::vector<double>& row = p % 2 == 0 ? plus[j] : minus[j];
-        std::vector<double> yy(y, y + n + 1);
-        yy[j] += (p % 2 == 0 ? 1.0 : -1.0) * kFiniteDifferenceStep;
-        const DesignCriteria cp = evaluate(values(yy.data()));
-        if (form_.rows(cp) == count) form_.fill(cp, y[n], row.data());
-        else std::fill(row.begin(), row.end(), 0.0);
-      });
+      std::vector<std::vector<double>> plus, minus;
+      detail::central_difference_rows(
+          y, n, count, kFiniteDifferenceStep, detail::worker_count(threads_, 2 * n),
+          [&](const std::vector<double>& yy, double* row) {
+            const DesignCriteria cp = evaluate(values(yy.data()));
+            if (form_.rows(cp) != count) return false;
+            form_.fill(cp, y[n], row);
+            return true;
+          },
+          plus, minus);
       evaluations_ += 2 * n;
       form_.jacobian(count, form_.tau_rows(c), plus, minus, kFiniteDifferenceStep, grad);
     }
@@ -364,11 +369,9 @@ class Search {
     last_criteria_ = c;
     offer(x, c);
     const long per_call = grad ? 1 + 2L * n : 1;
-    if (evaluations_ + per_call > budget_end_) {
-      budget_hit_ = true;
-      opt_->force_stop();
-    }
-    if (stopped()) opt_->force_stop();
+    if (evaluations_ + per_call > budget_end_) return RowsVerdict::budget_reached;
+    if (stopped()) return RowsVerdict::stop;
+    return RowsVerdict::go_on;
   }
 
   const OptimizationRequest& request_;
@@ -376,19 +379,16 @@ class Search {
   Clock::time_point deadline_;
   int threads_;
   DesignConstraints constraints_;
-  std::vector<int> free_;
-  Eigen::VectorXd base_, lo_, range_;
+  NormalizedVariables variables_;
   detail::EpigraphForm form_{false, 1.0, kConstraintTarget, 0.0, kEpigraphUpper};
   long evaluations_ = 0;
   long budget_end_ = 0;
-  bool budget_hit_ = false;
   bool cancelled_ = false;
   bool timed_out_ = false;
   SearchLedger ledger_;
-  nlopt::opt* opt_ = nullptr;
   Eigen::VectorXd last_values_;
   DesignCriteria last_criteria_;
-  size_t m_ = 0;
+  std::size_t rows_ = 0;
 };
 
 // `geometry`: the start geometry itself for the start (the parameterization rebuilds it only
@@ -426,6 +426,205 @@ std::vector<std::string> active_constraints(const DesignCriteria& c) {
     if (c.constraints[k].enabled && c.constraints[k].active) out.push_back(constraint_info(k).name);
   }
   return out;
+}
+
+// ---- The phases of optimize_geometry -----------------------------------------------------------
+
+// One call's shared state: the request, the search, the result being filled and what stopped it.
+struct Run {
+  const OptimizationRequest& request;
+  Search& search;
+  OptimizationResult& result;
+  int threads;
+  SearchStops stops;
+};
+
+// Every start, the feasibility phases included, ends the same way: one summary.
+void finish_start(Run& run, const char* origin, const Eigen::VectorXd& initial, const Search::LocalResult& local,
+                  long before, const DesignCriteria& back) {
+  StartSummary summary;
+  summary.origin = origin;
+  summary.initial_values = initial;
+  summary.nlopt_result = local.nlopt_result;
+  summary.evaluations = run.search.evaluations() - before;
+  summary.returned_objective_mm = back.objective;
+  summary.returned_worst_violation = back.worst_violation;
+  summary.returned_feasible = back.feasible();
+  summary.best_feasible_objective_mm = run.search.start_best();
+  run.result.starts.push_back(summary);
+  if (local.budget_hit) run.stops.budget_exhausted = true;
+}
+
+// Random start s: the best of kStartCandidates points drawn in the bounds (feasible ones by
+// objective, then computable ones by worst violation); they count against the start's share.
+Eigen::VectorXd random_start(Run& run, int s) {
+  const OptimizationRequest& request = run.request;
+  const std::vector<int> free = request.space.free_indices();
+  const int n = run.search.dimension();
+  Eigen::VectorXd initial = request.space.start_values();
+  std::optional<DesignCriteria> chosen;
+  for (int attempt = 0; attempt < kStartCandidates && !run.search.stopped(); ++attempt) {
+    Eigen::VectorXd x = request.space.start_values();
+    for (int j = 0; j < n; ++j) {
+      const DesignVariable& v = request.space.variables[free[j]];
+      x[free[j]] = v.min + start_coordinate(request.search.seed, s * kStartCandidates + attempt, j) * (v.max - v.min);
+    }
+    const DesignCriteria c = run.search.revisit(x);
+    const bool better =
+        !chosen || (c.feasible() != chosen->feasible()
+                        ? c.feasible()
+                        : c.feasible() ? c.objective < chosen->objective
+                                       : (c.computable != chosen->computable ? c.computable
+                                                                             : c.worst_violation < chosen->worst_violation));
+    if (better) {
+      chosen = c;
+      initial = x;
+    }
+  }
+  return initial;
+}
+
+// Polish: SLSQP's last iterate is often the optimum up to a small violation (and NLopt may then
+// return an earlier point it counted feasible); search again from it, aiming deeper inside the
+// limits, while that promises a better feasible point than this start has.
+void polish(Run& run, Search::LocalResult& local, DesignCriteria& back, long share, long before, int s) {
+  Search& search = run.search;
+  const int n = search.dimension();
+  for (int round = 0; round < kPolishRounds && !search.stopped(); ++round) {
+    const DesignCriteria& last = local.last_criteria;
+    if (last.feasible() || !last.computable || !(last.worst_violation < kPolishBelow)) break;
+    if (!(last.objective < search.start_best())) break;
+    const long left = share - (search.evaluations() - before);
+    if (left < 2 + 2L * n) break;
+    const double target = std::max(1e-5, 4.0 * last.worst_violation);
+    const Search::LocalResult again = search.local_search(local.last, left, s, target);
+    local.returned = again.returned;
+    local.last = again.last;
+    local.last_criteria = again.last_criteria;
+    local.nlopt_result = again.nlopt_result;
+    local.budget_hit = local.budget_hit || again.budget_hit;
+    back = search.revisit(local.returned);
+  }
+}
+
+// Multi-start: the start geometry, then seeded random points in the bounds, each with its share
+// of the evaluation budget.
+void run_starts(Run& run) {
+  Search& search = run.search;
+  const SearchOptions& options = run.request.search;
+  const Eigen::VectorXd start_values = run.request.space.start_values();
+  // The start geometry's point first: whether it is feasible decides whether a share is held back.
+  search.revisit(search.values(search.normalized(start_values).data()));
+  for (int s = 0; s < options.starts && !search.stopped(); ++s) {
+    const long remaining = options.max_evaluations - search.evaluations();
+    if (remaining <= 0) {
+      run.stops.budget_exhausted = true;
+      break;
+    }
+    // While nothing feasible has been found, one share is held back for the feasibility search.
+    const long share = remaining / (options.starts - s + (search.best_feasible() ? 0 : 1));
+    const long before = search.evaluations();
+    search.begin_start(s);
+    const Eigen::VectorXd initial = s > 0 ? random_start(run, s) : start_values;
+    const long spent = search.evaluations() - before;
+    Search::LocalResult local = search.local_search(initial, std::max(0L, share - spent), s);
+    DesignCriteria back = search.revisit(local.returned);
+    polish(run, local, back, share, before, s);
+    finish_start(run, s == 0 ? "start_geometry" : "random", initial, local, before, back);
+  }
+}
+
+// No feasible point: minimize the largest violation from the least infeasible candidate. If that
+// reaches feasibility, one more local search starts there; else its end point is the least
+// infeasible design.
+void run_feasibility_search(Run& run) {
+  Search& search = run.search;
+  const int n = search.dimension();
+  for (int phase = 0; phase < 2 && (phase == 0) != search.best_feasible().has_value() && !search.stopped(); ++phase) {
+    const std::optional<Candidate>& from = phase == 0 ? search.least_infeasible() : search.best_feasible();
+    const long remaining = run.request.search.max_evaluations - search.evaluations();
+    if (!from || remaining < 2 + 2L * n) break;
+    const Eigen::VectorXd initial = from->values;
+    const long before = search.evaluations();
+    const int index = static_cast<int>(run.result.starts.size());
+    search.begin_start(index);
+    search.set_feasibility(phase == 0);
+    const Search::LocalResult local = search.local_search(initial, remaining, index);
+    search.set_feasibility(false);
+    const DesignCriteria back = search.revisit(local.returned);
+    finish_start(run, phase == 0 ? "feasibility_search" : "after_feasibility_search", initial, local, before, back);
+  }
+}
+
+// The optimum's report and message, or the message naming what the least infeasible design violates.
+void report_outcome(Run& run, double start_objective) {
+  OptimizationResult& result = run.result;
+  Search& search = run.search;
+  result.status = optimization_status(run.stops, search.best_feasible().has_value());
+  if (search.best_feasible()) {
+    result.optimum = report(run.request, search.best_feasible()->values, run.request.constraints, run.threads);
+    result.worst_violation = result.optimum->criteria.worst_violation;
+    result.worst_constraint = "";  // none violated
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "best feasible design: objective %.4g mm (start %.4g mm) after %ld search evaluations",
+                  result.optimum->criteria.objective, start_objective, result.evaluations);
+    result.message = buf;
+    return;
+  }
+  const std::optional<Candidate>& li = search.least_infeasible();
+  const std::string detail = li ? violated_constraints_text(li->criteria, &result.worst_constraint) : "";
+  result.worst_violation = li ? li->criteria.worst_violation : kInf;
+  const long searched = std::count_if(result.starts.begin(), result.starts.end(),
+                                      [](const StartSummary& st) { return st.origin.rfind("feasibility", 0) != 0; });
+  result.message = "no feasible design found in " + std::to_string(result.evaluations) + " evaluations from " +
+                   std::to_string(searched) + " starts" +
+                   (static_cast<size_t>(searched) < result.starts.size() ? " and a feasibility search" : "");
+  if (!detail.empty()) result.message += "; the least infeasible candidate violates " + detail;
+  else if (li && !li->criteria.computable) result.message += "; no candidate could reach the whole workspace";
+}
+
+// Pareto sweep: footprint limit against objective, warm-started along ascending radii.
+void pareto_sweep(Run& run) {
+  OptimizationResult& result = run.result;
+  Search& search = run.search;
+  const OptimizationRequest& request = run.request;
+  std::vector<double> radii = request.pareto_footprint_radii_mm;
+  std::sort(radii.begin(), radii.end());
+  Eigen::VectorXd from = result.optimum->values;
+  const ConstraintSetting main_footprint = request.constraints[ConstraintKind::footprint];
+  for (double radius : radii) {
+    if (search.stopped()) break;
+    ParetoPoint point;
+    point.footprint_radius_mm = radius;
+    DesignConstraints c = request.constraints;
+    c[ConstraintKind::footprint] = {true, radius};
+    std::optional<Eigen::VectorXd> best;
+    if (main_footprint.enabled && std::abs(main_footprint.limit - radius) <= 1e-9 * radius) {
+      best = result.optimum->values;
+    } else {
+      search.constraints() = c;
+      search.reset_best();
+      search.record_history(false);
+      const long before = search.evaluations();
+      search.local_search(from, request.pareto_max_evaluations_per_point, -1);
+      point.evaluations = search.evaluations() - before;
+      if (search.best_feasible()) best = search.best_feasible()->values;
+    }
+    if (best) {
+      const DesignReport r = report(request, *best, c, run.threads);
+      point.feasible = r.criteria.feasible();
+      point.objective_mm = r.criteria.objective;
+      point.monte_carlo_max_horizontal_mm = r.monte_carlo_max_horizontal_mm;
+      for (const Leg& leg : r.geometry.legs) {
+        point.base_radius_mm = std::max(point.base_radius_mm, leg.base_anchor_B_mm.head<2>().norm());
+      }
+      point.active_constraints = active_constraints(r.criteria);
+      point.geometry = r.geometry;
+      from = *best;
+    }
+    result.pareto.push_back(point);
+  }
+  result.evaluations = search.evaluations();
 }
 
 }  // namespace
@@ -517,180 +716,22 @@ OptimizationResult optimize_geometry(const OptimizationRequest& request, const O
 
   OptimizationResult result;
   Search search(request, progress, deadline, threads);
-  const Eigen::VectorXd start_values = request.space.start_values();
-  result.start = report(request, start_values, request.constraints, threads, &request.space.start);
+  result.start = report(request, request.space.start_values(), request.constraints, threads, &request.space.start);
   const double start_objective = result.start.criteria.objective;
   search.set_objective_scale(std::isfinite(start_objective) && start_objective > 0.0 ? start_objective : 1.0);
 
-  // Multi-start: the start geometry, then seeded random points in the bounds.
-  const int n = search.dimension();
-  const std::vector<int> free = request.space.free_indices();
-  bool budget_exhausted = false;
-  // Every start, the feasibility phases included, ends the same way: one summary.
-  auto finish_start = [&](const char* origin, const Eigen::VectorXd& initial, const Search::LocalResult& local,
-                          long before, const DesignCriteria& back) {
-    StartSummary summary;
-    summary.origin = origin;
-    summary.initial_values = initial;
-    summary.nlopt_result = local.nlopt_result;
-    summary.evaluations = search.evaluations() - before;
-    summary.returned_objective_mm = back.objective;
-    summary.returned_worst_violation = back.worst_violation;
-    summary.returned_feasible = back.feasible();
-    summary.best_feasible_objective_mm = search.start_best();
-    result.starts.push_back(summary);
-    if (local.budget_hit) budget_exhausted = true;
-  };
-  // The start geometry's point first: whether it is feasible decides whether a share is held back.
-  search.revisit(search.values(search.normalized(start_values).data()));
-  for (int s = 0; s < request.search.starts && !search.stopped(); ++s) {
-    const long remaining = request.search.max_evaluations - search.evaluations();
-    if (remaining <= 0) {
-      budget_exhausted = true;
-      break;
-    }
-    // While nothing feasible has been found, one share is held back for the feasibility search.
-    const long share = remaining / (request.search.starts - s + (search.best_feasible() ? 0 : 1));
-    const long before = search.evaluations();
-    search.begin_start(s);
-    Eigen::VectorXd initial = start_values;
-    if (s > 0) {
-      // The best of kStartCandidates random points (they count against this start's share).
-      std::optional<DesignCriteria> chosen;
-      for (int attempt = 0; attempt < kStartCandidates && !search.stopped(); ++attempt) {
-        Eigen::VectorXd x = start_values;
-        for (int j = 0; j < n; ++j) {
-          const DesignVariable& v = request.space.variables[free[j]];
-          x[free[j]] = v.min + start_coordinate(request.search.seed, s * kStartCandidates + attempt, j) * (v.max - v.min);
-        }
-        const DesignCriteria c = search.revisit(x);
-        const bool better =
-            !chosen || (c.feasible() != chosen->feasible()
-                            ? c.feasible()
-                            : c.feasible() ? c.objective < chosen->objective
-                                           : (c.computable != chosen->computable
-                                                  ? c.computable
-                                                  : c.worst_violation < chosen->worst_violation));
-        if (better) {
-          chosen = c;
-          initial = x;
-        }
-      }
-    }
-    const long spent = search.evaluations() - before;
-    Search::LocalResult local = search.local_search(initial, std::max(0L, share - spent), s);
-    DesignCriteria back = search.revisit(local.returned);
-    // Polish: SLSQP's last iterate is often the optimum up to a small violation (and NLopt may
-    // then return an earlier point it counted feasible); search again from it, aiming deeper
-    // inside the limits, while that promises a better feasible point than this start has.
-    for (int round = 0; round < kPolishRounds && !search.stopped(); ++round) {
-      const DesignCriteria& last = local.last_criteria;
-      if (last.feasible() || !last.computable || !(last.worst_violation < kPolishBelow)) break;
-      if (!(last.objective < search.start_best())) break;
-      const long left = share - (search.evaluations() - before);
-      if (left < 2 + 2L * n) break;
-      const double target = std::max(1e-5, 4.0 * last.worst_violation);
-      const Search::LocalResult polish = search.local_search(local.last, left, s, target);
-      local.returned = polish.returned;
-      local.last = polish.last;
-      local.last_criteria = polish.last_criteria;
-      local.nlopt_result = polish.nlopt_result;
-      local.budget_hit = local.budget_hit || polish.budget_hit;
-      back = search.revisit(local.returned);
-    }
-    finish_start(s == 0 ? "start_geometry" : "random", initial, local, before, back);
-  }
-  // No feasible point: minimize the largest violation from the least infeasible candidate. If
-  // that reaches feasibility, one more local search starts there; else its end point is the
-  // least infeasible design, and the message names what conflicts there.
-  for (int phase = 0; phase < 2 && (phase == 0) != search.best_feasible().has_value() && !search.stopped(); ++phase) {
-    const std::optional<Candidate>& from = phase == 0 ? search.least_infeasible() : search.best_feasible();
-    const long remaining = request.search.max_evaluations - search.evaluations();
-    if (!from || remaining < 2 + 2L * n) break;
-    const Eigen::VectorXd initial = from->values;
-    const long before = search.evaluations();
-    const int index = static_cast<int>(result.starts.size());
-    search.begin_start(index);
-    search.set_feasibility(phase == 0);
-    const Search::LocalResult local = search.local_search(initial, remaining, index);
-    search.set_feasibility(false);
-    const DesignCriteria back = search.revisit(local.returned);
-    finish_start(phase == 0 ? "feasibility_search" : "after_feasibility_search", initial, local, before, back);
-  }
+  Run run{request, search, result, threads, {}};
+  run_starts(run);
+  run_feasibility_search(run);
   result.evaluations = search.evaluations();
+  run.stops.cancelled_in_search = search.cancelled();
   // A time-out during the Pareto sweep below does not hide that a start ran out of budget.
-  const bool timed_out_in_search = search.timed_out();
-
-  if (search.best_feasible()) {
-    result.optimum = report(request, search.best_feasible()->values, request.constraints, threads);
-    result.worst_violation = result.optimum->criteria.worst_violation;
-    result.worst_constraint = "";  // none violated
-    result.status = search.cancelled() ? OptimizationStatus::cancelled : OptimizationStatus::optimized;
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "best feasible design: objective %.4g mm (start %.4g mm) after %ld search evaluations",
-                  result.optimum->criteria.objective, start_objective, result.evaluations);
-    result.message = buf;
-  } else {
-    result.status = search.cancelled() ? OptimizationStatus::cancelled : OptimizationStatus::infeasible;
-    const std::optional<Candidate>& li = search.least_infeasible();
-    const std::string detail = li ? violated_constraints_text(li->criteria, &result.worst_constraint) : "";
-    result.worst_violation = li ? li->criteria.worst_violation : kInf;
-    const long searched = std::count_if(result.starts.begin(), result.starts.end(),
-                                        [](const StartSummary& st) { return st.origin.rfind("feasibility", 0) != 0; });
-    result.message = "no feasible design found in " + std::to_string(result.evaluations) + " evaluations from " +
-                     std::to_string(searched) + " starts" +
-                     (static_cast<size_t>(searched) < result.starts.size() ? " and a feasibility search" : "");
-    if (!detail.empty()) result.message += "; the least infeasible candidate violates " + detail;
-    else if (li && !li->criteria.computable) result.message += "; no candidate could reach the whole workspace";
-  }
-
-  // Pareto sweep: footprint limit against objective, warm-started along ascending radii.
-  if (result.optimum && !search.stopped()) {
-    std::vector<double> radii = request.pareto_footprint_radii_mm;
-    std::sort(radii.begin(), radii.end());
-    Eigen::VectorXd from = result.optimum->values;
-    const ConstraintSetting main_footprint = request.constraints[ConstraintKind::footprint];
-    for (double radius : radii) {
-      if (search.stopped()) break;
-      ParetoPoint point;
-      point.footprint_radius_mm = radius;
-      DesignConstraints c = request.constraints;
-      c[ConstraintKind::footprint] = {true, radius};
-      std::optional<Eigen::VectorXd> best;
-      if (main_footprint.enabled && std::abs(main_footprint.limit - radius) <= 1e-9 * radius) {
-        best = result.optimum->values;
-      } else {
-        search.constraints() = c;
-        search.reset_best();
-        search.record_history(false);
-        const long before = search.evaluations();
-        search.local_search(from, request.pareto_max_evaluations_per_point, -1);
-        point.evaluations = search.evaluations() - before;
-        if (search.best_feasible()) best = search.best_feasible()->values;
-      }
-      if (best) {
-        const DesignReport r = report(request, *best, c, threads);
-        point.feasible = r.criteria.feasible();
-        point.objective_mm = r.criteria.objective;
-        point.monte_carlo_max_horizontal_mm = r.monte_carlo_max_horizontal_mm;
-        for (const Leg& leg : r.geometry.legs) {
-          point.base_radius_mm = std::max(point.base_radius_mm, leg.base_anchor_B_mm.head<2>().norm());
-        }
-        point.active_constraints = active_constraints(r.criteria);
-        point.geometry = r.geometry;
-        from = *best;
-      }
-      result.pareto.push_back(point);
-    }
-    result.evaluations = search.evaluations();
-  }
-  // The stop reason, decided once: the first of cancelled, out of time during the starts, out of
-  // evaluations in a start, out of time during the Pareto sweep.
-  if (search.cancelled()) result.stop_reason = StopReason::cancelled;
-  else if (timed_out_in_search) result.stop_reason = StopReason::time_limit;
-  else if (budget_exhausted) result.stop_reason = StopReason::evaluation_budget;
-  else if (search.timed_out()) result.stop_reason = StopReason::time_limit;
-  else result.stop_reason = StopReason::completed;
+  run.stops.timed_out_in_search = search.timed_out();
+  report_outcome(run, start_objective);
+  if (result.optimum && !search.stopped()) pareto_sweep(run);
+  run.stops.cancelled = search.cancelled();
+  run.stops.timed_out = search.timed_out();
+  result.stop_reason = stop_reason(run.stops);  // the one place it is decided
   result.history = std::move(search.history());
   result.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
