@@ -67,7 +67,7 @@ json ik_result_to_json(const IkResult& result) {
     return {{"reachable", true}, {"q_mm", std::vector<double>(result.q_mm.data(), result.q_mm.data() + kLegCount)}};
   }
   const IkFailure& f = *result.failure;
-  json failure = {{"kind", f.kind == IkFailure::Kind::unreachable ? "unreachable" : "stroke_limit"},
+  json failure = {{"kind", to_string(f.kind)},
                   {"leg", f.leg},
                   {"message", describe(f)}};
   if (f.kind == IkFailure::Kind::unreachable) {

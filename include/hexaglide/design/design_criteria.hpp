@@ -34,10 +34,10 @@ enum class ObjectiveKind {
 };
 template <>
 struct EnumNames<ObjectiveKind> {
-  static constexpr std::array<EnumName<ObjectiveKind>, 2> table = {{
+  static constexpr EnumName<ObjectiveKind> table[] = {
       {ObjectiveKind::first_order, "first_order"},
       {ObjectiveKind::monte_carlo, "monte_carlo"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 const char* to_string(ObjectiveKind kind);

@@ -32,10 +32,10 @@ enum class SearchMethod {
 };
 template <>
 struct EnumNames<SearchMethod> {
-  static constexpr std::array<EnumName<SearchMethod>, 2> table = {{
+  static constexpr EnumName<SearchMethod> table[] = {
       {SearchMethod::slsqp, "slsqp"},
       {SearchMethod::cobyla, "cobyla"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 const char* to_string(SearchMethod method);
@@ -145,21 +145,21 @@ enum class OptimizationStatus {
 enum class StopReason { completed, evaluation_budget, time_limit, cancelled };
 template <>
 struct EnumNames<OptimizationStatus> {
-  static constexpr std::array<EnumName<OptimizationStatus>, 3> table = {{
+  static constexpr EnumName<OptimizationStatus> table[] = {
       {OptimizationStatus::optimized, "optimized"},
       {OptimizationStatus::infeasible, "infeasible"},
       {OptimizationStatus::cancelled, "cancelled"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 template <>
 struct EnumNames<StopReason> {
-  static constexpr std::array<EnumName<StopReason>, 4> table = {{
+  static constexpr EnumName<StopReason> table[] = {
       {StopReason::completed, "completed"},
       {StopReason::evaluation_budget, "evaluation_budget"},
       {StopReason::time_limit, "time_limit"},
       {StopReason::cancelled, "cancelled"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 const char* to_string(OptimizationStatus status);

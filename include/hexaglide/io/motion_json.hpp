@@ -115,10 +115,10 @@ enum class MapKind { deviation, conditioning };
 namespace hexaglide {
 template <>
 struct EnumNames<io::MapKind> {
-  static constexpr std::array<EnumName<io::MapKind>, 2> table = {{
+  static constexpr EnumName<io::MapKind> table[] = {
       {io::MapKind::deviation, "deviation"},
       {io::MapKind::conditioning, "conditioning"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 }  // namespace hexaglide

@@ -31,10 +31,10 @@ enum class IkBranch {
 };
 template <>
 struct EnumNames<IkBranch> {
-  static constexpr std::array<EnumName<IkBranch>, 2> table = {{
+  static constexpr EnumName<IkBranch> table[] = {
       {IkBranch::platform_above_joints, "platform_above_joints"},
       {IkBranch::platform_below_joints, "platform_below_joints"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 

@@ -22,6 +22,15 @@ struct IkFailure {
   double q_mm = 0.0;
   double limit_mm = 0.0;
 };
+template <>
+struct EnumNames<IkFailure::Kind> {
+  static constexpr EnumName<IkFailure::Kind> table[] = {
+      {IkFailure::Kind::unreachable, "unreachable"},
+      {IkFailure::Kind::stroke_limit, "stroke_limit"},
+  };
+  static constexpr const char* hint = "";
+};
+const char* to_string(IkFailure::Kind kind);
 
 // "leg 2 has discriminant -12.5 mm^2 < 0" or "leg 0 needs q = 120.3 mm, beyond the limit 100 mm".
 std::string describe(const IkFailure& failure);
@@ -63,12 +72,12 @@ void validate_fk_options(const FkOptions& options);
 enum class FkStatus { converged, max_iterations, singular, other_branch };
 template <>
 struct EnumNames<FkStatus> {
-  static constexpr std::array<EnumName<FkStatus>, 4> table = {{
+  static constexpr EnumName<FkStatus> table[] = {
       {FkStatus::converged, "converged"},
       {FkStatus::max_iterations, "max_iterations"},
       {FkStatus::singular, "singular"},
       {FkStatus::other_branch, "other_branch"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 const char* to_string(FkStatus status);

@@ -12,10 +12,10 @@ namespace hexaglide {
 enum class SpiralTurn { counterclockwise, clockwise };  // seen from above (looking down −z of B)
 template <>
 struct EnumNames<SpiralTurn> {
-  static constexpr std::array<EnumName<SpiralTurn>, 2> table = {{
+  static constexpr EnumName<SpiralTurn> table[] = {
       {SpiralTurn::counterclockwise, "ccw"},
       {SpiralTurn::clockwise, "cw"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 const char* to_string(SpiralTurn turn);                 // "ccw", "cw"
@@ -23,12 +23,12 @@ const char* to_string(SpiralTurn turn);                 // "ccw", "cw"
 enum class SpiralStart { plus_u, plus_v, minus_u, minus_v };  // the first leg's direction
 template <>
 struct EnumNames<SpiralStart> {
-  static constexpr std::array<EnumName<SpiralStart>, 4> table = {{
+  static constexpr EnumName<SpiralStart> table[] = {
       {SpiralStart::plus_u, "+x"},
       {SpiralStart::plus_v, "+y"},
       {SpiralStart::minus_u, "-x"},
       {SpiralStart::minus_v, "-y"},
-  }};
+  };
   static constexpr const char* hint = "(axes of the spiral frame)";
 };
 const char* to_string(SpiralStart start);                     // "+x", "+y", "-x", "-y"

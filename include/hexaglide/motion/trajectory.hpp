@@ -21,11 +21,11 @@ namespace hexaglide {
 enum class JointBlend { linear, smoothstep, equal_velocity };
 template <>
 struct EnumNames<JointBlend> {
-  static constexpr std::array<EnumName<JointBlend>, 3> table = {{
+  static constexpr EnumName<JointBlend> table[] = {
       {JointBlend::linear, "linear"},
       {JointBlend::smoothstep, "smoothstep"},
       {JointBlend::equal_velocity, "equal_velocity"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 const char* to_string(JointBlend blend);  // "linear", "smoothstep", "equal_velocity"
@@ -35,10 +35,10 @@ const char* to_string(JointBlend blend);  // "linear", "smoothstep", "equal_velo
 enum class MoveSpace { joint, task };
 template <>
 struct EnumNames<MoveSpace> {
-  static constexpr std::array<EnumName<MoveSpace>, 2> table = {{
+  static constexpr EnumName<MoveSpace> table[] = {
       {MoveSpace::joint, "joint"},
       {MoveSpace::task, "task"},
-  }};
+  };
   static constexpr const char* hint = "(joint: joint-interpolated move; task: straight line by IK)";
 };
 const char* to_string(MoveSpace space);  // "joint", "task"
@@ -71,13 +71,13 @@ enum class MotionStatus {
 };
 template <>
 struct EnumNames<MotionStatus> {
-  static constexpr std::array<EnumName<MotionStatus>, 5> table = {{
+  static constexpr EnumName<MotionStatus> table[] = {
       {MotionStatus::ok, "ok"},
       {MotionStatus::start_unreachable, "start_unreachable"},
       {MotionStatus::goal_unreachable, "goal_unreachable"},
       {MotionStatus::pose_unreachable, "pose_unreachable"},
       {MotionStatus::fk_failed, "fk_failed"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 const char* to_string(MotionStatus status);  // the enumerator's name

@@ -16,12 +16,12 @@ constexpr std::array<StudySource, 4> kStudySources = {StudySource::bar_length, S
 
 template <>
 struct EnumNames<StudySource> {
-  static constexpr std::array<EnumName<StudySource>, 4> table = {{
+  static constexpr EnumName<StudySource> table[] = {
       {StudySource::bar_length, "bar_length"},
       {StudySource::axis_position, "axis_position"},
       {StudySource::axis_orientation, "axis_orientation"},
       {StudySource::combined, "combined"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 const char* to_string(StudySource source);

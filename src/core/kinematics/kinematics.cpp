@@ -128,6 +128,8 @@ void validate_fk_options(const FkOptions& options) {
 
 const char* to_string(FkStatus status) { return enum_name(status); }
 
+const char* to_string(IkFailure::Kind kind) { return enum_name(kind); }
+
 FkResult forward_kinematics(const Geometry& geometry, const JointVector& q_mm,
                             const std::optional<Pose>& initial_guess, const FkOptions& options) {
   FkResult result;
