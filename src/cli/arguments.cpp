@@ -2,12 +2,15 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "hexaglide/io/geometry_json.hpp"
 #include "hexaglide/io/json_reader.hpp"
+#include "hexaglide/threads.hpp"
 
 namespace hexaglide::cli {
 
@@ -38,10 +41,27 @@ long long Arguments::get_integer(const std::string& name, long long fallback, lo
   char* end = nullptr;
   const long long v = std::strtoll(it->second.c_str(), &end, 10);
   if (errno != 0 || end == it->second.c_str() || *end != '\0' || v < min || v > max) {
-    throw UsageError{name + " " + it->second + ": expected an integer from " + std::to_string(min) + " to " +
-                     std::to_string(max)};
+    const bool any = min == std::numeric_limits<long long>::min() && max == std::numeric_limits<long long>::max();
+    throw UsageError{name + " " + it->second + ": expected an integer" +
+                     (any ? "" : " from " + std::to_string(min) + " to " + std::to_string(max))};
   }
   return v;
+}
+
+long long Arguments::get_integer(const std::string& name, long long fallback) const {
+  return get_integer(name, fallback, std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
+}
+
+bool print_help_if_asked(const Arguments& args, const char* help) {
+  if (!args.has("--help")) return false;
+  std::fputs(help, stdout);
+  return true;
+}
+
+int threads_option(const Arguments& args, int fallback) {
+  const long long threads = args.get_integer("--threads", fallback);
+  validate_threads(threads, "--threads");
+  return static_cast<int>(threads);
 }
 
 std::vector<double> Arguments::get_numbers(const std::string& name, size_t count) const {

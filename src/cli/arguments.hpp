@@ -21,6 +21,8 @@ class Arguments {
   bool has(const std::string& name) const { return values_.count(name) > 0 || flags_.count(name) > 0; }
   std::string get(const std::string& name, const std::string& fallback = "") const;
   long long get_integer(const std::string& name, long long fallback, long long min, long long max) const;
+  // Any integer (the option's range is then the core's validate_* rule, called with the option's name).
+  long long get_integer(const std::string& name, long long fallback) const;
   // "a,b,c" → exactly `count` finite numbers.
   std::vector<double> get_numbers(const std::string& name, size_t count) const;
 
@@ -30,6 +32,12 @@ class Arguments {
 };
 
 std::string read_file(const std::string& path);
+
+// With --help: prints `help` to stdout and returns true (the command then exits 0).
+bool print_help_if_asked(const Arguments& args, const char* help);
+
+// --threads N checked by the core's rule (validate_threads; 0: all cores). Throws InvalidInput("--threads", ...).
+int threads_option(const Arguments& args, int fallback);
 
 }  // namespace hexaglide::cli
 

@@ -76,10 +76,7 @@ int plan_command(const std::vector<std::string>& args) {
                      "--half-range-rotation-deg", "--candidates", "--reference-every", "--seed", "--request",
                      "--preset", "--geometry", "--out"},
                     {"--json", "--help"});
-  if (a.has("--help")) {
-    std::fputs(kPlanHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(a, kPlanHelp)) return 0;
   Geometry nominal;
   PlanOptions o;
   if (a.has("--request")) {
@@ -150,10 +147,7 @@ int plan_command(const std::vector<std::string>& args) {
 int register_command(const std::vector<std::string>& args) {
   const Arguments a(args, {"--tracker", "--out", "--loss", "--reject-sigma", "--reflector-guess-mm", "--preset", "--geometry"},
                     {"--json", "--no-geometry", "--help"});
-  if (a.has("--help")) {
-    std::fputs(kRegisterHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(a, kRegisterHelp)) return 0;
   if (!a.has("--tracker")) throw UsageError{"--tracker FILE.csv is required"};
   if (!a.has("--out")) throw UsageError{"--out BASE.csv is required"};
   const Geometry nominal = load_geometry(a);
@@ -200,10 +194,7 @@ int compensate_command(const std::vector<std::string>& args) {
                      "--running-time-h", "--load-N", "--export", "--out-dir", "--rows", "--reference-temperature-C",
                      "--preset", "--geometry"},
                     {"--json", "--help"});
-  if (a.has("--help")) {
-    std::fputs(kCompensateHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(a, kCompensateHelp)) return 0;
   if (!a.has("--model")) throw UsageError{"--model MODEL.json is required"};
   const Geometry nominal = load_geometry(a);
   const io::ModelFromJson m =

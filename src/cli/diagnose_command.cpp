@@ -183,10 +183,7 @@ int diagnose_command(const std::vector<std::string>& raw) {
                        {"--recording", "--preset", "--geometry", "--heldout-fraction", "--screw-lead-mm",
                         "--save-model", "--threads", "--measurement-noise-mm"},
                        {"--json", "--help"});
-  if (args.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kHelp)) return 0;
   if (!args.has("--recording")) throw UsageError{"--recording FILE.csv is required"};
   const Geometry nominal = load_geometry(args);
   const std::string path = args.get("--recording");
@@ -197,7 +194,7 @@ int diagnose_command(const std::vector<std::string>& raw) {
   if (args.has("--measurement-noise-mm")) {
     options.measurement_noise_mm = args.get_numbers("--measurement-noise-mm", 1)[0];
   }
-  options.calibration.threads = static_cast<int>(args.get_integer("--threads", 1, 0, 1024));
+  options.calibration.threads = threads_option(args, 1);
   const Diagnosis d = diagnose(recording, nominal, options);
   if (args.has("--save-model")) {
     std::ofstream out(args.get("--save-model"), std::ios::binary);

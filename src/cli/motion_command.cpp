@@ -131,10 +131,7 @@ int motion_command(const std::vector<std::string>& raw) {
   const Arguments args(raw, {"--preset", "--geometry", "--start", "--start-rotation-deg", "--goal",
                              "--goal-rotation-deg", "--space", "--blend", "--steps", "--request"},
                        {"--json", "--help", "--no-stroke-check"});
-  if (args.has("--help")) {
-    std::fputs(kMotionHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kMotionHelp)) return 0;
   io::MotionRequest request;
   if (args.has("--request")) {
     reject_with_request(args, {"--preset", "--geometry", "--start", "--start-rotation-deg", "--goal",
@@ -191,10 +188,7 @@ int spiral_command(const std::vector<std::string>& raw) {
                              "--direction", "--start-direction", "--yaw-deg", "--blend", "--steps-per-leg",
                              "--request"},
                        {"--json", "--help", "--no-stroke-check"});
-  if (args.has("--help")) {
-    std::fputs(kSpiralHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kSpiralHelp)) return 0;
   io::SpiralRequest request;
   if (args.has("--request")) {
     reject_with_request(args, {"--preset", "--geometry", "--center", "--rotation-deg", "--step-mm", "--max-radius-mm",
@@ -257,10 +251,7 @@ int map_command(const std::vector<std::string>& raw) {
   const Arguments args(raw, {"--preset", "--geometry", "--kind", "--center", "--rotation-deg", "--half-width-mm",
                              "--grid-step-mm", "--blend", "--steps", "--threads", "--request"},
                        {"--json", "--help", "--no-stroke-check"});
-  if (args.has("--help")) {
-    std::fputs(kMapHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kMapHelp)) return 0;
   io::MapRequest request;
   if (args.has("--request")) {
     reject_with_request(args, {"--preset", "--geometry", "--kind", "--center", "--rotation-deg", "--half-width-mm",
@@ -286,7 +277,7 @@ int map_command(const std::vector<std::string>& raw) {
     grid.rotation_rad = center.euler_rad();
     request.workspace = workspace_from_grid(grid);
     request.start = center;
-    const int threads = static_cast<int>(args.get_integer("--threads", 0, 0, 1024));
+    const int threads = threads_option(args, 0);
     const bool check_stroke = !args.has("--no-stroke-check");
     request.deviation.threads = request.conditioning.threads = threads;
     request.deviation.check_stroke = request.conditioning.check_stroke = check_stroke;

@@ -123,10 +123,7 @@ int optimize_command(const std::vector<std::string>& raw) {
   const Arguments args(raw, {"--preset", "--geometry", "--request", "--design-space", "--seed", "--time-limit-s",
                              "--max-evaluations", "--starts", "--method", "--geometry-out"},
                        {"--json", "--help"});
-  if (args.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kHelp)) return 0;
   nlohmann::json request = nlohmann::json::object();
   if (args.has("--request")) {
     if (args.has("--preset") || args.has("--geometry")) throw UsageError{"give --request or --preset/--geometry, not both"};

@@ -39,10 +39,7 @@ void print_conditioning(const Conditioning& c) {
 int ik_command(const std::vector<std::string>& raw) {
   const Arguments args(raw, {"--preset", "--geometry", "--position", "--rotation-deg"},
                        {"--json", "--help", "--no-stroke-check"});
-  if (args.has("--help")) {
-    std::fputs(kIkHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kIkHelp)) return 0;
   const Geometry geometry = load_geometry(args);
   const auto p = args.get_numbers("--position", 3);
   const auto r = args.has("--rotation-deg") ? args.get_numbers("--rotation-deg", 3) : std::vector<double>{0, 0, 0};
@@ -70,10 +67,7 @@ int fk_command(const std::vector<std::string>& raw) {
   const Arguments args(raw, {"--preset", "--geometry", "--q", "--initial-position", "--initial-rotation-deg",
                              "--max-iterations"},
                        {"--json", "--help"});
-  if (args.has("--help")) {
-    std::fputs(kFkHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kFkHelp)) return 0;
   const Geometry geometry = load_geometry(args);
   const auto q = args.get_numbers("--q", kLegCount);
   JointVector q_mm;

@@ -73,10 +73,7 @@ int assemble(const std::vector<std::string>& raw) {
                         "--settle-band-sigma", "--end-guard-s", "--min-samples", "--min-valid-fraction",
                         "--max-spread-mm", "--max-creep-mm"},
                        {"--json", "--help"});
-  if (args.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kHelp)) return 0;
   for (const char* required : {"--joints", "--measurements", "--out"}) {
     if (!args.has(required)) throw UsageError{std::string(required) + " FILE is required"};
   }

@@ -52,10 +52,7 @@ int serve_command(const std::vector<std::string>& raw) {
   const Arguments args(raw, {"--host", "--port", "--threads", "--data-dir", "--web-dir", "--job-workers",
                              "--max-queued-jobs", "--token-file", "--allowed-hosts"},
                        {"--help"});
-  if (args.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kHelp)) return 0;
   service::ServiceConfig config;
   config.host = args.get("--host", config.host);
   config.port = static_cast<int>(args.get_integer("--port", config.port, 0, 65535));

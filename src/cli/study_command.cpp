@@ -104,10 +104,7 @@ int study_command(const std::vector<std::string>& raw) {
   const Arguments args(raw, {"--preset", "--geometry", "--source", "--samples", "--seed", "--z-reference",
                              "--threads", "--request"},
                        {"--json", "--help"});
-  if (args.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kHelp)) return 0;
   const bool as_json = args.has("--json");
   if (args.has("--request")) {
     for (const char* other : {"--preset", "--geometry", "--source", "--samples", "--seed", "--z-reference"}) {
@@ -122,9 +119,11 @@ int study_command(const std::vector<std::string>& raw) {
   io::StudyRequest base;
   base.geometry = load_geometry(args);
   base.workspace = workspace_from_grid(paper_grid(base.geometry.home.position_B_mm.z()));
-  base.options.samples_per_pose = static_cast<int>(args.get_integer("--samples", 100, 1, 1000000));
+  const long long samples = args.get_integer("--samples", 100);
+  validate_samples_per_pose(samples, "--samples");  // the core's rule, before narrowing
+  base.options.samples_per_pose = static_cast<int>(samples);
   base.options.seed = static_cast<std::uint64_t>(args.get_integer("--seed", 1, 0, 9007199254740992LL));
-  base.options.threads = static_cast<int>(args.get_integer("--threads", 0, 0, 1024));
+  base.options.threads = threads_option(args, 0);
   base.options.z_reference = enum_option<ZReference>(args, "--z-reference", "nominal");
   const std::string z = to_string(base.options.z_reference);
   std::vector<StudySource> sources;

@@ -93,10 +93,7 @@ int synth_command(const std::vector<std::string>& raw) {
                         "--screw-lead-mm", "--preset", "--geometry", "--effect-spec",
                         "--traces", "--joint-rate-hz", "--instrument-rate-hz", "--clock-offset-s", "--clock-drift-ppm"},
                        {"--no-rotation", "--no-temperature", "--no-load", "--help"});
-  if (args.has("--help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
+  if (print_help_if_asked(args, kHelp)) return 0;
   if (!args.has("--out")) throw UsageError{"--out FILE.csv is required"};
   const Geometry nominal = load_geometry(args);
   SynthesisOptions o;

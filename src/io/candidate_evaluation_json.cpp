@@ -10,21 +10,10 @@ EvaluationRequest evaluation_request_from_json(const json& request) {
   require_object(request, "");
   reject_unknown_fields(request, {"candidates", "tolerances", "workspace", "samples_per_pose", "seed",
                                   "z_reference", "threads"}, "");
-  const json& list = require_array(require_field(request, "candidates", ""), "/candidates");
-  if (list.empty() || list.size() > kMaxCandidates) {
-    throw InvalidInput("/candidates", std::to_string(list.size()) + " candidates",
-                       "must hold 1 to " + std::to_string(kMaxCandidates) + " candidates");
-  }
+  NamedGeometries list = named_geometries_from_json(require_field(request, "candidates", ""), "/candidates", kMaxCandidates);
   EvaluationRequest r;
-  for (size_t k = 0; k < list.size(); ++k) {
-    const std::string p = child("/candidates", k);
-    const json& c = require_object(list[k], p);
-    reject_unknown_fields(c, {"name", "preset", "geometry"}, p);
-    r.candidates.push_back(geometry_or_preset(c, p));
-    r.names.push_back(c.contains("name") ? read_string(c["name"], child(p, "name"))
-                                         : (r.candidates.back().name.empty() ? "candidate " + std::to_string(k)
-                                                                              : r.candidates.back().name));
-  }
+  r.names = std::move(list.names);
+  r.candidates = std::move(list.geometries);
   // The study fields share the study request's reader: give it a preset placeholder.
   json study = request;
   study.erase("candidates");

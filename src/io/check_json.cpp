@@ -57,25 +57,13 @@ AccuracyBudget budget_from_root(const json& value) {
   if (value.contains("monte_carlo")) {
     const json& mc = require_object(value["monte_carlo"], "/monte_carlo");
     reject_unknown_fields(mc, {"samples_per_pose", "seed", "confidence", "threads"}, "/monte_carlo");
+    // The ranges are validate_accuracy_budget's (below); here only the type.
     if (mc.contains("samples_per_pose")) {
-      const long long n = read_integer(mc["samples_per_pose"], "/monte_carlo/samples_per_pose");
-      if (n < 1 || n > kMaxBudgetSamplesPerPose) {
-        throw InvalidInput("/monte_carlo/samples_per_pose", std::to_string(n),
-                           "samples per pose must be between 1 and " + std::to_string(kMaxBudgetSamplesPerPose));
-      }
-      b.monte_carlo.samples_per_pose = static_cast<int>(n);
+      b.monte_carlo.samples_per_pose = read_int(mc["samples_per_pose"], "/monte_carlo/samples_per_pose");
     }
-    if (mc.contains("seed")) {
-      const long long seed = read_integer(mc["seed"], "/monte_carlo/seed");
-      if (seed < 0) throw InvalidInput("/monte_carlo/seed", std::to_string(seed), "seed must be a non-negative integer");
-      b.monte_carlo.seed = static_cast<std::uint64_t>(seed);
-    }
+    if (mc.contains("seed")) b.monte_carlo.seed = read_seed(mc["seed"], "/monte_carlo/seed");
     if (mc.contains("confidence")) b.monte_carlo.confidence = read_number(mc["confidence"], "/monte_carlo/confidence");
-    if (mc.contains("threads")) {
-      const long long t = read_integer(mc["threads"], "/monte_carlo/threads");
-      if (t < 0 || t > 1024) throw InvalidInput("/monte_carlo/threads", std::to_string(t), "threads must be 0 (all cores) to 1024");
-      b.monte_carlo.threads = static_cast<int>(t);
-    }
+    if (mc.contains("threads")) b.monte_carlo.threads = read_int(mc["threads"], "/monte_carlo/threads");
   }
   const json& limits = require_array(require_field(value, "limits", ""), "/limits");
   for (size_t k = 0; k < limits.size(); ++k) b.limits.push_back(limit_from_json(limits[k], child("/limits", k)));
@@ -144,20 +132,10 @@ CheckRequest check_request_from_json(const json& request) {
   reject_unknown_fields(request, {"budget", "candidates", "calibrated_model", "recording_csv"}, "");
   CheckRequest r;
   r.budget = accuracy_budget_from_json(require_field(request, "budget", ""), "/budget");
-  const json& list = require_array(require_field(request, "candidates", ""), "/candidates");
-  if (list.empty() || list.size() > kMaxCheckCandidates) {
-    throw InvalidInput("/candidates", std::to_string(list.size()) + " candidates",
-                       "must hold 1 to " + std::to_string(kMaxCheckCandidates) + " candidates");
-  }
-  for (size_t k = 0; k < list.size(); ++k) {
-    const std::string p = child("/candidates", k);
-    const json& c = require_object(list[k], p);
-    reject_unknown_fields(c, {"name", "preset", "geometry"}, p);
-    r.candidates.push_back(geometry_or_preset(c, p));
-    r.names.push_back(c.contains("name") ? read_string(c["name"], child(p, "name"))
-                                         : (r.candidates.back().name.empty() ? "candidate " + std::to_string(k)
-                                                                              : r.candidates.back().name));
-  }
+  NamedGeometries list =
+      named_geometries_from_json(require_field(request, "candidates", ""), "/candidates", kMaxCheckCandidates);
+  r.names = std::move(list.names);
+  r.candidates = std::move(list.geometries);
   if (request.contains("calibrated_model")) {
     r.predicted = predicted_accuracy_from_model_json(request["calibrated_model"], "calibrated model in the request",
                                                      "/calibrated_model");

@@ -91,6 +91,25 @@ Geometry geometry_or_preset(const json& request, const std::string& pointer) {
   return geometry_from_json(request["geometry"], child(pointer, "geometry"));
 }
 
+NamedGeometries named_geometries_from_json(const json& value, const std::string& pointer, size_t max_count) {
+  const json& list = require_array(value, pointer);
+  if (list.empty() || list.size() > max_count) {
+    throw InvalidInput(pointer, std::to_string(list.size()) + " candidates",
+                       "must hold 1 to " + std::to_string(max_count) + " candidates");
+  }
+  NamedGeometries out;
+  for (size_t k = 0; k < list.size(); ++k) {
+    const std::string p = child(pointer, k);
+    const json& c = require_object(list[k], p);
+    reject_unknown_fields(c, {"name", "preset", "geometry"}, p);
+    out.geometries.push_back(geometry_or_preset(c, p));
+    out.names.push_back(c.contains("name") ? read_string(c["name"], child(p, "name"))
+                                           : (out.geometries.back().name.empty() ? "candidate " + std::to_string(k)
+                                                                                 : out.geometries.back().name));
+  }
+  return out;
+}
+
 json presets_to_json() {
   json list = json::array();
   for (const Preset& p : presets()) list.push_back({{"name", p.name}, {"description", p.description}});

@@ -205,6 +205,12 @@ double read_number(const json& value, const std::string& pointer) {
   return v;
 }
 
+std::uint64_t read_seed(const json& value, const std::string& pointer) {
+  const long long seed = read_integer(value, pointer);
+  if (seed < 0) throw InvalidInput(pointer, std::to_string(seed), "seed must be a non-negative integer");
+  return static_cast<std::uint64_t>(seed);
+}
+
 long long read_integer(const json& value, const std::string& pointer) {
   if (value.is_number_integer()) {
     if (value.is_number_unsigned() && value.get<unsigned long long>() > 9007199254740992ULL) {

@@ -105,6 +105,16 @@ json path_deviation_to_json(const PathDeviation& d) {
           {"max_rotation_deg", d.max_rotation_rad * kDegPerRad}};
 }
 
+namespace {
+// A move's "blend", steps (under steps_key), "check_stroke" and "max_iterations".
+void read_motion_options(const json& request, const char* steps_key, int default_steps, MotionOptions& o) {
+  if (request.contains("blend")) o.blend = joint_blend_from_string(read_string(request["blend"], "/blend"), "/blend");
+  o.steps = read_bounded_integer(request, steps_key, default_steps, 1, kMaxMotionSteps);
+  o.check_stroke = read_flag(request, "check_stroke", true);
+  o.fk.max_iterations = read_bounded_integer(request, "max_iterations", o.fk.max_iterations, 1, 1000);
+}
+}  // namespace
+
 // ---- One move --------------------------------------------------------------------------------
 
 MotionRequest motion_request_from_json(const json& request) {
@@ -116,10 +126,7 @@ MotionRequest motion_request_from_json(const json& request) {
   r.start = pose_or_home(request, "start", r.geometry);
   r.goal = pose_from_json(require_field(request, "goal", ""), "/goal");
   if (request.contains("space")) r.space = move_space_from_string(read_string(request["space"], "/space"), "/space");
-  if (request.contains("blend")) r.options.blend = joint_blend_from_string(read_string(request["blend"], "/blend"), "/blend");
-  r.options.steps = read_bounded_integer(request, "steps", 50, 1, kMaxMotionSteps);
-  r.options.check_stroke = read_flag(request, "check_stroke", true);
-  r.options.fk.max_iterations = read_bounded_integer(request, "max_iterations", r.options.fk.max_iterations, 1, 1000);
+  read_motion_options(request, "steps", 50, r.options);
   validate_motion_options(r.options, r.space);  // pointers /steps, /blend, /max_iterations
   return r;
 }
@@ -170,10 +177,7 @@ SpiralRequest spiral_request_from_json(const json& request) {
     o.start = spiral_start_from_string(read_string(request["start_direction"], "/start_direction"), "/start_direction");
   }
   if (request.contains("yaw_deg")) o.yaw_rad = read_number(request["yaw_deg"], "/yaw_deg") / kDegPerRad;
-  if (request.contains("blend")) o.motion.blend = joint_blend_from_string(read_string(request["blend"], "/blend"), "/blend");
-  o.motion.steps = read_bounded_integer(request, "steps_per_leg", 20, 1, kMaxMotionSteps);
-  o.motion.check_stroke = read_flag(request, "check_stroke", true);
-  o.motion.fk.max_iterations = read_bounded_integer(request, "max_iterations", o.motion.fk.max_iterations, 1, 1000);
+  read_motion_options(request, "steps_per_leg", 20, o.motion);
   validate_spiral_options(o);  // pointers /step_mm, /max_radius_mm, /steps_per_leg
   return r;
 }

@@ -28,7 +28,8 @@ long long read_integer_in(const json& value, const std::string& pointer, long lo
   return v;
 }
 
-std::uint64_t read_seed(const json& value, const std::string& pointer) {
+// The optimizer's seeds: exact in a JSON number (0 to 2^53).
+std::uint64_t read_exact_seed(const json& value, const std::string& pointer) {
   return static_cast<std::uint64_t>(read_integer_in(value, pointer, 0, 9007199254740992LL));
 }
 
@@ -51,10 +52,8 @@ void apply_variable_spec(DesignVariable& v, const json& spec, const std::string&
     v.min = v.start - d;
     v.max = v.start + d;
   }
-  if (v.free && !(v.min < v.max)) {
-    throw InvalidInput(pointer, "[" + value_text(v.min) + ", " + value_text(v.max) + "]",
-                       "a free variable needs min < max (fix it instead to hold it at one value)");
-  }
+  // The core's rule, at the pointer of the spec that set the bounds (a group's, for a group).
+  validate_variable_bounds(v, pointer);
 }
 
 DesignSpace design_space_from_json(const json& value, const Geometry& start, const std::string& pointer) {
@@ -120,7 +119,7 @@ ObjectiveOptions objective_from_json(const json& value, const std::string& point
     o.monte_carlo_samples_per_pose =
         read_int(value["samples_per_pose"], child(pointer, "samples_per_pose"));
   }
-  if (value.contains("seed")) o.monte_carlo_seed = read_seed(value["seed"], child(pointer, "seed"));
+  if (value.contains("seed")) o.monte_carlo_seed = read_exact_seed(value["seed"], child(pointer, "seed"));
   return o;
 }
 
@@ -155,7 +154,7 @@ void search_from_json(const json& value, const std::string& pointer, SearchOptio
     s.method = parse_enum<SearchMethod>(read_string(value["method"], child(pointer, "method")), child(pointer, "method"));
   }
   if (value.contains("starts")) s.starts = read_int(value["starts"], child(pointer, "starts"));
-  if (value.contains("seed")) s.seed = read_seed(value["seed"], child(pointer, "seed"));
+  if (value.contains("seed")) s.seed = read_exact_seed(value["seed"], child(pointer, "seed"));
   if (value.contains("max_evaluations")) {
     s.max_evaluations = read_integer(value["max_evaluations"], child(pointer, "max_evaluations"));
   }
@@ -271,7 +270,7 @@ OptimizationRequest optimization_request_from_json(const json& request) {
       r.study_samples_per_pose =
           read_int(s["samples_per_pose"], "/study/samples_per_pose");
     }
-    if (s.contains("seed")) r.study_seed = read_seed(s["seed"], "/study/seed");
+    if (s.contains("seed")) r.study_seed = read_exact_seed(s["seed"], "/study/seed");
   }
   const double footprint_mm = r.constraints[ConstraintKind::footprint].limit;
   r.pareto_footprint_radii_mm = {footprint_mm, 1.25 * footprint_mm, 1.5 * footprint_mm, 2.0 * footprint_mm};

@@ -101,11 +101,7 @@ StudyRequest study_request_from_json(const json& request, bool check_reachabilit
   if (request.contains("samples_per_pose")) {
     r.options.samples_per_pose = read_int(request["samples_per_pose"], "/samples_per_pose");
   }
-  if (request.contains("seed")) {
-    const long long seed = read_integer(request["seed"], "/seed");
-    if (seed < 0) throw InvalidInput("/seed", std::to_string(seed), "seed must be a non-negative integer");
-    r.options.seed = static_cast<std::uint64_t>(seed);
-  }
+  if (request.contains("seed")) r.options.seed = read_seed(request["seed"], "/seed");
   if (request.contains("z_reference")) {
     r.options.z_reference = parse_enum<ZReference>(read_string(request["z_reference"], "/z_reference"), "/z_reference");
   }

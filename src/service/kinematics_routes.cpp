@@ -17,16 +17,15 @@ namespace {
 
 using nlohmann::json;
 
-// Parses the body and runs `handle`; bad input becomes 422 naming the field.
-template <typename Handler>
-void with_json_body(const RouteContext& c, const httplib::Request& req, httplib::Response& res, Handler handle) {
-  const std::optional<json> body = json_body(req, res, c.config.max_json_depth);
-  if (!body) return;
-  try {
-    handle(*body);
-  } catch (const InvalidInput& e) {
-    send_invalid_input(req, res, e);
+// One result per item, answer(item); stops (RequestAbandoned) once the request is no longer wanted.
+template <class Items, class Answer>
+json batch_results(const Items& items, Answer answer) {
+  json results = json::array();
+  for (const auto& item : items) {
+    if (results.size() % 256 == 255 && !request_still_wanted()) throw io::RequestAbandoned();
+    results.push_back(answer(item));
   }
+  return {{"results", std::move(results)}};
 }
 
 }  // namespace
@@ -53,45 +52,34 @@ void register_kinematics_routes(const RouteContext& c) {
     }
   });
 
-  routes.add("POST", "/api/v1/geometries/validate", [&c](const httplib::Request& req, httplib::Response& res) {
-    with_json_body(c, req, res, [&](const json& body) {
-      send_json(res, io::geometry_validation_to_json(io::geometry_from_json(body)));
-    });
-  });
+  const int depth = c.config.max_json_depth;
+  routes.add("POST", "/api/v1/geometries/validate", json_route(depth, [](const json& body) {
+               return io::geometry_validation_to_json(io::geometry_from_json(body));
+             }));
 
-  routes.add("POST", "/api/v1/ik", [&c](const httplib::Request& req, httplib::Response& res) {
-    with_json_body(c, req, res, [&](const json& body) {
-      const io::IkRequest r = io::ik_request_from_json(body);
-      json results = json::array();
-      for (const Pose& X : r.poses) {
-        if (results.size() % 256 == 255 && !request_still_wanted()) throw io::RequestAbandoned();
-        const IkResult ik = inverse_kinematics(r.geometry, X, r.check_stroke);
-        json out = io::ik_result_to_json(ik);
-        if (r.include_conditioning && ik.ok()) {
-          out["conditioning"] = io::conditioning_to_json(conditioning(r.geometry, X, ik.q_mm));
-        }
-        results.push_back(std::move(out));
-      }
-      send_json(res, {{"results", std::move(results)}});
-    });
-  });
+  routes.add("POST", "/api/v1/ik", json_route(depth, [](const json& body) {
+               const io::IkRequest r = io::ik_request_from_json(body);
+               return batch_results(r.poses, [&r](const Pose& X) {
+                 const IkResult ik = inverse_kinematics(r.geometry, X, r.check_stroke);
+                 json out = io::ik_result_to_json(ik);
+                 if (r.include_conditioning && ik.ok()) {
+                   out["conditioning"] = io::conditioning_to_json(conditioning(r.geometry, X, ik.q_mm));
+                 }
+                 return out;
+               });
+             }));
 
-  routes.add("POST", "/api/v1/fk", [&c](const httplib::Request& req, httplib::Response& res) {
-    with_json_body(c, req, res, [&](const json& body) {
-      const io::FkRequest r = io::fk_request_from_json(body);
-      json results = json::array();
-      for (const JointVector& q : r.q_mm) {
-        if (results.size() % 256 == 255 && !request_still_wanted()) throw io::RequestAbandoned();
-        const FkResult fk = forward_kinematics(r.geometry, q, r.initial_pose, r.options);
-        json out = io::fk_result_to_json(fk);
-        if (r.include_conditioning && fk.pose) {
-          out["conditioning"] = io::conditioning_to_json(conditioning(r.geometry, *fk.pose, q));
-        }
-        results.push_back(std::move(out));
-      }
-      send_json(res, {{"results", std::move(results)}});
-    });
-  });
+  routes.add("POST", "/api/v1/fk", json_route(depth, [](const json& body) {
+               const io::FkRequest r = io::fk_request_from_json(body);
+               return batch_results(r.q_mm, [&r](const JointVector& q) {
+                 const FkResult fk = forward_kinematics(r.geometry, q, r.initial_pose, r.options);
+                 json out = io::fk_result_to_json(fk);
+                 if (r.include_conditioning && fk.pose) {
+                   out["conditioning"] = io::conditioning_to_json(conditioning(r.geometry, *fk.pose, q));
+                 }
+                 return out;
+               });
+             }));
 
   routes.add("GET", "/api/v1/reference/paper-tables", [](const httplib::Request&, httplib::Response& res) {
     send_json(res, io::paper_tables_to_json());

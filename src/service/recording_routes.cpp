@@ -8,15 +8,9 @@
 namespace hexaglide::service {
 
 void register_recording_routes(const RouteContext& c) {
-  c.routes.add("POST", "/api/v1/recordings/assemble", [&c](const httplib::Request& req, httplib::Response& res) {
-    const auto body = json_body(req, res, c.config.max_json_depth);
-    if (!body) return;
-    try {
-      send_json(res, io::assemble_recording_from_json(*body));
-    } catch (const InvalidInput& e) {
-      send_invalid_input(req, res, e);
-    }
-  });
+  c.routes.add("POST", "/api/v1/recordings/assemble", json_route(c.config.max_json_depth, [](const nlohmann::json& body) {
+                 return io::assemble_recording_from_json(body);
+               }));
 }
 
 }  // namespace hexaglide::service

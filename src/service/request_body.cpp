@@ -30,6 +30,18 @@ std::optional<nlohmann::json> json_body(const httplib::Request& req, httplib::Re
   }
 }
 
+httplib::Server::Handler json_route(int max_depth, JsonAnswer answer) {
+  return [max_depth, answer = std::move(answer)](const httplib::Request& req, httplib::Response& res) {
+    const std::optional<nlohmann::json> body = json_body(req, res, max_depth);
+    if (!body) return;
+    try {
+      send_json(res, answer(*body));
+    } catch (const InvalidInput& e) {
+      send_invalid_input(req, res, e);
+    }
+  };
+}
+
 void send_json(httplib::Response& res, const nlohmann::json& body, int status) {
   res.status = status;
   res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");

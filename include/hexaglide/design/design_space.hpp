@@ -25,10 +25,10 @@ namespace hexaglide {
 enum class Parameterization { symmetric, free };
 template <>
 struct EnumNames<Parameterization> {
-  static constexpr std::array<EnumName<Parameterization>, 2> table = {{
+  static constexpr EnumName<Parameterization> table[] = {
       {Parameterization::symmetric, "symmetric"},
       {Parameterization::free, "free"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 const char* to_string(Parameterization parameterization);
@@ -70,7 +70,11 @@ Geometry design_geometry(const DesignSpace& space, const Eigen::VectorXd& values
 // Index of the variable with this name, −1 if none.
 int find_variable(const DesignSpace& space, const std::string& name);
 
-// Checks that every bound is finite, min < max for a free variable, and that at least one
+// The bounds rule of one variable: a free variable needs min < max. Throws InvalidInput(pointer,
+// "[min, max]", ...); the JSON reader calls it with the pointer of the spec it applied (a group's).
+void validate_variable_bounds(const DesignVariable& variable, const std::string& pointer);
+
+// Checks that every bound is finite, min < max for a free variable (validate_variable_bounds), and that at least one
 // variable is free (a fixed variable is held at its start value; its bounds are not used). Throws InvalidInput("/design_space/variables/<name>/...", ...).
 void validate_design_space(const DesignSpace& space);
 

@@ -28,4 +28,12 @@ Pose pose_from_json(const nlohmann::json& value, const std::string& pointer);
 // A request's geometry: {"preset": "name"} or {"geometry": {...}}, exactly one of them.
 Geometry geometry_or_preset(const nlohmann::json& request, const std::string& pointer = "");
 
+// A request's candidate list at `pointer`: [{"name"?, "preset" | "geometry"}, ...], 1 to
+// max_count entries; a candidate without a name is named after its geometry, else "candidate k".
+struct NamedGeometries {
+  std::vector<std::string> names;
+  std::vector<Geometry> geometries;
+};
+NamedGeometries named_geometries_from_json(const nlohmann::json& list, const std::string& pointer, size_t max_count);
+
 }  // namespace hexaglide::io

@@ -1,6 +1,7 @@
 // Reading fields out of a JSON document with errors that name the JSON pointer, value and reason.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
@@ -35,7 +36,9 @@ void reject_unknown_fields(const json& object, std::initializer_list<const char*
 
 double read_number(const json& value, const std::string& pointer);  // finite
 long long read_integer(const json& value, const std::string& pointer);
-int read_int(const json& value, const std::string& pointer);  // an integer that fits an int (the range is the core's)
+int read_int(const json& value, const std::string& pointer);
+// A random seed: an integer >= 0 ("seed must be a non-negative integer").
+std::uint64_t read_seed(const json& value, const std::string& pointer);  // an integer that fits an int (the range is the core's)
 std::string read_string(const json& value, const std::string& pointer);
 Vector3 read_vector3(const json& value, const std::string& pointer);  // [x, y, z], finite
 

@@ -26,10 +26,10 @@ enum class ZReference {
 };
 template <>
 struct EnumNames<ZReference> {
-  static constexpr std::array<EnumName<ZReference>, 2> table = {{
+  static constexpr EnumName<ZReference> table[] = {
       {ZReference::nominal, "nominal"},
       {ZReference::first_sample, "first_sample"},
-  }};
+  };
   static constexpr const char* hint = "";
 };
 const char* to_string(ZReference reference);
@@ -70,6 +70,12 @@ struct StudyResult {
   int total_failed_samples = 0;
   bool cancelled = false;
 };
+
+constexpr long long kMaxStudySamplesPerPose = 1000000;
+
+// Throws InvalidInput(pointer, samples, ...) unless 1 ≤ samples ≤ kMaxStudySamplesPerPose (a
+// long long, so that a surface checks its value before narrowing it).
+void validate_samples_per_pose(long long samples, const std::string& pointer);
 
 // Throws InvalidInput for options out of range: samples per pose 1..1e6 (/samples_per_pose),
 // tolerances (validate_tolerances), threads (validate_threads, /threads).

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "hexaglide/invalid_input.hpp"
+#include "hexaglide/threads.hpp"
 
 namespace hexaglide {
 namespace {
@@ -106,9 +107,7 @@ void validate_accuracy_budget(const AccuracyBudget& b) {
     throw InvalidInput("/monte_carlo/samples_per_pose", std::to_string(mc.samples_per_pose),
                        "samples per pose must be between 1 and " + std::to_string(kMaxBudgetSamplesPerPose));
   }
-  if (mc.threads < 0 || mc.threads > 1024) {
-    throw InvalidInput("/monte_carlo/threads", std::to_string(mc.threads), "threads must be 0 (all cores) to 1024");
-  }
+  validate_threads(mc.threads, "/monte_carlo/threads");
   if (b.limits.empty()) throw InvalidInput("/limits", "[]", "a budget needs at least one limit");
   std::set<std::string> names;
   for (size_t k = 0; k < b.limits.size(); ++k) {

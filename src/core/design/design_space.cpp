@@ -171,6 +171,13 @@ int find_variable(const DesignSpace& space, const std::string& name) {
   return -1;
 }
 
+void validate_variable_bounds(const DesignVariable& v, const std::string& pointer) {
+  if (v.free && !(v.min < v.max)) {
+    throw InvalidInput(pointer, "[" + value_text(v.min) + ", " + value_text(v.max) + "]",
+                       "a free variable needs min < max (fix it instead to hold it at one value)");
+  }
+}
+
 void validate_design_space(const DesignSpace& space) {
   const size_t expected = space.parameterization == Parameterization::symmetric ? symmetric::count : kFreeCount;
   if (space.variables.size() != expected) {
@@ -183,10 +190,7 @@ void validate_design_space(const DesignSpace& space) {
     if (!std::isfinite(v.start)) throw InvalidInput(pointer, value_text(v.start), "start value must be finite");
     if (!std::isfinite(v.min)) throw InvalidInput(pointer + "/min", value_text(v.min), "bound must be finite");
     if (!std::isfinite(v.max)) throw InvalidInput(pointer + "/max", value_text(v.max), "bound must be finite");
-    if (v.free && !(v.min < v.max)) {
-      throw InvalidInput(pointer, "[" + value_text(v.min) + ", " + value_text(v.max) + "]",
-                         "a free variable needs min < max (fix it instead to hold it at one value)");
-    }
+    validate_variable_bounds(v, pointer);
   }
   if (space.free_count() == 0) {
     throw InvalidInput("/design_space/variables", "all fixed", "at least one design variable must be free");

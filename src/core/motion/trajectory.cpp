@@ -33,6 +33,23 @@ MotionFailure ik_failure(MotionStatus status, int sample, const IkFailure& failu
   return f;
 }
 
+// IK at both ends of a move (sample 0 and sample options.steps); false, with path.failure set,
+// if either is unreachable or beyond a stroke.
+bool end_joints(const Geometry& geometry, const Pose& X_start, const Pose& X_goal, const MotionOptions& options,
+                IkResult& start, IkResult& goal, MotionPath& path) {
+  start = inverse_kinematics(geometry, X_start, options.check_stroke);
+  if (!start.ok()) {
+    path.failure = ik_failure(MotionStatus::start_unreachable, 0, *start.failure);
+    return false;
+  }
+  goal = inverse_kinematics(geometry, X_goal, options.check_stroke);
+  if (!goal.ok()) {
+    path.failure = ik_failure(MotionStatus::goal_unreachable, options.steps, *goal.failure);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 const char* to_string(JointBlend blend) { return enum_name(blend); }
@@ -112,16 +129,8 @@ MotionPath task_space_line(const Geometry& geometry, const Pose& X_start, const 
   validate_motion_options(options, MoveSpace::task);
   MotionPath path;
   const int steps = options.steps;
-  const IkResult start = inverse_kinematics(geometry, X_start, options.check_stroke);
-  if (!start.ok()) {
-    path.failure = ik_failure(MotionStatus::start_unreachable, 0, *start.failure);
-    return path;
-  }
-  const IkResult goal = inverse_kinematics(geometry, X_goal, options.check_stroke);
-  if (!goal.ok()) {
-    path.failure = ik_failure(MotionStatus::goal_unreachable, steps, *goal.failure);
-    return path;
-  }
+  IkResult start, goal;
+  if (!end_joints(geometry, X_start, X_goal, options, start, goal, path)) return path;
   const Vector3 rotation_vector_rad = relative_rotation_vector_rad(X_start, X_goal);  // once, not per sample
   path.samples.reserve(steps + 1);
   for (int k = 0; k <= steps; ++k) {
@@ -197,16 +206,8 @@ MotionPath joint_space_move(const Geometry& geometry, const Pose& X_start, const
                             const MotionOptions& options) {
   validate_motion_options(options, MoveSpace::joint);
   MotionPath path;
-  const IkResult start = inverse_kinematics(geometry, X_start, options.check_stroke);
-  if (!start.ok()) {
-    path.failure = ik_failure(MotionStatus::start_unreachable, 0, *start.failure);
-    return path;
-  }
-  const IkResult goal = inverse_kinematics(geometry, X_goal, options.check_stroke);
-  if (!goal.ok()) {
-    path.failure = ik_failure(MotionStatus::goal_unreachable, options.steps, *goal.failure);
-    return path;
-  }
+  IkResult start, goal;
+  if (!end_joints(geometry, X_start, X_goal, options, start, goal, path)) return path;
   joint_space_move(geometry, X_start, start.q_mm, goal.q_mm, options, path);
   return path;
 }

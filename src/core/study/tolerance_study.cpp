@@ -15,11 +15,15 @@
 namespace hexaglide {
 const char* to_string(ZReference reference) { return enum_name(reference); }
 
-void validate_study_options(const StudyOptions& options) {
-  if (options.samples_per_pose < 1 || options.samples_per_pose > 1000000) {
-    throw InvalidInput("/samples_per_pose", std::to_string(options.samples_per_pose),
-                       "samples per pose must be between 1 and 1000000");
+void validate_samples_per_pose(long long samples, const std::string& pointer) {
+  if (samples < 1 || samples > kMaxStudySamplesPerPose) {
+    throw InvalidInput(pointer, std::to_string(samples),
+                       "samples per pose must be between 1 and " + std::to_string(kMaxStudySamplesPerPose));
   }
+}
+
+void validate_study_options(const StudyOptions& options) {
+  validate_samples_per_pose(options.samples_per_pose, "/samples_per_pose");
   validate_tolerances(options.tolerances);
   validate_threads(options.threads, "/threads");
 }

@@ -168,6 +168,33 @@ TEST(Cli, StudyZeroSamplesIsAUsageError) {
   EXPECT_TRUE(r.out.empty()) << describe(r);
 }
 
+// The CLI holds no ranges of its own: --samples and --threads report the core's rule
+// (validate_samples_per_pose, validate_threads) with the option's name, before narrowing to int.
+TEST(Cli, SamplesAndThreadsReportTheCoreRule) {
+  const struct {
+    const char* args;
+    const char* option;
+    const char* reason;
+  } cases[] = {
+      {"study --samples 1000001", "--samples", "samples per pose must be between 1 and 1000000"},
+      {"study --samples 4294967297", "--samples", "samples per pose must be between 1 and 1000000"},
+      {"study --threads 1025", "--threads", "threads must be 0 (all cores) to 1024"},
+      {"study --threads 4294967296", "--threads", "threads must be 0 (all cores) to 1024"},
+      {"study --threads -1", "--threads", "threads must be 0 (all cores) to 1024"},
+      {"map --kind conditioning --threads 2000", "--threads", "threads must be 0 (all cores) to 1024"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run_cli(c.args);
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_TRUE(contains(r.err, std::string("'") + c.option + "'")) << describe(r);
+    EXPECT_TRUE(contains(r.err, c.reason)) << describe(r);
+    EXPECT_TRUE(r.out.empty()) << describe(r);
+  }
+  const CliRun bad = run_cli("study --threads two");
+  EXPECT_EQ(bad.exit_code, 2) << describe(bad);
+  EXPECT_TRUE(contains(bad.err, "--threads two: expected an integer")) << describe(bad);
+}
+
 TEST(Cli, StudyUnknownSourceIsAUsageError) {
   const CliRun r = run_cli("study --source nope");
   EXPECT_EQ(r.exit_code, 2) << describe(r);

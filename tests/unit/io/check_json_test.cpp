@@ -83,6 +83,10 @@ TEST(AccuracyBudgetJson, BadInputNamesFieldValueAndReason) {
       {R"({"limits": []})", "/limits", "[]"},
       {R"({"monte_carlo": {"samples_per_pose": 100}})", "/monte_carlo/samples_per_pose", "100"},
       {R"({"monte_carlo": {"samples": 100}})", "/monte_carlo/samples", ""},
+      // the ranges are the core's (validate_accuracy_budget, validate_threads), after the type
+      {R"({"monte_carlo": {"samples_per_pose": 100001}})", "/monte_carlo/samples_per_pose", "100001"},
+      {R"({"monte_carlo": {"threads": 1025}})", "/monte_carlo/threads", "1025"},
+      {R"({"monte_carlo": {"threads": 4294967296}})", "/monte_carlo/threads", "4294967296"},
       {R"({"monte_carlo": {"confidence": 1.5}})", "/monte_carlo/confidence", "1.5"},
       {R"({"workspace_origin": "platform"})", "/workspace_origin", "platform"},
       {R"({"tolerances": {"bar_length_mm": -1}})", "/tolerances/bar_length_mm", "-1"},

@@ -157,6 +157,9 @@ TEST(OptimizationJson, BadFieldsAreRefusedWithTheirPointer) {
        "/design_space/variables/base_radius", "unknown design variable"},
       {{{"design_space", {{"variables", {{"bar_length_mm", {{"min", 300}, {"max", 200}}}}}}}},
        "/design_space/variables/bar_length_mm", "min < max"},
+      // a group's bounds (free parameterization) are refused at the group's pointer, by the core's rule
+      {{{"design_space", {{"parameterization", "free"}, {"variables", {{"bar_length_mm", {{"min", 300}, {"max", 200}}}}}}}},
+       "/design_space/variables/bar_length_mm", "min < max"},
       {{{"design_space", {{"variables", {{"bar_length_mm", {{"min", 100}, {"max_change", 5}}}}}}}},
        "/design_space/variables/bar_length_mm/max_change", "not both"},
       {{{"design_space", {{"variables", {{"bar_length_mm", {{"free", "yes"}}}}}}}},
