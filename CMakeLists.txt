@@ -91,7 +91,8 @@ add_library(hexaglide_io
   src/io/check_json.cpp
   src/io/check_report.cpp
   src/io/trace_csv.cpp
-  src/io/trace_assembly_json.cpp)
+  src/io/trace_assembly_json.cpp
+  src/io/result_size.cpp)  # result-size bounds at POST (issue 11)
 target_link_libraries(hexaglide_io PUBLIC hexaglide::core nlohmann_json::nlohmann_json)
 add_library(hexaglide::io ALIAS hexaglide_io)
 # The Python extension links core and io into a shared object: position-independent code. Set for

@@ -57,8 +57,9 @@ info:
     caller's job id is 404. Job ids are 128 random bits.
 
     **Results** are kept compressed and streamed back. A job whose result would exceed the
-    server's result limit (64 MiB by default) is refused at POST with 422, its computed size in
-    the error. Parsing and synchronous work stop when the client disconnects or after 60 s (503).
+    server's result limit (64 MiB by default) is refused at POST with 422, whatever its kind
+    (studies, evaluations, maps, optimizations, diagnoses, checks): the error names the field
+    the size grows with and gives the computed size. Parsing and synchronous work stop when the client disconnects or after 60 s (503).
 
     A path that is not listed here, or a listed path with a method not listed for it, is 404
     (problem+json; the server does not answer 405), except that the static web page is served

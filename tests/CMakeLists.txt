@@ -157,3 +157,11 @@ add_test(NAME example.check_0p1mm_fails
   COMMAND sh -c "\"$0\" check --budget \"$1\" --preset paper-prototype > \"$2\"; rc=$?; grep 'broken by' \"$2\" && test $rc -eq 1"
           $<TARGET_FILE:hexaglide> ${examples}/check/prototype-0.1mm-budget.json ${CMAKE_CURRENT_BINARY_DIR}/check-0p1mm.txt)
 hexaglide_api_test(recording_api_test)
+
+# Issue 10/11 leftovers (service): enum tables, result-size bounds, client disconnects.
+hexaglide_unit_test(unit/io/enum_names_test)
+hexaglide_unit_test(unit/io/result_size_test)
+target_compile_definitions(result_size_test PRIVATE HEXAGLIDE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+hexaglide_api_test(request_limits_test)
+hexaglide_unit_test(unit/design/search_ledger_test)
+target_include_directories(search_ledger_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # an internal header

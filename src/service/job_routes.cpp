@@ -10,6 +10,7 @@
 #include "hexaglide/io/json_reader.hpp"
 #include "hexaglide/io/motion_json.hpp"
 #include "hexaglide/io/recording_csv.hpp"
+#include "hexaglide/io/result_size.hpp"
 #include "hexaglide/io/optimizer_json.hpp"
 #include "hexaglide/design/optimizer.hpp"
 #include "hexaglide/motion/path_deviation.hpp"
@@ -39,24 +40,19 @@ std::string new_job_id() {
   return id;
 }
 
-// A validated request turned into work: its seed, the function that computes the result and an
-// upper bound of the result's size (the service refuses at POST what would exceed its limit).
+// A validated request turned into work: its seed, the function that computes the result and the
+// bound of the result's size from io/result_size.hpp (the service refuses at POST what would
+// exceed its limit).
 struct ParsedJob {
   std::uint64_t seed = 0;
   JobFunction work;
-  double result_bytes = 0;  // 0: small (bounded by the request parser's own limits)
-  std::string size_pointer;  // the field that makes it large
+  io::ResultSize result_size;
 };
 
-// Bytes of one number as the result writes it, at most ("-1.2345678901234567e-308,").
-constexpr double kNumberBytes = 25;
 using JobParser = std::function<ParsedJob(const json& body)>;
 
 ParsedJob parse_study(const json& body) {
   auto request = std::make_shared<const io::StudyRequest>(io::study_request_from_json(body));
-  // Per pose the result has the pose (6 numbers), max_abs_deviation, worst_sample_deviation and
-  // first_order worst_case and rms (6 each), 5 more scalars and ~400 bytes of keys.
-  const double result_bytes = 4096 + static_cast<double>(request->workspace.poses.size()) * (35 * kNumberBytes + 400);
   return {request->options.seed, [request](JobContext& context) -> json {
             const int total = static_cast<int>(request->workspace.poses.size());
             context.report(0.0, "Monte Carlo study: pose 0 of " + std::to_string(total));
@@ -71,7 +67,7 @@ ParsedJob parse_study(const json& body) {
                 first_order_propagation(request->geometry, request->workspace, request->options.tolerances);
             return io::study_result_to_json(*request, study, &first_order);
           },
-          result_bytes, "/workspace"};
+          io::study_result_size(*request)};
 }
 
 ParsedJob parse_evaluation(const json& body) {
@@ -94,7 +90,8 @@ ParsedJob parse_evaluation(const json& body) {
                              io::best_candidate_to_json(*request, evaluations));
             }
             return io::evaluation_result_to_json(*request, evaluations);
-          }};
+          },
+          io::evaluation_result_size(*request)};
 }
 
 ParsedJob parse_optimization(const json& body) {
@@ -111,12 +108,14 @@ ParsedJob parse_optimization(const json& body) {
             });
             if (context.stopping()) return nullptr;
             return io::optimization_result_to_json(*request, result);
-          }};
+          },
+          io::optimization_result_size(*request)};
 }
 
 // The request is read and checked by io::diagnosis_request_from_json.
 ParsedJob parse_diagnosis(const json& body) {
   io::DiagnosisRequest request = io::diagnosis_request_from_json(body);
+  const io::ResultSize size = io::diagnosis_result_size(request);
   auto job = std::make_shared<const std::tuple<Geometry, Recording, DiagnosisOptions>>(
       std::move(request.nominal), std::move(request.recording), request.options);
   return {0, [job](JobContext& context) -> json {
@@ -126,7 +125,8 @@ ParsedJob parse_diagnosis(const json& body) {
             });
             if (context.stopping()) return nullptr;
             return io::diagnosis_to_json(d, geometry);
-          }};
+          },
+          size};
 }
 
 ParsedJob parse_map(const json& body) {
@@ -146,7 +146,8 @@ ParsedJob parse_map(const json& body) {
             request->conditioning.progress = progress;
             const ConditioningMap map = conditioning_map(request->geometry, request->workspace, request->conditioning);
             return map.cancelled ? json(nullptr) : io::conditioning_map_to_json(*request, map);
-          }};
+          },
+          io::map_result_size(*parsed)};
 }
 
 // {"budget", "candidates", "calibrated_model"? | "recording_csv"?}: every candidate against the accuracy budget.
@@ -171,7 +172,8 @@ ParsedJob parse_check(const json& body) {
               if (checks.back().cancelled || context.stopping()) return nullptr;
             }
             return io::check_result_to_json(request->budget, checks);
-          }};
+          },
+          io::check_result_size(*request)};
 }
 
 json status_json(const JobRecord& r, const std::optional<LiveJob>& live) {
@@ -257,12 +259,12 @@ void register_kind(const RouteContext& c, const std::string& kind, JobParser par
     ParsedJob job;
     try {
       job = parse(*body);
-      if (job.result_bytes > static_cast<double>(c.config.max_result_bytes)) {
+      if (job.result_size.bytes > static_cast<double>(c.config.max_result_bytes)) {
         char size[64];
-        std::snprintf(size, sizeof size, "%.0f", job.result_bytes);
-        throw InvalidInput(job.size_pointer, std::string(size) + " bytes",
+        std::snprintf(size, sizeof size, "%.0f", job.result_size.bytes);
+        throw InvalidInput(job.result_size.pointer, std::string(size) + " bytes",
                            "the result would take up to " + std::string(size) + " bytes; this server keeps results up to " +
-                               std::to_string(c.config.max_result_bytes) + " bytes (ask for fewer poses or points)");
+                               std::to_string(c.config.max_result_bytes) + " bytes (make " + job.result_size.pointer + " smaller)");
       }
     } catch (const InvalidInput& e) {
       send_invalid_input(req, res, e);
