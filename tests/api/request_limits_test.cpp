@@ -137,6 +137,21 @@ std::string post_head(size_t length) {
          std::to_string(length) + "\r\n\r\n";
 }
 
+// A connection that has sent all of `request` (-1 if it could not).
+int connect_and_send(int port, const std::string& request) {
+  const int fd = test::connect_to(port);
+  if (fd < 0) return -1;
+  for (size_t sent = 0; sent < request.size();) {
+    const ssize_t n = send(fd, request.data() + sent, request.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) {
+      close(fd);
+      return -1;
+    }
+    sent += static_cast<size_t>(n);
+  }
+  return fd;
+}
+
 bool health_answers_within(int port, double seconds) {
   const auto start = std::chrono::steady_clock::now();
   const std::string r =
@@ -153,15 +168,8 @@ TEST(ClientDisconnect, ParsingStopsWhenTheClientHalfClosesAfterItsBody) {
   TestServer s;
   const std::string body = huge_body();
   const auto before = service::abandoned_requests();
-  const int fd = test::connect_to(s.port());
+  const int fd = connect_and_send(s.port(), post_head(body.size()) + body);
   ASSERT_GE(fd, 0);
-  const std::string request = post_head(body.size()) + body;
-  size_t sent = 0;
-  while (sent < request.size()) {
-    const ssize_t n = send(fd, request.data() + sent, request.size() - sent, MSG_NOSIGNAL);
-    ASSERT_GT(n, 0);
-    sent += static_cast<size_t>(n);
-  }
   shutdown(fd, SHUT_WR);  // gone, as far as the server can tell; its answer can still be read
   const std::string response = test::read_all(fd, 30000);
   close(fd);
@@ -178,15 +186,8 @@ TEST(ClientDisconnect, ParsingStopsWhenTheClientClosesAfterItsBody) {
   TestServer s;
   const std::string body = huge_body();
   const auto before = service::abandoned_requests();
-  const int fd = test::connect_to(s.port());
+  const int fd = connect_and_send(s.port(), post_head(body.size()) + body);
   ASSERT_GE(fd, 0);
-  const std::string request = post_head(body.size()) + body;
-  size_t sent = 0;
-  while (sent < request.size()) {
-    const ssize_t n = send(fd, request.data() + sent, request.size() - sent, MSG_NOSIGNAL);
-    ASSERT_GT(n, 0);
-    sent += static_cast<size_t>(n);
-  }
   close(fd);
   const auto start = std::chrono::steady_clock::now();
   while (service::abandoned_requests().client_gone == before.client_gone &&
