@@ -176,3 +176,11 @@ add_test(NAME cli.worker_needs_a_shared_store
 add_test(NAME cli.serve_no_worker_needs_a_shared_store
   COMMAND sh -c "timeout 10 \"$0\" serve --port 0 --no-worker 2>&1 | grep -q no-worker && { timeout 10 \"$0\" serve --port 0 --no-worker; test $? -eq 2; }"
           $<TARGET_FILE:hexaglide>)
+
+# Issue 10/11 leftovers (service): enum tables, result-size bounds, client disconnects.
+hexaglide_unit_test(unit/io/enum_names_test)
+hexaglide_unit_test(unit/io/result_size_test)
+target_compile_definitions(result_size_test PRIVATE HEXAGLIDE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+hexaglide_api_test(request_limits_test)
+hexaglide_unit_test(unit/design/search_ledger_test)
+target_include_directories(search_ledger_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # an internal header
