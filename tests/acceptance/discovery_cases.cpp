@@ -191,18 +191,20 @@ std::vector<DiscoveryCase> make_dev_cases() {
 
   // DEV cases added by the estimator in round 2 (issue 12, contract 2) for the new forms: rotation
   // at the platform site with load and with pose, a geometry dimension warming up in time, an
-  // instrument scale. DEV: tuned on; none repeats a SEALED recipe.
-  add("platform_tilt_under_load", CaseKind::out_of_library, "platform / rx with load, 9e-7 rad/N (load) [DEV, round 2]",
+  // instrument scale. DEV: tuned on; none repeats a SEALED recipe. Sizes raised at the merge
+  // (tilt 9e-7 -> 1.2e-6 rad/N, twist 5e-6 -> 1e-5 rad/mm, base warm-up 30 -> 90 um): at the first
+  // sizes the signature was 1.50, 0.98 and 0.59 x the noise, below the suite's own 1.5 x rule.
+  add("platform_tilt_under_load", CaseKind::out_of_library, "platform / rx with load, 1.2e-6 rad/N (load) [DEV, round 2]",
       [](int seed) {
         SynthesisOptions o = base_options(seed);
-        o.concealed = {concealed("platform_tilt_under_load", SynthesisSite::platform, "rx_rad", {}, 9e-7, "rad_per_N", "load",
+        o.concealed = {concealed("platform_tilt_under_load", SynthesisSite::platform, "rx_rad", {}, 1.2e-6, "rad_per_N", "load",
                                  {factor("load_N")})};
         return o;
       });
-  add("platform_twist_with_reach", CaseKind::out_of_library, "platform / rz along y, 5e-6 rad/mm (pose) [DEV, round 2]",
+  add("platform_twist_with_reach", CaseKind::out_of_library, "platform / rz along y, 1e-5 rad/mm (pose) [DEV, round 2]",
       [](int seed) {
         SynthesisOptions o = base_options(seed);
-        o.concealed = {concealed("platform_twist_with_reach", SynthesisSite::platform, "rz_rad", {}, 5e-6, "rad_per_mm",
+        o.concealed = {concealed("platform_twist_with_reach", SynthesisSite::platform, "rz_rad", {}, 1e-5, "rad_per_mm",
                                  "pose", {factor("pose_y_mm")})};
         return o;
       });
@@ -213,10 +215,10 @@ std::vector<DiscoveryCase> make_dev_cases() {
                                  "mm", "time", {shaped("t_s", SignalForm::saturating, 900.0)}, {{"time_constant_s", 900.0}})};
         return o;
       });
-  add("base_warmup_time", CaseKind::out_of_library, "geometry / base radius, 30 um, 1 − exp(−t/1500 s) (time) [DEV, round 2]",
+  add("base_warmup_time", CaseKind::out_of_library, "geometry / base radius, 90 um, 1 − exp(−t/1500 s) (time) [DEV, round 2]",
       [](int seed) {
         SynthesisOptions o = base_options(seed);
-        o.concealed = {concealed("base_warmup_in_time", SynthesisSite::geometry, "base_radial_mm", {}, 0.030, "mm", "time",
+        o.concealed = {concealed("base_warmup_in_time", SynthesisSite::geometry, "base_radial_mm", {}, 0.090, "mm", "time",
                                  {shaped("t_s", SignalForm::saturating, 1500.0)}, {{"time_constant_s", 1500.0}})};
         return o;
       });

@@ -79,7 +79,8 @@ TEST(TaskSpaceLine, AnIntermediatePoseBeyondTheStrokeIsAValue) {
   ASSERT_TRUE(line.failure->ik_failure.has_value());
   EXPECT_EQ(line.failure->ik_failure->leg, 2);
   EXPECT_EQ(line.samples.size(), static_cast<size_t>(line.failure->sample));  // the samples before it
-  EXPECT_NE(describe(*line.failure, options.steps).find("leg 2"), std::string::npos);
+  // ik_failure->leg is the index 2; sentences number legs from 1, so it reads "leg 3".
+  EXPECT_NE(describe(*line.failure, options.steps).find("leg 3"), std::string::npos);
   EXPECT_TRUE(joint_space_move(g, a, b, options).ok());
 }
 
