@@ -157,6 +157,12 @@ test('motion: blend disabled in task space, a 3-D path not squashed, joint posit
   assert.equal(await page.evaluate(() => document.getElementById('move-path-3d').layout.scene.aspectmode), 'cube');
   const captions = await page.$$eval('#move-plots figcaption', (f) => f.map((x) => x.textContent));
   assert.ok(captions.some((c) => c.startsWith('Joint positions q')), captions.join(' | '));
+  // Tick labels are plain numbers: Plotly's SI prefixes turned rounding noise into labels like
+  // "-1.5f" (femto) on a straight move's deviation plot.
+  const ticks = await page.$$eval('#move-plots .xtick text, #move-plots .ytick text', (t) => t.map((x) => x.textContent));
+  assert.ok(ticks.length > 0, 'the move plots have tick labels');
+  const notNumbers = ticks.filter((t) => !/^[−-]?\d+(\.\d+)?(e[+−-]?\d+)?$/.test(t.replace(/,/g, '')));
+  assert.deepEqual(notNumbers, [], `tick labels that are not plain numbers: ${notNumbers.join(' | ')}`);
 });
 
 test('spiral search paths have a control and a plot', async () => {
@@ -226,6 +232,12 @@ test('optimization: headline, what changed, better/worse marks, a log convergenc
   assert.ok(marks.every((m) => /better|worse|same|–/.test(m)), marks.join(' | '));
   await page.waitForSelector('#optimization-convergence .main-svg', { timeout: 30000 });
   assert.equal(await page.evaluate(() => document.getElementById('optimization-convergence').layout.yaxis.type), 'log');
+  // The start and the optimum are drawn at one scale (px per mm), in both views.
+  for (const view of ['top', 'side']) {
+    const [start, best] = await page.evaluate((v) => [`opt-start-${v}`, `opt-best-${v}`]
+      .map((id) => Number(document.getElementById(id).dataset.pxPerMm)), view);
+    assert.ok(start > 0 && Math.abs(start - best) < 1e-12 * start, `${view} view: ${start} vs ${best} px/mm`);
+  }
   // Loading the optimum moves the study grid and the move goal with it.
   await page.click('#optimization-load');
   await validGeometry(page);

@@ -39,6 +39,7 @@ function drawView(svg, geometry, validation, [a, b], labels, others = []) {
   const x = (/** @type {number[]} */ p) => (width - scale * (maxU - minU)) / 2 + scale * (p[a] - minU);
   const y = (/** @type {number[]} */ p) => height - ((height - scale * (maxV - minV)) / 2 + scale * (p[b] - minV));
   svg.setAttribute('viewBox', `0 0 ${width} ${height}`);
+  svg.dataset.pxPerMm = String(scale);  // drawings compared side by side share it (tests read it)
   svg.append(element('polygon', {
     points: platform.map((p) => `${x(p)},${y(p)}`).join(' '), fill: '#dbe9f7', stroke: '#0b5cad', 'stroke-width': 1,
   }));
