@@ -136,7 +136,9 @@ async function parse(response) {
   let body = null;
   try { body = text ? JSON.parse(text) : null; } catch { body = null; }
   if (response.status === 401 && typeof document !== 'undefined') {
-    // Said where the token is entered (the page's header), whatever the server's wording.
+    // Said where the token is entered (the page's header), whatever the server's wording. The
+    // mark stays for a listener that is attached later (boot.js calls before main.js has loaded).
+    document.documentElement.dataset.unauthorized = 'true';
     document.dispatchEvent(new CustomEvent('hexaglide:unauthorized'));
     throw new ProblemError(/** @type {Problem} */ ({ type: 'about:blank', title: 'API token needed', status: 401, detail: apiToken()
       ? 'the server refused this API token; enter the right one in the API token field at the top of the page'

@@ -75,11 +75,14 @@ function wireToken() {
     if (document.body.dataset.ready !== 'true') location.reload();
     status.textContent = apiToken() ? 'token set for this tab' : 'no token';
   });
-  document.addEventListener('hexaglide:unauthorized', () => {
+  const refused = () => {
     status.textContent = apiToken() ? 'the server refused this token: enter the right one' : 'this server needs an API token: enter it here';
     status.className = 'form-error';
     tokenInput.focus();
-  });
+  };
+  document.addEventListener('hexaglide:unauthorized', refused);
+  // A 401 to boot.js's first calls can arrive before this module runs.
+  if (document.documentElement.dataset.unauthorized === 'true') refused();
 }
 
 wireToken();
