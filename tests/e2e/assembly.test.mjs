@@ -7,7 +7,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { launchChromium } from './browser.mjs';
+import { launchChromium, recordApiResponses } from './browser.mjs';
 import { OpenApiValidator } from './openapi-validator.mjs';
 import { repo, startServer } from './server.mjs';
 
@@ -25,14 +25,7 @@ before(async () => {
   browser = await launchChromium();
   page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   page.on('pageerror', (e) => { throw e; });
-  page.on('response', async (r) => {
-    const url = new URL(r.url());
-    if (!url.pathname.startsWith('/api/v1/')) return;
-    const contentType = r.headers()['content-type'] || '';
-    let body = null;
-    try { body = contentType.includes('json') ? await r.json() : null; } catch { body = null; }
-    responses.push({ method: r.request().method(), path: url.pathname, status: r.status(), contentType, body });
-  });
+  recordApiResponses(page, responses);
   await page.goto(`${server.url}/`);
   await page.waitForSelector('body[data-ready=true]', { timeout: 20000 });
 });

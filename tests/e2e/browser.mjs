@@ -9,3 +9,20 @@ export function launchChromium() {
       '--disable-component-update', '--disable-sync'],
   });
 }
+
+/**
+ * Records every API response the page receives (method, path, status, content type, parsed JSON
+ * body) into `responses`, for the tests that check them against api/openapi.yaml.
+ * @param {import('playwright-core').Page} page
+ * @param {Array<object>} responses
+ */
+export function recordApiResponses(page, responses) {
+  page.on('response', async (r) => {
+    const url = new URL(r.url());
+    if (!url.pathname.startsWith('/api/v1/')) return;
+    const contentType = r.headers()['content-type'] || '';
+    let body = null;
+    try { body = contentType.includes('json') ? await r.json() : null; } catch { body = null; }
+    responses.push({ method: r.request().method(), path: url.pathname, status: r.status(), contentType, body });
+  });
+}

@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { launchChromium } from './browser.mjs';
+import { launchChromium, recordApiResponses } from './browser.mjs';
 import { OpenApiValidator } from './openapi-validator.mjs';
 import { repo, startServer } from './server.mjs';
 
@@ -18,14 +18,7 @@ before(async () => {
   browser = await launchChromium();
   page = await browser.newPage({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
   page.on('pageerror', (e) => { throw e; });
-  page.on('response', async (r) => {
-    const url = new URL(r.url());
-    if (!url.pathname.startsWith('/api/v1/')) return;
-    const contentType = r.headers()['content-type'] || '';
-    let body = null;
-    try { body = contentType.includes('json') ? await r.json() : null; } catch { body = null; }
-    responses.push({ method: r.request().method(), path: url.pathname, status: r.status(), contentType, body });
-  });
+  recordApiResponses(page, responses);
   await page.goto(`${server.url}/`);
   await page.waitForSelector('body[data-ready=true]', { timeout: 20000 });
 });
