@@ -117,6 +117,7 @@ add_library(hexaglide_service
   src/service/sqlite_job_store.cpp
   src/service/postgres_job_store.cpp
   src/service/evaluation_shards.cpp
+  src/service/pareto_shards.cpp
   src/service/job_runner.cpp
   src/service/kinematics_routes.cpp
   src/service/job_routes.cpp

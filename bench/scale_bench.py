@@ -2,9 +2,10 @@
 """Throughput of one large candidate evaluation on a shared PostgreSQL job store with 1 and 2
 workers of one thread each (issue 16). Started by bench/scale_bench.sh (which owns PostgreSQL).
 
-usage: scale_bench.py HEXAGLIDE PG_URI PSQL [--candidates 2000] [--samples 1500] [--shard 50]
+usage: scale_bench.py HEXAGLIDE PG_URI PSQL [--candidates 2000] [--samples 500] [--shard 50]
        [--workers 1,2]
-Prints one line per worker count and a JSON summary. Loopback only; stops what it started."""
+Prints one line per worker count, a Markdown table (docs/performance.md's columns) with the cores
+and load average, and a JSON summary. Loopback only; stops what it started."""
 import argparse
 import json
 import os
@@ -19,7 +20,7 @@ ap.add_argument("hexaglide")
 ap.add_argument("pg_uri")
 ap.add_argument("psql")
 ap.add_argument("--candidates", type=int, default=2000)
-ap.add_argument("--samples", type=int, default=1500)
+ap.add_argument("--samples", type=int, default=500)
 ap.add_argument("--shard", type=int, default=50)
 ap.add_argument("--workers", default="1,2")
 args = ap.parse_args()
@@ -63,7 +64,8 @@ try:
                                    "z_mm": {"min": 278.256, "max": 278.256}}},
             "samples_per_pose": args.samples, "seed": 16, "threads": 1}
     summary = {"candidates": args.candidates, "poses": 9, "samples_per_pose": args.samples,
-               "shard_candidates": args.shard, "runs": []}
+               "shard_candidates": args.shard, "cores": os.cpu_count(),
+               "load_average_before": list(os.getloadavg()), "runs": []}
     results = {}
     for n in [int(x) for x in args.workers.split(",")]:
         sql("DELETE FROM jobs")
@@ -103,9 +105,24 @@ try:
               f"workers' CPU {run['worker_cpu_s']} s ({run['cores_used']} cores used), "
               f"jobs finished per worker {shards_done}", flush=True)
     runs = summary["runs"]
+    summary["load_average_after"] = list(os.getloadavg())
     if len(runs) >= 2:
         summary["speedup"] = round(runs[0]["seconds"] / runs[-1]["seconds"], 2)
         summary["identical_results"] = all(results[r["workers"]] == results[runs[0]["workers"]] for r in runs)
+    print(f"\n{summary['cores']} cores; load average (1, 5, 15 min) before "
+          f"{', '.join(f'{x:.2f}' for x in summary['load_average_before'])}, after "
+          f"{', '.join(f'{x:.2f}' for x in summary['load_average_after'])}")
+    print("| workers | wall time | candidates/s | workers' CPU | cores the workers got | jobs per worker | result |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for r in runs:
+        same = "—" if r is runs[0] else (
+            f"identical to the {runs[0]['workers']}-worker result" if results[r["workers"]] == results[runs[0]["workers"]]
+            else "DIFFERS from the first result")
+        print(f"| {r['workers']} | {r['seconds']:.1f} s | {r['candidates_per_s']} | "
+              f"{' + '.join(f'{c:.1f} s' for c in r['worker_cpu_s'])} | {r['cores_used']} | "
+              f"{', '.join(str(j) for j in r['jobs_finished_per_worker'])} | {same} |")
+    if "speedup" in summary:
+        print(f"speed-up {runs[0]['workers']} -> {runs[-1]['workers']} workers: {summary['speedup']}")
     print(json.dumps(summary))
 finally:
     for p in procs:

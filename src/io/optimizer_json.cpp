@@ -293,6 +293,22 @@ OptimizationRequest optimization_request_from_json(const json& request) {
   return r;
 }
 
+json pareto_point_to_json(const ParetoPoint& p) {
+  json active = json::array();
+  for (const std::string& a : p.active_constraints) active.push_back(a);
+  return {{"footprint_radius_mm", p.footprint_radius_mm},
+          {"feasible", p.feasible},
+          {"objective_mm", p.feasible ? number_or_null(p.objective_mm) : json(nullptr)},
+          {"monte_carlo_max_horizontal_mm",
+           p.feasible && p.monte_carlo_max_horizontal_mm > 0.0 ? json(p.monte_carlo_max_horizontal_mm) : json(nullptr)},
+          {"base_radius_mm", p.feasible ? json(p.base_radius_mm) : json(nullptr)},
+          {"active_constraints", active},
+          {"evaluations", p.evaluations},
+          {"design_from_footprint_radius_mm",
+           p.design_from_footprint_radius_mm ? json(*p.design_from_footprint_radius_mm) : json(nullptr)},
+          {"geometry", p.geometry ? geometry_to_json(*p.geometry) : json(nullptr)}};
+}
+
 json optimization_result_to_json(const OptimizationRequest& request, const OptimizationResult& result) {
   const DesignReport* optimum = result.optimum ? &*result.optimum : nullptr;
   json variables = json::array();
@@ -343,20 +359,7 @@ json optimization_result_to_json(const OptimizationRequest& request, const Optim
                        {"best_feasible_objective_mm", number_or_null(p.best_feasible_objective_mm)}});
   }
   json pareto = json::array();
-  for (const ParetoPoint& p : result.pareto) {
-    json active = json::array();
-    for (const std::string& a : p.active_constraints) active.push_back(a);
-    pareto.push_back({{"footprint_radius_mm", p.footprint_radius_mm},
-                      {"feasible", p.feasible},
-                      {"objective_mm", p.feasible ? number_or_null(p.objective_mm) : json(nullptr)},
-                      {"monte_carlo_max_horizontal_mm",
-                       p.feasible && p.monte_carlo_max_horizontal_mm > 0.0 ? json(p.monte_carlo_max_horizontal_mm)
-                                                                           : json(nullptr)},
-                      {"base_radius_mm", p.feasible ? json(p.base_radius_mm) : json(nullptr)},
-                      {"active_constraints", active},
-                      {"evaluations", p.evaluations},
-                      {"geometry", p.geometry ? geometry_to_json(*p.geometry) : json(nullptr)}});
-  }
+  for (const ParetoPoint& p : result.pareto) pareto.push_back(pareto_point_to_json(p));
   return {{"library_version", HEXAGLIDE_VERSION},
           {"status", to_string(result.status)},
           {"stop_reason", to_string(result.stop_reason)},

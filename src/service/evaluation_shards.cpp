@@ -3,6 +3,7 @@
 
 #include "hexaglide/design/candidate_evaluation.hpp"
 #include "hexaglide/io/candidate_evaluation_json.hpp"
+#include "hexaglide/io/optimizer_json.hpp"
 #include "job_kinds.hpp"
 
 namespace hexaglide::service {
@@ -74,12 +75,29 @@ json assemble_evaluation(const JobRecord& parent, const std::vector<JobRecord>& 
 
 JobKinds service_job_kinds() {
   JobKinds kinds;
-  kinds.work = [](const JobRecord& record) {
-    return record.kind == "evaluation-shards" ? evaluation_shard_work(record) : stored_job_work(record);
+  kinds.work = [](const JobRecord& record) -> JobFunction {
+    if (record.kind == "evaluation-shards") return evaluation_shard_work(record);
+    if (record.kind == "optimization-shards") return pareto_point_work(record);
+    if (record.kind == "optimizations") {
+      // The main search; its sweep follows in shards (split_pareto_sweep).
+      auto request = std::make_shared<const OptimizationRequest>(
+          io::optimization_request_from_json(json::parse(record.request_json)));
+      return [work = optimization_work(request, false), hash = record.input_hash](JobContext& context) -> json {
+        json out = work(context);
+        if (out.is_object()) out["input_hash"] = hash;
+        return out;
+      };
+    }
+    return stored_job_work(record);
   };
   kinds.split = split_evaluation;
-  kinds.assemble = assemble_evaluation;
-  kinds.shard_kind = "evaluation-shards";
+  kinds.split_after = split_pareto_sweep;
+  kinds.assemble = [](const JobRecord& parent, const std::vector<JobRecord>& shards) {
+    return parent.kind == "optimizations" ? assemble_pareto_sweep(parent, shards) : assemble_evaluation(parent, shards);
+  };
+  kinds.shard_kind = [](const std::string& parent_kind) {
+    return parent_kind == "optimizations" ? "optimization-shards" : "evaluation-shards";
+  };
   return kinds;
 }
 

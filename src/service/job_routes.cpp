@@ -97,20 +97,7 @@ ParsedJob parse_evaluation(const json& body) {
 
 ParsedJob parse_optimization(const json& body) {
   auto request = std::make_shared<const OptimizationRequest>(io::optimization_request_from_json(body));
-  return {request->search.seed, [request](JobContext& context) -> json {
-            const double budget = static_cast<double>(request->search.max_evaluations);
-            context.report(0.0, "geometry search: starting");
-            const OptimizationResult result = optimize_geometry(*request, [&](long evaluations, double best_mm, bool feasible) {
-              return context.report(std::min(0.99, evaluations / budget),
-                                    "geometry search: " + std::to_string(evaluations) + " evaluations",
-                                    json{{"evaluations", evaluations},
-                                         {"best_objective_mm", best_mm},
-                                         {"feasible", feasible}});
-            });
-            if (context.stopping()) return nullptr;
-            return io::optimization_result_to_json(*request, result);
-          },
-          io::optimization_result_size(*request)};
+  return {request->search.seed, optimization_work(request, true), io::optimization_result_size(*request)};
 }
 
 // The request is read and checked by io::diagnosis_request_from_json.

@@ -24,6 +24,16 @@ struct JobOutcome {
   std::string state, result, error;
 };
 
+// A job that failed unexpectedly: its text is logged, never returned.
+std::string internal_error_problem(const std::string& id, const std::exception& e) {
+  std::fprintf(stderr, "hexaglide: job %s failed: %s\n", id.c_str(), e.what());
+  return nlohmann::json{{"type", "/problems/internal-error"},
+                        {"title", "Internal error"},
+                        {"status", 500},
+                        {"detail", "the job failed unexpectedly; the server log has the details"}}
+      .dump();
+}
+
 // Runs the work and turns its end into a record's state: succeeded with the result, cancelled
 // (or interrupted, when the process is stopping), failed with a problem object.
 JobOutcome run_work(const std::string& id, const JobFunction& work, JobContext& context,
@@ -46,13 +56,8 @@ JobOutcome run_work(const std::string& id, const JobFunction& work, JobContext& 
                              {"errors", {{{"pointer", e.pointer()}, {"value", e.value()}, {"reason", e.reason()}}}}}
                   .dump();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hexaglide: job %s failed: %s\n", id.c_str(), e.what());
     o.state = "failed";
-    o.error = nlohmann::json{{"type", "/problems/internal-error"},
-                             {"title", "Internal error"},
-                             {"status", 500},
-                             {"detail", "the job failed unexpectedly; the server log has the details"}}
-                  .dump();
+    o.error = internal_error_problem(id, e);
   }
   return o;
 }
@@ -298,11 +303,39 @@ void JobWorkers::run(const JobRecord& job, const std::string& name) {
     return stopping_;
   };
 
+  // The parent's shards, numbered from `first` (state queued unless given).
+  const auto shard_records = [&](std::vector<std::string>& requests, size_t first) {
+    std::vector<JobRecord> shards;
+    for (size_t k = 0; k < requests.size(); ++k) {
+      JobRecord shard;
+      shard.id = job.id + "-" + std::to_string(first + k);
+      shard.kind = kinds_.shard_kind(job.kind);
+      shard.state = "queued";
+      shard.request_json = std::move(requests[k]);
+      shard.input_hash = job.input_hash;
+      shard.seed = job.seed;
+      shard.owner = job.owner;
+      shard.parent_id = job.id;
+      shard.shard_index = static_cast<int>(first + k);
+      shard.created_at = utc_now_rfc3339();
+      shards.push_back(std::move(shard));
+    }
+    return shards;
+  };
+  const auto split = [&](const std::vector<JobRecord>& shards) {
+    try {
+      if (!store_.split(job.id, name, shards)) lost_.fetch_add(1);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "hexaglide worker %s: cannot split job %s: %s\n", name.c_str(), job.id.c_str(), e.what());
+    }
+  };
+
+  const bool is_shard = !job.parent_id.empty();
   JobFunction work;
-  if (job.kind != kinds_.shard_kind && job.shard_count > 0) {
+  if (!is_shard && job.shard_count > 0) {
     // Every shard succeeded: the parent's result is assembled from theirs.
     work = [&](JobContext&) { return kinds_.assemble(job, store_.shards_of(job.id)); };
-  } else if (job.kind != kinds_.shard_kind && kinds_.split) {
+  } else if (!is_shard && kinds_.split) {
     std::vector<std::string> requests;
     try {
       requests = kinds_.split(job, options_.shard_candidates);
@@ -310,27 +343,9 @@ void JobWorkers::run(const JobRecord& job, const std::string& name) {
       // A request that cannot be split is run whole, and fails there with its reason.
     }
     if (!requests.empty()) {
-      std::vector<JobRecord> shards;
-      for (size_t k = 0; k < requests.size(); ++k) {
-        JobRecord shard;
-        shard.id = job.id + "-" + std::to_string(k);
-        shard.kind = kinds_.shard_kind;
-        shard.state = "queued";
-        shard.request_json = std::move(requests[k]);
-        shard.input_hash = job.input_hash;
-        shard.seed = job.seed;
-        shard.owner = job.owner;
-        shard.parent_id = job.id;
-        shard.shard_index = static_cast<int>(k);
-        shard.created_at = utc_now_rfc3339();
-        shards.push_back(std::move(shard));
-      }
+      const std::vector<JobRecord> shards = shard_records(requests, 0);
       stop_heartbeat();
-      try {
-        if (!store_.split(job.id, name, shards)) lost_.fetch_add(1);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "hexaglide worker %s: cannot split job %s: %s\n", name.c_str(), job.id.c_str(), e.what());
-      }
+      split(shards);
       return;
     }
   }
@@ -351,6 +366,23 @@ void JobWorkers::run(const JobRecord& job, const std::string& name) {
   if (lease_lost->load()) {
     lost_.fetch_add(1);
     return;
+  }
+  if (outcome.state == "succeeded" && !is_shard && job.shard_count == 0 && kinds_.split_after) {
+    std::vector<std::string> requests;
+    try {
+      requests = kinds_.split_after(job, outcome.result);
+    } catch (const std::exception& e) {
+      outcome = JobOutcome{"failed", "", internal_error_problem(job.id, e)};
+    }
+    if (!requests.empty()) {
+      std::vector<std::string> own{"{}"};
+      std::vector<JobRecord> shards = shard_records(own, 0);
+      shards[0].state = "succeeded";
+      shards[0].result_json = std::move(outcome.result);
+      for (JobRecord& shard : shard_records(requests, 1)) shards.push_back(std::move(shard));
+      split(shards);
+      return;
+    }
   }
   if (outcome.state == "interrupted") {
     // This process is stopping: give the job back at once instead of letting its lease run out.

@@ -119,14 +119,19 @@ class SharedJobRunner : public JobRunner {
 
 // How a worker turns a stored job into work, per kind (job_kinds.hpp has the service's).
 struct JobKinds {
-  // The work of a job from its kind and request; throws InvalidInput for a bad request.
+  // The work of a job (or shard) from its kind and request; throws InvalidInput for a bad request.
   std::function<JobFunction(const JobRecord&)> work;
-  // The shards' request JSONs of a job worth splitting (empty: run it whole), each run by
-  // work() as a record of kind shard_kind.
+  // Before the work: the shards' request JSONs of a job worth splitting (empty: run it), each
+  // run by work() as a record of kind shard_kind(job.kind).
   std::function<std::vector<std::string>(const JobRecord&, int shard_candidates)> split;
+  // After the job's own work succeeded: the request JSONs of the shards that finish it, from its
+  // result (empty: that result is the job's). The result is kept as shard 0 (succeeded); the
+  // others are queued.
+  std::function<std::vector<std::string>(const JobRecord&, const std::string& result_json)> split_after;
   // The result of a parent whose shards all succeeded, from their results (in shard order).
   std::function<nlohmann::json(const JobRecord& parent, const std::vector<JobRecord>& shards)> assemble;
-  std::string shard_kind = "evaluation-shards";
+  // The kind of a parent's shards.
+  std::function<std::string(const std::string& parent_kind)> shard_kind;
 };
 
 struct WorkerOptions {

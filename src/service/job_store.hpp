@@ -78,8 +78,9 @@ class JobStore {
   // be assembled), a failed or cancelled shard ends the parent the same way.
   virtual bool finish_leased(const std::string& id, const std::string& worker, const std::string& state,
                              const std::string& result_json, const std::string& error_json) = 0;
-  // A parent held by `worker` is split: its shards are inserted as queued and the parent waits
-  // (running, held by no worker) until they are done.
+  // A parent held by `worker` is split: its shards are inserted (queued; a shard given as
+  // succeeded is stored with its result_json, a part the splitting worker computed) and the
+  // parent waits (running, held by no worker) until they are done.
   virtual bool split(const std::string& parent_id, const std::string& worker, const std::vector<JobRecord>& shards) = 0;
   // The shards of a parent in shard order, with their results.
   virtual std::vector<JobRecord> shards_of(const std::string& parent_id) = 0;

@@ -313,14 +313,26 @@ bool SqlJobStore::split(const std::string& parent_id, const std::string& worker,
     const auto rows = db_->query("SELECT state, lease_owner FROM jobs WHERE id = $1" + db_->lock_clause(false),
                                  {V::text(parent_id)});
     if (rows.empty() || text(rows[0], 0) != "running" || text(rows[0], 1) != worker) return false;
-    for (const JobRecord& shard : shards) insert_row(shard);
-    const nlohmann::json progress = {{"fraction", 0.0},
-                                     {"stage", "0 of " + std::to_string(shards.size()) + " shards done"},
+    std::int64_t done = 0;
+    for (const JobRecord& shard : shards) {
+      insert_row(shard);
+      if (shard.state != "succeeded") continue;
+      // A part the splitting worker has computed already: stored with its result.
+      const std::string deflated = deflate_text(shard.result_json);
+      db_->query("UPDATE jobs SET result_z = $2, result_bytes = $3 WHERE id = $1",
+                 {V::text(shard.id), V::blob(deflated),
+                  V::integer_value(static_cast<std::int64_t>(shard.result_json.size()))});
+      ++done;
+    }
+    const auto total = static_cast<std::int64_t>(shards.size());
+    const nlohmann::json progress = {{"fraction", 0.99 * static_cast<double>(done) / static_cast<double>(total)},
+                                     {"stage", std::to_string(done) + " of " + std::to_string(total) + " shards done"},
                                      {"best_so_far", nullptr}};
-    db_->query("UPDATE jobs SET shard_count = $2, shards_done = 0, lease_owner = NULL, lease_expires = NULL, "
-               "progress = $3, updated_at = $4 WHERE id = $1",
-               {V::text(parent_id), V::integer_value(static_cast<std::int64_t>(shards.size())), V::text(progress.dump()),
-                V::text(utc_now_rfc3339())});
+    db_->query(std::string("UPDATE jobs SET shard_count = $2, shards_done = $5, lease_owner = NULL, lease_expires = NULL, "
+                           "progress = $3, updated_at = $4") +
+                   (done >= total ? ", state = 'queued', attempts = 0" : "") + " WHERE id = $1",
+               {V::text(parent_id), V::integer_value(total), V::text(progress.dump()), V::text(utc_now_rfc3339()),
+                V::integer_value(done)});
     tx.commit();
     return true;
   });

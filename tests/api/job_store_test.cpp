@@ -188,6 +188,39 @@ TEST_P(JobStoreTest, ShardsRunApartAndTheLastOneQueuesTheParentForAssembly) {
   }
 }
 
+// A sweep's main search is done by the worker that splits the job: its shard 0 is stored as
+// succeeded with its result, and only the others are claimed.
+TEST_P(JobStoreTest, AShardGivenAsSucceededIsStoredWithItsResultAndCountedDone) {
+  store_->insert(record("p", "alice", "optimizations"));
+  ASSERT_TRUE(store_->claim("w1", 30, 3));
+  std::vector<JobRecord> shards;
+  for (int k = 0; k < 2; ++k) {
+    JobRecord s = record("p-" + std::to_string(k), "alice", "optimization-shards");
+    s.parent_id = "p";
+    s.shard_index = k;
+    if (k == 0) {
+      s.state = "succeeded";
+      s.result_json = "{\"main\":true}";
+    }
+    shards.push_back(s);
+  }
+  ASSERT_TRUE(store_->split("p", "w1", shards));
+  EXPECT_EQ(store_->find("p-0")->state, "succeeded");
+  EXPECT_NE(store_->find("p")->progress_json.find("1 of 2 shards done"), std::string::npos);
+  const auto s = store_->claim("w2", 30, 3);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->id, "p-1");
+  EXPECT_FALSE(store_->claim("w3", 30, 3));
+  ASSERT_TRUE(store_->finish_leased("p-1", "w2", "succeeded", "{\"point\":1}", ""));
+  const auto parent = store_->claim("w3", 30, 3);  // both done: queued for assembly
+  ASSERT_TRUE(parent);
+  EXPECT_EQ(parent->id, "p");
+  const auto parts = store_->shards_of("p");
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(inflate_text(parts[0].result_deflated, parts[0].result_bytes), "{\"main\":true}");
+  EXPECT_EQ(inflate_text(parts[1].result_deflated, parts[1].result_bytes), "{\"point\":1}");
+}
+
 TEST_P(JobStoreTest, AFailedShardFailsItsParentAndCancelsTheOthers) {
   store_->insert(record("p", "alice", "evaluations"));
   ASSERT_TRUE(store_->claim("w1", 30, 3));

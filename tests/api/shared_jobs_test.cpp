@@ -108,6 +108,40 @@ TEST_F(SharedJobs, AShardedEvaluationIsTheSingleProcessResult) {
   EXPECT_EQ(sharded["ranking"].size(), 7u);
 }
 
+TEST_F(SharedJobs, AShardedParetoSweepIsTheSingleProcessResult) {
+  hexaglide::test::TestServer server;  // the embedded default: the whole optimization in one job
+  const json body = {{"preset", "paper-prototype"},
+                     {"workspace", {{"grid", {{"x_mm", {{"min", -30}, {"max", 30}, {"step", 30}}},
+                                              {"y_mm", {{"min", -30}, {"max", 30}, {"step", 30}}},
+                                              {"z_mm", {{"min", 0}, {"max", 0}}}}}}},
+                     {"constraints", {{"footprint", {{"max_radius_mm", 120}}}}},
+                     {"search", {{"starts", 1}, {"seed", 3}, {"max_evaluations", 300}, {"threads", 1}}},
+                     {"study", {{"samples_per_pose", 10}}},
+                     {"pareto", {{"footprint_radii_mm", {150, 100, 120}}, {"max_evaluations_per_point", 150}}}};
+  const auto posted = server.post("/api/v1/optimizations", body);
+  ASSERT_TRUE(posted);
+  ASSERT_EQ(posted->status, 202) << posted->body;
+  json single = server.wait_for_job(json::parse(posted->body)["location"], 120);
+  ASSERT_EQ(single["state"], "succeeded") << single.dump().substr(0, 500);
+  ASSERT_EQ(single["result"]["pareto"].size(), 3u);
+
+  SharedJobRunner runner(*store_, 100);
+  JobWorkers workers(*store_, service_job_kinds(), options(2, 10, 32));
+  const JobRecord job = submit(runner, "optimizations", body, single["input_hash"]);
+  const JobRecord done = wait_until_done(job.id, 120);
+  ASSERT_EQ(done.state, "succeeded") << done.error_json;
+  EXPECT_EQ(done.shard_count, 4);  // the main search, then one shard per radius
+  const std::vector<JobRecord> shards = store_->shards_of(job.id);
+  ASSERT_EQ(shards.size(), 4u);
+  EXPECT_EQ(shards[1].kind, "optimization-shards");
+  for (const JobRecord& shard : shards) EXPECT_EQ(shard.state, "succeeded") << shard.id;
+  json sharded = json::parse(inflate_text(done.result_deflated, done.result_bytes));
+  EXPECT_GT(sharded["pareto"][0]["evaluations"].get<long>(), 0);  // 100 mm: searched, not the optimum
+  sharded.erase("wall_s");
+  single["result"].erase("wall_s");
+  EXPECT_EQ(sharded.dump(), single["result"].dump());
+}
+
 TEST_F(SharedJobs, CancellationReachesTheWorkerRunningTheJob) {
   SharedJobRunner runner(*store_, 100);
   JobWorkers workers(*store_, service_job_kinds(), options(1, 1, 32));
@@ -130,6 +164,8 @@ TEST_F(SharedJobs, ADeadWorkersJobIsFinishedByAnotherAfterItsLeaseRunsOut) {
   const JobRecord done = wait_until_done(job.id);
   EXPECT_EQ(done.state, "succeeded") << done.error_json;
   EXPECT_EQ(done.attempts, 2);
+  // The worker counts the job once its write has returned, just after the state is visible here.
+  for (int i = 0; i < 500 && workers.finished() < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(workers.finished(), 1);
   EXPECT_FALSE(store_->finish_leased(job.id, "dead-worker", "succeeded", "{}", ""));  // too late: written once
 }

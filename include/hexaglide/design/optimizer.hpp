@@ -71,8 +71,8 @@ struct OptimizationRequest {
   // The Monte Carlo studies of the start and the optimum (and each Pareto point).
   int study_samples_per_pose = 100;
   std::uint64_t study_seed = 1;
-  // Trade-off sweep: the search repeated (one local search from the previous point) with the
-  // footprint limit set to each radius, ascending. Empty: no sweep.
+  // Trade-off sweep: with the footprint limit set to each radius, a search from the main optimum
+  // (pareto_point), ascending; joined by join_pareto_points. Empty: no sweep.
   std::vector<double> pareto_footprint_radii_mm;
   long pareto_max_evaluations_per_point = 2000;
 };
@@ -124,16 +124,6 @@ struct StartSummary {
   double best_feasible_objective_mm = 0.0;
 };
 
-struct ParetoPoint {
-  double footprint_radius_mm = 0.0;  // the limit
-  bool feasible = false;
-  double objective_mm = 0.0;
-  double monte_carlo_max_horizontal_mm = 0.0;  // 0 if not studied
-  double base_radius_mm = 0.0;                 // largest anchor radius used
-  std::vector<std::string> active_constraints;
-  long evaluations = 0;
-  std::optional<Geometry> geometry;  // present when feasible
-};
 
 enum class OptimizationStatus {
   optimized,   // `optimum` is the best feasible design found
@@ -165,6 +155,23 @@ struct EnumNames<StopReason> {
 const char* to_string(OptimizationStatus status);
 const char* to_string(StopReason reason);
 
+struct ParetoPoint {
+  double footprint_radius_mm = 0.0;  // the limit
+  bool feasible = false;
+  double objective_mm = 0.0;
+  double monte_carlo_max_horizontal_mm = 0.0;  // 0 if not studied
+  double base_radius_mm = 0.0;                 // largest anchor radius used
+  std::vector<std::string> active_constraints;
+  long evaluations = 0;              // of this point's own search
+  std::optional<Geometry> geometry;  // present when feasible
+  Eigen::VectorXd values;            // the design's variables (empty when none was found)
+  // Set by join_pareto_points when this point's own search found no design as good as a smaller
+  // radius's: that radius, whose design the point holds instead (a larger footprint admits it).
+  std::optional<double> design_from_footprint_radius_mm;
+  // time_limit or cancelled: this point's search was stopped; else completed.
+  StopReason search_stop = StopReason::completed;
+};
+
 struct OptimizationResult {
   OptimizationStatus status = OptimizationStatus::infeasible;
   StopReason stop_reason = StopReason::completed;
@@ -190,7 +197,53 @@ using OptimizationProgress = std::function<bool(long, double, bool)>;
 
 // Validates the request (throws InvalidInput), then searches. Numerical outcomes are values:
 // an infeasible design space gives status infeasible and no optimum, never an exception.
+// It is the three parts below run in turn: optimize_geometry_without_sweep, then (if
+// pareto_sweep_follows) pareto_point for each radius, ascending, until one is stopped, then
+// join_pareto_points. Each point depends only on the request, the main optimum and its index, so
+// the points can be computed apart (in other processes) and joined into the same result.
 OptimizationResult optimize_geometry(const OptimizationRequest& request,
                                      const OptimizationProgress& progress = nullptr);
+
+// The main search alone: starts, feasibility phases, the start's and the optimum's reports.
+// `pareto` is empty, `evaluations` and `stop_reason` are the main search's.
+OptimizationResult optimize_geometry_without_sweep(const OptimizationRequest& request,
+                                                   const OptimizationProgress& progress = nullptr);
+
+// The sweep's radii in the order of the result's points: request.pareto_footprint_radii_mm, ascending.
+std::vector<double> pareto_radii(const OptimizationRequest& request);
+
+// Whether the sweep follows a main search that ended with `main_stop`: there are radii, an
+// optimum, and the search was neither cancelled nor out of time.
+bool pareto_sweep_follows(const OptimizationRequest& request, bool has_optimum, StopReason main_stop);
+
+// Point `index` of the sweep (radius pareto_radii(request)[index]): a continuation from
+// `optimum_values` (every design variable of the main optimum): the footprint limit moves from
+// the request's limit to the radius in equal steps of at most a quarter of that limit, each step
+// one local search from the previous step's best feasible design, at most
+// request.pareto_max_evaluations_per_point evaluations in all; then the last step's best
+// feasible design reported (criteria under the radius, Monte Carlo study). A radius equal to the
+// request's footprint limit takes the optimum itself (no search, 0 evaluations). NLopt is
+// seeded from (search.seed, index). time_limit_s: this point's wall-clock safety net (search_stop
+// time_limit when it passes); progress as optimize_geometry's, evaluations counted from 0.
+// Throws InvalidInput for a bad request or index.
+ParetoPoint pareto_point(const OptimizationRequest& request, const Eigen::VectorXd& optimum_values, int index,
+                         double time_limit_s, const OptimizationProgress& progress = nullptr);
+
+// The sweep's points (in radius order, as pareto_point made them, possibly fewer than the radii)
+// joined, with a monotone repair: a point whose design is infeasible or worse than a smaller
+// radius's best takes that design, reported again under its own limit (its evaluations and
+// search_stop stay its own; design_from_footprint_radius_mm names the radius). Only the
+// repaired points are rebuilt; the others are returned as given (they need only
+// footprint_radius_mm, feasible, objective_mm and values for the decision).
+struct ParetoSweep {
+  std::vector<ParetoPoint> points;
+  long evaluations = 0;  // the points' searches, in all
+  bool cancelled = false, timed_out = false;  // a point's search was stopped
+};
+ParetoSweep join_pareto_points(const OptimizationRequest& request, std::vector<ParetoPoint> points);
+
+// The result's stop reason once the sweep has run: cancelled if a point was, else the main
+// search's unless it completed, else time_limit if a point ran out of time.
+StopReason stop_reason_after_sweep(StopReason main_stop, const ParetoSweep& sweep);
 
 }  // namespace hexaglide

@@ -64,8 +64,11 @@ OptimizationRequest optimization_request_from_json(const nlohmann::json& request
 //              "returned_worst_violation", "returned_feasible", "best_feasible_objective_mm"}],
 //  "history": [{"evaluations", "start", "objective_mm", "worst_violation",
 //               "best_feasible_objective_mm"}],
-//  "pareto": [{"footprint_radius_mm", "feasible", "objective_mm", "monte_carlo_max_horizontal_mm",
-//              "base_radius_mm", "active_constraints": [names], "evaluations", "geometry" or null}]}
+//  "pareto": [PARETO_POINT, ...]}
+// PARETO_POINT: {"footprint_radius_mm", "feasible", "objective_mm", "monte_carlo_max_horizontal_mm",
+//              "base_radius_mm", "active_constraints": [names], "evaluations",
+//              "design_from_footprint_radius_mm" (null, or the smaller radius whose design the
+//              monotone repair gave this point), "geometry" or null}
 // DESIGN: {"geometry": (geometry_to_json: loadable as a geometry), "values": {name: v},
 //          "computable", "feasible", "objective_mm", "worst_violation",
 //          "first_order": {"max_horizontal_mm", "max_vertical_mm", "max_yaw_deg"},
@@ -76,5 +79,7 @@ OptimizationRequest optimization_request_from_json(const nlohmann::json& request
 //                                  first-order bounds; poses absolute)}}
 // Non-finite numbers are null.
 nlohmann::json optimization_result_to_json(const OptimizationRequest& request, const OptimizationResult& result);
+// One PARETO_POINT of the result (the service assembles sharded sweeps from these).
+nlohmann::json pareto_point_to_json(const ParetoPoint& point);
 
 }  // namespace hexaglide::io

@@ -29,6 +29,11 @@ constexpr int kPolishRounds = 3;
 // The feasibility search (no feasible point found) stops once every row is this far inside.
 constexpr double kFeasibilityLower = -0.01;
 constexpr double kEpigraphUpper = 20.0;         // τ's upper bound (entries are soft-capped near 17)
+// A sweep point's footprint limit moves from the main limit to its radius in steps of at most
+// this fraction of the main limit. On the prototype's default request one local search from the
+// main optimum straight to 1.5 or 2 × the limit found nothing better than its start; steps of a
+// quarter reach the front the earlier warm start along the radii found (docs/performance.md).
+constexpr double kParetoContinuationStep = 0.25;
 
 std::uint64_t mix64(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -227,13 +232,13 @@ std::string minimize_epigraph(const NloptSettings& s, std::vector<double>& y, co
 // form (detail/epigraph.hpp) through minimize_epigraph, with central-difference gradients.
 class Search {
  public:
-  Search(const OptimizationRequest& request, const OptimizationProgress& progress, Clock::time_point deadline,
-         int threads)
+  Search(const OptimizationRequest& request, const DesignConstraints& constraints, const OptimizationProgress& progress,
+         Clock::time_point deadline, int threads)
       : request_(request),
         progress_(progress),
         deadline_(deadline),
         threads_(threads),
-        constraints_(request.constraints),
+        constraints_(constraints),
         variables_(request.space) {}
 
   int dimension() const { return variables_.dimension(); }
@@ -244,9 +249,7 @@ class Search {
   const std::optional<Candidate>& best_feasible() const { return ledger_.best_feasible(); }
   const std::optional<Candidate>& least_infeasible() const { return ledger_.least_infeasible(); }
   std::vector<ConvergencePoint>& history() { return ledger_.history(); }
-  DesignConstraints& constraints() { return constraints_; }
   void set_objective_scale(double s) { form_.objective_scale = s; }
-  void reset_best() { ledger_.reset_best(); }
   double start_best() const { return ledger_.start_best(); }
   void begin_start(int index) { ledger_.begin_start(index); }
   void record_history(bool on) { ledger_.record_history(on); }
@@ -583,48 +586,33 @@ void report_outcome(Run& run, double start_objective) {
   else if (li && !li->criteria.computable) result.message += "; no candidate could reach the whole workspace";
 }
 
-// Pareto sweep: footprint limit against objective, warm-started along ascending radii.
-void pareto_sweep(Run& run) {
-  OptimizationResult& result = run.result;
-  Search& search = run.search;
-  const OptimizationRequest& request = run.request;
-  std::vector<double> radii = request.pareto_footprint_radii_mm;
-  std::sort(radii.begin(), radii.end());
-  Eigen::VectorXd from = result.optimum->values;
-  const ConstraintSetting main_footprint = request.constraints[ConstraintKind::footprint];
-  for (double radius : radii) {
-    if (search.stopped()) break;
-    ParetoPoint point;
-    point.footprint_radius_mm = radius;
-    DesignConstraints c = request.constraints;
-    c[ConstraintKind::footprint] = {true, radius};
-    std::optional<Eigen::VectorXd> best;
-    if (main_footprint.enabled && std::abs(main_footprint.limit - radius) <= 1e-9 * radius) {
-      best = result.optimum->values;
-    } else {
-      search.constraints() = c;
-      search.reset_best();
-      search.record_history(false);
-      const long before = search.evaluations();
-      search.local_search(from, request.pareto_max_evaluations_per_point, -1);
-      point.evaluations = search.evaluations() - before;
-      if (search.best_feasible()) best = search.best_feasible()->values;
-    }
-    if (best) {
-      const DesignReport r = report(request, *best, c, run.threads);
-      point.feasible = r.criteria.feasible();
-      point.objective_mm = r.criteria.objective;
-      point.monte_carlo_max_horizontal_mm = r.monte_carlo_max_horizontal_mm;
-      for (const Leg& leg : r.geometry.legs) {
-        point.base_radius_mm = std::max(point.base_radius_mm, leg.base_anchor_B_mm.head<2>().norm());
-      }
-      point.active_constraints = active_constraints(r.criteria);
-      point.geometry = r.geometry;
-      from = *best;
-    }
-    result.pareto.push_back(point);
+// The objective's scale of the epigraph form (detail/epigraph.hpp): the start's objective.
+double objective_scale(double start_objective) {
+  return std::isfinite(start_objective) && start_objective > 0.0 ? start_objective : 1.0;
+}
+
+Clock::time_point deadline_after(Clock::time_point t0, double seconds) {
+  return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
+// A sweep point's fields from its design's report under the point's constraints.
+void fill_point(ParetoPoint& point, const DesignReport& r) {
+  point.feasible = r.criteria.feasible();
+  point.objective_mm = r.criteria.objective;
+  point.monte_carlo_max_horizontal_mm = r.monte_carlo_max_horizontal_mm;
+  point.base_radius_mm = 0.0;
+  for (const Leg& leg : r.geometry.legs) {
+    point.base_radius_mm = std::max(point.base_radius_mm, leg.base_anchor_B_mm.head<2>().norm());
   }
-  result.evaluations = search.evaluations();
+  point.active_constraints = active_constraints(r.criteria);
+  point.geometry = r.geometry;
+  point.values = r.values;
+}
+
+DesignConstraints point_constraints(const OptimizationRequest& request, double radius_mm) {
+  DesignConstraints c = request.constraints;
+  c[ConstraintKind::footprint] = {true, radius_mm};
+  return c;
 }
 
 }  // namespace
@@ -706,33 +694,158 @@ void validate_optimization_request(const OptimizationRequest& r) {
   require_integer_in(r.pareto_max_evaluations_per_point, 1, 100000000, "/pareto/max_evaluations_per_point");
 }
 
-OptimizationResult optimize_geometry(const OptimizationRequest& request, const OptimizationProgress& progress) {
+OptimizationResult optimize_geometry_without_sweep(const OptimizationRequest& request,
+                                                   const OptimizationProgress& progress) {
   validate_optimization_request(request);
   nlopt::srand(request.search.seed);
   const Clock::time_point t0 = Clock::now();
-  const Clock::time_point deadline =
-      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(request.search.time_limit_s));
   const int threads = detail::thread_count(request.search.threads);
 
   OptimizationResult result;
-  Search search(request, progress, deadline, threads);
+  Search search(request, request.constraints, progress, deadline_after(t0, request.search.time_limit_s), threads);
   result.start = report(request, request.space.start_values(), request.constraints, threads, &request.space.start);
   const double start_objective = result.start.criteria.objective;
-  search.set_objective_scale(std::isfinite(start_objective) && start_objective > 0.0 ? start_objective : 1.0);
+  search.set_objective_scale(objective_scale(start_objective));
 
   Run run{request, search, result, threads, {}};
   run_starts(run);
   run_feasibility_search(run);
   result.evaluations = search.evaluations();
   run.stops.cancelled_in_search = search.cancelled();
-  // A time-out during the Pareto sweep below does not hide that a start ran out of budget.
   run.stops.timed_out_in_search = search.timed_out();
   report_outcome(run, start_objective);
-  if (result.optimum && !search.stopped()) pareto_sweep(run);
-  run.stops.cancelled = search.cancelled();
-  run.stops.timed_out = search.timed_out();
   result.stop_reason = stop_reason(run.stops);  // the one place it is decided
   result.history = std::move(search.history());
+  result.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
+std::vector<double> pareto_radii(const OptimizationRequest& request) {
+  std::vector<double> radii = request.pareto_footprint_radii_mm;
+  std::sort(radii.begin(), radii.end());
+  return radii;
+}
+
+bool pareto_sweep_follows(const OptimizationRequest& request, bool has_optimum, StopReason main_stop) {
+  return has_optimum && !request.pareto_footprint_radii_mm.empty() && main_stop != StopReason::cancelled &&
+         main_stop != StopReason::time_limit;
+}
+
+ParetoPoint pareto_point(const OptimizationRequest& request, const Eigen::VectorXd& optimum_values, int index,
+                         double time_limit_s, const OptimizationProgress& progress) {
+  validate_optimization_request(request);
+  const std::vector<double> radii = pareto_radii(request);
+  if (index < 0 || static_cast<size_t>(index) >= radii.size()) {
+    throw InvalidInput("/pareto/footprint_radii_mm", std::to_string(index),
+                       "no sweep point " + std::to_string(index) + " among " + std::to_string(radii.size()) + " radii");
+  }
+  if (optimum_values.size() != static_cast<Eigen::Index>(request.space.variables.size())) {
+    throw InvalidInput("/pareto", std::to_string(optimum_values.size()) + " values",
+                       "the optimum must give every one of the " + std::to_string(request.space.variables.size()) +
+                           " design variables");
+  }
+  // Its own stream: the point's result does not depend on what ran before it in this thread.
+  nlopt::srand(mix64(mix64(request.search.seed ^ 0x70617265746f5377ULL) + static_cast<std::uint64_t>(index)));
+  const Clock::time_point t0 = Clock::now();
+  const int threads = detail::thread_count(request.search.threads);
+  const double radius = radii[index];
+  const DesignConstraints c = point_constraints(request, radius);
+  ParetoPoint point;
+  point.footprint_radius_mm = radius;
+  std::optional<Eigen::VectorXd> best;
+  const ConstraintSetting main_footprint = request.constraints[ConstraintKind::footprint];
+  if (main_footprint.enabled && std::abs(main_footprint.limit - radius) <= 1e-9 * radius) {
+    best = optimum_values;
+  } else {
+    // Continuation: the limit moves from the main one to the radius in steps of at most
+    // kParetoContinuationStep of the main limit, each a local search from the previous step's best
+    // feasible design with its share of the point's budget (unused shares carry over).
+    const Clock::time_point deadline = deadline_after(t0, std::max(1e-3, time_limit_s));
+    const Geometry& start = request.space.start;
+    const double scale = objective_scale(evaluate_design(start, workspace_about_home(start, request.workspace_offsets),
+                                                         request.tolerances, request.objective, request.constraints)
+                                             .objective);
+    const double main_mm = main_footprint.limit;
+    const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(radius - main_mm) /
+                                                             (kParetoContinuationStep * main_mm) - 1e-9)));
+    Eigen::VectorXd from = optimum_values;
+    for (int step = 1; step <= steps; ++step) {
+      const double step_mm = step == steps ? radius : main_mm + (radius - main_mm) * step / steps;
+      const OptimizationProgress step_progress = [&, before = point.evaluations](long e, double best_mm, bool feasible) {
+        return !progress || progress(before + e, best_mm, feasible);
+      };
+      Search search(request, point_constraints(request, step_mm), step_progress, deadline, threads);
+      search.set_objective_scale(scale);
+      search.record_history(false);
+      const long share = (request.pareto_max_evaluations_per_point - point.evaluations) / (steps - step + 1);
+      search.local_search(from, share, -1);
+      point.evaluations += search.evaluations();
+      best.reset();
+      if (search.best_feasible()) {
+        best = search.best_feasible()->values;
+        from = *best;
+      }
+      if (search.cancelled()) point.search_stop = StopReason::cancelled;
+      else if (search.timed_out()) point.search_stop = StopReason::time_limit;
+      if (point.search_stop != StopReason::completed) break;
+    }
+  }
+  if (best) fill_point(point, report(request, *best, c, threads));
+  return point;
+}
+
+ParetoSweep join_pareto_points(const OptimizationRequest& request, std::vector<ParetoPoint> points) {
+  const int threads = detail::thread_count(request.search.threads);
+  ParetoSweep sweep;
+  // The best feasible design so far (ascending radius): a larger footprint admits it.
+  std::optional<size_t> best;
+  for (size_t k = 0; k < points.size(); ++k) {
+    ParetoPoint& p = points[k];
+    sweep.evaluations += p.evaluations;
+    sweep.cancelled = sweep.cancelled || p.search_stop == StopReason::cancelled;
+    sweep.timed_out = sweep.timed_out || p.search_stop == StopReason::time_limit;
+    if (best && (!p.feasible || points[*best].objective_mm < p.objective_mm)) {
+      const ParetoPoint& from = points[*best];
+      const DesignReport r = report(request, from.values, point_constraints(request, p.footprint_radius_mm), threads);
+      if (r.criteria.feasible() && (!p.feasible || r.criteria.objective < p.objective_mm)) {
+        fill_point(p, r);
+        p.design_from_footprint_radius_mm =
+            from.design_from_footprint_radius_mm ? from.design_from_footprint_radius_mm : from.footprint_radius_mm;
+      }
+    }
+    if (p.feasible && (!best || p.objective_mm < points[*best].objective_mm)) best = k;
+  }
+  sweep.points = std::move(points);
+  return sweep;
+}
+
+StopReason stop_reason_after_sweep(StopReason main_stop, const ParetoSweep& sweep) {
+  if (sweep.cancelled) return StopReason::cancelled;
+  if (main_stop != StopReason::completed) return main_stop;
+  if (sweep.timed_out) return StopReason::time_limit;
+  return StopReason::completed;
+}
+
+OptimizationResult optimize_geometry(const OptimizationRequest& request, const OptimizationProgress& progress) {
+  const Clock::time_point t0 = Clock::now();
+  OptimizationResult result = optimize_geometry_without_sweep(request, progress);
+  if (!pareto_sweep_follows(request, result.optimum.has_value(), result.stop_reason)) return result;
+  std::vector<ParetoPoint> points;
+  const size_t radii = request.pareto_footprint_radii_mm.size();
+  long before = result.evaluations;  // progress counts on from the main search
+  const OptimizationProgress point_progress = [&](long evaluations, double best_mm, bool feasible) {
+    return !progress || progress(before + evaluations, best_mm, feasible);
+  };
+  for (size_t k = 0; k < radii; ++k) {
+    const double left_s = request.search.time_limit_s - std::chrono::duration<double>(Clock::now() - t0).count();
+    points.push_back(pareto_point(request, result.optimum->values, static_cast<int>(k), left_s, point_progress));
+    before += points.back().evaluations;
+    if (points.back().search_stop != StopReason::completed) break;
+  }
+  ParetoSweep sweep = join_pareto_points(request, std::move(points));
+  result.pareto = std::move(sweep.points);
+  result.evaluations += sweep.evaluations;
+  result.stop_reason = stop_reason_after_sweep(result.stop_reason, sweep);
   result.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }

@@ -81,16 +81,13 @@ class SearchLedger {
   bool record_history_ = true;
 };
 
-// What stopped the search, gathered by the phases; the status and the stop reason are decided
-// from it in one place each (optimization_status, stop_reason).
+// What stopped the main search, gathered by the phases; the status and the stop reason are
+// decided from it in one place each (optimization_status, stop_reason; the sweep's part in
+// stop_reason_after_sweep, optimizer.hpp).
 struct SearchStops {
-  // By the end of the starts and the feasibility phases:
   bool cancelled_in_search = false;   // the progress callback returned false
   bool timed_out_in_search = false;   // the time limit passed
   bool budget_exhausted = false;      // a local search was cut short by its share, or none was left
-  // By the end of the call (the Pareto sweep included):
-  bool cancelled = false;
-  bool timed_out = false;
 };
 
 // cancelled (during the search) first; then whether a feasible design was found.
@@ -99,13 +96,11 @@ inline OptimizationStatus optimization_status(const SearchStops& s, bool feasibl
   return feasible_found ? OptimizationStatus::optimized : OptimizationStatus::infeasible;
 }
 
-// The first of: cancelled (at any time), out of time during the search, out of evaluations in a
-// start, out of time during the Pareto sweep; else completed.
+// The first of: cancelled, out of time, out of evaluations in a start; else completed.
 inline StopReason stop_reason(const SearchStops& s) {
-  if (s.cancelled) return StopReason::cancelled;
+  if (s.cancelled_in_search) return StopReason::cancelled;
   if (s.timed_out_in_search) return StopReason::time_limit;
   if (s.budget_exhausted) return StopReason::evaluation_budget;
-  if (s.timed_out) return StopReason::time_limit;
   return StopReason::completed;
 }
 

@@ -155,9 +155,13 @@ TEST(Optimizer, AcceptanceExampleHalvesTheMonteCarloMaximumWithAllConstraintsHol
   // examples/optimization/acceptance.json, the full search (its time is measured in
   // bench/optimizer_bench.cpp and docs/performance.md, not here).
   const std::string path = std::string(HEXAGLIDE_TEST_DATA_DIR) + "/../../examples/optimization/acceptance.json";
-  const OptimizationRequest r = io::optimization_request_from_json(io::parse_json_text(slurp(path)));
+  OptimizationRequest r = io::optimization_request_from_json(io::parse_json_text(slurp(path)));
+  // The example's 30 s is its wall-clock safety net; here the evaluation budget alone ends the
+  // search, so that a loaded machine cannot cut it short.
+  r.search.time_limit_s = 86400.0;
   const OptimizationResult res = optimize_geometry(r);
   ASSERT_EQ(res.status, OptimizationStatus::optimized) << res.message;
+  EXPECT_NE(res.stop_reason, StopReason::time_limit);
   ASSERT_TRUE(res.optimum);
   const DesignReport& o = *res.optimum;
   ASSERT_TRUE(res.start.studied);
@@ -242,6 +246,95 @@ TEST(Optimizer, TheSameSeedGivesTheSameResultWhateverTheThreadCount) {
   const OptimizationResult c = optimize_geometry(r);
   EXPECT_EQ(c.starts[0].initial_values, a.starts[0].initial_values);
   EXPECT_NE(c.starts[1].initial_values, a.starts[1].initial_values);
+}
+
+// The sweep's points computed apart (here in reverse order, each from the main optimum alone, as
+// the service's shards do) and joined give optimize_geometry's result, byte for byte but wall_s.
+TEST(Optimizer, TheSweepIsTheSameWhenItsRadiiAreComputedApart) {
+  OptimizationRequest r = small_request();
+  r.search.max_evaluations = 1500;
+  r.pareto_footprint_radii_mm = {150.0, 100.0, 120.0, 240.0};
+  r.pareto_max_evaluations_per_point = 400;
+  const OptimizationResult whole = optimize_geometry(r);
+  ASSERT_TRUE(whole.optimum);
+  ASSERT_EQ(whole.stop_reason, StopReason::completed);
+  ASSERT_EQ(whole.pareto.size(), 4u);
+
+  OptimizationResult apart = optimize_geometry_without_sweep(r);
+  ASSERT_TRUE(apart.optimum);
+  EXPECT_TRUE(apart.pareto.empty());
+  ASSERT_TRUE(pareto_sweep_follows(r, true, apart.stop_reason));
+  EXPECT_EQ(pareto_radii(r), (std::vector<double>{100.0, 120.0, 150.0, 240.0}));
+  std::vector<ParetoPoint> points(4);
+  for (int k = 3; k >= 0; --k) points[k] = pareto_point(r, apart.optimum->values, k, 3600.0);
+  EXPECT_EQ(points[1].evaluations, 0);  // the main footprint limit: the optimum itself
+  EXPECT_EQ(points[1].values, apart.optimum->values);
+  EXPECT_GT(points[0].evaluations, 0);
+  const ParetoSweep sweep = join_pareto_points(r, points);
+  apart.pareto = sweep.points;
+  apart.evaluations += sweep.evaluations;
+  apart.stop_reason = stop_reason_after_sweep(apart.stop_reason, sweep);
+  apart.wall_s = whole.wall_s;
+  EXPECT_EQ(io::optimization_result_to_json(r, apart).dump(), io::optimization_result_to_json(r, whole).dump());
+  long sweep_evaluations = 0;
+  for (const ParetoPoint& p : whole.pareto) sweep_evaluations += p.evaluations;
+  EXPECT_EQ(whole.evaluations, apart.evaluations);
+  EXPECT_GT(sweep_evaluations, 0);
+
+  // Monotone after the join: a larger footprint is never worse (it admits the smaller's design).
+  for (size_t k = 1; k < whole.pareto.size(); ++k) {
+    ASSERT_TRUE(whole.pareto[k].feasible) << k;
+    EXPECT_LE(whole.pareto[k].objective_mm, whole.pareto[k - 1].objective_mm) << k;
+  }
+}
+
+// The repair: a point whose own search found nothing feasible takes the best smaller radius's
+// design, reported under its own limit; a point better than every smaller one keeps its own.
+TEST(Optimizer, TheSweepsRepairGivesALargerFootprintTheSmallersDesign) {
+  OptimizationRequest r = small_request();
+  r.search.max_evaluations = 1500;
+  r.pareto_footprint_radii_mm = {120.0, 150.0, 240.0};
+  r.pareto_max_evaluations_per_point = 300;
+  const OptimizationResult main = optimize_geometry_without_sweep(r);
+  ASSERT_TRUE(main.optimum);
+  std::vector<ParetoPoint> points;
+  for (int k = 0; k < 3; ++k) points.push_back(pareto_point(r, main.optimum->values, k, 3600.0));
+  ASSERT_TRUE(points[0].feasible);
+  ParetoPoint lost = points[1];  // as if its search had found no feasible design
+  lost.feasible = false;
+  lost.objective_mm = 0.0;
+  lost.values.resize(0);
+  lost.geometry.reset();
+  const ParetoSweep sweep = join_pareto_points(r, {points[0], lost, points[2]});
+  const ParetoPoint& repaired = sweep.points[1];
+  EXPECT_TRUE(repaired.feasible);
+  ASSERT_TRUE(repaired.design_from_footprint_radius_mm);
+  EXPECT_EQ(*repaired.design_from_footprint_radius_mm, 120.0);
+  EXPECT_EQ(repaired.values, points[0].values);
+  EXPECT_EQ(repaired.objective_mm, points[0].objective_mm);
+  EXPECT_EQ(repaired.footprint_radius_mm, 150.0);
+  EXPECT_EQ(repaired.evaluations, points[1].evaluations);  // its own search's, spent all the same
+  // Under the 150 mm limit the 120 mm design's footprint is no longer active.
+  EXPECT_EQ(std::count(repaired.active_constraints.begin(), repaired.active_constraints.end(), "footprint"), 0);
+  EXPECT_FALSE(sweep.points[0].design_from_footprint_radius_mm);
+  if (points[2].objective_mm < points[0].objective_mm) {
+    EXPECT_FALSE(sweep.points[2].design_from_footprint_radius_mm);
+    EXPECT_EQ(sweep.points[2].values, points[2].values);
+  } else {
+    EXPECT_EQ(sweep.points[2].design_from_footprint_radius_mm, std::optional<double>(120.0));
+  }
+  EXPECT_EQ(sweep.evaluations, points[0].evaluations + points[1].evaluations + points[2].evaluations);
+}
+
+TEST(Optimizer, TheStopReasonAfterTheSweep) {
+  ParetoSweep sweep;
+  EXPECT_EQ(stop_reason_after_sweep(StopReason::completed, sweep), StopReason::completed);
+  EXPECT_EQ(stop_reason_after_sweep(StopReason::evaluation_budget, sweep), StopReason::evaluation_budget);
+  sweep.timed_out = true;  // a point ran out of time: says less than a start's exhausted budget
+  EXPECT_EQ(stop_reason_after_sweep(StopReason::completed, sweep), StopReason::time_limit);
+  EXPECT_EQ(stop_reason_after_sweep(StopReason::evaluation_budget, sweep), StopReason::evaluation_budget);
+  sweep.cancelled = true;
+  EXPECT_EQ(stop_reason_after_sweep(StopReason::evaluation_budget, sweep), StopReason::cancelled);
 }
 
 TEST(Optimizer, AnInfeasibleDesignSpaceGetsAStatusAndNoOptimum) {

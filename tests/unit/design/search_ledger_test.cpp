@@ -77,16 +77,14 @@ TEST(SearchLedger, HistoryIsThinnedByHalvesAtItsLimit) {
   for (const ConvergencePoint& p : h) EXPECT_EQ(p.evaluations % stride, 0) << p.evaluations;
 }
 
-TEST(SearchStops, StopReasonIsTheFirstOfCancelledTimeBudgetLateTime) {
+TEST(SearchStops, StopReasonIsTheFirstOfCancelledTimeBudget) {
   SearchStops s;
   EXPECT_EQ(detail::stop_reason(s), StopReason::completed);
-  s.timed_out = true;  // during the Pareto sweep only
-  EXPECT_EQ(detail::stop_reason(s), StopReason::time_limit);
-  s.budget_exhausted = true;  // a start ran out of budget: says more than the late time-out
+  s.budget_exhausted = true;
   EXPECT_EQ(detail::stop_reason(s), StopReason::evaluation_budget);
   s.timed_out_in_search = true;
   EXPECT_EQ(detail::stop_reason(s), StopReason::time_limit);
-  s.cancelled = true;
+  s.cancelled_in_search = true;
   EXPECT_EQ(detail::stop_reason(s), StopReason::cancelled);
 }
 
@@ -94,9 +92,6 @@ TEST(SearchStops, StatusIsCancelledOnlyWhenTheSearchItselfWasCancelled) {
   SearchStops s;
   EXPECT_EQ(detail::optimization_status(s, true), OptimizationStatus::optimized);
   EXPECT_EQ(detail::optimization_status(s, false), OptimizationStatus::infeasible);
-  s.cancelled = true;  // during the Pareto sweep: the optimum stands, the stop reason says cancelled
-  EXPECT_EQ(detail::optimization_status(s, true), OptimizationStatus::optimized);
-  EXPECT_EQ(detail::stop_reason(s), StopReason::cancelled);
   s.cancelled_in_search = true;
   EXPECT_EQ(detail::optimization_status(s, true), OptimizationStatus::cancelled);
   EXPECT_EQ(detail::optimization_status(s, false), OptimizationStatus::cancelled);
