@@ -4525,13 +4525,18 @@ components:
           description: So far; null before the first feasible point.
     ParetoPoint:
       description: |
-        The search with the footprint limit set to `footprint_radius_mm`. Where it found no
-        feasible design, `objective_mm`, `base_radius_mm`, `monte_carlo_max_horizontal_mm` and
-        `geometry` are null and `active_constraints` is empty; `monte_carlo_max_horizontal_mm` is
-        also null for a feasible design that could not be studied.
+        The search with the footprint limit set to `footprint_radius_mm`: from the main optimum,
+        the limit moved to the radius in steps of at most a quarter of the request's limit, one
+        local search per step. Each point depends only on the request and the main optimum (the
+        service runs them as parallel shards). A point whose own search found nothing as good as
+        a smaller radius's design holds that design instead (a larger footprint admits it), named
+        by `design_from_footprint_radius_mm`. Where no feasible design was found, `objective_mm`,
+        `base_radius_mm`, `monte_carlo_max_horizontal_mm` and `geometry` are null and
+        `active_constraints` is empty; `monte_carlo_max_horizontal_mm` is also null for a feasible
+        design that could not be studied.
       type: object
       required: [footprint_radius_mm, feasible, objective_mm, monte_carlo_max_horizontal_mm, base_radius_mm,
-                 active_constraints, evaluations, geometry]
+                 active_constraints, evaluations, design_from_footprint_radius_mm, geometry]
       properties:
         footprint_radius_mm:
           type: number
@@ -4556,6 +4561,10 @@ components:
           type: integer
           minimum: 0
           description: Candidate evaluations of this point's search (0 for the radius equal to the footprint limit, which reuses the optimum).
+        design_from_footprint_radius_mm:
+          type: [number, 'null']
+          exclusiveMinimum: 0
+          description: Null, or the smaller radius whose design this point holds because its own search found no better one.
         geometry:
           oneOf:
             - $ref: '#/components/schemas/Geometry'

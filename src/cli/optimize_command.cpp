@@ -103,12 +103,13 @@ void print_tables(const OptimizationRequest& request, const OptimizationResult& 
   }
 
   if (!r.pareto.empty()) {
-    std::printf("\nfootprint sweep (one local search per radius, warm-started)\n");
+    std::printf("\nfootprint sweep (per radius a search from the optimum; \"from R\": the design of radius R)\n");
     std::printf("%16s %9s %14s %14s %16s  %s\n", "footprint_mm", "feasible", "objective_mm", "MC max hor. mm",
                 "base radius mm", "active constraints");
     for (const ParetoPoint& p : r.pareto) {
       std::string active;
       for (const std::string& a : p.active_constraints) active += (active.empty() ? "" : ", ") + a;
+      if (p.design_from_footprint_radius_mm) active += " (from " + fmt(*p.design_from_footprint_radius_mm, "%.1f") + ")";
       std::printf("%16s %9s %14s %14s %16s  %s\n", fmt(p.footprint_radius_mm, "%.1f").c_str(), p.feasible ? "yes" : "no",
                   p.feasible ? fmt(p.objective_mm).c_str() : "-",
                   p.feasible ? fmt(p.monte_carlo_max_horizontal_mm).c_str() : "-",

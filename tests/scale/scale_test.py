@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Scale test (issue 16): 200 jobs through two API replicas and three workers sharing one
-PostgreSQL job store, one worker killed with SIGKILL mid-job and the database restarted mid-run.
-Every job must finish exactly once with the result the embedded SQLite server gives for it.
+PostgreSQL job store, one worker killed with SIGKILL mid-job, the database restarted mid-run and
+another worker killed while it runs a shard of a Pareto sweep (a replacement is started). Every
+job must finish exactly once with the result the embedded SQLite server gives for it (apart from
+an optimization's wall time).
 
 Started by tests/scale/run.sh, which owns the PostgreSQL server (PG_URI, PG_RESTART) and passes
 the hexaglide binary. Everything listens on 127.0.0.1; only the processes started here are
@@ -94,12 +96,37 @@ def grid(half_mm, step_mm):
                      "z_mm": {"min": 278.256, "max": 278.256}}}
 
 
+def optimization(i):
+    """A small optimization whose Pareto sweep the workers split into one shard per radius."""
+    return {"preset": "paper-prototype",
+            "workspace": {"grid": {"x_mm": {"min": -30, "max": 30, "step": 15},
+                                   "y_mm": {"min": -30, "max": 30, "step": 15}, "z_mm": {"min": 0, "max": 0}}},
+            "constraints": {"footprint": {"max_radius_mm": 120}},
+            "search": {"starts": 1, "seed": 100 + i, "max_evaluations": 300, "threads": 1},
+            "study": {"samples_per_pose": 10},
+            "pareto": {"footprint_radii_mm": [100, 150, 180], "max_evaluations_per_point": 300}}
+
+
+def is_optimization(i):
+    return i % 50 == 17
+
+
+def comparable(result):
+    """A result without its wall time (an optimization's wall_s), the one field runs may differ in."""
+    if isinstance(result, dict):
+        result = {k: v for k, v in result.items() if k != "wall_s"}
+    return result
+
+
 def job_requests():
     """200 requests: studies of several sizes (a few long ones, a worker is killed in one of
-    them) and candidate evaluations that the workers split into shards."""
+    them), candidate evaluations that the workers split into shards, and optimizations whose
+    Pareto sweeps they split into one shard per radius."""
     jobs = []
     for i in range(JOBS):
-        if i % 40 < 3:  # long: ~1-2 s on one thread
+        if is_optimization(i):
+            jobs.append(("optimizations", optimization(i)))
+        elif i % 40 < 3:  # long: ~1-2 s on one thread
             jobs.append(("studies", {"preset": "paper-prototype", "tolerances": {"bar_length_mm": 0.2},
                                      "workspace": grid(30, 2), "samples_per_pose": 400, "seed": 1000 + i,
                                      "threads": 1}))
@@ -185,7 +212,7 @@ def main():
     t1 = time.time()
     located = submit_all(apis, jobs, TOKENS)
     ids = [loc.rsplit("/", 1)[1] for loc in located]
-    long_ids = {ids[i] for i in range(JOBS) if i % 40 < 3}
+    long_ids = {ids[i] for i in range(JOBS) if i % 40 < 3 and not is_optimization(i)}
     log(f"PostgreSQL: {JOBS} jobs submitted through 2 APIs in {time.time() - t1:.1f} s")
 
     # 3. SIGKILL one worker while it runs a long job.
@@ -218,11 +245,40 @@ def main():
     check(status == 202, "the job to cancel was accepted")
     cancel_loc = answer["location"]
 
+    # 6. SIGKILL another worker while it runs a Pareto point (a shard of an optimization), and
+    #    start a replacement: the shard's lease runs out and another worker finishes it.
+    killed_shard = None
+    replacements = 0
+    deadline = time.time() + 180
+    while killed_shard is None and time.time() < deadline:
+        for line in sql("SELECT id, lease_owner FROM jobs WHERE state = 'running' AND lease_owner IS NOT NULL "
+                        "AND kind = 'optimization-shards'").split():
+            shard_id, owner = line.split("|")
+            if owner not in workers or workers[owner].poll() is not None:
+                continue
+            os.kill(workers[owner].pid, signal.SIGKILL)
+            workers[owner].wait()
+            name = f"scale-w{3 + replacements}"
+            p, _ = start(f"worker{3 + replacements}", ["worker", "--job-store", PG_URI, "--name", name,
+                                                       "--lease-s", "2", "--shard-candidates", "2"])
+            workers[name] = p
+            replacements += 1
+            # Killed mid-shard only if the shard is still held by it (a short shard may have ended).
+            if sql(f"SELECT lease_owner FROM jobs WHERE id = '{shard_id}' AND state = 'running'").strip() == owner:
+                killed_shard = shard_id
+                log(f"killed {owner} (SIGKILL) while it ran Pareto shard {shard_id}; started {name}")
+            else:
+                log(f"killed {owner}, but its Pareto shard {shard_id} had ended; started {name}, trying again")
+            break
+        time.sleep(0.02)
+    check(killed_shard is not None, "a worker was caught running a Pareto shard and killed")
+
     results = wait_all(apis, located, TOKENS)
     log(f"PostgreSQL: all {JOBS} jobs finished {time.time() - t1:.1f} s after the first submission")
     for i, (job, ref) in enumerate(zip(results, reference)):
         check(job["state"] == "succeeded", f"job {i} succeeded (is {job['state']}: {job.get('error')})")
-        check(job.get("result") == ref.get("result"), f"job {i} ({jobs[i][0]}) has the SQLite result")
+        check(comparable(job.get("result")) == comparable(ref.get("result")),
+              f"job {i} ({jobs[i][0]}) has the SQLite result")
     counts = sql("SELECT count(*), count(DISTINCT id), sum(CASE WHEN state = 'succeeded' THEN 1 ELSE 0 END) "
                  "FROM jobs WHERE parent_id IS NULL").strip().split("|")
     check(int(counts[0]) == JOBS + 1 and counts[0] == counts[1], f"no lost or duplicated job rows ({counts})")
@@ -230,6 +286,19 @@ def main():
     shards = sql("SELECT count(*), sum(CASE WHEN state = 'succeeded' THEN 1 ELSE 0 END) FROM jobs "
                  "WHERE parent_id IS NOT NULL").strip().split("|")
     check(int(shards[0]) > 0 and shards[0] == shards[1], f"evaluations ran as shards, all succeeded ({shards})")
+    optimizations = sum(1 for i in range(JOBS) if is_optimization(i))
+    pareto = sql("SELECT count(*), sum(CASE WHEN state = 'succeeded' THEN 1 ELSE 0 END) FROM jobs "
+                 "WHERE kind = 'optimization-shards'").strip().split("|")
+    check(int(pareto[0]) == optimizations * 4 and pareto[0] == pareto[1],
+          f"each optimization ran as its main search and 3 Pareto shards, all succeeded ({pareto})")
+    for i in range(JOBS):
+        if is_optimization(i):
+            sweep = results[i]["result"]["pareto"]
+            check(len(sweep) == 3 and any(p["evaluations"] > 0 for p in sweep), f"job {i} has its 3 Pareto points")
+    if killed_shard:
+        row = sql(f"SELECT state, attempts FROM jobs WHERE id = '{killed_shard}'").strip().split("|")
+        check(row[0] == "succeeded" and int(row[1]) >= 2,
+              f"the killed worker's Pareto shard was claimed again and finished ({row})")
     if killed_job:
         row = sql(f"SELECT state, attempts, updated_at FROM jobs WHERE id = '{killed_job}'").strip().split("|")
         check(row[0] == "succeeded" and int(row[1]) >= 2,

@@ -2165,10 +2165,15 @@ export interface components {
             best_feasible_objective_mm: number | null;
         };
         /**
-         * @description The search with the footprint limit set to `footprint_radius_mm`. Where it found no
-         *     feasible design, `objective_mm`, `base_radius_mm`, `monte_carlo_max_horizontal_mm` and
-         *     `geometry` are null and `active_constraints` is empty; `monte_carlo_max_horizontal_mm` is
-         *     also null for a feasible design that could not be studied.
+         * @description The search with the footprint limit set to `footprint_radius_mm`: from the main optimum,
+         *     the limit moved to the radius in steps of at most a quarter of the request's limit, one
+         *     local search per step. Each point depends only on the request and the main optimum (the
+         *     service runs them as parallel shards). A point whose own search found nothing as good as
+         *     a smaller radius's design holds that design instead (a larger footprint admits it), named
+         *     by `design_from_footprint_radius_mm`. Where no feasible design was found, `objective_mm`,
+         *     `base_radius_mm`, `monte_carlo_max_horizontal_mm` and `geometry` are null and
+         *     `active_constraints` is empty; `monte_carlo_max_horizontal_mm` is also null for a feasible
+         *     design that could not be studied.
          */
         ParetoPoint: {
             footprint_radius_mm: number;
@@ -2180,6 +2185,8 @@ export interface components {
             active_constraints: components["schemas"]["ConstraintName"][];
             /** @description Candidate evaluations of this point's search (0 for the radius equal to the footprint limit, which reuses the optimum). */
             evaluations: number;
+            /** @description Null, or the smaller radius whose design this point holds because its own search found no better one. */
+            design_from_footprint_radius_mm: number | null;
             geometry: components["schemas"]["Geometry"] | null;
         };
         /**
