@@ -40,7 +40,7 @@ spec:
             - {name: scratch, mountPath: /tmp/hexaglide}
       volumes:
         - name: secrets
-          secret: {secretName: hexaglide, items: [{key: api-tokens, path: api-tokens}]}
+          secret: {secretName: hexaglide, optional: false, items: [{key: api-tokens, path: api-tokens}]}  # optional set: podman 4.3 kube play crashes without it
         - name: scratch
           emptyDir: {}
 ---

@@ -63,7 +63,7 @@ ResultSize optimization_result_size(const OptimizationRequest& request) {
   const double start_bytes = variables * (kNumber + 40) + 5 * kNumber + 300;
   const double history = 4096 * (5 * kNumber + 120);  // thinned by halves beyond 4096 points
   const double pareto = static_cast<double>(request.pareto_footprint_radii_mm.size()) *
-                        (kGeometryBytes + 6 * kNumber + kConstraintKinds * 24 + 300);
+                        (kGeometryBytes + 7 * kNumber + kConstraintKinds * 24 + 340);  // + design_from_footprint_radius_mm
   const double variable_table = variables * (4 * kNumber + 120);
   // the message names every violated constraint with its where text
   const double bytes = kHeaderBytes + 4096 + variable_table + 2 * design + starts * start_bytes + history + pareto;
