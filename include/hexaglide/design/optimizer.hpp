@@ -124,7 +124,6 @@ struct StartSummary {
   double best_feasible_objective_mm = 0.0;
 };
 
-
 enum class OptimizationStatus {
   optimized,   // `optimum` is the best feasible design found
   infeasible,  // no feasible design found: no optimum, `message` names the worst violation
