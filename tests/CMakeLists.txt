@@ -114,6 +114,13 @@ add_executable(discovery_sealed2_scores EXCLUDE_FROM_ALL acceptance/discovery_se
 target_link_libraries(discovery_sealed2_scores PRIVATE discovery_proof_support)
 target_compile_definitions(discovery_sealed2_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
 add_dependencies(discovery_sealed2_scores hexaglide)
+# The noise floor and the verdict's signals over DEV, SEALED and SEALED2 (issue 12, round 3; tuned-on
+# data, not blind): built only when asked for, never in ctest.
+add_executable(discovery_floor_report EXCLUDE_FROM_ALL acceptance/discovery_floor_report.cpp
+  acceptance/discovery_sealed_cases.cpp acceptance/discovery_sealed2_cases.cpp)
+target_link_libraries(discovery_floor_report PRIVATE discovery_proof_support)
+target_compile_definitions(discovery_floor_report PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
+add_dependencies(discovery_floor_report hexaglide)
 add_test(NAME example.synth_effect_spec COMMAND hexaglide synth --stops 200 --effect-spec
   ${PROJECT_SOURCE_DIR}/examples/recordings/concealed-effects.spec.json --out ${CMAKE_CURRENT_BINARY_DIR}/concealed.csv
   --truth ${CMAKE_CURRENT_BINARY_DIR}/concealed.truth.json)

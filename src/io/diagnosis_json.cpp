@@ -89,6 +89,8 @@ json structure_test_json(const StructureTest& t) {
               {"effect_size", number(t.effect_size)}};
   out["leg"] = t.leg >= 0 ? json(t.leg + 1) : json(nullptr);
   if (t.period_mm > 0.0) out["period_mm"] = number(t.period_mm);
+  if (t.period_s > 0.0) out["period_s"] = number(t.period_s);
+  if (t.scanned > 1) out["scanned"] = t.scanned;
   return out;
 }
 
@@ -235,13 +237,23 @@ json diagnosis_to_json(const Diagnosis& d, const Geometry& nominal, const Diagno
                           {"repeated_groups", f.repeated_groups},
                           {"repeated_dof", f.repeated_dof},
                           {"difference_stops", f.difference_stops},
+                          {"difference_pairing", f.difference_pairing},
+                          {"difference_standard_error_mm", number(f.difference_standard_error_mm)},
                           {"text", f.text}};
+    json pairings = json::array();
+    for (const DifferenceCandidate& c : f.difference_candidates) {
+      pairings.push_back({{"pairing", c.pairing}, {"mm", number(c.sigma)}, {"standard_error_mm", number(c.standard_error)},
+                          {"pseudo_residuals", c.pseudo_residuals}});
+    }
+    out["noise_floor"]["difference_pairings"] = pairings;
     if (d.rotation_measured) {
       out["noise_floor"]["rotation_deg"] = number(f.rotation_deg);
       out["noise_floor"]["rotation_method"] = f.rotation_method;
       out["noise_floor"]["rotation_estimates"] = {{"repeated_stops", number(f.rotation_repeated_stops_deg)},
                                                   {"difference", number(f.rotation_difference_deg)},
                                                   {"difference_final", number(f.rotation_difference_final_deg)}};
+      out["noise_floor"]["rotation_difference_pairing"] = f.rotation_difference_pairing;
+      out["noise_floor"]["rotation_difference_standard_error_deg"] = number(f.rotation_difference_standard_error_deg);
     }
     const DiagnosisVerdict& v = d.verdict;
     json signals = json::array();

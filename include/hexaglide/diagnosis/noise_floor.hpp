@@ -9,16 +9,79 @@
 
 namespace hexaglide {
 
+
+// What a stop may share with the stops it is differenced with: each pairing below keeps the
+// neighbours alike in some of these, so that the structure that depends on them cancels.
+struct DifferenceSignals {
+  std::vector<JointVector> q_mm;       // commanded joint travel per stop
+  std::vector<double> time_s;          // per stop; empty if the recording has no time
+  std::vector<JointVector> direction;  // per leg the sign of the last move (MotionHistory); empty: unknown
+  // The sign of each component of the commanded pose's change into the stop (x, y, z, rx, ry, rz;
+  // +1, −1, 0 for the first stop or no change); empty: unknown.
+  std::vector<Vector6> pose_move_sign;
+};
+
+// The pairing signals of a recording: joints, time, directions of travel, and the signs of the
+// commanded pose moves from nominal_poses (the commanded joints' FK; empty: not used).
+DifferenceSignals difference_signals(const Recording& recording, const MotionHistory& history,
+                                     const std::vector<Vector6>& nominal_pose_components = {});
+
+// One difference estimate: a pairing of the stops and the σ it gives.
+struct DifferenceCandidate {
+  // "time" (each stop with the stops before and after it in time), "leg<i>_travel" (with the
+  // stops next to it in leg i's travel among those that reached their position moving the same
+  // way on leg i), "leg_directions" (the nearest stop in joint travel and time among those with
+  // the same direction of travel on every leg), "pose_move_signs" (likewise among those whose
+  // commanded pose moved with the same signs), "joint_and_time" (the mean of the 4 nearest
+  // stops in joint travel and time: the estimator of issue 12 round 1).
+  std::string pairing;
+  double sigma = std::numeric_limits<double>::quiet_NaN();  // 1σ per component, the residual's units
+  double standard_error = std::numeric_limits<double>::quiet_NaN();
+  int pseudo_residuals = 0;  // stops that got a pseudo-residual
+};
+
+struct DifferenceEstimate {
+  double sigma = std::numeric_limits<double>::quiet_NaN();  // NaN if no pairing was well determined
+  double standard_error = std::numeric_limits<double>::quiet_NaN();
+  std::string pairing;  // the smallest well-determined pairing, which gave sigma
+  // The well-determined pairings within consistent_z standard errors of the smallest, the smallest
+  // first: every pairing on a recording without structure, the ones that cancel it on one with.
+  std::vector<std::string> consistent;
+  int stops = 0;  // pseudo-residuals of the smallest pairing
+  std::vector<DifferenceCandidate> candidates;
+};
+
+struct DifferenceOptions {
+  // A pairing is well determined when it gives at least this many pseudo-residuals.
+  int min_pseudo_residuals = 60;
+  // Pairings within this many standard errors of their difference from the smallest are
+  // reported as consistent with it.
+  double consistent_z = 2.0;
+};
+
 struct NoiseFloorOptions {
   // The instrument's declared 1σ per position coordinate (mm); 0: not declared.
   double declared_position_mm = 0.0;
-  // Neighbours of each stop in the difference estimator (nearest in joint travel and time).
-  int neighbours = 4;
   // Repeated stops (the same commanded joints within this, mm) give a floor when their pooled
   // degrees of freedom reach min_repeated_dof.
   double repeat_tolerance_mm = 1e-4;
   int min_repeated_dof = 30;
+  DifferenceOptions difference;
 };
+
+// Robust difference estimate of the noise (per component of `residual`, pooled over its three):
+// every pairing of DifferenceCandidate is formed; each gives σ² from its pseudo-residuals e (the
+// residual minus the linear interpolation of its two neighbours along the pairing's ordering, as
+// Gasser, Sroka & Jennings-Steinmetz, or minus one neighbour or the mean of k, each scaled to unit
+// variance under pure noise) as the 10 %-trimmed mean of e² over the trimmed mean of χ²₁ (0.623),
+// and a standard error 0.80·σ·sqrt(2/(3N)) (the trimmed mean's asymptotic variance, doubled for the
+// overlap of neighbouring pseudo-residuals). Structure that a pairing does not cancel can only
+// inflate its estimate, so the floor is the smallest well-determined one (on a recording without
+// structure the smallest of ten correlated estimates: a few per cent low). Under a smooth effect
+// f of the pairing's signal, a three-point pseudo-residual keeps (h₋·h₊/2)·f''/sqrt(a² + b² + 1) of
+// it (h: the spacings to the two neighbours), so σ² grows by about the mean square of that.
+DifferenceEstimate robust_difference_noise_estimate(const DifferenceSignals& signals, const std::vector<Vector3>& residual,
+                                                    const std::vector<bool>& valid, const DifferenceOptions& options = {});
 
 // How each estimate was obtained; NaN where an estimator had nothing to work on.
 struct NoiseFloor {
@@ -28,8 +91,11 @@ struct NoiseFloor {
   double repeated_stops_mm = 0.0;  // pooled within-group σ of repeated stops; NaN if too few
   int repeated_groups = 0;
   int repeated_dof = 0;
-  double difference_mm = 0.0;  // pseudo-residual estimate; NaN if it could not be formed
+  double difference_mm = 0.0;  // robust difference estimate; NaN if it could not be formed
   int difference_stops = 0;
+  std::string difference_pairing;  // the pairing that gave difference_mm (DifferenceEstimate::pairing)
+  double difference_standard_error_mm = std::numeric_limits<double>::quiet_NaN();
+  std::vector<DifferenceCandidate> difference_candidates;  // every pairing, on the geometry-only residual
   // The same estimate on the final model's residual (NaN until set by refine_noise_floor).
   double difference_final_mm = std::numeric_limits<double>::quiet_NaN();
   std::string text;  // one sentence: the floor and how it was obtained
@@ -40,17 +106,17 @@ struct NoiseFloor {
   std::string rotation_method;  // "repeated_stops" or "difference" (empty: not measured)
   double rotation_repeated_stops_deg = std::numeric_limits<double>::quiet_NaN();
   double rotation_difference_deg = std::numeric_limits<double>::quiet_NaN();
+  std::string rotation_difference_pairing;
+  double rotation_difference_standard_error_deg = std::numeric_limits<double>::quiet_NaN();
   double rotation_difference_final_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
-// Difference-based estimate (Gasser–Sen–Jennings pseudo-residuals on nearest neighbours): with
-// r the position residual of the recording against a smooth model (the geometric calibration:
-// what remains is noise plus whatever smooth function of joint travel and time the model misses),
-// each stop's pseudo-residual is e = r − mean(r over its k nearest stops in the metric
-// |Δq|²/L_q² + (Δt/L_t)²) (L: the spans), and σ² = median(e²) / (0.4549·(1 + 1/k)) per
-// coordinate, pooled over x, y, z (the median keeps it from chasing local structure). The
-// residual must come from a model whose prediction is smooth in q and t; `residual` is per
-// stop (x, y, z mm), `valid` where the position was measured and the prediction converged.
+// The classic nearest-neighbour estimate (issue 12, round 1; the pairing "joint_and_time" of
+// robust_difference_noise_estimate): with r the position residual against a smooth model, each
+// stop's pseudo-residual is e = (r − mean(r over its k nearest stops in the metric
+// |Δq|²/L_q² + (Δt/L_t)², L: the spans))/sqrt(1 + 1/k), σ² from e² as above (trimmed mean), pooled
+// over x, y, z. `residual` is per stop (x, y, z mm), `valid` where the position was measured and
+// the prediction converged; NaN with fewer than k + 2 valid stops.
 double difference_noise_estimate(const std::vector<JointVector>& q_mm, const std::vector<double>& time_s,
                                  const std::vector<Vector3>& residual, const std::vector<bool>& valid,
                                  int neighbours, int* used = nullptr);
@@ -64,27 +130,32 @@ double repeated_stops_noise_estimate(const Recording& recording, const MotionHis
                                      int first_component = 0);
 
 // Every estimate, and the floor chosen from them: declared if declared, else repeated stops if
-// they have min_repeated_dof, else the difference estimate. Throws InvalidInput
-// ("/measurement_noise_mm") for a negative or non-finite declared noise.
+// they have min_repeated_dof, else the robust difference estimate on the pairing signals of the
+// recording (nominal_pose_components: the commanded poses, for the pose-move signs; may be empty).
+// Throws InvalidInput ("/measurement_noise_mm") for a negative or non-finite declared noise.
 NoiseFloor estimate_noise_floor(const Recording& recording, const MotionHistory& history,
                                 const std::vector<Vector3>& smooth_model_residual, const std::vector<bool>& valid,
-                                const NoiseFloorOptions& options = {});
+                                const NoiseFloorOptions& options = {},
+                                const std::vector<Vector6>& nominal_pose_components = {});
 
 // With the difference method, the floor becomes the smaller of the estimates on the geometry-only
 // and on the final model's residual (structure a model leaves can only inflate a difference
 // estimate, never lower it); the text says which.
-void refine_noise_floor(NoiseFloor& floor, const Recording& recording, const std::vector<Vector3>& final_residual,
-                        const std::vector<bool>& valid, const NoiseFloorOptions& options = {});
+void refine_noise_floor(NoiseFloor& floor, const Recording& recording, const MotionHistory& history,
+                        const std::vector<Vector3>& final_residual, const std::vector<bool>& valid,
+                        const NoiseFloorOptions& options = {}, const std::vector<Vector6>& nominal_pose_components = {});
 
 // The rotation floor (NoiseFloor::rotation_*) from the rotation residual (rx, ry, rz rad) of the
 // geometry-only model, `valid` where the rotation was measured and the prediction converged.
 void estimate_rotation_noise_floor(NoiseFloor& floor, const Recording& recording, const MotionHistory& history,
                                    const std::vector<Vector3>& rotation_residual_rad, const std::vector<bool>& valid,
-                                   const NoiseFloorOptions& options = {});
+                                   const NoiseFloorOptions& options = {},
+                                   const std::vector<Vector6>& nominal_pose_components = {});
 // As refine_noise_floor, for the rotation floor with the final model's rotation residual (rad).
-void refine_rotation_noise_floor(NoiseFloor& floor, const Recording& recording,
+void refine_rotation_noise_floor(NoiseFloor& floor, const Recording& recording, const MotionHistory& history,
                                  const std::vector<Vector3>& final_rotation_residual_rad, const std::vector<bool>& valid,
-                                 const NoiseFloorOptions& options = {});
+                                 const NoiseFloorOptions& options = {},
+                                 const std::vector<Vector6>& nominal_pose_components = {});
 
 // The one rule for a declared noise: finite and ≥ 0 (0: not declared).
 void validate_measurement_noise(double measurement_noise_mm, const std::string& pointer = "/measurement_noise_mm");

@@ -10,6 +10,13 @@ namespace hexaglide {
 
 // Signal families (what predicts a residual): "time", "joint", "direction", "reversal_travel",
 // "screw_phase", "temperature", "load", "pose", "order", "velocity", "covariate".
+// The tested signals per family: time — t_s (binned) and the strongest harmonic of t (a
+// periodogram); joint — q1..q6; direction — each leg's direction of travel, the direction within
+// bins of that leg's travel (a dead band that changes along the screw), and the sign of each
+// commanded pose move component; reversal_travel — each leg's travel since reversal, alone and by
+// direction; screw_phase — the strongest period of each leg's q; velocity — each leg's last move;
+// pose — the commanded pose; load, temperature, covariate — the covariates and their lags; order —
+// stop index and the lag-1 autocorrelation.
 struct StructureTest {
   std::string series;  // "leg 3" (its equivalent joint residual) or "x", "y", "z" (position residual)
   int leg = -1;        // 0-based for a leg series, −1 for a position component
@@ -22,6 +29,13 @@ struct StructureTest {
   double score = 0.0;
   double effect_size = 0.0;  // η = sqrt(between-bin / total sum of squares), or |r|
   double period_mm = 0.0;    // screw phase: the period
+  double period_s = 0.0;     // harmonic of time: the period
+  // How many tests this one stands for: the frequencies a periodogram scanned to find its peak
+  // (1 for a single test). The ranking compares tests by score − log10(scanned), the p-value
+  // Bonferroni-corrected for its own scan, so that a scan's best of many frequencies does not
+  // outrank a single test that predicts the residual as well.
+  int scanned = 1;
+  double ranking_score() const;
 };
 
 struct StructureOptions {
@@ -32,14 +46,19 @@ struct StructureOptions {
   // Screw phase: periods scanned from min to max (frequency grid with step 1/(4·joint span)).
   double min_period_mm = 1.5;
   double max_period_mm = 60.0;
+  // Harmonics of time: periods scanned from min_period_steps × the median time between stops to
+  // the span of the recording.
+  double min_period_steps = 10.0;
 };
 
 struct ResidualStructure {
-  std::vector<StructureTest> tests;  // every test, highest score first
+  std::vector<StructureTest> tests;  // every test, highest ranking_score() first
   int test_count = 0;
   double threshold_score = 0.0;
-  bool structure_found() const { return !tests.empty() && tests.front().score > threshold_score; }
-  // The significant tests, best first, at most one per (series, family).
+  // A test is significant when its score (−log10 p) exceeds threshold_score, the Bonferroni bound
+  // over every test and every scanned frequency.
+  bool structure_found() const;
+  // The significant tests, best ranked first, at most one per (series, family).
   std::vector<StructureTest> significant() const;
 };
 

@@ -75,6 +75,14 @@ std::vector<Vector3> rotation_residuals(const std::vector<Vector6>& pose_residua
   return r;
 }
 
+// The commanded poses' components (x, y, z mm, rx, ry, rz rad), for the noise floor's pose-move signs.
+std::vector<Vector6> pose_components(const std::vector<Pose>& poses) {
+  std::vector<Vector6> c;
+  c.reserve(poses.size());
+  for (const Pose& p : poses) c.push_back(p.components());
+  return c;
+}
+
 ResidualStructure structure_of(const ResidualAnalysis& a, const Recording& recording, const EffectSignals& signals,
                                const StructureOptions& options, bool rotation_measured) {
   std::vector<bool> valid, rotation_valid;
@@ -399,11 +407,12 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     }
     NoiseFloorOptions nf;
     nf.declared_position_mm = options.measurement_noise_mm;
-    d.noise_floor = estimate_noise_floor(recording, signals.history, r, valid, nf);
+    const std::vector<Vector6> commanded_poses = pose_components(signals.nominal_poses);
+    d.noise_floor = estimate_noise_floor(recording, signals.history, r, valid, nf, commanded_poses);
     if (d.rotation_measured) {
       std::vector<bool> rotation_valid;
       const std::vector<Vector3> rot = rotation_residuals(e.residual, e.ok, recording, rotation_valid);
-      estimate_rotation_noise_floor(d.noise_floor, recording, signals.history, rot, rotation_valid, nf);
+      estimate_rotation_noise_floor(d.noise_floor, recording, signals.history, rot, rotation_valid, nf, commanded_poses);
     }
     // The periods the joint residuals repeat with (lead_periodic scans them besides the declared lead).
     const ResidualAnalysis training_geometry = analyse_residuals(recording, signals, nominal, geometry_fit.model, e, 1);
@@ -531,12 +540,13 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     const std::vector<Vector3> r = position_residuals(d.final_model, recording, valid);
     NoiseFloorOptions nf;
     nf.declared_position_mm = options.measurement_noise_mm;
-    refine_noise_floor(d.noise_floor, recording, r, valid, nf);
+    const std::vector<Vector6> commanded_poses = pose_components(signals.nominal_poses);
+    refine_noise_floor(d.noise_floor, recording, signals.history, r, valid, nf, commanded_poses);
     if (d.rotation_measured) {
       std::vector<bool> rotation_valid;
       const std::vector<Vector3> rot =
           rotation_residuals(d.final_model.pose_residual, d.final_model.prediction_ok, recording, rotation_valid);
-      refine_rotation_noise_floor(d.noise_floor, recording, rot, rotation_valid, nf);
+      refine_rotation_noise_floor(d.noise_floor, recording, signals.history, rot, rotation_valid, nf, commanded_poses);
     }
   }
   d.baseline_structure = structure_of(d.baseline, recording, signals, options.structure, d.rotation_measured);

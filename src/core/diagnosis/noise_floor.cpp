@@ -14,14 +14,6 @@ namespace hexaglide {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kChi2OneMedian = 0.45493642311957;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return kNaN;
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  return v[mid];
-}
 
 }  // namespace
 
@@ -31,67 +23,286 @@ void validate_measurement_noise(double v, const std::string& pointer) {
   }
 }
 
-double difference_noise_estimate(const std::vector<JointVector>& q_mm, const std::vector<double>& time_s,
-                                 const std::vector<Vector3>& residual, const std::vector<bool>& valid,
-                                 int neighbours, int* used) {
-  std::vector<int> stops;
-  for (size_t k = 0; k < q_mm.size(); ++k) {
-    if (valid[k]) stops.push_back(static_cast<int>(k));
+namespace {
+
+// Squared pseudo-residuals, per component; each entry has unit variance times σ² under pure noise.
+struct SquaredPseudoResiduals {
+  std::vector<double> e2[3];
+  int count() const { return static_cast<int>(e2[0].size()); }
+  void add(const Vector3& e) {
+    for (int c = 0; c < 3; ++c) e2[c].push_back(e[c] * e[c]);
   }
-  const int n = static_cast<int>(stops.size());
-  const int k_nn = std::max(1, neighbours);
-  if (used) *used = 0;
-  if (n < k_nn + 2) return kNaN;
-  // Scales: the spans of the joint travels (pooled) and of the time.
+};
+
+// The trimmed mean of squared pseudo-residuals: the smallest (1 − γ) of them, γ = 0.1, averaged.
+// For X ~ χ²₁ and ξ its (1 − γ) quantile, E[X | X ≤ ξ] = P(χ²₃ ≤ ξ)/(1 − γ) with
+// P(χ²₃ ≤ ξ) = (1 − γ) − sqrt(2ξ/π)·exp(−ξ/2); its asymptotic variance (the influence function of
+// a trimmed mean at a sample quantile) is Var((X − ξ)·1{X ≤ ξ})/(1 − γ)² per value, with
+// E[X²·1{X ≤ ξ}] = 3·P(χ²₅ ≤ ξ), P(χ²₅ ≤ ξ) = P(χ²₃ ≤ ξ) − (ξ/2)^{3/2}·exp(−ξ/2)/Γ(5/2).
+struct TrimmedChiSquare {
+  static constexpr double kTrim = 0.1;
+  double mean = 0.0;          // E[X | X ≤ ξ] (0.623)
+  double relative_sd = 0.0;   // sd of the estimate of σ, relative, times sqrt(N) (0.80)
+  TrimmedChiSquare() {
+    const double z = 1.6448536269514722;  // Φ⁻¹(1 − γ/2): ξ = z² is the (1 − γ) quantile of χ²₁
+    const double xi = z * z, keep = 1.0 - kTrim;
+    const double p3 = keep - std::sqrt(2.0 * xi / kPi) * std::exp(-xi / 2.0);
+    const double p5 = p3 - std::pow(xi / 2.0, 1.5) * std::exp(-xi / 2.0) / std::tgamma(2.5);
+    mean = p3 / keep;
+    const double a1 = p3 - xi * keep;                                  // E[(X − ξ)·1{X ≤ ξ}]
+    const double a2 = 3.0 * p5 - 2.0 * xi * p3 + xi * xi * keep;       // E[(X − ξ)²·1{X ≤ ξ}]
+    const double var_t = (a2 - a1 * a1) / (keep * keep);
+    relative_sd = 0.5 * std::sqrt(var_t) / mean;  // σ = sqrt(σ²): half the relative sd of σ²
+  }
+};
+
+double trimmed_mean(std::vector<double> v, double trim) {
+  if (v.empty()) return kNaN;
+  const size_t keep = std::max<size_t>(1, static_cast<size_t>(std::ceil((1.0 - trim) * v.size())));
+  std::nth_element(v.begin(), v.begin() + (keep - 1), v.end());
+  double sum = 0.0;
+  for (size_t k = 0; k < keep; ++k) sum += v[k];
+  return sum / keep;
+}
+
+// σ from squared pseudo-residuals: their 10 %-trimmed mean per component over the trimmed χ²₁
+// mean, averaged over the three (the trimming keeps a few wild rows from setting the floor); its
+// standard error 0.80·σ/sqrt(3N), inflated by sqrt(2) for the overlap of neighbouring
+// pseudo-residuals (a three-point one shares stops with four others; mutual nearest neighbours
+// give the same pair twice).
+DifferenceCandidate candidate_from(const std::string& pairing, const SquaredPseudoResiduals& p) {
+  static const TrimmedChiSquare chi2;
+  DifferenceCandidate c;
+  c.pairing = pairing;
+  c.pseudo_residuals = p.count();
+  if (p.count() < 3) return c;
+  double pooled = 0.0;
+  for (int k = 0; k < 3; ++k) pooled += trimmed_mean(p.e2[k], TrimmedChiSquare::kTrim) / chi2.mean;
+  c.sigma = std::sqrt(pooled / 3.0);
+  c.standard_error = chi2.relative_sd * c.sigma * std::sqrt(2.0 / (3.0 * p.count()));
+  return c;
+}
+
+// Three-point pseudo-residuals along an ordering (Gasser, Sroka & Jennings-Steinmetz 1986): for
+// stops sorted by x, e_j = (a·r_{j−1} + b·r_{j+1} − r_j)/sqrt(a² + b² + 1), a = (x_{j+1} − x_j)/(x_{j+1} −
+// x_{j−1}), b = 1 − a: any function of x linear between the neighbours cancels exactly.
+void three_point(const std::vector<int>& sorted, const std::vector<double>& x, const std::vector<Vector3>& r,
+                 SquaredPseudoResiduals& out) {
+  for (size_t j = 1; j + 1 < sorted.size(); ++j) {
+    const int lo = sorted[j - 1], mid = sorted[j], hi = sorted[j + 1];
+    const double span = x[hi] - x[lo];
+    const double a = span > 0.0 ? (x[hi] - x[mid]) / span : 0.5;
+    const double b = 1.0 - a;
+    out.add((a * r[lo] + b * r[hi] - r[mid]) / std::sqrt(a * a + b * b + 1.0));
+  }
+}
+
+struct Metric {
+  double q_span = 1.0, t_span = 1.0;
+  bool timed = false;
+  double operator()(const DifferenceSignals& s, int a, int b) const {
+    double d = (s.q_mm[a] - s.q_mm[b]).squaredNorm() / (q_span * q_span);
+    if (timed) d += std::pow((s.time_s[a] - s.time_s[b]) / t_span, 2);
+    return d;
+  }
+};
+
+// Scales: the largest span of one joint's travel, and of the time.
+Metric metric_of(const DifferenceSignals& s, const std::vector<int>& stops) {
+  Metric m;
+  if (stops.empty()) return m;
   double q_span = 0.0;
   for (int i = 0; i < kLegCount; ++i) {
-    double lo = q_mm[stops[0]][i], hi = lo;
-    for (int s : stops) {
-      lo = std::min(lo, q_mm[s][i]);
-      hi = std::max(hi, q_mm[s][i]);
+    double lo = s.q_mm[stops[0]][i], hi = lo;
+    for (int k : stops) {
+      lo = std::min(lo, s.q_mm[k][i]);
+      hi = std::max(hi, s.q_mm[k][i]);
     }
     q_span = std::max(q_span, hi - lo);
   }
-  q_span = std::max(q_span, 1e-9);
-  const bool timed = time_s.size() == q_mm.size();
-  double t_span = 1.0;
-  if (timed) {
-    double lo = time_s[stops[0]], hi = lo;
-    for (int s : stops) {
-      lo = std::min(lo, time_s[s]);
-      hi = std::max(hi, time_s[s]);
+  m.q_span = std::max(q_span, 1e-9);
+  m.timed = s.time_s.size() == s.q_mm.size();
+  if (m.timed) {
+    double lo = s.time_s[stops[0]], hi = lo;
+    for (int k : stops) {
+      lo = std::min(lo, s.time_s[k]);
+      hi = std::max(hi, s.time_s[k]);
     }
-    t_span = std::max(hi - lo, 1e-9);
+    m.t_span = std::max(hi - lo, 1e-9);
   }
-  std::vector<double> e2[3];
+  return m;
+}
+
+// Each stop against the mean of its k nearest stops in the metric (Gasser–Sen–Jennings style
+// pseudo-residuals, scaled by 1/sqrt(1 + 1/k)).
+SquaredPseudoResiduals nearest_mean(const DifferenceSignals& s, const std::vector<Vector3>& r, const std::vector<int>& stops,
+                                    int k_nn) {
+  SquaredPseudoResiduals out;
+  const int n = static_cast<int>(stops.size());
+  if (n < k_nn + 2) return out;
+  const Metric metric = metric_of(s, stops);
   std::vector<std::pair<double, int>> best;
   for (int a = 0; a < n; ++a) {
     best.clear();
-    const int sa = stops[a];
     for (int b = 0; b < n; ++b) {
       if (b == a) continue;
-      const int sb = stops[b];
-      double d = (q_mm[sa] - q_mm[sb]).squaredNorm() / (q_span * q_span);
-      if (timed) d += std::pow((time_s[sa] - time_s[sb]) / t_span, 2);
+      const double d = metric(s, stops[a], stops[b]);
       if (static_cast<int>(best.size()) < k_nn) {
-        best.emplace_back(d, sb);
+        best.emplace_back(d, stops[b]);
         std::push_heap(best.begin(), best.end());
       } else if (d < best.front().first) {
         std::pop_heap(best.begin(), best.end());
-        best.back() = {d, sb};
+        best.back() = {d, stops[b]};
         std::push_heap(best.begin(), best.end());
       }
     }
     Vector3 mean = Vector3::Zero();
-    for (const auto& [d, sb] : best) mean += residual[sb];
+    for (const auto& [d, sb] : best) mean += r[sb];
     mean /= static_cast<double>(best.size());
-    const Vector3 e = residual[sa] - mean;
-    for (int c = 0; c < 3; ++c) e2[c].push_back(e[c] * e[c]);
+    out.add((r[stops[a]] - mean) / std::sqrt(1.0 + 1.0 / k_nn));
   }
-  double pooled = 0.0;
-  for (int c = 0; c < 3; ++c) pooled += median(e2[c]) / (kChi2OneMedian * (1.0 + 1.0 / k_nn));
-  if (used) *used = n;
-  return std::sqrt(pooled / 3.0);
+  return out;
+}
+
+// Within each group of stops sharing a key, each stop against its nearest member of the group
+// in joint travel and time: e = (r_a − r_b)/sqrt(2).
+SquaredPseudoResiduals nearest_in_group(const DifferenceSignals& s, const std::vector<Vector3>& r,
+                                        const std::vector<int>& stops, const std::vector<std::vector<long long>>& key) {
+  SquaredPseudoResiduals out;
+  const Metric metric = metric_of(s, stops);
+  std::map<std::vector<long long>, std::vector<int>> groups;
+  for (int k : stops) groups[key[k]].push_back(k);
+  for (const auto& [k, members] : groups) {
+    if (members.size() < 2) continue;
+    for (int a : members) {
+      int best = -1;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (int b : members) {
+        if (b == a) continue;
+        const double d = metric(s, a, b);
+        if (d < best_d) {
+          best_d = d;
+          best = b;
+        }
+      }
+      out.add((r[a] - r[best]) / std::sqrt(2.0));
+    }
+  }
+  return out;
+}
+
+std::vector<int> valid_stops(const std::vector<bool>& valid, size_t n) {
+  std::vector<int> stops;
+  for (size_t k = 0; k < n; ++k) {
+    if (k < valid.size() && valid[k]) stops.push_back(static_cast<int>(k));
+  }
+  return stops;
+}
+
+}  // namespace
+
+double difference_noise_estimate(const std::vector<JointVector>& q_mm, const std::vector<double>& time_s,
+                                 const std::vector<Vector3>& residual, const std::vector<bool>& valid,
+                                 int neighbours, int* used) {
+  DifferenceSignals s;
+  s.q_mm = q_mm;
+  s.time_s = time_s;
+  const std::vector<int> stops = valid_stops(valid, q_mm.size());
+  const int k_nn = std::max(1, neighbours);
+  if (used) *used = 0;
+  if (static_cast<int>(stops.size()) < k_nn + 2) return kNaN;
+  const DifferenceCandidate c = candidate_from("joint_and_time", nearest_mean(s, residual, stops, k_nn));
+  if (used) *used = c.pseudo_residuals;
+  return c.sigma;
+}
+
+DifferenceSignals difference_signals(const Recording& recording, const MotionHistory& history,
+                                     const std::vector<Vector6>& poses) {
+  DifferenceSignals s;
+  const size_t n = recording.stops.size();
+  s.q_mm.resize(n);
+  for (size_t k = 0; k < n; ++k) s.q_mm[k] = recording.stops[k].q_mm;
+  if (recording.time_s.size() == n) s.time_s = recording.time_s;
+  if (history.direction.size() == n) s.direction = history.direction;
+  if (poses.size() == n) {
+    s.pose_move_sign.assign(n, Vector6::Zero());
+    for (size_t k = 1; k < n; ++k) {
+      const Vector6 d = poses[k] - poses[k - 1];
+      for (int c = 0; c < 6; ++c) s.pose_move_sign[k][c] = d[c] > 1e-9 ? 1.0 : (d[c] < -1e-9 ? -1.0 : 0.0);
+    }
+  }
+  return s;
+}
+
+DifferenceEstimate robust_difference_noise_estimate(const DifferenceSignals& s, const std::vector<Vector3>& r,
+                                                    const std::vector<bool>& valid, const DifferenceOptions& options) {
+  DifferenceEstimate out;
+  const size_t n = s.q_mm.size();
+  const std::vector<int> stops = valid_stops(valid, n);
+  if (stops.size() < 6) return out;
+  // Neighbours in time: the stops before and after in time (structure smooth in time cancels:
+  // drifts, warm-ups, cycles longer than a few stops).
+  if (s.time_s.size() == n) {
+    std::vector<int> sorted = stops;
+    std::stable_sort(sorted.begin(), sorted.end(), [&](int a, int b) { return s.time_s[a] < s.time_s[b]; });
+    SquaredPseudoResiduals p;
+    three_point(sorted, s.time_s, r, p);
+    out.candidates.push_back(candidate_from("time", p));
+  }
+  // Neighbours along one leg's travel, reached moving the same way on that leg (structure of that
+  // leg's position and direction cancels: dead bands, lost motion, screw errors on that leg).
+  if (s.direction.size() == n) {
+    for (int i = 0; i < kLegCount; ++i) {
+      SquaredPseudoResiduals p;
+      std::vector<double> x(n);
+      for (size_t k = 0; k < n; ++k) x[k] = s.q_mm[k][i];
+      for (double sign : {-1.0, 1.0}) {
+        std::vector<int> sorted;
+        for (int k : stops) {
+          if (s.direction[k][i] == sign) sorted.push_back(k);
+        }
+        std::stable_sort(sorted.begin(), sorted.end(), [&](int a, int b) { return x[a] < x[b]; });
+        three_point(sorted, x, r, p);
+      }
+      out.candidates.push_back(candidate_from("leg" + std::to_string(i + 1) + "_travel", p));
+    }
+    std::vector<std::vector<long long>> key(n);
+    for (size_t k = 0; k < n; ++k) {
+      for (int i = 0; i < kLegCount; ++i) key[k].push_back(static_cast<long long>(s.direction[k][i]));
+    }
+    out.candidates.push_back(candidate_from("leg_directions", nearest_in_group(s, r, stops, key)));
+  }
+  if (s.pose_move_sign.size() == n) {
+    std::vector<std::vector<long long>> key(n);
+    for (size_t k = 0; k < n; ++k) {
+      for (int c = 0; c < 6; ++c) key[k].push_back(static_cast<long long>(s.pose_move_sign[k][c]));
+    }
+    out.candidates.push_back(candidate_from("pose_move_signs", nearest_in_group(s, r, stops, key)));
+  }
+  out.candidates.push_back(candidate_from("joint_and_time", nearest_mean(s, r, stops, 4)));
+
+  // The smallest well-determined pairing: structure a pairing leaves can only inflate its
+  // estimate. The pairings consistent with it (within consistent_z standard errors of the
+  // difference) are listed: on a recording without structure that is every pairing.
+  const DifferenceCandidate* smallest = nullptr;
+  for (const DifferenceCandidate& c : out.candidates) {
+    if (c.pseudo_residuals < options.min_pseudo_residuals || !std::isfinite(c.sigma)) continue;
+    if (!smallest || c.sigma < smallest->sigma) smallest = &c;
+  }
+  if (!smallest) return out;
+  std::vector<std::pair<double, std::string>> consistent;
+  for (const DifferenceCandidate& c : out.candidates) {
+    if (c.pseudo_residuals < options.min_pseudo_residuals || !std::isfinite(c.sigma)) continue;
+    const double se = std::hypot(c.standard_error, smallest->standard_error);
+    if (c.sigma - smallest->sigma <= options.consistent_z * se) consistent.emplace_back(c.sigma, c.pairing);
+  }
+  std::sort(consistent.begin(), consistent.end());
+  for (const auto& [sigma, name] : consistent) out.consistent.push_back(name);
+  out.sigma = smallest->sigma;
+  out.standard_error = smallest->standard_error;
+  out.pairing = smallest->pairing;
+  out.stops = smallest->pseudo_residuals;
+  return out;
 }
 
 double repeated_stops_noise_estimate(const Recording& recording, const MotionHistory& history, double tolerance_mm,
@@ -123,18 +334,46 @@ double repeated_stops_noise_estimate(const Recording& recording, const MotionHis
   return d > 0 ? std::sqrt(ss / d) : kNaN;
 }
 
+namespace {
+
+// "time 5.02 um (N 498)" for each pairing, `scale` to the unit of `unit`.
+std::string pairing_text(const DifferenceEstimate& e, double scale, const char* format) {
+  std::string t;
+  for (const DifferenceCandidate& c : e.candidates) {
+    if (!std::isfinite(c.sigma)) continue;
+    t += (t.empty() ? "" : ", ") + c.pairing + " " + format_number(format, scale * c.sigma);
+  }
+  return t;
+}
+
+// One sentence on a difference estimate: which pairing gave it, with what error, and the others.
+std::string difference_text(const DifferenceEstimate& e, const std::string& residual, double scale, const char* format) {
+  std::string consistent;
+  for (size_t k = 1; k < e.consistent.size(); ++k) consistent += (k > 1 ? ", " : "") + e.consistent[k];
+  return "differences between neighbouring stops on the " + residual + " residual, smallest with the pairing " +
+         e.pairing + " (" + std::to_string(e.stops) + " stops" +
+         (consistent.empty() ? "; no other pairing agrees" : "; agreeing within 2 standard errors: " + consistent) +
+         "): " + format_number(format, scale * e.sigma) + " +/- " + format_number(format, scale * e.standard_error) +
+         " (every pairing: " + pairing_text(e, scale, format) + ")";
+}
+
+}  // namespace
+
 NoiseFloor estimate_noise_floor(const Recording& recording, const MotionHistory& history,
                                 const std::vector<Vector3>& residual, const std::vector<bool>& valid,
-                                const NoiseFloorOptions& options) {
+                                const NoiseFloorOptions& options, const std::vector<Vector6>& poses) {
   validate_measurement_noise(options.declared_position_mm);
   NoiseFloor f;
   f.declared_mm = options.declared_position_mm > 0.0 ? options.declared_position_mm : kNaN;
   f.repeated_stops_mm = repeated_stops_noise_estimate(recording, history, options.repeat_tolerance_mm,
                                                       &f.repeated_groups, &f.repeated_dof);
-  std::vector<JointVector> q(recording.stops.size());
-  for (size_t k = 0; k < q.size(); ++k) q[k] = recording.stops[k].q_mm;
-  f.difference_mm = difference_noise_estimate(q, recording.time_s, residual, valid, options.neighbours,
-                                              &f.difference_stops);
+  const DifferenceEstimate e =
+      robust_difference_noise_estimate(difference_signals(recording, history, poses), residual, valid, options.difference);
+  f.difference_mm = e.sigma;
+  f.difference_stops = e.stops;
+  f.difference_pairing = e.pairing;
+  f.difference_standard_error_mm = e.standard_error;
+  f.difference_candidates = e.candidates;
   if (options.declared_position_mm > 0.0) {
     f.position_mm = f.declared_mm;
     f.method = "declared";
@@ -147,9 +386,8 @@ NoiseFloor estimate_noise_floor(const Recording& recording, const MotionHistory&
   } else {
     f.position_mm = std::isfinite(f.difference_mm) ? f.difference_mm : 0.0;
     f.method = "difference";
-    f.text = "differences between each stop and its " + std::to_string(std::max(1, options.neighbours)) +
-             " nearest stops in joint travel and time (" + std::to_string(f.difference_stops) + " stops): " +
-             format_number("%.2f um", 1000.0 * f.position_mm);
+    f.text = std::isfinite(f.difference_mm) ? difference_text(e, "geometry-only", 1000.0, "%.2f um")
+                                            : std::string("too few stops for a difference estimate");
   }
   std::string others;
   if (f.method != "repeated_stops" && std::isfinite(f.repeated_stops_mm)) {
@@ -157,42 +395,48 @@ NoiseFloor estimate_noise_floor(const Recording& recording, const MotionHistory&
               std::to_string(f.repeated_dof) + " dof)";
   }
   if (f.method != "difference" && std::isfinite(f.difference_mm)) {
-    others += std::string(others.empty() ? "" : ", ") + "difference " + format_number("%.2f um", 1000.0 * f.difference_mm);
+    others += std::string(others.empty() ? "" : ", ") + "difference " + format_number("%.2f um", 1000.0 * f.difference_mm) +
+              " (" + f.difference_pairing + ")";
   }
   if (!others.empty()) f.text += "; other estimates: " + others;
   return f;
 }
 
-void refine_noise_floor(NoiseFloor& f, const Recording& recording, const std::vector<Vector3>& residual,
-                        const std::vector<bool>& valid, const NoiseFloorOptions& options) {
-  std::vector<JointVector> q(recording.stops.size());
-  for (size_t k = 0; k < q.size(); ++k) q[k] = recording.stops[k].q_mm;
-  f.difference_final_mm = difference_noise_estimate(q, recording.time_s, residual, valid, options.neighbours);
+void refine_noise_floor(NoiseFloor& f, const Recording& recording, const MotionHistory& history,
+                        const std::vector<Vector3>& residual, const std::vector<bool>& valid,
+                        const NoiseFloorOptions& options, const std::vector<Vector6>& poses) {
+  const DifferenceEstimate e =
+      robust_difference_noise_estimate(difference_signals(recording, history, poses), residual, valid, options.difference);
+  f.difference_final_mm = e.sigma;
   if (f.method != "difference" || !std::isfinite(f.difference_final_mm)) return;
   if (!(f.difference_final_mm < f.position_mm)) {
-    f.text += "; on the final model's residual " + format_number("%.2f um", 1000.0 * f.difference_final_mm);
+    f.text += "; on the final model's residual " + format_number("%.2f um", 1000.0 * f.difference_final_mm) + " (" +
+              e.pairing + ")";
     return;
   }
-  f.text = "differences between each stop and its " + std::to_string(std::max(1, options.neighbours)) +
-           " nearest stops in joint travel and time, on the final model's residual (" +
-           std::to_string(f.difference_stops) + " stops): " + format_number("%.2f um", 1000.0 * f.difference_final_mm) +
-           "; on the geometry-only residual " + format_number("%.2f um", 1000.0 * f.position_mm) +
+  f.text = difference_text(e, "final model's", 1000.0, "%.2f um") + "; on the geometry-only residual " +
+           format_number("%.2f um", 1000.0 * f.position_mm) + " (" + f.difference_pairing + ")" +
            (std::isfinite(f.repeated_stops_mm) ? "; repeated stops " + format_number("%.2f um", 1000.0 * f.repeated_stops_mm) : "");
   f.position_mm = f.difference_final_mm;
+  f.difference_pairing = e.pairing;
+  f.difference_standard_error_mm = e.standard_error;
+  f.difference_stops = e.stops;
 }
 
 void estimate_rotation_noise_floor(NoiseFloor& f, const Recording& recording, const MotionHistory& history,
                                    const std::vector<Vector3>& residual, const std::vector<bool>& valid,
-                                   const NoiseFloorOptions& options) {
+                                   const NoiseFloorOptions& options, const std::vector<Vector6>& poses) {
   bool any = false;
   for (bool v : valid) any = any || v;
   if (!any) return;
   int groups = 0, dof = 0;
   f.rotation_repeated_stops_deg =
       kDegPerRad * repeated_stops_noise_estimate(recording, history, options.repeat_tolerance_mm, &groups, &dof, 3);
-  std::vector<JointVector> q(recording.stops.size());
-  for (size_t k = 0; k < q.size(); ++k) q[k] = recording.stops[k].q_mm;
-  f.rotation_difference_deg = kDegPerRad * difference_noise_estimate(q, recording.time_s, residual, valid, options.neighbours);
+  const DifferenceEstimate e =
+      robust_difference_noise_estimate(difference_signals(recording, history, poses), residual, valid, options.difference);
+  f.rotation_difference_deg = kDegPerRad * e.sigma;
+  f.rotation_difference_pairing = e.pairing;
+  f.rotation_difference_standard_error_deg = kDegPerRad * e.standard_error;
   if (std::isfinite(f.rotation_repeated_stops_deg) && dof >= options.min_repeated_dof) {
     f.rotation_deg = f.rotation_repeated_stops_deg;
     f.rotation_method = "repeated_stops";
@@ -202,22 +446,29 @@ void estimate_rotation_noise_floor(NoiseFloor& f, const Recording& recording, co
   } else {
     return;
   }
-  f.text += "; rotation floor " + format_number("%.5f deg", f.rotation_deg) + " (" + f.rotation_method + ")";
+  f.text += "; rotation floor " + format_number("%.5f deg", f.rotation_deg) + " (" + f.rotation_method +
+            (f.rotation_method == "difference" ? ", pairing " + e.pairing + ", +/- " +
+                                                     format_number("%.5f deg", f.rotation_difference_standard_error_deg)
+                                               : std::string()) +
+            ")";
 }
 
-void refine_rotation_noise_floor(NoiseFloor& f, const Recording& recording, const std::vector<Vector3>& residual,
-                                 const std::vector<bool>& valid, const NoiseFloorOptions& options) {
+void refine_rotation_noise_floor(NoiseFloor& f, const Recording& recording, const MotionHistory& history,
+                                 const std::vector<Vector3>& residual, const std::vector<bool>& valid,
+                                 const NoiseFloorOptions& options, const std::vector<Vector6>& poses) {
   if (f.rotation_method.empty()) return;
-  std::vector<JointVector> q(recording.stops.size());
-  for (size_t k = 0; k < q.size(); ++k) q[k] = recording.stops[k].q_mm;
-  f.rotation_difference_final_deg =
-      kDegPerRad * difference_noise_estimate(q, recording.time_s, residual, valid, options.neighbours);
+  const DifferenceEstimate e =
+      robust_difference_noise_estimate(difference_signals(recording, history, poses), residual, valid, options.difference);
+  f.rotation_difference_final_deg = kDegPerRad * e.sigma;
   if (f.rotation_method != "difference" || !std::isfinite(f.rotation_difference_final_deg) ||
       !(f.rotation_difference_final_deg < f.rotation_deg)) {
     return;
   }
-  f.text += "; rotation floor on the final model's residual " + format_number("%.5f deg", f.rotation_difference_final_deg);
+  f.text += "; rotation floor on the final model's residual " + format_number("%.5f deg", f.rotation_difference_final_deg) +
+            " (pairing " + e.pairing + ")";
   f.rotation_deg = f.rotation_difference_final_deg;
+  f.rotation_difference_pairing = e.pairing;
+  f.rotation_difference_standard_error_deg = kDegPerRad * e.standard_error;
 }
 
 }  // namespace hexaglide

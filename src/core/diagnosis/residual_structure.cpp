@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 #include <set>
 #include "hexaglide/number_text.hpp"
@@ -62,39 +63,16 @@ struct Series {
   int count = 0;
 };
 
-// Binned one-way ANOVA of y against s (quantile bins; a signal with at most `bins` distinct
-// values is binned by value).
-StructureTest binned_test(const Series& series, const std::vector<double>& s, int bins) {
+// One-way ANOVA of y over groups: group[j] (0..groups−1) of stop idx[j]. A group held by a few
+// stops only (the first stop's unknown direction of travel) is left out: one stop must not make a
+// group of its own.
+StructureTest grouped_anova(const Series& series, const std::vector<int>& idx, const std::vector<int>& group, int groups,
+                            int bins) {
   StructureTest t;
-  std::vector<int> idx;
-  for (size_t k = 0; k < s.size(); ++k) {
-    if (series.valid[k] && std::isfinite(s[k])) idx.push_back(static_cast<int>(k));
-  }
   const int n = static_cast<int>(idx.size());
-  if (n < 3 * bins) return t;
-  std::sort(idx.begin(), idx.end(), [&](int a, int b) { return s[a] < s[b]; });
-  std::vector<int> group(n);
-  std::set<double> distinct;
-  for (int k : idx) {
-    distinct.insert(s[k]);
-    if (static_cast<int>(distinct.size()) > bins) break;
-  }
-  int groups = 0;
-  if (static_cast<int>(distinct.size()) <= bins) {
-    std::vector<double> values(distinct.begin(), distinct.end());
-    for (int j = 0; j < n; ++j) {
-      group[j] = static_cast<int>(std::lower_bound(values.begin(), values.end(), s[idx[j]]) - values.begin());
-    }
-    groups = static_cast<int>(values.size());
-  } else {
-    for (int j = 0; j < n; ++j) group[j] = std::min(bins - 1, j * bins / n);
-    groups = bins;
-  }
-  if (groups < 2) return t;
+  if (groups < 2 || n < 3 * bins) return t;
   std::vector<int> members(groups, 0);
   for (int j = 0; j < n; ++j) ++members[group[j]];
-  // A value held by a few stops only (the first stop's unknown direction of travel) is left out:
-  // one stop must not make a group of its own.
   const int min_members = std::max(10, n / (10 * bins));
   std::vector<double> sum(groups, 0.0);
   std::vector<int> count(groups, 0);
@@ -122,6 +100,59 @@ StructureTest binned_test(const Series& series, const std::vector<double>& s, in
   t.score = f_score(ssb, used_groups - 1, sst - ssb, used - used_groups);
   t.effect_size = sst > 0.0 ? std::sqrt(ssb / sst) : 0.0;
   return t;
+}
+
+// Group of each stop by `bins` quantile bins of s (by value when s has at most `bins` distinct
+// values); −1 where s is not finite.
+std::vector<int> quantile_groups(const std::vector<double>& s, int bins, int* groups) {
+  std::vector<int> idx;
+  for (size_t k = 0; k < s.size(); ++k) {
+    if (std::isfinite(s[k])) idx.push_back(static_cast<int>(k));
+  }
+  std::vector<int> group(s.size(), -1);
+  *groups = 0;
+  const int n = static_cast<int>(idx.size());
+  if (n == 0) return group;
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) { return s[a] < s[b]; });
+  std::set<double> distinct;
+  for (int k : idx) {
+    distinct.insert(s[k]);
+    if (static_cast<int>(distinct.size()) > bins) break;
+  }
+  if (static_cast<int>(distinct.size()) <= bins) {
+    std::vector<double> values(distinct.begin(), distinct.end());
+    for (int k : idx) group[k] = static_cast<int>(std::lower_bound(values.begin(), values.end(), s[k]) - values.begin());
+    *groups = static_cast<int>(values.size());
+  } else {
+    for (int j = 0; j < n; ++j) group[idx[j]] = std::min(bins - 1, j * bins / n);
+    *groups = bins;
+  }
+  return group;
+}
+
+// ANOVA of the series over precomputed groups (−1: left out).
+StructureTest grouped_test(const Series& series, const std::vector<int>& group_of_stop, int groups, int bins) {
+  std::vector<int> idx, group;
+  for (size_t k = 0; k < group_of_stop.size(); ++k) {
+    if (series.valid[k] && group_of_stop[k] >= 0) {
+      idx.push_back(static_cast<int>(k));
+      group.push_back(group_of_stop[k]);
+    }
+  }
+  return grouped_anova(series, idx, group, groups, bins);
+}
+
+// Binned one-way ANOVA of y against s (quantile bins over the series' valid stops; a signal with
+// at most `bins` distinct values is binned by value).
+StructureTest binned_test(const Series& series, const std::vector<double>& s, int bins) {
+  std::vector<double> masked(s.size(), std::numeric_limits<double>::quiet_NaN());
+  for (size_t k = 0; k < s.size(); ++k) {
+    if (series.valid[k]) masked[k] = s[k];
+  }
+  int groups = 0;
+  const std::vector<int> g = quantile_groups(masked, bins, &groups);
+  if (groups < 2) return StructureTest{};
+  return grouped_test(series, g, groups, bins);
 }
 
 // Sine–cosine regression (with intercept) of y on the phase: F with 2 dof. sn, cs: sin and cos
@@ -277,11 +308,20 @@ PeriodPeak strongest_period(const std::vector<double>& q, const std::vector<doub
   return peak;
 }
 
+double StructureTest::ranking_score() const { return score - std::log10(std::max(1, scanned)); }
+
+bool ResidualStructure::structure_found() const {
+  for (const StructureTest& t : tests) {
+    if (t.score > threshold_score) return true;
+  }
+  return false;
+}
+
 std::vector<StructureTest> ResidualStructure::significant() const {
   std::vector<StructureTest> out;
   std::set<std::pair<std::string, std::string>> seen;
   for (const StructureTest& t : tests) {
-    if (!(t.score > threshold_score)) break;
+    if (!(t.score > threshold_score)) continue;
     if (!seen.insert({t.series, t.family}).second) continue;
     out.push_back(t);
   }
@@ -340,6 +380,9 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     std::string name, family;
     std::vector<double> values;
     int leg = -1;  // a leg's own signal: tested against that leg's series (and every component)
+    // Precomputed groups (an interaction of two signals), used instead of binning values.
+    std::vector<int> groups;
+    int group_count = 0;
   };
   std::vector<Signal> common;
   if (!signals.time_s.empty()) common.push_back({"t_s", "time", signals.time_s});
@@ -357,6 +400,18 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     for (int c = 0; c < 6; ++c) {
       Signal p{kPoseComponentNames[c], "pose", std::vector<double>(n), -1};
       for (int k = 0; k < n; ++k) p.values[k] = signals.nominal_poses[k].components()[c];
+      common.push_back(std::move(p));
+    }
+  }
+  if (static_cast<int>(signals.nominal_poses.size()) == n) {
+    // The sign of each commanded pose move component (a play or a hysteresis of the platform
+    // that follows the direction the pose was last moved in).
+    for (int c = 0; c < 6; ++c) {
+      Signal p{std::string("pose_move_sign_") + kPoseAxisNames[c], "direction", std::vector<double>(n, 0.0), -1};
+      for (int k = 1; k < n; ++k) {
+        const double d = signals.nominal_poses[k].components()[c] - signals.nominal_poses[k - 1].components()[c];
+        p.values[k] = d > 1e-9 ? 1.0 : (d < -1e-9 ? -1.0 : 0.0);
+      }
       common.push_back(std::move(p));
     }
   }
@@ -378,6 +433,24 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
       r.values[k] = signals.history.travel_since_reversal_mm[k][i];
       v.values[k] = k > 0 ? signals.q_mm[k][i] - signals.q_mm[k - 1][i] : 0.0;
     }
+    // The direction within bins of the leg's travel (and of its travel since reversal): a
+    // residual that is ± a function of q (or of s) by direction, which neither signal alone
+    // predicts once its mean by direction is taken out.
+    auto by_direction = [&](const std::string& name, const std::string& family, const std::vector<double>& x) {
+      Signal g{name, family, {}, i};
+      int bins = 0;
+      const std::vector<int> xb = quantile_groups(x, std::max(2, options.bins / 2), &bins);
+      g.groups.assign(n, -1);
+      for (int k = 0; k < n; ++k) {
+        if (xb[k] >= 0 && d.values[k] != 0.0) g.groups[k] = 2 * xb[k] + (d.values[k] > 0.0 ? 1 : 0);
+      }
+      g.group_count = 2 * bins;
+      return g;
+    };
+    std::vector<double> q(n);
+    for (int k = 0; k < n; ++k) q[k] = signals.q_mm[k][i];
+    per_leg.push_back(by_direction("direction_by_travel", "direction", q));
+    per_leg.push_back(by_direction("travel_since_reversal_by_direction", "reversal_travel", r.values));
     per_leg.push_back(std::move(d));
     per_leg.push_back(std::move(r));
     per_leg.push_back(std::move(v));
@@ -388,6 +461,15 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     }
   }
 
+  // The periods of time scanned: from min_period_steps × the median time between stops to the span.
+  double time_period_min_s = 0.0, time_period_max_s = 0.0;
+  if (static_cast<int>(signals.time_s.size()) == n && n > 10 && time_span > 0.0) {
+    std::vector<double> steps;
+    for (int k = 1; k < n; ++k) steps.push_back(std::abs(signals.time_s[k] - signals.time_s[k - 1]));
+    std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+    time_period_min_s = std::max(options.min_period_steps * steps[steps.size() / 2], 1e-9);
+    time_period_max_s = time_span;
+  }
   int count = 0;
   auto add = [&](const Series& s, StructureTest t, const std::string& signal, const std::string& family) {
     t.series = s.name;
@@ -404,7 +486,24 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     for (const Signal& sig : per_leg) {
       if (s.leg >= 0 && sig.leg != s.leg) continue;
       const std::string name = s.leg >= 0 ? sig.name : sig.name + "_leg" + std::to_string(sig.leg + 1);
-      add(s, binned_test(s, sig.values, options.bins), name, sig.family);
+      add(s,
+          sig.groups.empty() ? binned_test(s, sig.values, options.bins)
+                             : grouped_test(s, sig.groups, sig.group_count, options.bins),
+          name, sig.family);
+    }
+    // Harmonics of time: the strongest period of a sine–cosine periodogram in t (a cycle of the
+    // shop's air or of the instrument's stand that 8 bins of t average away).
+    if (time_period_max_s > time_period_min_s) {
+      const PeriodPeak p = strongest_period(signals.time_s, s.y, s.valid, time_period_min_s, time_period_max_s);
+      if (p.frequencies_scanned > 0) {
+        StructureTest t;
+        t.score = p.score;
+        t.effect_size = p.effect_size;
+        t.period_s = p.period_mm;
+        t.scanned = p.frequencies_scanned;
+        add(s, t, "t_period_" + format_number("%.4g", p.period_mm) + "s", "time");
+        count += std::max(0, p.frequencies_scanned - 1);
+      }
     }
     // Execution order: lag-1 autocorrelation of consecutive valid stops.
     {
@@ -440,6 +539,7 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
       t.score = p.score;
       t.effect_size = p.effect_size;
       t.period_mm = p.period_mm;
+      t.scanned = std::max(1, p.frequencies_scanned);
       const std::string name = "screw_phase_" + format_number("%.3g", p.period_mm) + "mm" +
                                (s.leg >= 0 ? "" : "_leg" + std::to_string(i + 1));
       add(s, t, name, "screw_phase");
@@ -448,8 +548,9 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
   }
   result.test_count = count;
   result.threshold_score = -std::log10(options.alpha / std::max(1, count));
-  std::stable_sort(result.tests.begin(), result.tests.end(),
-                   [](const StructureTest& a, const StructureTest& b) { return a.score > b.score; });
+  std::stable_sort(result.tests.begin(), result.tests.end(), [](const StructureTest& a, const StructureTest& b) {
+    return a.ranking_score() > b.ranking_score();
+  });
   return result;
 }
 

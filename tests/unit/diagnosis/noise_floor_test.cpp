@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "hexaglide/invalid_input.hpp"
+#include "hexaglide/units.hpp"
 
 using namespace hexaglide;
 
@@ -161,7 +163,7 @@ TEST(NoiseFloor, RotationFloorIsEstimatedFromTheRotationResidualInDegrees) {
   std::vector<Vector3> doubled = s.r;
   for (Vector3& r : doubled) r *= 2.0;
   const double before = floor.rotation_deg;
-  refine_rotation_noise_floor(floor, recording, doubled, s.valid);
+  refine_rotation_noise_floor(floor, recording, history, doubled, s.valid);
   EXPECT_EQ(floor.rotation_deg, before);
   EXPECT_NEAR(floor.rotation_difference_final_deg, 2.0 * before, 0.2 * before);
   // No rotation measured: no rotation floor.
@@ -169,4 +171,145 @@ TEST(NoiseFloor, RotationFloorIsEstimatedFromTheRotationResidualInDegrees) {
   estimate_rotation_noise_floor(none, recording, history, s.r, std::vector<bool>(s.r.size(), false));
   EXPECT_TRUE(std::isnan(none.rotation_deg));
   EXPECT_TRUE(none.rotation_method.empty());
+}
+
+namespace {
+
+// Random stops with their pairing signals made here: joints, time, each leg's direction of
+// travel (the sign of its last move) and the signs of a commanded pose move drawn independently.
+struct Stops {
+  DifferenceSignals signals;
+  std::vector<Vector3> r;
+  std::vector<bool> valid;
+};
+
+Stops random_stops_with_history(int n, double sigma, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-40.0, 40.0);
+  std::normal_distribution<double> noise(0.0, sigma);
+  Stops s;
+  Recording rec;
+  for (int k = 0; k < n; ++k) {
+    RecordedStop stop;
+    for (int i = 0; i < 6; ++i) stop.q_mm[i] = u(rng);
+    rec.stops.push_back(stop);
+    s.signals.q_mm.push_back(stop.q_mm);
+    s.signals.time_s.push_back(9.0 * k);
+    Vector6 sign;
+    for (int c = 0; c < 6; ++c) sign[c] = u(rng) > 0.0 ? 1.0 : -1.0;
+    s.signals.pose_move_sign.push_back(sign);
+    s.r.push_back(Vector3(noise(rng), noise(rng), noise(rng)));
+    s.valid.push_back(true);
+  }
+  s.signals.direction = motion_history(rec).direction;
+  return s;
+}
+
+const DifferenceCandidate& pairing(const DifferenceEstimate& e, const std::string& name) {
+  for (const DifferenceCandidate& c : e.candidates) {
+    if (c.pairing == name) return c;
+  }
+  throw std::runtime_error("no pairing " + name);
+}
+
+}  // namespace
+
+TEST(NoiseFloor, EveryPairingEstimatesPureNoiseAndTheSmallestIsAFewPercentLow) {
+  double sum = 0.0;
+  const int seeds = 10;
+  for (unsigned seed = 1; seed <= seeds; ++seed) {
+    const Stops s = random_stops_with_history(500, 0.005, 100 + seed);
+    const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+    ASSERT_EQ(e.candidates.size(), 10u);  // time, six legs' travel, leg directions, pose move signs, joint and time
+    for (const DifferenceCandidate& c : e.candidates) {
+      EXPECT_GE(c.pseudo_residuals, 300) << c.pairing;
+      // Each pairing alone is unbiased: within 4 of its standard errors (0.80·σ·sqrt(2/(3N))).
+      EXPECT_NEAR(c.sigma, 0.005, 4.0 * c.standard_error) << c.pairing << " seed " << seed;
+      EXPECT_NEAR(c.standard_error / c.sigma, 0.80 * std::sqrt(2.0 / (3.0 * c.pseudo_residuals)), 1e-3);
+    }
+    EXPECT_GE(e.consistent.size(), 8u) << "on pure noise the pairings agree";
+    sum += e.sigma / 0.005;
+  }
+  // The smallest of ten correlated estimates: low by a few per cent on average, never by 20 %.
+  EXPECT_GT(sum / seeds, 0.93);
+  EXPECT_LT(sum / seeds, 1.0);
+}
+
+TEST(NoiseFloor, ADeadBandThatChangesAlongOneScrewDoesNotInflateTheFloor) {
+  // dir·15 um·exp(−(q/20 mm)²) on leg 4, seen along a fixed direction of the position residual:
+  // it does not cancel between stops near in joint space (their directions differ), and it
+  // cancels along leg 4's travel among stops reached moving the same way.
+  Stops s = random_stops_with_history(500, 0.005, 21);
+  const Vector3 along = Vector3(0.6, -0.3, 0.75).normalized();
+  for (size_t k = 0; k < s.r.size(); ++k) {
+    const double q = s.signals.q_mm[k][3];
+    s.r[k] += along * 0.015 * s.signals.direction[k][3] * std::exp(-std::pow(q / 20.0, 2));
+  }
+  const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+  EXPECT_GT(pairing(e, "joint_and_time").sigma, 1.3 * 0.005);  // the classic estimate is fooled
+  EXPECT_GT(pairing(e, "time").sigma, 1.3 * 0.005);
+  EXPECT_EQ(e.pairing, "leg4_travel");
+  EXPECT_LT(e.sigma, 1.1 * 0.005);
+  EXPECT_GT(e.sigma, 0.9 * 0.005);
+}
+
+TEST(NoiseFloor, ATrackerMovingOnACycleInTimeDoesNotInflateTheFloor) {
+  // The instrument frame rising and falling by 24 um on a 15-minute cycle (stops 9 s apart).
+  Stops s = random_stops_with_history(500, 0.005, 22);
+  for (size_t k = 0; k < s.r.size(); ++k) s.r[k].z() += 0.024 * std::sin(2.0 * kPi * s.signals.time_s[k] / 900.0 + 0.4);
+  const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+  EXPECT_GT(pairing(e, "joint_and_time").sigma, 1.5 * 0.005);
+  EXPECT_EQ(e.pairing, "time");
+  EXPECT_LT(e.sigma, 1.1 * 0.005);
+}
+
+TEST(NoiseFloor, APlayFollowingTheSignOfThePoseMoveDoesNotInflateTheFloor) {
+  Stops s = random_stops_with_history(500, 0.005, 23);
+  for (size_t k = 0; k < s.r.size(); ++k) s.r[k] += Vector3(0.0, 0.012, 0.004) * s.signals.pose_move_sign[k][5];
+  const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+  EXPECT_GT(pairing(e, "joint_and_time").sigma, 1.3 * 0.005);
+  EXPECT_EQ(e.pairing, "pose_move_signs");
+  EXPECT_LT(e.sigma, 1.1 * 0.005);
+}
+
+TEST(NoiseFloor, TheBiasUnderASmoothEffectIsTheMeanSquareOfItsInterpolationError) {
+  // A smooth effect of time sampled coarsely (a 20 um sine with a period of 10 stops): the
+  // three-point pseudo-residual keeps b_k = (f(t_{k−1}) + f(t_{k+1}))/2 − f(t_k), scaled by
+  // 1/sqrt(1.5), = A·sin(ωt_k)·(cos(ωh) − 1)/sqrt(1.5) at equal spacing h. For pure noise
+  // plus b the trimmed mean of e² is, to first order in b²/σ², (σ² + mean b²)·(the trimmed χ²₁
+  // mean) — the estimate's bias is sqrt(σ² + mean b²) − σ (here b reaches 0.62 σ, where the
+  // first order is good to 0.5 %).
+  const double sigma = 0.005, amplitude = 0.020, h = 9.0, period = 10.0 * h;
+  Stops s = random_stops_with_history(3000, sigma, 24);
+  const double w = 2.0 * kPi / period;
+  double mean_b2 = 0.0;
+  for (size_t k = 0; k < s.r.size(); ++k) {
+    const double t = s.signals.time_s[k];
+    s.r[k] += Vector3::Constant(amplitude * std::sin(w * t));  // on every component
+    const double b = amplitude * std::sin(w * t) * (std::cos(w * h) - 1.0) / std::sqrt(1.5);
+    mean_b2 += b * b / s.r.size();
+  }
+  const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+  const DifferenceCandidate& time = pairing(e, "time");
+  const double predicted = std::sqrt(sigma * sigma + mean_b2);
+  EXPECT_GT(predicted, 1.08 * sigma);  // the bias is there to be measured (about 9 %)
+  EXPECT_NEAR(time.sigma, predicted, 3.0 * time.standard_error + 0.01 * predicted);
+  // And it vanishes as the sampling gets finer: a period of 100 stops leaves < 0.1 %.
+  Stops fine = random_stops_with_history(3000, sigma, 24);
+  for (size_t k = 0; k < fine.r.size(); ++k) {
+    fine.r[k] += Vector3::Constant(amplitude * std::sin(w / 10.0 * fine.signals.time_s[k]));
+  }
+  const DifferenceCandidate& fine_time = pairing(robust_difference_noise_estimate(fine.signals, fine.r, fine.valid), "time");
+  EXPECT_NEAR(fine_time.sigma, sigma, 3.0 * fine_time.standard_error);
+}
+
+TEST(NoiseFloor, TooFewStopsGiveNoEstimateAndNoPairingIsTrustedBelowItsMinimum) {
+  const Stops s = random_stops_with_history(5, 0.005, 25);
+  EXPECT_TRUE(std::isnan(robust_difference_noise_estimate(s.signals, s.r, s.valid).sigma));
+  const Stops m = random_stops_with_history(100, 0.005, 26);
+  DifferenceOptions o;
+  o.min_pseudo_residuals = 1000;
+  const DifferenceEstimate e = robust_difference_noise_estimate(m.signals, m.r, m.valid, o);
+  EXPECT_TRUE(std::isnan(e.sigma));
+  EXPECT_FALSE(e.candidates.empty());  // the pairings are still reported
 }

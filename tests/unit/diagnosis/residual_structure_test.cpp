@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 #include "hexaglide/units.hpp"
 
@@ -94,7 +95,7 @@ TEST(ResidualStructure, FindsASaturatingWarmUpInTheResidualPositions) {
   Case c = noise_case(1000, 8);
   for (size_t k = 0; k < c.position.size(); ++k) c.position[k].z() += 0.004 * (1.0 - std::exp(-double(k) / 150.0));
   const ResidualStructure s = run(c);
-  ASSERT_TRUE(s.structure_found());
+  ASSERT_TRUE(s.structure_found()) << s.tests.front().series << " ~ " << s.tests.front().signal << " " << s.tests.front().score << " / " << s.threshold_score << " count " << s.test_count;
   EXPECT_EQ(s.tests.front().series, "z");
   const std::string f = s.tests.front().family;
   EXPECT_TRUE(f == "time" || f == "temperature" || f == "order") << f;
@@ -115,4 +116,96 @@ TEST(ResidualStructure, StrongestPeriodRecoversThePeriod) {
   EXPECT_NEAR(p.period_mm, 7.3, 0.055);
   EXPECT_GT(p.score, 10.0);
   EXPECT_GT(p.frequencies_scanned, 100);
+}
+
+namespace {
+
+// noise_case with commanded poses (drawn independently of the joints here, so that a pose
+// signal and a joint signal are not confounded) and a load column.
+Case case_with_poses(int n, unsigned seed) {
+  Case c = noise_case(n, seed);
+  std::mt19937_64 rng(seed + 1000);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> load;
+  for (int k = 0; k < n; ++k) {
+    c.signals.nominal_poses.push_back(Pose::from_euler(Vector3(30.0 * u(rng), 30.0 * u(rng), 300.0 + 40.0 * u(rng)),
+                                                       Vector3(0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng))));
+    load.push_back(100.0 + 100.0 * u(rng));
+  }
+  c.signals.load_N = load;
+  c.signals.covariates.push_back({"load_N", load});
+  c.signals.force_per_load.assign(n, JointVector::Constant(1.0 / 6.0));
+  return c;
+}
+
+double move_of(const Case& c, int k, int leg) { return k > 0 ? c.signals.q_mm[k][leg] - c.signals.q_mm[k - 1][leg] : 0.0; }
+
+double pose_move_sign(const Case& c, int k, int component) {
+  if (k == 0) return 0.0;
+  const double d = c.signals.nominal_poses[k].components()[component] - c.signals.nominal_poses[k - 1].components()[component];
+  return d > 0.0 ? 1.0 : -1.0;
+}
+
+}  // namespace
+
+// Each family's own residual, about 1.5 times the noise: the best ranked test must be of that
+// family (the ranking: −log10 p corrected for the frequencies a periodogram scanned).
+TEST(ResidualStructure, EachFamilyIsNamedFirstByTheSignalThatMadeTheResidual) {
+  struct Made {
+    std::string family;
+    std::function<void(Case&, int k)> add;
+  };
+  const std::vector<Made> made = {
+      {"time", [](Case& c, int k) { c.position[k].z() += 0.008 * std::sin(2 * kPi * c.signals.time_s[k] / 900.0 + 0.3); }},
+      {"joint", [](Case& c, int k) { c.joint[k][3] += 0.012 * (std::pow(c.signals.q_mm[k][3] / 40.0, 2) - 1.0 / 3.0); }},
+      // A dead band that changes along the screw, mean by direction removed (a library backlash
+      // already fitted): neither direction nor travel alone predicts it, together they do.
+      {"direction",
+       [](Case& c, int k) {
+         const double q = c.signals.q_mm[k][2];
+         c.joint[k][2] += 0.012 * c.signals.history.direction[k][2] * (std::exp(-std::pow(q / 20.0, 2)) - 0.44);
+       }},
+      // A play following the sign of the commanded rz move.
+      {"direction", [](Case& c, int k) { c.position[k].y() += 0.008 * pose_move_sign(c, k, 5); }},
+      {"reversal_travel",
+       [](Case& c, int k) {
+         c.joint[k][4] += 0.012 * (std::exp(-c.signals.history.travel_since_reversal_mm[k][4] / 8.0) - 0.3);
+       }},
+      {"screw_phase", [](Case& c, int k) { c.joint[k][1] += 0.010 * std::sin(2 * kPi * c.signals.q_mm[k][1] / 5.0 + 1.0); }},
+      {"velocity", [](Case& c, int k) { c.joint[k][0] += 0.0004 * move_of(c, k, 0); }},
+      {"pose",
+       [](Case& c, int k) {
+         const double x = c.signals.nominal_poses[k].position_B_mm.x();
+         c.position[k].z() += 0.010 * (std::pow(x / 30.0, 2) - 1.0 / 3.0);
+       }},
+      {"load", [](Case& c, int k) { c.position[k].z() += 0.00008 * (c.signals.load_N[k] - 100.0); }},
+  };
+  for (size_t m = 0; m < made.size(); ++m) {
+    Case c = case_with_poses(1000, 40 + static_cast<unsigned>(m));
+    for (int k = 0; k < 1000; ++k) made[m].add(c, k);
+    const ResidualStructure s = run(c);
+    ASSERT_TRUE(s.structure_found()) << made[m].family;
+    const std::vector<StructureTest> sig = s.significant();
+    ASSERT_FALSE(sig.empty());
+    EXPECT_EQ(sig.front().family, made[m].family)
+        << "case " << m << ": first " << sig.front().series << " ~ " << sig.front().signal << " ("
+        << sig.front().family << ", " << sig.front().score << ")";
+  }
+}
+
+TEST(ResidualStructure, ATimeCycleIsFoundByThePeriodogramInTimeWithItsPeriod) {
+  Case c = case_with_poses(1000, 60);
+  for (int k = 0; k < 1000; ++k) c.position[k].z() += 0.008 * std::sin(2 * kPi * c.signals.time_s[k] / 900.0 + 0.3);
+  const ResidualStructure s = run(c);
+  const StructureTest* found = nullptr;
+  for (const StructureTest& t : s.tests) {
+    if (t.series == "z" && t.family == "time" && t.period_s > 0.0) {
+      found = &t;
+      break;
+    }
+  }
+  ASSERT_NE(found, nullptr);
+  EXPECT_NEAR(found->period_s, 900.0, 10.0);
+  EXPECT_GT(found->scanned, 100);
+  EXPECT_NEAR(found->ranking_score(), found->score - std::log10(found->scanned), 1e-9);
 }
