@@ -4925,7 +4925,7 @@ components:
           maximum: 6
         signal:
           type: string
-          description: e.g. t_s, q2_mm, direction_of_travel, screw_phase_5.01mm, temp_C, lag1_autocorrelation.
+          description: e.g. t_s, t_period_900s, q2_mm, direction_of_travel, direction_by_travel, pose_move_sign_rz, screw_phase_5.01mm, temp_C, lag1_autocorrelation.
         family:
           $ref: '#/components/schemas/DiagnosisSignalFamily'
         score:
@@ -4939,6 +4939,13 @@ components:
           description: In verdict.signals, the effect size again.
         period_mm:
           type: [number, 'null']
+        period_s:
+          type: [number, 'null']
+          description: A harmonic of time (family time), its period.
+        scanned:
+          type: integer
+          minimum: 2
+          description: Frequencies a periodogram scanned to find this peak; tests are ranked by score − log10(scanned).
     DiagnosisSignalFamily:
       type: string
       enum: [time, joint, direction, reversal_travel, screw_phase, temperature, load, pose, order, velocity, covariate]
@@ -4983,6 +4990,24 @@ components:
         repeated_groups: {type: integer, minimum: 0}
         repeated_dof: {type: integer, minimum: 0}
         difference_stops: {type: integer, minimum: 0}
+        difference_pairing:
+          type: string
+          description: 'The pairing of neighbouring stops whose differences gave the difference estimate (the smallest well-determined one): "time", "leg<i>_travel", "leg_directions", "pose_move_signs" or "joint_and_time"; empty if none could be formed.'
+        difference_standard_error_mm:
+          type: [number, 'null']
+          minimum: 0
+          description: 1σ uncertainty of the difference estimate.
+        difference_pairings:
+          type: array
+          description: Every pairing's estimate on the geometry-only residual.
+          items:
+            type: object
+            required: [pairing, mm, standard_error_mm, pseudo_residuals]
+            properties:
+              pairing: {type: string}
+              mm: {type: [number, 'null'], minimum: 0}
+              standard_error_mm: {type: [number, 'null'], minimum: 0}
+              pseudo_residuals: {type: integer, minimum: 0}
         text:
           type: string
         rotation_deg:
@@ -4998,6 +5023,12 @@ components:
             repeated_stops: {type: [number, 'null']}
             difference: {type: [number, 'null']}
             difference_final: {type: [number, 'null']}
+        rotation_difference_pairing:
+          type: string
+          description: The pairing that gave the rotation's difference estimate.
+        rotation_difference_standard_error_deg:
+          type: [number, 'null']
+          minimum: 0
     DiagnosisVerdict:
       type: object
       required: [state, text, heldout_to_floor, excess_rms_mm, legs, signals, location]

@@ -2388,7 +2388,7 @@ export interface components {
             /** @description "leg N" (its equivalent joint residual), "x", "y", "z" (the position residual) or "rx", "ry", "rz" (the rotation residual). */
             series: string;
             leg: number | null;
-            /** @description e.g. t_s, q2_mm, direction_of_travel, screw_phase_5.01mm, temp_C, lag1_autocorrelation. */
+            /** @description e.g. t_s, t_period_900s, q2_mm, direction_of_travel, direction_by_travel, pose_move_sign_rz, screw_phase_5.01mm, temp_C, lag1_autocorrelation. */
             signal: string;
             family: components["schemas"]["DiagnosisSignalFamily"];
             /** @description −log10 p of "the residual does not depend on the signal". */
@@ -2398,6 +2398,10 @@ export interface components {
             /** @description In verdict.signals, the effect size again. */
             r?: number | null;
             period_mm?: number | null;
+            /** @description A harmonic of time (family time), its period. */
+            period_s?: number | null;
+            /** @description Frequencies a periodogram scanned to find this peak; tests are ranked by score − log10(scanned). */
+            scanned?: number;
         };
         /** @enum {string} */
         DiagnosisSignalFamily: "time" | "joint" | "direction" | "reversal_travel" | "screw_phase" | "temperature" | "load" | "pose" | "order" | "velocity" | "covariate";
@@ -2424,6 +2428,17 @@ export interface components {
             repeated_groups: number;
             repeated_dof: number;
             difference_stops: number;
+            /** @description The pairing of neighbouring stops whose differences gave the difference estimate (the smallest well-determined one): "time", "leg<i>_travel", "leg_directions", "pose_move_signs" or "joint_and_time"; empty if none could be formed. */
+            difference_pairing?: string;
+            /** @description 1σ uncertainty of the difference estimate. */
+            difference_standard_error_mm?: number | null;
+            /** @description Every pairing's estimate on the geometry-only residual. */
+            difference_pairings?: {
+                pairing: string;
+                mm: number | null;
+                standard_error_mm: number | null;
+                pseudo_residuals: number;
+            }[];
             text: string;
             /** @description Where rotations were measured, the rotation floor, 1σ per rotation component (deg). */
             rotation_deg?: number | null;
@@ -2434,6 +2449,9 @@ export interface components {
                 difference?: number | null;
                 difference_final?: number | null;
             };
+            /** @description The pairing that gave the rotation's difference estimate. */
+            rotation_difference_pairing?: string;
+            rotation_difference_standard_error_deg?: number | null;
         };
         DiagnosisVerdict: {
             /**
