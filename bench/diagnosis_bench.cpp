@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hexaglide/diagnosis/diagnosis.hpp"
+#include "hexaglide/diagnosis/noise_floor.hpp"
 #include "hexaglide/io/recording_csv.hpp"
 #include "hexaglide/study/paper_reference.hpp"
 #include "hexaglide/diagnosis/recording_synthesis.hpp"
@@ -61,6 +62,29 @@ void BM_Diagnose1000Stops_DiscoveredInstrumentDrift(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(diagnose(r, paper_prototype(), o));
 }
 BENCHMARK(BM_Diagnose1000Stops_DiscoveredInstrumentDrift)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The noise floor alone (issue 12, round 3): the ten difference pairings on 1,000 stops, as
+// diagnose runs them twice (geometry-only and final residual) for the position and twice for the
+// rotation. The residual here is the measured position about its mean and the measured poses stand
+// in for the commanded ones: the cost does not depend on the values.
+void BM_NoiseFloorPairings1000Stops(benchmark::State& state) {
+  const Recording& r = recording("none");
+  const MotionHistory history = motion_history(r);
+  std::vector<Vector3> residual;
+  std::vector<Vector6> poses;
+  Vector3 mean = Vector3::Zero();
+  for (const RecordedStop& s : r.stops) mean += s.measured_pose.head<3>() / static_cast<double>(r.stops.size());
+  for (const RecordedStop& s : r.stops) {
+    residual.push_back(s.measured_pose.head<3>() - mean);
+    poses.push_back(s.measured_pose);
+  }
+  const std::vector<bool> valid(r.stops.size(), true);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        robust_difference_noise_estimate(difference_signals(r, history, poses), residual, valid));
+  }
+}
+BENCHMARK(BM_NoiseFloorPairings1000Stops)->Unit(benchmark::kMillisecond);
 
 void BM_RecordingFromCsv1000Stops(benchmark::State& state) {
   const std::string text = io::recording_to_csv(recording("none"));
