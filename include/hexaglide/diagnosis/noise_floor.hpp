@@ -9,7 +9,6 @@
 
 namespace hexaglide {
 
-
 // What a stop may share with the stops it is differenced with: each pairing below keeps the
 // neighbours alike in some of these, so that the structure that depends on them cancels.
 struct DifferenceSignals {

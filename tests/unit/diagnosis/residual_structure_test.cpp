@@ -95,7 +95,8 @@ TEST(ResidualStructure, FindsASaturatingWarmUpInTheResidualPositions) {
   Case c = noise_case(1000, 8);
   for (size_t k = 0; k < c.position.size(); ++k) c.position[k].z() += 0.004 * (1.0 - std::exp(-double(k) / 150.0));
   const ResidualStructure s = run(c);
-  ASSERT_TRUE(s.structure_found()) << s.tests.front().series << " ~ " << s.tests.front().signal << " " << s.tests.front().score << " / " << s.threshold_score << " count " << s.test_count;
+  ASSERT_TRUE(s.structure_found()) << s.tests.front().series << " ~ " << s.tests.front().signal << " score "
+                                   << s.tests.front().score << ", threshold " << s.threshold_score;
   EXPECT_EQ(s.tests.front().series, "z");
   const std::string f = s.tests.front().family;
   EXPECT_TRUE(f == "time" || f == "temperature" || f == "order") << f;
