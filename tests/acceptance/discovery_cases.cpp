@@ -230,6 +230,39 @@ std::vector<DiscoveryCase> make_dev_cases() {
         return o;
       });
 
+  // DEV cases added in round 3 (issue 12) for the term families: one new member of a family at
+  // each of four sites, none a SEALED recipe. DEV: tuned on.
+  add("dead_band_growing_along_travel", CaseKind::out_of_library,
+      "leg / direction × (q + 45 mm), 0 to 36 um (direction) [DEV, round 3]", [](int seed) {
+        SynthesisOptions o = base_options(seed);
+        SignalFactor q = factor("q_mm");
+        q.centre = -45.0;
+        o.concealed = {concealed("dead_band_growing_along_travel", SynthesisSite::leg, "joint_mm", drawn_legs(seed, 301, 1),
+                                 -4e-4, "mm_per_mm", "direction", {factor("direction"), q})};
+        return o;
+      });
+  add("platform_x_play", CaseKind::out_of_library, "platform / x against the sign of the x move, 15 um (direction) [DEV, round 3]",
+      [](int seed) {
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("platform_x_play", SynthesisSite::platform, "x_mm", {}, -0.015, "mm", "direction",
+                                 {factor("pose_move_x_mm", SignalForm::sign)})};
+        return o;
+      });
+  add("instrument_cycle_y", CaseKind::out_of_library, "measurement / frame y, 20 um sine of time, 20 min (time) [DEV, round 3]",
+      [](int seed) {
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("instrument_cycle_y", SynthesisSite::measurement, "frame_y_mm", {}, 0.020, "mm", "time",
+                                 {periodic("t_s", 1200.0)}, {{"period_s", 1200.0}})};
+        return o;
+      });
+  add("sideways_bowed_rail", CaseKind::out_of_library, "geometry / base anchor tangential with q², one leg (joint) [DEV, round 3]",
+      [](int seed) {
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("sideways_bowed_rail", SynthesisSite::geometry, "base_tangential_mm", drawn_legs(seed, 304, 1),
+                                 9e-5, "mm_per_mm2", "joint", {factor("q_mm", SignalForm::square)})};
+        return o;
+      });
+
   // Two and three effects at once.
   add("combo_backlash_lead_5mm", CaseKind::combination, "backlash (leg) + lead_periodic 5 mm (leg)", [](int seed) {
     SynthesisOptions o = base_options(seed);

@@ -240,6 +240,12 @@ std::vector<RunScore> run_cases(const std::vector<DiscoveryCase>& cases, const s
   for (const DiscoveryCase& c : cases) {
     for (int seed = 1; seed <= c.seeds; ++seed) {
       const BlindRecording r = make_recording(c, seed);
+      if (const char* keep = std::getenv("HEXAGLIDE_DISCOVERY_KEEP_DIR")) {
+        // A copy of the recording and its truth for a closer look (the run itself reads only the CSV).
+        const std::string stem = std::string(keep) + "/" + c.name + "-seed" + std::to_string(seed);
+        std::ofstream(stem + ".csv", std::ios::binary) << r.csv;
+        std::ofstream(stem + ".truth.json", std::ios::binary) << r.truth.dump(2);
+      }
       scores.push_back(score_run(c.name, c.kind, seed, r.truth, blind_diagnosis(r.csv, cli_path)));
       if (progress) {
         const RunScore& s = scores.back();

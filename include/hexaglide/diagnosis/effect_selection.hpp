@@ -19,6 +19,13 @@ struct SelectionOptions {
   double min_heldout_z = 3.0;
   double min_heldout_improvement = 0.01;
   int max_effects = 5;  // rounds of the selection
+  // Candidates refitted in one round: when the best screened one fails the training BIC or the
+  // held-out rule, the next best of another effect (by screening BIC, each lowering it by
+  // min_bic_decrease) is tried, up to this many; the round ends the selection only when every
+  // one tried fails. (A form that correlates with the truth on the training stops, such as a
+  // direction term where the direction of travel follows the position on random stops, can
+  // screen best and fail on the held-out stops.)
+  int candidates_per_round = 3;
   // Candidate effects; empty: the whole library. Effects not applicable to the recording are
   // skipped and listed in SelectionResult::skipped.
   std::vector<const PhysicsEffect*> effects;
@@ -27,6 +34,11 @@ struct SelectionOptions {
   // lower by at least library_preference (the known physics first).
   std::vector<std::shared_ptr<const PhysicsEffect>> discovered;
   double library_preference = 10.0;
+  // decide_rival_readings: a discovered rival replaces a kept library effect only if its paired
+  // held-out z against it is at least this (and the held-out RMS falls by min_heldout_improvement).
+  // Lower than min_heldout_z: two readings that both passed the selection's screening are
+  // compared, not a term added among dozens of candidates.
+  double rival_min_heldout_z = 2.0;
 };
 
 // One step of the selection: the best screened candidate (an effect on a set of legs), refitted
@@ -69,12 +81,43 @@ using SelectionProgress = std::function<bool(double, const std::string&)>;
 // columns projected off the current model's Jacobian, so that legs whose joint errors look alike
 // in the measurements are judged together rather than one at a time), refits the best candidate
 // by Levenberg–Marquardt on the training stops and keeps it only if the criteria of
-// SelectionOptions hold on the training BIC and on the held-out stops; the first rejection ends
-// the selection. start/start_heldout: the geometry-only training fit and its held-out evaluation.
+// SelectionOptions hold on the training BIC and on the held-out stops; a rejected candidate is
+// followed by the next best screened (SelectionOptions::candidates_per_round), and a round in
+// which every one tried is rejected ends the selection. start/start_heldout: the geometry-only training fit and its held-out evaluation.
 SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit& start,
                                const ModelEvaluation& start_heldout, const std::vector<int>& training,
                                const std::vector<int>& heldout, const SelectionOptions& options,
                                const SelectionProgress& progress = nullptr);
+
+// The site decision between rival readings of one residual (PhysicsEffect::rival_group). For
+// every kept effect with a group, the model without it is refitted on the training stops and
+// every other candidate of the group is screened there (its legs and constant as the selection
+// would choose them); of those that lower the BIC by min_bic_decrease, the four best screened are
+// fitted in the kept one's place and judged on the held-out stops (the weighted position and rotation error). Then:
+//  - a kept per-leg effect is screened again for its legs with the other kept terms in the model
+//    (its legs were chosen before they were), and that reading competes as a rival;
+//  - a kept library effect stays (on the legs the generic rule below picks among its readings)
+//    unless a discovered rival predicts the held-out stops significantly better
+//    (rival_min_heldout_z and min_heldout_improvement): a
+//    richer form of the same physics (a dead band that changes along the travel against a
+//    constant backlash; an instrument drift against a screw's thermal growth) takes the finding,
+//    the library effect becoming its runner-up;
+//  - otherwise the reading with the lowest held-out RMS wins; readings within 0.5 % of it are
+//    tied, and among tied ones the one with fewer coefficients, then the one whose calibrated
+//    geometry departs less from the nominal, wins (a library rival is thus kept over a discovered
+//    term it ties with).
+// `selection` is updated in place (terms, fit, held-out evaluation; effects made at a fitted
+// constant go into owned). Returns, for each decided effect in the final model, the runner-up's
+// text and the evidence between them.
+struct RivalReading {
+  const PhysicsEffect* kept = nullptr;
+  std::string runner_up;
+  std::string evidence;
+};
+std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, SelectionResult& selection,
+                                                const std::vector<const PhysicsEffect*>& candidates,
+                                                const std::vector<int>& training, const std::vector<int>& heldout,
+                                                const SelectionOptions& options);
 
 // The paired z statistic of the per-stop squared error reduction from `before` to `after` (same
 // stops; the weighted position-and-rotation error where both evaluations have it, else the

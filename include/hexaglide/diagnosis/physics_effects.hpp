@@ -57,6 +57,10 @@ struct EffectSignals {
   // Periods (mm) the joint residuals repeat with, found by the periodogram of each leg's residual
   // after geometric calibration (the candidates lead_periodic scans besides screw_lead_mm).
   std::vector<double> candidate_periods_mm;
+  // Periods (s) the position residual repeats with in time, found by the periodogram of the
+  // geometry-calibrated residual against t_s (residual_time_periods, discovery_dictionary.hpp):
+  // the periods the dictionary's periodic-in-time terms scan.
+  std::vector<double> candidate_periods_s;
   SeriesCache cache;
 
   int stop_count() const { return static_cast<int>(q_mm.size()); }
@@ -150,6 +154,11 @@ class PhysicsEffect {
   // A pose-site term that changes a dimension of some legs only (one bar's length): those legs
   // (0-based), reported as the finding's legs. Default: none.
   virtual std::vector<int> acting_legs() const { return {}; }
+  // Rival readings of one residual share a group ("travel P2": a per-leg travel polynomial, one
+  // common to all legs and a dimension of the geometry changing with the travel; "direction";
+  // "time"; "scale"); decide_rival_readings (effect_selection.hpp) weighs a kept term against the
+  // others of its group on the held-out stops. Empty: none.
+  virtual std::string rival_group() const { return ""; }
 };
 
 // backlash, lead_scale, lead_periodic, thermal_growth, compliance (in this order).

@@ -408,6 +408,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     // The periods the joint residuals repeat with (lead_periodic scans them besides the declared lead).
     const ResidualAnalysis training_geometry = analyse_residuals(recording, signals, nominal, geometry_fit.model, e, 1);
     signals.candidate_periods_mm = residual_periods(training_geometry, recording, signals, options.structure);
+    if (!signals.time_s.empty()) signals.candidate_periods_s = residual_time_periods(signals.time_s, r, valid);
   }
   SelectionOptions selection_options = options.selection;
   if (options.discover) selection_options.discovered = discovery_dictionary(signals, nominal);
@@ -422,61 +423,19 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     d.cancelled = true;
     return d;
   }
-  // Rival readings of one pattern, decided on the held-out stops: an instrument scale (every
-  // measured position stretched about home, in every direction, including components no screw
-  // can produce) against one scale of every screw (common_lead_scale). The kept one is refitted
-  // with its rival in its place; the rival wins only if it predicts the held-out stops better.
+  // Rival readings of one residual (a per-leg, a common and a geometric reading of a travel
+  // polynomial; a library effect against a richer form of the same physics; an instrument scale
+  // against a screw scale), decided on the held-out stops (decide_rival_readings).
   std::map<const PhysicsEffect*, std::pair<std::string, std::string>> rival_notes;
   {
-    const std::vector<std::pair<std::string, std::string>> rivals = {{"instrument_scale", "common_lead_scale"},
-                                                                     {"common_lead_scale", "instrument_scale"}};
-    auto judged = [](const ModelEvaluation& e) { return e.weighted_rms_mm > 0.0 ? e.weighted_rms_mm : e.position_rms_mm; };
-    for (size_t t = 0; t < selection.terms.size(); ++t) {
-      const std::string name = selection.terms[t].effect->name();
-      const PhysicsEffect* rival = nullptr;
-      for (const auto& [kept, other] : rivals) {
-        if (name != kept) continue;
-        for (const auto& e : selection_options.discovered) {
-          if (other == e->name()) rival = e.get();
-        }
-      }
-      if (!rival) continue;
-      std::vector<EffectTerm> alternative = selection.terms;
-      alternative[t] = {rival, -1};
-      CalibrationFit alternative_fit = fit_calibration(problem, alternative, training, selection.fit.model);
-      const ModelEvaluation alternative_heldout = evaluate_model(problem, alternative_fit.model, heldout);
-      const double own_rms = judged(selection.heldout), rival_rms = judged(alternative_heldout);
-      const PhysicsEffect* original = selection.terms[t].effect;
-      // With the geometry free the two are nearly the same motion (a common screw scale plus a
-      // geometry scaled alike is a scale of the measured positions): when the held-out stops
-      // cannot tell them apart (within 0.5 %), the reading whose calibrated geometry departs less
-      // from the nominal one is kept (the other needs every dimension off by the same proportion).
-      const double own_departure = selection.fit.model.geometry_delta.squaredNorm();
-      const double rival_departure = alternative_fit.model.geometry_delta.squaredNorm();
-      const bool tie = std::abs(rival_rms - own_rms) <= 0.005 * own_rms;
-      const bool swap = tie ? rival_departure < own_departure : rival_rms < own_rms;
-      std::string evidence =
-          "refitted in each other's place: held-out RMS " + format_number("%.3f um", 1000.0 * (swap ? rival_rms : own_rms)) +
-          " with this term against " + format_number("%.3f um", 1000.0 * (swap ? own_rms : rival_rms)) +
-          " with the runner-up (position and rotation weighted together); training BIC " +
-          format_number("%.1f", swap ? alternative_fit.information_criterion : selection.fit.information_criterion) +
-          " against " + format_number("%.1f", swap ? selection.fit.information_criterion : alternative_fit.information_criterion);
-      if (tie) {
-        evidence += "; the held-out stops cannot tell them apart (with the geometry free they are nearly the same "
-                    "motion), so the reading with the smaller geometric correction is kept: RMS of the calibrated "
-                    "geometry's deviations " +
-                    format_number("%.4f", std::sqrt((swap ? rival_departure : own_departure) / param::count)) +
-                    " against " + format_number("%.4f", std::sqrt((swap ? own_departure : rival_departure) / param::count)) +
-                    " (mm, rad)";
-      }
-      if (swap) {
-        rival_notes[rival] = {candidate_text(original, {}), evidence};
-        selection.terms = alternative;
-        selection.fit = std::move(alternative_fit);
-        selection.heldout = alternative_heldout;
-      } else {
-        rival_notes[original] = {candidate_text(rival, {}), evidence};
-      }
+    std::vector<const PhysicsEffect*> candidates;
+    for (const PhysicsEffect* e : selection_options.effects.empty() ? physics_effect_library() : selection_options.effects) {
+      if (e->applicable(signals)) candidates.push_back(e);
+    }
+    for (const auto& e : selection_options.discovered) candidates.push_back(e.get());
+    for (const RivalReading& r :
+         decide_rival_readings(problem, selection, candidates, training, heldout, selection_options)) {
+      rival_notes[r.kept] = {r.runner_up, r.evidence};
     }
   }
   d.selection = selection.steps;

@@ -33,6 +33,7 @@ struct TermForm {
   double nominal = std::numeric_limits<double>::quiet_NaN();  // the value that needs no fit
   std::function<TermForm(double)> make;
   std::vector<int> legs;  // a pose-site term acting on these legs' dimensions only
+  std::string rival;      // PhysicsEffect::rival_group
 };
 
 class DictionaryEffect final : public PhysicsEffect {
@@ -68,6 +69,7 @@ class DictionaryEffect final : public PhysicsEffect {
   std::vector<double> constant_grid(const EffectSignals&) const override { return f_.make ? f_.grid : std::vector<double>{}; }
   double nominal_constant(const EffectSignals&) const override { return f_.nominal; }
   std::vector<int> acting_legs() const override { return f_.legs; }
+  std::string rival_group() const override { return f_.rival; }
   std::shared_ptr<const PhysicsEffect> with_constant(double value, double uncertainty) const override {
     if (!f_.make) return nullptr;
     TermForm g = f_.make(value);
@@ -147,6 +149,7 @@ TermForm thermal_common(double tau, const EffectSignals& s0) {
   TermForm f;
   f.name = "common_thermal_growth";
   f.site = ModelSite::all_legs;
+  f.rival = "time";
   f.coefficients = {"growth_mm" + response_unit(s0, tau)};
   f.signal_name = s0.temperature_C.empty() ? "t_s" : "temp_C";
   f.family = s0.temperature_C.empty() ? "time" : "temperature";
@@ -259,6 +262,7 @@ TermForm instrument_drift(double tau, const EffectSignals& s0) {
   TermForm f;
   f.name = "instrument_drift";
   f.site = ModelSite::measurement;
+  f.rival = "time";
   const std::string unit = s0.time_s.empty() ? "" : (tau > 0.0 ? "" : "_per_h");
   f.coefficients = {"drift_x_mm" + unit, "drift_y_mm" + unit, "drift_z_mm" + unit};
   f.signal_name = "t_s";
@@ -336,12 +340,212 @@ TermForm lost_motion(double s0_mm) {
   return f;
 }
 
+
+// Legendre polynomial P_order(u) of the travel normalised to -1..1.
+double legendre(int order, double u) {
+  switch (order) {
+    case 0: return 1.0;
+    case 1: return u;
+    case 2: return 0.5 * (3.0 * u * u - 1.0);
+    case 3: return 0.5 * (5.0 * u * u * u - 3.0 * u);
+    default: return 0.125 * (35.0 * u * u * u * u - 30.0 * u * u + 3.0);
+  }
+}
+
+// The scales a term common to all legs reads: every leg's travel from its joint zero over one
+// length, the largest |q| of any leg, so that one coefficient means the same form of the absolute
+// travel on every leg (each leg's own range would mix lower orders into it differently per leg).
+Scales common_scales(const Scales& sc) {
+  double q_max = 1e-6;
+  for (int i = 0; i < kLegCount; ++i) q_max = std::max({q_max, std::abs(sc.q_mid[i] - sc.q_half[i]), std::abs(sc.q_mid[i] + sc.q_half[i])});
+  Scales c;
+  c.q_mid.setZero();
+  c.q_half.setConstant(q_max);
+  return c;
+}
+
+double normalised_travel(const Scales& sc, const EffectSignals& s, int stop, int leg) {
+  return (s.q_mm[stop][leg] - sc.q_mid[leg]) / sc.q_half[leg];
+}
+
+// Family: direction × P0..P_order of the travel, per leg or common to all legs: a dead band
+// (lost motion at reversal) whose size depends on where along the screw the reversal happens.
+TermForm dead_band_along_travel(const Scales& sc, int order, bool common) {
+  TermForm f;
+  f.name = std::string(common ? "common_" : "") + "dead_band_along_travel" + (order > 2 ? "_P" + std::to_string(order) : "");
+  f.site = common ? ModelSite::all_legs : ModelSite::leg;
+  f.coefficients = {"dead_band_mm"};
+  for (int k = 1; k <= order; ++k) f.coefficients.push_back("dead_band_P" + std::to_string(k) + "_mm");
+  f.signal_name = "direction";
+  f.family = "direction";
+  f.formula = "dq_i = -direction_i/2 * (b0";
+  for (int k = 1; k <= order; ++k) f.formula += " + b" + std::to_string(k) + "*P" + std::to_string(k) + "(u_i)";
+  f.formula += ")" + std::string(common ? ", the same b for every leg" : "") +
+               (common ? " (u_i = q_i/" + format_number("%.4g", sc.q_half[0]) + " mm, P_k Legendre polynomials)"
+                       : std::string(" (u_i the travel normalised to -1..1, P_k Legendre polynomials)"));
+  f.physics = std::string(common ? "Every drive" : "The drive") +
+              " loses motion at each reversal by an amount that depends on where along the screw it reverses (a nut "
+              "worn where the machine works most, a preload or guide friction that changes along the travel): a dead "
+              "band that is a function of position, not one constant.";
+  f.evidence = "jumps with the direction of travel by an amount that changes along the travel";
+  f.joint = [sc, order](const EffectSignals& sig, int stop, int leg, double* b) {
+    const double d = sig.history.direction[stop][leg];
+    const double u = normalised_travel(sc, sig, stop, leg);
+    for (int k = 0; k <= order; ++k) b[k] = -0.5 * d * legendre(k, u);
+  };
+  f.signal = [](const EffectSignals& sig, int stop, int leg) { return sig.history.direction[stop][leg]; };
+  f.rival = "direction";
+  return f;
+}
+
+// Family: a dimension of one leg (or of every leg alike) changing with that leg's travel, the
+// polynomial P_order of its normalised travel: a bowed rail (the base anchor moving radially or
+// tangentially as the carriage runs), a bar whose effective length changes along the travel.
+TermForm dimension_along_travel(const std::string& dimension, int order, int leg, const Scales& sc, const Geometry& g) {
+  TermForm f;
+  const std::string p = "P" + std::to_string(order);
+  f.name = dimension + "_with_travel_" + p;
+  f.site = ModelSite::geometry;
+  f.coefficients = {dimension == "bar_length" ? "length_change_mm" : "displacement_mm"};
+  f.signal_name = "q_mm";
+  f.family = "joint";
+  if (leg >= 0) f.legs = {leg};
+  const std::string whose = leg >= 0 ? "leg " + std::to_string(leg + 1) + "'s" : "every leg's";
+  std::string what;
+  int first = param::bar_length;
+  std::vector<Vector3> direction(kLegCount, Vector3::Zero());
+  if (dimension == "bar_length") {
+    what = whose + " bar (fixed-length link) changes its length";
+  } else {
+    first = param::base_anchor;
+    const bool radial = dimension == "base_radial";
+    what = whose + " base anchor moves " + (radial ? "radially" : "tangentially") +
+           " (its guide is not straight: the axis bows" + (radial ? " towards or away from the centre)" : " sideways)");
+    for (int i = 0; i < kLegCount; ++i) {
+      Vector3 r = g.legs[i].base_anchor_B_mm;
+      r.z() = 0.0;
+      if (r.norm() > 0.0) r /= r.norm();
+      direction[i] = radial ? r : Vector3(Vector3::UnitZ().cross(r));
+    }
+  }
+  f.formula = dimension + "_i = d * " + p + "(u_i), " +
+              (leg >= 0 ? "u_i leg i's travel normalised to -1..1 (leg " + std::to_string(leg + 1) + ")"
+                        : "u_i = q_i/" + format_number("%.4g", sc.q_half[0]) + " mm (one d for every leg)");
+  f.physics = "A dimension of the geometry changes as the carriage runs along its axis: " + what + " as " + p +
+              " of the travel, which moves the platform although the joint is where it was commanded.";
+  f.evidence = "follows " + p + " of the travel through the geometry's Jacobian";
+  const bool bar = dimension == "bar_length";
+  f.pose = [sc, order, leg, first, direction, bar](const EffectSignals& sig, int stop, const ParameterJacobian& J, double* a) {
+    Eigen::Map<Vector6> col(a);
+    for (int i = 0; i < kLegCount; ++i) {
+      if (leg >= 0 && i != leg) continue;
+      const double x = legendre(order, normalised_travel(sc, sig, stop, i));
+      if (bar) col += J.col(first + i) * x;
+      else for (int c = 0; c < 3; ++c) col += J.col(first + 3 * i + c) * (direction[i][c] * x);
+    }
+  };
+  f.signal = [leg](const EffectSignals& sig, int stop, int l) { return sig.q_mm[stop][leg >= 0 ? leg : std::max(0, l)]; };
+  f.rival = order == 1 ? "scale" : "travel " + p;  // a dimension linear in the travel rivals the scales
+  return f;
+}
+
+const char* const kPoseComponent[6] = {"x", "y", "z", "rx", "ry", "rz"};
+const char* const kPoseUnit[6] = {"mm", "mm", "mm", "rad", "rad", "rad"};
+
+// The sign of each component of the commanded pose's last move (from the previous stop; from home
+// before the first), 0 below 1 nm / 1 nrad.
+Vector6 pose_move_sign(const EffectSignals& s, int stop, const Vector6& home) {
+  const Vector6 before = stop > 0 ? s.nominal_poses[stop - 1].components() : home;
+  const Vector6 d = s.nominal_poses[stop].components() - before;
+  Vector6 out;
+  for (int c = 0; c < 6; ++c) out[c] = d[c] > 1e-9 ? 1.0 : (d[c] < -1e-9 ? -1.0 : 0.0);
+  return out;
+}
+
+// Family: the platform pose displaced, component by component, against the direction of the
+// platform's own last move (play in its joints).
+TermForm platform_play(const Vector6& home) {
+  TermForm f;
+  f.name = "platform_play_with_move_direction";
+  f.site = ModelSite::platform;
+  for (int c = 0; c < 6; ++c) f.coefficients.push_back(std::string(kPoseComponent[c]) + "_play_" + kPoseUnit[c]);
+  f.signal_name = "pose_move_sign";
+  f.family = "direction";
+  f.formula = "d(pose_c)_platform = a_c * sign(commanded pose_c(k) - pose_c(k-1)) for c = x, y, z, rx, ry, rz";
+  f.physics = "The platform sits off by a fixed amount against the direction of its own last move, component by "
+              "component: play (clearance) in its joints that the platform takes up as it moves, which no leg's "
+              "direction of travel produces.";
+  f.evidence = "jumps with the sign of the platform's last commanded move";
+  f.pose = [home](const EffectSignals& sig, int stop, const ParameterJacobian&, double* a) {
+    const Vector6 d = pose_move_sign(sig, stop, home);
+    for (int c = 0; c < 6; ++c) a[6 * c + c] = d[c];
+  };
+  f.signal = [home](const EffectSignals& sig, int stop, int) { return pose_move_sign(sig, stop, home)[5]; };
+  return f;
+}
+
+// Family: one pose component of the platform, a quadratic of the commanded position relative to
+// home (x², y², z², xy, xz, yz).
+TermForm platform_pose_quadratic(int component, const Vector3& home) {
+  TermForm f;
+  const std::string c = kPoseComponent[component];
+  f.name = "platform_" + c + "_pose_quadratic";
+  f.site = ModelSite::platform;
+  for (const char* m : {"x2", "y2", "z2", "xy", "xz", "yz"}) f.coefficients.push_back(c + "_per_" + m + "_" + kPoseUnit[component] + "_per_mm2");
+  f.signal_name = "x_mm";
+  f.family = "pose";
+  f.formula = "d" + c + "_platform = a*x^2 + b*y^2 + c*z^2 + d*x*y + e*x*z + f*y*z (x, y, z the commanded position relative to home)";
+  f.physics = "The platform's " + c + " error curves with its position in the workspace (a guide that is not "
+              "straight, a platform that dishes or twists as it reaches out), which no link length or joint "
+              "position can produce.";
+  f.evidence = "curves with the position of the platform";
+  f.pose = [component, home](const EffectSignals& sig, int stop, const ParameterJacobian&, double* a) {
+    const Vector3 p = sig.nominal_poses[stop].position_B_mm - home;
+    const double m[6] = {p.x() * p.x(), p.y() * p.y(), p.z() * p.z(), p.x() * p.y(), p.x() * p.z(), p.y() * p.z()};
+    for (int k = 0; k < 6; ++k) a[6 * k + component] = m[k];
+  };
+  f.signal = [](const EffectSignals& sig, int stop, int) { return sig.nominal_poses[stop].position_B_mm.x(); };
+  return f;
+}
+
+// Family: the instrument's frame moving periodically in time (a cycle of the instrument or the
+// hall), the period scanned among those the periodogram of the residual found.
+TermForm instrument_periodic(double period_s, const EffectSignals& s0) {
+  TermForm f;
+  f.name = "instrument_periodic_in_time";
+  f.site = ModelSite::measurement;
+  for (const char* w : {"sine", "cosine"}) {
+    for (int c = 0; c < 3; ++c) f.coefficients.push_back(std::string(w) + "_" + kPoseComponent[c] + "_mm");
+  }
+  f.signal_name = "t_s";
+  f.family = "time";
+  f.formula = "d(x, y, z)_measured = A sin(2*pi*(t - t0)/T) + B cos(2*pi*(t - t0)/T), T = " + format_number("%.5g", period_s) + " s";
+  f.physics = "The instrument's reading rises and falls on a cycle in time (its stand breathing with the hall's "
+              "air-conditioning, a periodic disturbance of the instrument), the same everywhere in the workspace.";
+  f.evidence = "repeats in time with a period of " + format_number("%.4g", period_s) + " s";
+  f.pose = [period_s](const EffectSignals& sig, int stop, const ParameterJacobian&, double* a) {
+    const double w = 2.0 * kPi * (sig.time_s[stop] - sig.time_s[0]) / period_s;
+    for (int c = 0; c < 3; ++c) {
+      a[6 * c + c] = std::sin(w);
+      a[6 * (3 + c) + c] = std::cos(w);
+    }
+  };
+  f.signal = [](const EffectSignals& sig, int stop, int) { return sig.time_s[stop]; };
+  f.constant_name = "period_s";
+  f.constant = period_s;
+  for (double p : s0.candidate_periods_s) {
+    for (double r : {0.98, 1.0, 1.02}) f.grid.push_back(p * r);
+  }
+  const EffectSignals* sp = &s0;
+  f.make = [sp](double t) { return instrument_periodic(t, *sp); };
+  return f;
+}
 }  // namespace
 
 std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const EffectSignals& s, const Geometry& nominal) {
   std::vector<std::shared_ptr<const PhysicsEffect>> out;
   auto add = [&](TermForm f) { out.push_back(std::make_shared<DictionaryEffect>(std::move(f))); };
-  const Scales sc = travel_scales(s);
+  const Scales sc = travel_scales(s), common_sc = common_scales(sc);
   const bool has_time = !s.time_s.empty(), has_temp = !s.temperature_C.empty(), has_load = !s.load_N.empty();
   const double lead = s.screw_lead_mm;
 
@@ -364,7 +568,13 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
       b[0] = order == 2 ? 0.5 * (3.0 * u * u - 1.0) : 0.5 * (5.0 * u * u * u - 3.0 * u);
     };
     f.signal = [](const EffectSignals& sig, int stop, int leg) { return sig.q_mm[stop][leg]; };
+    f.rival = order == 2 ? "travel P2" : "travel P3";
     add(f);
+  }
+  // Direction × a polynomial of the travel: a dead band that depends on position (P0..P2).
+  if (!s.history.direction.empty()) {
+    add(dead_band_along_travel(sc, 2, false));
+    add(dead_band_along_travel(common_sc, 2, true));
   }
   add(lost_motion(1.0));
   {
@@ -489,6 +699,7 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     f.evidence = "grows in proportion to the travel, equally on every leg";
     f.joint = [](const EffectSignals& sig, int stop, int leg, double* b) { b[0] = sig.q_mm[stop][leg]; };
     f.signal = [](const EffectSignals& sig, int stop, int leg) { return sig.q_mm[stop][leg]; };
+    f.rival = "scale";
     add(f);
   }
   {
@@ -498,14 +709,33 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     f.coefficients = {"quadratic_mm"};
     f.signal_name = "q_mm";
     f.family = "joint";
-    f.formula = "dq_i = c * P2(u_i) for every leg i (u the travel normalised to -1..1)";
+    f.formula = "dq_i = c * P2(q_i/" + format_number("%.4g", common_sc.q_half[0]) + " mm) for every leg i";
     f.physics = "Every actuator's travel error curves the same way along its stroke (a common guide or screw form error).";
     f.evidence = "curves with the travel, equally on every leg";
-    f.joint = [sc](const EffectSignals& sig, int stop, int leg, double* b) {
-      const double u = (sig.q_mm[stop][leg] - sc.q_mid[leg]) / sc.q_half[leg];
+    f.joint = [common_sc](const EffectSignals& sig, int stop, int leg, double* b) {
+      const double u = normalised_travel(common_sc, sig, stop, leg);
       b[0] = 0.5 * (3.0 * u * u - 1.0);
     };
     f.signal = [](const EffectSignals& sig, int stop, int leg) { return sig.q_mm[stop][leg]; };
+    f.rival = "travel P2";
+    add(f);
+  }
+  {
+    TermForm f;
+    f.name = "common_travel_cubic";
+    f.site = ModelSite::all_legs;
+    f.coefficients = {"cubic_mm"};
+    f.signal_name = "q_mm";
+    f.family = "joint";
+    f.formula = "dq_i = c * P3(q_i/" + format_number("%.4g", common_sc.q_half[0]) + " mm) for every leg i (P3 = (5u^3 - 3u)/2)";
+    f.physics = "Every actuator's travel error has the same S-shaped profile along its stroke (screws from one batch "
+                "sharing a cumulative lead deviation).";
+    f.evidence = "follows an S-shaped curve of the travel, equally on every leg";
+    f.joint = [common_sc](const EffectSignals& sig, int stop, int leg, double* b) {
+      b[0] = legendre(3, normalised_travel(common_sc, sig, stop, leg));
+    };
+    f.signal = [](const EffectSignals& sig, int stop, int leg) { return sig.q_mm[stop][leg]; };
+    f.rival = "travel P3";
     add(f);
   }
   if (has_load) {
@@ -539,6 +769,17 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
       }
     }
     for (int leg = 0; leg < kLegCount; ++leg) add(dimension_growth("single_bar_growth", 0.0, s, nominal, true, leg));
+  }
+  // A dimension changing with the travel: per leg, and alike on every leg (-1). A radial or
+  // tangential anchor move linear in the travel is an axis tilt, which the geometry already has.
+  // A bar length changing with the travel is not made: it moves the platform as the leg's own
+  // travel error does, scaled by the cosine between bar and axis, and the held-out stops cannot
+  // tell the two apart (DEV, round 3: the bar reading took screw_progressive_lead's q² in 3 of 5
+  // seeds, a tie decided by the geometric correction).
+  for (int leg = -1; leg < kLegCount; ++leg) {
+    const Scales& scales = leg < 0 ? common_sc : sc;
+    add(dimension_along_travel("base_radial", 2, leg, scales, nominal));
+    add(dimension_along_travel("base_tangential", 2, leg, scales, nominal));
   }
 
   // Platform.
@@ -605,25 +846,8 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     add(f);
   }
   if (static_cast<int>(s.nominal_poses.size()) == s.stop_count()) {
-    TermForm f;
-    f.name = "platform_pose_quadratic";
-    f.site = ModelSite::platform;
-    f.coefficients = {"z_per_x2_per_mm", "z_per_y2_per_mm", "z_per_xy_per_mm"};
-    f.signal_name = "x_mm";
-    f.family = "pose";
-    f.formula = "dz = a*x^2 + b*y^2 + c*x*y (x, y the commanded position relative to home)";
-    f.physics = "The platform's height error curves with its horizontal position (a guide that is not straight, or a "
-                "platform that dishes), which no link length or joint position can produce.";
-    f.evidence = "curves with the horizontal position of the platform";
-    const Vector3 home = nominal.home.position_B_mm;
-    f.pose = [home](const EffectSignals& sig, int stop, const ParameterJacobian&, double* a) {
-      const Vector3 p = sig.nominal_poses[stop].position_B_mm - home;
-      a[0 * 6 + 2] = p.x() * p.x();
-      a[1 * 6 + 2] = p.y() * p.y();
-      a[2 * 6 + 2] = p.x() * p.y();
-    };
-    f.signal = [](const EffectSignals& sig, int stop, int) { return sig.nominal_poses[stop].position_B_mm.x(); };
-    add(f);
+    for (int c = 0; c < 6; ++c) add(platform_pose_quadratic(c, nominal.home.position_B_mm));
+    add(platform_play(nominal.home.components()));
   }
 
   // Measurement.
@@ -633,6 +857,7 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     f.make = [sp](double tau) { return instrument_drift(tau, *sp); };
     add(f);
   }
+  if (has_time && !s.candidate_periods_s.empty()) add(instrument_periodic(s.candidate_periods_s.front(), s));
   if (has_time && static_cast<int>(s.nominal_poses.size()) == s.stop_count()) {
     add(instrument_rotation_drift(0.0, s, nominal.home.position_B_mm));
   }
@@ -654,6 +879,7 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
       for (int c = 0; c < 3; ++c) a[c] = p[c];
     };
     f.signal = [home](const EffectSignals& sig, int stop, int) { return (sig.nominal_poses[stop].position_B_mm - home).norm(); };
+    f.rival = "scale";
     add(f);
   }
   if (static_cast<int>(s.nominal_poses.size()) == s.stop_count()) {
@@ -676,6 +902,69 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     add(f);
   }
   return out;
+}
+
+std::vector<double> residual_time_periods(const std::vector<double>& time_s, const std::vector<Vector3>& residual_mm,
+                                          const std::vector<bool>& valid, int count) {
+  std::vector<double> t;
+  std::vector<Vector3> r;
+  for (size_t k = 0; k < time_s.size() && k < residual_mm.size() && k < valid.size(); ++k) {
+    if (!valid[k] || !std::isfinite(time_s[k])) continue;
+    t.push_back(time_s[k]);
+    r.push_back(residual_mm[k]);
+  }
+  const size_t m = t.size();
+  if (m < 20 || count <= 0) return {};
+  const double t0 = *std::min_element(t.begin(), t.end()), span = *std::max_element(t.begin(), t.end()) - t0;
+  if (!(span > 0.0)) return {};
+  // Mean and linear trend removed per component (a drift would swamp the low frequencies).
+  double st = 0.0, stt = 0.0;
+  for (double& v : t) {
+    v -= t0;
+    st += v;
+    stt += v * v;
+  }
+  const double tm = st / m, var_t = stt / m - tm * tm;
+  for (int c = 0; c < 3; ++c) {
+    double sr = 0.0, str = 0.0;
+    for (size_t k = 0; k < m; ++k) {
+      sr += r[k][c];
+      str += t[k] * r[k][c];
+    }
+    const double rm = sr / m, slope = var_t > 0.0 ? (str / m - tm * rm) / var_t : 0.0;
+    for (size_t k = 0; k < m; ++k) r[k][c] -= rm + slope * (t[k] - tm);
+  }
+  std::vector<double> dt;
+  for (size_t k = 1; k < m; ++k) dt.push_back(std::abs(t[k] - t[k - 1]));
+  std::nth_element(dt.begin(), dt.begin() + dt.size() / 2, dt.end());
+  const double median_dt = std::max(1e-9, dt[dt.size() / 2]);
+  // At least one full cycle in the run, at most the Nyquist frequency of the typical spacing;
+  // frequency step a quarter of the resolution 1/span.
+  const double f_lo = 1.0 / span, f_hi = 0.5 / median_dt, df = 0.25 / span;
+  const int steps = std::min(20000, static_cast<int>((f_hi - f_lo) / df) + 1);
+  if (steps < 3) return {};
+  std::vector<double> power(steps);
+  for (int i = 0; i < steps; ++i) {
+    const double w = 2.0 * kPi * (f_lo + i * df);
+    Vector3 a = Vector3::Zero(), b = Vector3::Zero();
+    for (size_t k = 0; k < m; ++k) {
+      const double sn = std::sin(w * t[k]), cs = std::cos(w * t[k]);
+      a += r[k] * sn;
+      b += r[k] * cs;
+    }
+    power[i] = a.squaredNorm() + b.squaredNorm();
+  }
+  std::vector<int> peaks;
+  for (int i = 0; i < steps; ++i) {
+    const bool left = i == 0 || power[i] >= power[i - 1], right = i + 1 == steps || power[i] >= power[i + 1];
+    if (left && right) peaks.push_back(i);
+  }
+  std::sort(peaks.begin(), peaks.end(), [&](int a, int b) { return power[a] > power[b]; });
+  std::vector<double> periods;
+  for (size_t j = 0; j < peaks.size() && static_cast<int>(periods.size()) < count; ++j) {
+    periods.push_back(1.0 / (f_lo + peaks[j] * df));
+  }
+  return periods;
 }
 
 }  // namespace hexaglide

@@ -326,71 +326,256 @@ SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit
     } else {
       best = best_discovered;
     }
-    const Screening* runner = nullptr;
-    for (const Screening& s : screened) {
-      if (s.family == best.family) continue;
-      if (!runner || s.bic_change < runner->bic_change) runner = &s;
-    }
     if (!best.effect) break;
-    SelectionStep step;
-    step.effect = best.effect;
-    step.legs = best.legs;
-    if (best.owned) result.owned.push_back(best.owned);
-    step.runner_up_bic_change = std::numeric_limits<double>::quiet_NaN();
-    if (runner) {
-      step.runner_up = runner->effect;
-      step.runner_up_legs = runner->legs;
-      step.runner_up_bic_change = runner->bic_change;
-      if (runner->owned) result.owned.push_back(runner->owned);
+    // The order candidates are tried in: the preferred best, then the others by screening BIC.
+    std::vector<const Screening*> order = {nullptr};
+    for (const Screening& s : screened) {
+      if (s.family == best.family) order[0] = &s;
+      else order.push_back(&s);
     }
-    step.screening_bic_change = best.bic_change;
-    step.heldout_rms_before_mm = result.heldout.position_rms_mm;
-    if (!(best.bic_change <= -options.min_bic_decrease)) {
-      step.bic_change = std::numeric_limits<double>::quiet_NaN();  // not refitted
-      step.heldout_z = std::numeric_limits<double>::quiet_NaN();
-      step.reason = "no candidate lowers the information criterion by " + format_number("%g", options.min_bic_decrease) +
-                    " (best: " + candidate_text(best.effect, best.legs) + ", " + format_number("%+.1f", best.bic_change) +
-                    ")";
-      step.heldout_rms_after_mm = step.heldout_rms_before_mm;
+    if (!order[0]) break;
+    std::sort(order.begin() + 1, order.end(), [](const Screening* a, const Screening* b) { return a->bic_change < b->bic_change; });
+    bool accepted = false;
+    for (int attempt = 0; attempt < std::max(1, options.candidates_per_round) && attempt < static_cast<int>(order.size());
+         ++attempt) {
+      const Screening& tried = *order[attempt];
+      if (attempt > 0 && !(tried.bic_change <= -options.min_bic_decrease)) break;
+      const Screening* runner = nullptr;
+      for (const Screening& s : screened) {
+        if (s.family == tried.family) continue;
+        if (!runner || s.bic_change < runner->bic_change) runner = &s;
+      }
+      SelectionStep step;
+      step.effect = tried.effect;
+      step.legs = tried.legs;
+      if (tried.owned) result.owned.push_back(tried.owned);
+      step.runner_up_bic_change = std::numeric_limits<double>::quiet_NaN();
+      if (runner) {
+        step.runner_up = runner->effect;
+        step.runner_up_legs = runner->legs;
+        step.runner_up_bic_change = runner->bic_change;
+        if (runner->owned) result.owned.push_back(runner->owned);
+      }
+      step.screening_bic_change = tried.bic_change;
+      step.heldout_rms_before_mm = result.heldout.position_rms_mm;
+      if (!(tried.bic_change <= -options.min_bic_decrease)) {
+        step.bic_change = std::numeric_limits<double>::quiet_NaN();  // not refitted
+        step.heldout_z = std::numeric_limits<double>::quiet_NaN();
+        step.reason = "no candidate lowers the information criterion by " + format_number("%g", options.min_bic_decrease) +
+                      " (best: " + candidate_text(tried.effect, tried.legs) + ", " +
+                      format_number("%+.1f", tried.bic_change) + ")";
+        step.heldout_rms_after_mm = step.heldout_rms_before_mm;
+        result.steps.push_back(step);
+        break;
+      }
+      std::vector<EffectTerm> terms = result.terms;
+      if (tried.effect->site() == ModelSite::leg) {
+        for (int leg : tried.legs) terms.push_back({tried.effect, leg});
+      } else {
+        terms.push_back({tried.effect, -1});
+      }
+      CalibrationFit fit = fit_calibration(problem, terms, training, result.fit.model);
+      const ModelEvaluation evaluation = evaluate_model(problem, fit.model, heldout);
+      step.bic_change = fit.information_criterion - result.fit.information_criterion;
+      step.heldout_rms_after_mm = evaluation.position_rms_mm;
+      step.heldout_z = heldout_improvement_z(result.heldout, evaluation);
+      const double improvement = 1.0 - judged_rms(evaluation) / std::max(1e-300, judged_rms(result.heldout));
+      if (!(step.bic_change <= -options.min_bic_decrease)) {
+        step.reason = candidate_text(tried.effect, tried.legs) + ": the refitted information criterion falls by only " +
+                      format_number("%.1f", -step.bic_change);
+      } else if (!(step.heldout_z >= options.min_heldout_z)) {
+        step.reason = candidate_text(tried.effect, tried.legs) +
+                      ": the held-out error does not fall significantly (z = " + format_number("%.2f", step.heldout_z) + ")";
+      } else if (!(improvement >= options.min_heldout_improvement)) {
+        step.reason = candidate_text(tried.effect, tried.legs) + ": the held-out RMS falls by only " +
+                      format_number("%.2f %%", 100.0 * improvement);
+      } else {
+        step.accepted = true;
+        step.reason = candidate_text(tried.effect, tried.legs) + ": BIC " + format_number("%+.1f", step.bic_change) +
+                      ", held-out RMS " + format_number("%.2f", 1000.0 * step.heldout_rms_before_mm) + " -> " +
+                      format_number("%.2f um", 1000.0 * step.heldout_rms_after_mm) + " (z = " +
+                      format_number("%.1f", step.heldout_z) + ")";
+      }
       result.steps.push_back(step);
+      if (!step.accepted) continue;
+      result.terms = std::move(terms);
+      result.fit = std::move(fit);
+      result.heldout = evaluation;
+      taken.push_back(tried.family);
+      accepted = true;
       break;
     }
-    std::vector<EffectTerm> terms = result.terms;
-    if (best.effect->site() == ModelSite::leg) {
-      for (int leg : best.legs) terms.push_back({best.effect, leg});
-    } else {
-      terms.push_back({best.effect, -1});
-    }
-    CalibrationFit fit = fit_calibration(problem, terms, training, result.fit.model);
-    const ModelEvaluation evaluation = evaluate_model(problem, fit.model, heldout);
-    step.bic_change = fit.information_criterion - result.fit.information_criterion;
-    step.heldout_rms_after_mm = evaluation.position_rms_mm;
-    step.heldout_z = heldout_improvement_z(result.heldout, evaluation);
-    const double improvement = 1.0 - judged_rms(evaluation) / std::max(1e-300, judged_rms(result.heldout));
-    if (!(step.bic_change <= -options.min_bic_decrease)) {
-      step.reason = candidate_text(best.effect, best.legs) + ": the refitted information criterion falls by only " +
-                    format_number("%.1f", -step.bic_change);
-    } else if (!(step.heldout_z >= options.min_heldout_z)) {
-      step.reason = candidate_text(best.effect, best.legs) +
-                    ": the held-out error does not fall significantly (z = " + format_number("%.2f", step.heldout_z) + ")";
-    } else if (!(improvement >= options.min_heldout_improvement)) {
-      step.reason = candidate_text(best.effect, best.legs) + ": the held-out RMS falls by only " +
-                    format_number("%.2f %%", 100.0 * improvement);
-    } else {
-      step.accepted = true;
-      step.reason = candidate_text(best.effect, best.legs) + ": BIC " + format_number("%+.1f", step.bic_change) +
-                    ", held-out RMS " + format_number("%.2f", 1000.0 * step.heldout_rms_before_mm) + " -> " +
-                    format_number("%.2f um", 1000.0 * step.heldout_rms_after_mm) + " (z = " +
-                    format_number("%.1f", step.heldout_z) + ")";
-    }
-    result.steps.push_back(step);
-    if (!step.accepted) break;
-    result.terms = std::move(terms);
-    result.fit = std::move(fit);
-    result.heldout = evaluation;
-    taken.push_back(best.family);
+    if (!accepted) break;
   }
   return result;
+}
+
+namespace {
+
+struct Reading {
+  std::vector<EffectTerm> terms;
+  CalibrationFit fit;
+  ModelEvaluation heldout;
+  const PhysicsEffect* effect = nullptr;
+  std::vector<int> legs;
+  int coefficients = 0;
+  double departure = 0.0;  // squared norm of the calibrated geometry's deviations
+  std::shared_ptr<const PhysicsEffect> owned;
+};
+
+bool same_family(const PhysicsEffect* a, const PhysicsEffect* b) {
+  return std::string(a->name()) == b->name() && a->acting_legs() == b->acting_legs();
+}
+
+}  // namespace
+
+std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, SelectionResult& selection,
+                                                const std::vector<const PhysicsEffect*>& candidates,
+                                                const std::vector<int>& training, const std::vector<int>& heldout,
+                                                const SelectionOptions& options) {
+  std::vector<RivalReading> out;
+  std::vector<const PhysicsEffect*> kept;
+  for (const EffectTerm& t : selection.terms) {
+    if (std::find(kept.begin(), kept.end(), t.effect) == kept.end()) kept.push_back(t.effect);
+  }
+  for (const PhysicsEffect* effect : kept) {
+    const std::string group = effect->rival_group();
+    const bool per_leg = effect->site() == ModelSite::leg;
+    if (group.empty() && !per_leg) continue;
+    bool present = false;
+    for (const EffectTerm& t : selection.terms) present = present || t.effect == effect;
+    if (!present) continue;
+    std::vector<EffectTerm> base;
+    Reading own;
+    own.effect = effect;
+    for (const EffectTerm& t : selection.terms) {
+      if (t.effect != effect) base.push_back(t);
+      else {
+        if (t.leg >= 0) own.legs.push_back(t.leg);
+        own.coefficients += effect->parameters_per_leg();
+      }
+    }
+    own.terms = selection.terms;
+    own.fit = selection.fit;
+    own.heldout = selection.heldout;
+    own.departure = selection.fit.model.geometry_delta.squaredNorm();
+    std::vector<Reading> readings;
+    const CalibrationFit base_fit = fit_calibration(problem, base, training, selection.fit.model);
+    const Linearization l = linearize(problem, base_fit);
+    std::vector<Screening> rivals;
+    for (const PhysicsEffect* c : candidates) {
+      // The same effect is screened again for its legs (chosen in its round, before the terms
+      // kept after it explained their part: a leg can ride along with the true one).
+      const bool same = same_family(c, effect);
+      if (same ? !per_leg : group.empty() || c->rival_group() != group) continue;
+      bool in_model = false;
+      for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
+      if (in_model) continue;
+      Screening s = screen_family(problem, base_fit, l, c, options.min_bic_decrease);
+      if (same && s.legs == own.legs) continue;
+      if (s.effect && s.bic_change <= -options.min_bic_decrease) rivals.push_back(std::move(s));
+    }
+    // The best-screened rivals are refitted (kMaxRivals; the others explain less of the residual
+    // at the linearisation already).
+    constexpr size_t kMaxRivals = 4;
+    std::sort(rivals.begin(), rivals.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });
+    if (rivals.size() > kMaxRivals) rivals.resize(kMaxRivals);
+    for (const Screening& s : rivals) {
+      Reading r;
+      r.effect = s.effect;
+      r.owned = s.owned;
+      r.terms = base;
+      if (s.effect->site() == ModelSite::leg) {
+        for (int leg : s.legs) r.terms.push_back({s.effect, leg});
+        r.legs = s.legs;
+        r.coefficients = s.effect->parameters_per_leg() * static_cast<int>(s.legs.size());
+      } else {
+        r.terms.push_back({s.effect, -1});
+        r.coefficients = s.effect->parameters_per_leg();
+      }
+      r.fit = fit_calibration(problem, r.terms, training, base_fit.model);
+      r.heldout = evaluate_model(problem, r.fit.model, heldout);
+      r.departure = r.fit.model.geometry_delta.squaredNorm();
+      readings.push_back(std::move(r));
+    }
+    if (readings.empty()) continue;
+    const Reading* winner = &own;
+    auto tie_break = [](const Reading& a, const Reading& b) {  // a preferred over b among tied ones
+      if (a.coefficients != b.coefficients) return a.coefficients < b.coefficients;
+      return a.departure < b.departure;
+    };
+    if (effect->library()) {
+      // The same library effect on other legs: the generic rule. A discovered rival: only if it
+      // predicts the held-out stops significantly better than the library reading.
+      for (const Reading& r : readings) {
+        if (!same_family(r.effect, effect)) continue;
+        const double a = judged_rms(r.heldout), b = judged_rms(winner->heldout);
+        if (a < b / 1.005 || (a <= 1.005 * b && tie_break(r, *winner))) winner = &r;
+      }
+      const Reading* library_reading = winner;
+      for (const Reading& r : readings) {
+        if (r.effect->library()) continue;
+        const double z = heldout_improvement_z(library_reading->heldout, r.heldout);
+        const double improvement = 1.0 - judged_rms(r.heldout) / std::max(1e-300, judged_rms(library_reading->heldout));
+        if (z >= options.rival_min_heldout_z && improvement >= options.min_heldout_improvement &&
+            judged_rms(r.heldout) < judged_rms(winner->heldout)) {
+          winner = &r;
+        }
+      }
+    } else {
+      double best = judged_rms(own.heldout);
+      for (const Reading& r : readings) best = std::min(best, judged_rms(r.heldout));
+      auto tied = [&](const Reading& r) { return judged_rms(r.heldout) <= 1.005 * best; };
+      winner = nullptr;
+      if (tied(own)) winner = &own;
+      for (const Reading& r : readings) {
+        if (tied(r) && (!winner || tie_break(r, *winner))) winner = &r;
+      }
+    }
+    // The runner-up: the kept one when it lost, else the rival that predicts best.
+    const Reading* runner = nullptr;
+    if (winner != &own) runner = &own;
+    else {
+      for (const Reading& r : readings) {
+        if (!runner || judged_rms(r.heldout) < judged_rms(runner->heldout)) runner = &r;
+      }
+    }
+    const double z = heldout_improvement_z(runner->heldout, winner->heldout);
+    std::string evidence =
+        "refitted in each other's place (" + (group.empty() ? std::string("leg set") : group) + " readings): held-out RMS " +
+        format_number("%.3f um", 1000.0 * judged_rms(winner->heldout)) + " with this reading against " +
+        format_number("%.3f um", 1000.0 * judged_rms(runner->heldout)) +
+        " with the runner-up (position and rotation weighted together; paired z = " + format_number("%.2f", z) +
+        "), " + std::to_string(winner->coefficients) + " against " + std::to_string(runner->coefficients) +
+        " coefficients; training BIC " + format_number("%.1f", winner->fit.information_criterion) + " against " +
+        format_number("%.1f", runner->fit.information_criterion);
+    if (effect->library() && winner != &own && !winner->effect->library()) {
+      evidence += "; the library effect is the runner-up: this discovered reading (a richer form of the same "
+                  "physics, or another site) predicts the held-out stops significantly better";
+    } else if (effect->library() && winner != &own) {
+      evidence += "; the same effect screened again with the other terms in the model: these legs predict the "
+                  "held-out stops as well or better with " +
+                  std::string(winner->coefficients < own.coefficients ? "fewer coefficients" : "a better fit");
+    } else if (effect->library()) {
+      evidence += "; the library effect is kept: no rival predicts the held-out stops significantly better";
+    } else if (judged_rms(runner->heldout) <= 1.005 * judged_rms(winner->heldout)) {
+      evidence += "; the held-out stops cannot tell them apart, so the reading with " +
+                  std::string(winner->coefficients != runner->coefficients ? "fewer coefficients"
+                                                                           : "the smaller geometric correction") +
+                  " is kept (RMS of the calibrated geometry's deviations " +
+                  format_number("%.4f", std::sqrt(winner->departure / param::count)) + " against " +
+                  format_number("%.4f", std::sqrt(runner->departure / param::count)) + ", mm and rad)";
+    }
+    if (runner->owned) selection.owned.push_back(runner->owned);
+    if (winner != &own) {
+      if (winner->owned) selection.owned.push_back(winner->owned);
+      selection.terms = winner->terms;
+      selection.fit = winner->fit;
+      selection.heldout = winner->heldout;
+    }
+    out.push_back({winner->effect, candidate_text(runner->effect, runner->legs), evidence});
+  }
+  return out;
 }
 
 }  // namespace hexaglide

@@ -17,6 +17,7 @@ std::string leg_name(int leg) { return "leg " + std::to_string(leg + 1); }
 class Backlash final : public PhysicsEffect {
  public:
   const char* name() const override { return "backlash"; }
+  std::string rival_group() const override { return "direction"; }
   int parameters_per_leg() const override { return 1; }
   bool applicable(const EffectSignals&, std::string*) const override { return true; }
   // The carriage lags the screw by half the dead band on the side it was last driven from.
@@ -44,6 +45,7 @@ class Backlash final : public PhysicsEffect {
 class LeadScale final : public PhysicsEffect {
  public:
   const char* name() const override { return "lead_scale"; }
+  std::string rival_group() const override { return "scale"; }
   int parameters_per_leg() const override { return 1; }
   bool applicable(const EffectSignals&, std::string*) const override { return true; }
   void basis(const EffectSignals& s, int stop, int leg, double* b) const override { b[0] = s.q_mm[stop][leg]; }
@@ -167,6 +169,7 @@ class ThermalGrowth final : public PhysicsEffect {
   // warm-up that saturates, 1 − exp(−t/τ)).
   explicit ThermalGrowth(double time_constant_s = 0.0, double std_s = 0.0) : tau_s_(time_constant_s), tau_std_s_(std_s) {}
   const char* name() const override { return "thermal_growth"; }
+  std::string rival_group() const override { return "time"; }
   int parameters_per_leg() const override { return 1; }
   bool applicable(const EffectSignals& s, std::string* why_not) const override {
     if (!s.temperature_C.empty() || !s.time_s.empty()) {

@@ -178,3 +178,124 @@ TEST(Discovery, ShiftedRowsAreRealignedAndReportedAtTheMeasurementSite) {
   EXPECT_EQ(d.findings.front().site, ModelSite::measurement);
   EXPECT_LT(d.heldout_rms_mm.final_model, 1.25 * o.position_noise_mm);
 }
+
+namespace {
+
+// A recording of 600 random stops hiding one concealed effect (5 µm, 5e-5 rad noise).
+SynthesizedRecording concealing(const ConcealedEffect& e, std::uint64_t seed) {
+  SynthesisOptions o;
+  o.stops = 600;
+  o.seed = seed;
+  o.geometric_errors = paper_tolerances(StudySource::combined);
+  o.concealed = {e};
+  return synthesize_recording(paper_prototype(), o);
+}
+
+SignalFactor signal_factor(const std::string& signal, SignalForm form = SignalForm::linear) {
+  SignalFactor f;
+  f.signal = signal;
+  f.form = form;
+  return f;
+}
+
+// Every finding discovered (none a library effect) and at `site`, and the fit at the noise.
+void expect_discovered_at(const Diagnosis& d, ModelSite site) {
+  ASSERT_FALSE(d.findings.empty()) << d.verdict.text;
+  for (const EffectFinding& f : d.findings) {
+    EXPECT_FALSE(f.library) << f.effect;
+    EXPECT_EQ(f.site, site) << f.effect << " at " << to_string(f.site);
+    EXPECT_FALSE(f.runner_up.empty()) << f.effect;
+  }
+  EXPECT_LT(d.heldout_rms_mm.final_model, 1.5 * 0.005) << d.verdict.text;
+}
+
+}  // namespace
+
+TEST(Discovery, TimePeriodsOfAResidualAreFoundByThePeriodogram) {
+  std::vector<double> t;
+  std::vector<Vector3> r;
+  std::uint64_t z = 7;
+  auto noise = [&z] {
+    z = z * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (static_cast<double>(z >> 11) / 9007199254740992.0 - 0.5) * 0.01;
+  };
+  for (int k = 0; k < 500; ++k) {
+    t.push_back(21.6 * k + 3.0 * std::sin(0.37 * k));  // uneven spacing
+    r.push_back(Vector3(noise(), noise(), 0.02 * std::sin(2.0 * 3.14159265358979 * t.back() / 1300.0 + 0.4) + noise()));
+  }
+  const std::vector<double> periods = residual_time_periods(t, r, std::vector<bool>(t.size(), true), 2);
+  ASSERT_EQ(periods.size(), 2u);
+  EXPECT_NEAR(periods[0], 1300.0, 0.02 * 1300.0);
+  EXPECT_TRUE(residual_time_periods(t, r, std::vector<bool>(t.size(), false)).empty());
+}
+
+TEST(Discovery, ADeadBandThatChangesAlongTheTravelIsNotCalledBacklash) {
+  // Leg 3's lost motion at reversal grows linearly along its travel (36 µm at +45 mm, 0 at the
+  // other end): a form of the direction family the library's constant backlash does not have.
+  ConcealedEffect e;
+  e.effect = "dead_band_growing_along_the_travel";
+  e.site = SynthesisSite::leg;
+  e.legs = {2};
+  e.size = -4e-4;
+  SignalFactor q = signal_factor("q_mm");
+  q.centre = -45.0;
+  e.factors = {signal_factor("direction"), q};
+  const Diagnosis d = diagnose(concealing(e, 31).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::leg);
+  ASSERT_FALSE(d.findings.empty());
+  EXPECT_EQ(d.findings.front().signal_family, "direction");
+  EXPECT_EQ(d.findings.front().legs, std::vector<int>{2});
+}
+
+TEST(Discovery, APlatformPlayAgainstItsOwnMoveIsFoundAtThePlatform) {
+  // The platform sits 15 µm against the direction of its last x move (play in its joints).
+  ConcealedEffect e;
+  e.effect = "platform_x_play";
+  e.site = SynthesisSite::platform;
+  e.target = "x_mm";
+  e.size = -0.015;
+  e.factors = {signal_factor("pose_move_x_mm", SignalForm::sign)};
+  expect_discovered_at(diagnose(concealing(e, 32).recording, paper_prototype()), ModelSite::platform);
+}
+
+TEST(Discovery, AnInstrumentCycleInTimeIsFoundWithItsPeriod) {
+  // The instrument's y reading swings by ±20 µm on a 20-minute cycle.
+  ConcealedEffect e;
+  e.effect = "instrument_cycle";
+  e.site = SynthesisSite::measurement;
+  e.target = "frame_y_mm";
+  e.size = 0.020;
+  SignalFactor s = signal_factor("t_s", SignalForm::sine);
+  s.period = 1200.0;
+  s.phase_rad = 1.0;
+  e.factors = {s};
+  const Diagnosis d = diagnose(concealing(e, 33).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::measurement);
+  ASSERT_FALSE(d.findings.empty());
+  ASSERT_EQ(d.findings.front().constants.size(), 1u);
+  EXPECT_EQ(d.findings.front().constants[0].name, "period_s");
+  EXPECT_NEAR(d.findings.front().constants[0].value, 1200.0, 12.0);
+}
+
+TEST(Discovery, ATangentiallyBowedRailIsReadAsGeometryNotAsTheLegsTravel) {
+  // Leg 5's guide bows sideways: its base anchor moves tangentially by 9e-5 mm/mm² · q². A
+  // per-leg travel polynomial is the rival reading; the held-out stops decide.
+  ConcealedEffect e;
+  e.effect = "sideways_bowed_rail";
+  e.site = SynthesisSite::geometry;
+  e.target = "base_tangential_mm";
+  e.legs = {4};
+  e.size = 9e-5;
+  e.factors = {signal_factor("q_mm", SignalForm::square)};
+  const Diagnosis d = diagnose(concealing(e, 34).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::geometry);
+}
+
+TEST(Discovery, OneCubicOfEveryScrewIsOneCommonTerm) {
+  ConcealedEffect e;
+  e.effect = "common_cubic_lead";
+  e.site = SynthesisSite::all_legs;
+  e.size = 3e-7;
+  e.factors = {signal_factor("q_mm", SignalForm::cube)};
+  expect_discovered_at(diagnose(concealing(e, 35).recording, paper_prototype()), ModelSite::all_legs);
+}
