@@ -89,6 +89,14 @@ SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit
                                const std::vector<int>& heldout, const SelectionOptions& options,
                                const SelectionProgress& progress = nullptr);
 
+// Backward pruning of a forward selection: every kept effect is refitted out of the model on the
+// training stops, the one that earns least first; it is removed (and a step saying why appended
+// to selection.steps) when the training BIC rises by less than min_bic_decrease without it or
+// the held-out error does not rise without it. A term kept early can become redundant once later
+// terms explain the same residual better (a per-leg cubic on six legs, then one common cubic).
+void prune_selection(CalibrationProblem& problem, SelectionResult& selection, const std::vector<int>& training,
+                     const std::vector<int>& heldout, const SelectionOptions& options);
+
 // The site decision between rival readings of one residual (PhysicsEffect::rival_group). For
 // every kept effect with a group, the model without it is refitted on the training stops and
 // every other candidate of the group is screened there (its legs and constant as the selection

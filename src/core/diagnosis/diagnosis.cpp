@@ -433,6 +433,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
       if (e->applicable(signals)) candidates.push_back(e);
     }
     for (const auto& e : selection_options.discovered) candidates.push_back(e.get());
+    prune_selection(problem, selection, training, heldout, selection_options);
     for (const RivalReading& r :
          decide_rival_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = {r.runner_up, r.evidence};

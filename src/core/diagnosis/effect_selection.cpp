@@ -578,4 +578,60 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
   return out;
 }
 
+void prune_selection(CalibrationProblem& problem, SelectionResult& selection, const std::vector<int>& training,
+                     const std::vector<int>& heldout, const SelectionOptions& options) {
+  for (;;) {
+    std::vector<const PhysicsEffect*> kept;
+    for (const EffectTerm& t : selection.terms) {
+      if (std::find(kept.begin(), kept.end(), t.effect) == kept.end()) kept.push_back(t.effect);
+    }
+    if (kept.size() < 2) return;
+    // The kept effect whose removal costs least in the training BIC.
+    const PhysicsEffect* weakest = nullptr;
+    double weakest_rise = std::numeric_limits<double>::infinity();
+    CalibrationFit weakest_fit;
+    std::vector<EffectTerm> weakest_terms;
+    for (const PhysicsEffect* e : kept) {
+      std::vector<EffectTerm> terms;
+      for (const EffectTerm& t : selection.terms) {
+        if (t.effect != e) terms.push_back(t);
+      }
+      CalibrationFit fit = fit_calibration(problem, terms, training, selection.fit.model);
+      const double rise = fit.information_criterion - selection.fit.information_criterion;
+      if (rise < weakest_rise) {
+        weakest_rise = rise;
+        weakest = e;
+        weakest_fit = std::move(fit);
+        weakest_terms = std::move(terms);
+      }
+    }
+    const ModelEvaluation without = evaluate_model(problem, weakest_fit.model, heldout);
+    const bool earns_bic = weakest_rise >= options.min_bic_decrease;
+    const bool earns_heldout = judged_rms(without) > judged_rms(selection.heldout);
+    if (earns_bic && earns_heldout) return;
+    std::vector<int> legs;
+    for (const EffectTerm& t : selection.terms) {
+      if (t.effect == weakest && t.leg >= 0) legs.push_back(t.leg);
+    }
+    SelectionStep step;
+    step.effect = weakest;
+    step.legs = legs;
+    step.screening_bic_change = std::numeric_limits<double>::quiet_NaN();
+    step.runner_up_bic_change = std::numeric_limits<double>::quiet_NaN();
+    step.bic_change = -weakest_rise;
+    step.heldout_rms_before_mm = selection.heldout.position_rms_mm;
+    step.heldout_rms_after_mm = without.position_rms_mm;
+    step.heldout_z = heldout_improvement_z(selection.heldout, without);
+    step.reason = candidate_text(weakest, legs) + ": removed after the later terms: without it the training BIC " +
+                  (earns_bic ? "rises by " + format_number("%.1f", weakest_rise)
+                             : "changes by only " + format_number("%+.1f", weakest_rise)) +
+                  " and the held-out RMS is " + format_number("%.3f", 1000.0 * judged_rms(without)) + " against " +
+                  format_number("%.3f um", 1000.0 * judged_rms(selection.heldout)) + " (position and rotation weighted)";
+    selection.steps.push_back(step);
+    selection.terms = std::move(weakest_terms);
+    selection.fit = std::move(weakest_fit);
+    selection.heldout = without;
+  }
+}
+
 }  // namespace hexaglide
