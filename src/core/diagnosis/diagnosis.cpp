@@ -425,7 +425,8 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
   }
   // Rival readings of one residual (a per-leg, a common and a geometric reading of a travel
   // polynomial; a library effect against a richer form of the same physics; an instrument scale
-  // against a screw scale), decided on the held-out stops (decide_rival_readings).
+  // against a screw scale), decided on the held-out stops (decide_rival_readings), after terms
+  // made redundant by later ones are pruned (prune_selection).
   std::map<const PhysicsEffect*, std::pair<std::string, std::string>> rival_notes;
   {
     std::vector<const PhysicsEffect*> candidates;

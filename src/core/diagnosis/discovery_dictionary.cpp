@@ -340,7 +340,6 @@ TermForm lost_motion(double s0_mm) {
   return f;
 }
 
-
 // Legendre polynomial P_order(u) of the travel normalised to -1..1.
 double legendre(int order, double u) {
   switch (order) {

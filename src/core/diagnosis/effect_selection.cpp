@@ -618,7 +618,7 @@ void prune_selection(CalibrationProblem& problem, SelectionResult& selection, co
     step.legs = legs;
     step.screening_bic_change = std::numeric_limits<double>::quiet_NaN();
     step.runner_up_bic_change = std::numeric_limits<double>::quiet_NaN();
-    step.bic_change = -weakest_rise;
+    step.bic_change = weakest_rise;  // the removal's change of the training BIC
     step.heldout_rms_before_mm = selection.heldout.position_rms_mm;
     step.heldout_rms_after_mm = without.position_rms_mm;
     step.heldout_z = heldout_improvement_z(selection.heldout, without);
