@@ -122,3 +122,42 @@ TEST(EffectSelection, HeldoutZIsThePairedStatistic) {
   EXPECT_NEAR(heldout_improvement_z(errors({2.0, 4.0}), errors({1.0, 1.0})), 2.0, 1e-12);
   EXPECT_LT(heldout_improvement_z(errors({1.0, 1.0, 1.0}), errors({2.0, 1.5, 2.5})), 0.0);
 }
+
+TEST(EffectSelection, PruningRemovesATermTheOthersMadeRedundant) {
+  // Backlash on leg 1 is hidden; a model that also carries lead_scale on leg 4 (nothing there)
+  // loses that term and keeps the backlash, with a step saying why.
+  SelectionCase run({{"backlash", {0}, 0.02}}, 41);
+  SelectionResult r;
+  const PhysicsEffect* backlash = find_physics_effect("backlash");
+  const PhysicsEffect* scale = find_physics_effect("lead_scale");
+  r.terms = {{backlash, 0}, {scale, 3}};
+  r.fit = fit_calibration(run.problem, r.terms, run.training, run.geometry.model);
+  r.heldout = evaluate_model(run.problem, r.fit.model, run.heldout);
+  prune_selection(run.problem, r, run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect, backlash);
+  ASSERT_EQ(r.steps.size(), 1u);
+  EXPECT_EQ(r.steps[0].effect, scale);
+  EXPECT_FALSE(r.steps[0].accepted);
+  EXPECT_NE(r.steps[0].reason.find("removed"), std::string::npos) << r.steps[0].reason;
+}
+
+TEST(EffectSelection, ALibraryEffectOnAnExtraLegIsReadAgainOnItsOwnLegs) {
+  // Backlash on leg 2 only; the kept model has it on legs 2 and 5. Screened again with the rest of
+  // the model, leg 2 alone predicts as well with fewer coefficients and is kept; the reading on
+  // two legs is the runner-up.
+  SelectionCase run({{"backlash", {1}, 0.02}}, 42);
+  const PhysicsEffect* backlash = find_physics_effect("backlash");
+  SelectionResult r;
+  r.terms = {{backlash, 1}, {backlash, 4}};
+  r.fit = fit_calibration(run.problem, r.terms, run.training, run.geometry.model);
+  r.heldout = evaluate_model(run.problem, r.fit.model, run.heldout);
+  const std::vector<RivalReading> decided =
+      decide_rival_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect, backlash);
+  EXPECT_EQ(r.terms[0].leg, 1);
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(decided[0].kept, backlash);
+  EXPECT_EQ(decided[0].runner_up, "backlash on legs 2,5");
+}
