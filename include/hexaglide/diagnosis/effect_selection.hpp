@@ -83,7 +83,8 @@ using SelectionProgress = std::function<bool(double, const std::string&)>;
 // by Levenberg–Marquardt on the training stops and keeps it only if the criteria of
 // SelectionOptions hold on the training BIC and on the held-out stops; a rejected candidate is
 // followed by the next best screened (SelectionOptions::candidates_per_round), and a round in
-// which every one tried is rejected ends the selection. start/start_heldout: the geometry-only training fit and its held-out evaluation.
+// which every one tried is rejected ends the selection. start/start_heldout: the geometry-only
+// training fit and its held-out evaluation.
 SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit& start,
                                const ModelEvaluation& start_heldout, const std::vector<int>& training,
                                const std::vector<int>& heldout, const SelectionOptions& options,
