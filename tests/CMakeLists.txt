@@ -86,10 +86,11 @@ add_dependencies(commissioning_command_test hexaglide)
 
 # Issue 12 blind proof. Always: the synthesizer's concealed effects, the scorer and the case table.
 # The DEV blind criteria (ctest -L discovery_dev) are registered with -DHEXAGLIDE_DISCOVERY_DEV=ON
-# once the estimator's method is merged; the SEALED scores are never registered: the coordinator
-# runs build/tests/discovery_sealed_scores once, at the end.
+# once the estimator's method is merged; the SEALED diagnoses are never registered: the coordinator
+# runs build/tests/discovery_sealed_scores (sealed2, sealed3) once, at the end.
 option(HEXAGLIDE_DISCOVERY_DEV "register the issue-12 DEV blind test (ctest label discovery_dev)" OFF)
-add_library(discovery_proof_support STATIC acceptance/discovery_cases.cpp acceptance/discovery_proof_scoring.cpp)
+add_library(discovery_proof_support STATIC acceptance/discovery_cases.cpp acceptance/discovery_proof_scoring.cpp
+  acceptance/discovery_synthesis_check.cpp)
 target_link_libraries(discovery_proof_support PUBLIC hexaglide::io)
 target_include_directories(discovery_proof_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 hexaglide_unit_test(unit/io/recording_synthesis_json_test)
@@ -114,6 +115,18 @@ add_executable(discovery_sealed2_scores EXCLUDE_FROM_ALL acceptance/discovery_se
 target_link_libraries(discovery_sealed2_scores PRIVATE discovery_proof_support)
 target_compile_definitions(discovery_sealed2_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
 add_dependencies(discovery_sealed2_scores hexaglide)
+# The third SEALED set (issue 12, round 3): built only when asked for; the coordinator runs
+# build/tests/discovery_sealed3_scores once, after the merge. ctest runs only its --check-synthesis
+# (no diagnosis): the fixture builds the target first, as it is not in the default build.
+add_executable(discovery_sealed3_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed3_scores.cpp
+  acceptance/discovery_sealed3_cases.cpp)
+target_link_libraries(discovery_sealed3_scores PRIVATE discovery_proof_support)
+target_compile_definitions(discovery_sealed3_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
+add_dependencies(discovery_sealed3_scores hexaglide)
+add_test(NAME discovery_sealed3_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target discovery_sealed3_scores)
+set_tests_properties(discovery_sealed3_build PROPERTIES FIXTURES_SETUP discovery_sealed3 TIMEOUT 600)
+add_test(NAME discovery_sealed3_check_synthesis COMMAND discovery_sealed3_scores --check-synthesis)
+set_tests_properties(discovery_sealed3_check_synthesis PROPERTIES FIXTURES_REQUIRED discovery_sealed3 TIMEOUT 300)
 add_test(NAME example.synth_effect_spec COMMAND hexaglide synth --stops 200 --effect-spec
   ${PROJECT_SOURCE_DIR}/examples/recordings/concealed-effects.spec.json --out ${CMAKE_CURRENT_BINARY_DIR}/concealed.csv
   --truth ${CMAKE_CURRENT_BINARY_DIR}/concealed.truth.json)
