@@ -5461,6 +5461,13 @@ components:
         exchange_passes: {type: integer}
         reference_every: {type: integer, description: A reference stop at home after every this many measured stops.}
         order_trials: {type: integer}
+        nonlinear_draws:
+          type: integer
+          minimum: 0
+          maximum: 10000
+          description: >-
+            Noise draws (antithetic pairs) of the nonlinear part of the predicted covariance (default 100);
+            0 gives the linear prediction only. Outside 0..10000 is 422 at /nonlinear_draws.
         screw_lead_mm: {type: number}
         speed_mm_per_s: {type: number}
         dwell_s: {type: number}

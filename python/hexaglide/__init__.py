@@ -466,6 +466,7 @@ def plan(request: Request = None, *, request_file: Optional[PathLike] = None,
     'position' | 'pose', 'position_noise_mm', 'rotation_noise_deg'}, workspace={'half_range_xy_mm',
     'half_range_z_mm', 'half_range_rotation_deg'}, effects=['backlash', 'lead_scale',
     'lead_periodic', 'thermal_growth'], candidates, exchange_passes, reference_every, order_trials,
+    nonlinear_draws (noise draws of the covariance's nonlinear part, default 100; 0: linear only),
     screw_lead_mm, speed_mm_per_s, dwell_s, seed. Without a request, stops defaults to 60 (as the
     CLI without --request). Raises InvalidInput naming the field ('/stops', '/effects/0').
     """

@@ -58,7 +58,8 @@ PlanOptions plan_options_from_json(const json& r, const std::string& pointer,
   require_object(r, pointer);
   static const std::vector<const char*> fields = {
       "instrument", "workspace", "effects", "stops", "target_accuracy_mm", "max_stops", "candidates",
-      "exchange_passes", "reference_every", "order_trials", "screw_lead_mm", "speed_mm_per_s", "dwell_s", "seed"};
+      "exchange_passes", "reference_every", "order_trials", "nonlinear_draws", "screw_lead_mm", "speed_mm_per_s",
+      "dwell_s", "seed"};
   for (auto it = r.begin(); it != r.end(); ++it) {
     bool ok = false;
     for (const char* f : fields) ok = ok || it.key() == f;
@@ -115,6 +116,7 @@ PlanOptions plan_options_from_json(const json& r, const std::string& pointer,
   integer("exchange_passes", o.exchange_passes);
   integer("reference_every", o.reference_every);
   integer("order_trials", o.order_trials);
+  integer("nonlinear_draws", o.nonlinear_draws);
   real("target_accuracy_mm", o.target_accuracy_mm);
   real("screw_lead_mm", o.screw_lead_mm);
   real("speed_mm_per_s", o.speed_mm_per_s);

@@ -45,6 +45,10 @@ TEST(CommissioningApi, PlanAnswersWithIndicesProgramAndCsv) {
   expect_problem(s.post("/api/v1/plans", {{"preset", "paper-prototype"}, {"stops", 30}, {"candidates", 100},
                                           {"workspace", {{"half_range_xy_mm", 4000}, {"half_range_z_mm", 4000}}}}),
                  422, "/workspace");
+  expect_problem(s.post("/api/v1/plans", {{"preset", "paper-prototype"}, {"stops", 30}, {"nonlinear_draws", 20000}}), 422,
+                 "/nonlinear_draws");
+  expect_problem(s.post("/api/v1/plans", {{"preset", "paper-prototype"}, {"stops", 30}, {"nonlinear_draws", 1.5}}), 422,
+                 "/nonlinear_draws");
 }
 
 TEST(CommissioningApi, CompensationWritesTablesAndCommands) {

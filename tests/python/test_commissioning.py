@@ -58,6 +58,16 @@ def test_plan_bad_input_names_the_field():
     with pytest.raises(hg.InvalidInput) as e:
         hg.plan(stops=30, colour="red")
     assert e.value.pointer == "/colour" and e.value.reason == "unknown field"
+    with pytest.raises(hg.InvalidInput) as e:
+        hg.plan(stops=30, candidates=200, nonlinear_draws=-1)
+    assert e.value.pointer == "/nonlinear_draws"
+
+
+def test_plan_reads_nonlinear_draws():
+    # Without draws the parameters' sigma are the linear prediction's; draws widen them.
+    linear = json.loads(hg.plan(stops=30, candidates=200, nonlinear_draws=0).to_json())
+    drawn = json.loads(hg.plan(stops=30, candidates=200, nonlinear_draws=20).to_json())
+    assert [p["sigma"] for p in linear["parameters"]] != [p["sigma"] for p in drawn["parameters"]]
 
 
 def test_predict_plan_reproduces_the_plan_and_a_random_program_is_worse(prototype):

@@ -2686,6 +2686,8 @@ export interface components {
             /** @description A reference stop at home after every this many measured stops. */
             reference_every?: number;
             order_trials?: number;
+            /** @description Noise draws (antithetic pairs) of the nonlinear part of the predicted covariance (default 100); 0 gives the linear prediction only. Outside 0..10000 is 422 at /nonlinear_draws. */
+            nonlinear_draws?: number;
             screw_lead_mm?: number;
             speed_mm_per_s?: number;
             dwell_s?: number;

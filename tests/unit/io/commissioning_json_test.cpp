@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hexaglide/invalid_input.hpp"
+#include "hexaglide/kinematics/geometry.hpp"
 
 namespace hexaglide::io {
 namespace {
@@ -61,6 +62,33 @@ TEST(CommissioningJson, PlanOptionsReadUnitsAndRefuseUnknownFields) {
   EXPECT_EQ(error_pointer([] { plan_options_from_json(nlohmann::json::parse(R"({"stop": 5})")); }), "/stop");
   EXPECT_EQ(error_pointer([] { plan_options_from_json(nlohmann::json::parse(R"({"instrument": {"kind": "laser"}})")); }),
             "/instrument/kind");
+}
+
+TEST(CommissioningJson, PlanOptionsReadNonlinearDrawsAndThePlanRefusesABadCount) {
+  EXPECT_EQ(plan_options_from_json(nlohmann::json::object()).nonlinear_draws, PlanOptions().nonlinear_draws);
+  EXPECT_EQ(plan_options_from_json(nlohmann::json::parse(R"({"nonlinear_draws": 0})")).nonlinear_draws, 0);
+  EXPECT_EQ(plan_options_from_json(nlohmann::json::parse(R"({"nonlinear_draws": 250})")).nonlinear_draws, 250);
+  EXPECT_EQ(error_pointer([] { plan_options_from_json(nlohmann::json::parse(R"({"nonlinear_draws": 2.5})")); }),
+            "/nonlinear_draws");
+  EXPECT_EQ(error_pointer([] { plan_options_from_json(nlohmann::json::parse(R"({"nonlinear_draws": "100"})")); }),
+            "/nonlinear_draws");
+  // The count's range is the core's rule; its error names the request's field.
+  EXPECT_EQ(error_pointer([] {
+              plan_calibration(paper_prototype(), plan_options_from_json(nlohmann::json::parse(R"({"nonlinear_draws": -1})")));
+            }),
+            "/nonlinear_draws");
+  // And the count reaches the plan: without draws the parameters' σ are the linear ones, with draws the
+  // nonlinear part widens them (a position-only instrument, whose weak directions make the model's
+  // curvature count).
+  auto sigmas = [](int draws) {
+    const nlohmann::json request = {{"stops", 30}, {"candidates", 200}, {"nonlinear_draws", draws}};
+    std::vector<double> s;
+    for (const PlannedParameter& p : plan_calibration(paper_prototype(), plan_options_from_json(request)).parameters) {
+      s.push_back(p.sigma);
+    }
+    return s;
+  };
+  EXPECT_NE(sigmas(0), sigmas(20));
 }
 
 TEST(CommissioningJson, PosesCsv) {
