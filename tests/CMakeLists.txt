@@ -22,6 +22,7 @@ foreach(path
     unit/kinematics/workspace_test
     unit/study/tolerance_study_test
     unit/study/first_order_test
+    unit/study/parallel_indices_test
     acceptance/paper_reproduction_test
     unit/io/json_reader_test
     unit/io/geometry_json_test
@@ -69,6 +70,7 @@ foreach(path
   hexaglide_unit_test(${path})
 endforeach()
 target_include_directories(epigraph_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # an internal header
+target_include_directories(parallel_indices_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # an internal header
 # Recording assembly from raw traces (issue 18).
 foreach(path
     unit/diagnosis/trace_assembly_test

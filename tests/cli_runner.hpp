@@ -39,9 +39,10 @@ inline void write_file(const std::string& path, const std::string& text) {
 }
 
 // Runs `hexaglide <args>` (HEXAGLIDE_CLI_PATH; args pass through the shell: keep them free of quotes).
-inline CliRun run_cli(const std::string& args) {
+// `shell_prefix` runs before it in the same shell, e.g. "ulimit -v 300000; " to limit its memory.
+inline CliRun run_cli(const std::string& args, const std::string& shell_prefix = "") {
   const std::string out_path = temp_path("stdout"), err_path = temp_path("stderr");
-  const std::string command = std::string("'") + HEXAGLIDE_CLI_PATH + "' " + args + " >'" + out_path + "' 2>'" +
+  const std::string command = shell_prefix + "'" + HEXAGLIDE_CLI_PATH + "' " + args + " >'" + out_path + "' 2>'" +
                               err_path + "' </dev/null";
   const int status = std::system(command.c_str());
   CliRun run;

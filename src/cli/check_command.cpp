@@ -1,4 +1,5 @@
-// `hexaglide check`: candidate geometries against an accuracy budget, as a CI gate (exit 0 pass, 1 broken, 2 bad input).
+// `hexaglide check`: candidate geometries against an accuracy budget, as a CI gate (exit 0 pass, 1 broken, 2 bad
+// input, 70 an internal error: main.cpp).
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -40,7 +41,8 @@ const char* kHelp =
     "\n"
     "Exit code: 0 every candidate meets every limit, 1 a limit is broken (or not measurable, e.g. an\n"
     "unreachable pose), 2 bad input (the budget's field as a JSON pointer, its value and the reason;\n"
-    "a file that cannot be read or written).\n";
+    "a file that cannot be read or written), 70 the check could not run (an internal error: a bug, or\n"
+    "the machine out of memory).\n";
 
 // Opens a report file for writing now, so that a read-only mount fails before the check runs.
 std::unique_ptr<std::ofstream> open_report(const std::string& path, const char* what) {

@@ -6,6 +6,11 @@
 
 namespace hexaglide::cli {
 
+// The exit code of an internal error, for every command (sysexits' EX_SOFTWARE): a bug or an
+// exhausted resource (memory), never bad input (2) nor a command's own outcome (1, 3), so that a CI
+// can tell "the design fails its budget" from "the check could not run".
+constexpr int kExitInternalError = 70;
+
 int study_command(const std::vector<std::string>& args);
 int ik_command(const std::vector<std::string>& args);
 int fk_command(const std::vector<std::string>& args);

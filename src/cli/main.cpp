@@ -33,7 +33,10 @@ const char* kUsage =
     "  compensate corrected joint commands and controller compensation tables from a calibrated model\n"
     "  check    candidate geometries against an accuracy budget (CI gate: exit 0 pass, 1 broken, JUnit XML)\n"
     "  recording assemble: a joint trace and an instrument trace joined into a recording\n"
-    "  worker   run jobs from a shared PostgreSQL job store (no HTTP; docs/scaling.md)\n";
+    "  worker   run jobs from a shared PostgreSQL job store (no HTTP; docs/scaling.md)\n"
+    "\n"
+    "exit codes: 0 done, 2 bad input (the field, its value and the reason), 70 an internal error (a bug\n"
+    "or the machine out of memory); 1 and 3 are each command's own outcomes (see its --help).\n";
 
 }  // namespace
 
@@ -80,6 +83,6 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hexaglide %s: internal error: %s\n", command.c_str(), e.what());
-    return 1;
+    return cli::kExitInternalError;
   }
 }

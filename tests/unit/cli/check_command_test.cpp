@@ -1,4 +1,4 @@
-// `hexaglide check`: exit codes 0 / 1 / 2, the JUnit file (schema-valid), --json, --markdown, unwritable reports.
+// `hexaglide check`: exit codes 0 / 1 / 2 / 70, the JUnit file (schema-valid), --json, --markdown, unwritable reports.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -121,6 +121,23 @@ TEST(CheckCommand, BadCandidateAndUsageExitTwo) {
                              " --preset paper-prototype");
   EXPECT_EQ(model.exit_code, 2) << describe(model);
   EXPECT_TRUE(contains(model.err, "'/limits/0/quantity'")) << model.err;
+}
+
+// A check that cannot run is not a verdict on the design: an internal error (here the machine out of
+// memory: 169 poses x 100000 samples under a 100 MB address-space limit) exits 70, never 1, on one
+// thread and on several (an exception on a worker thread reaches the caller, it does not abort).
+TEST(CheckCommand, AnInternalErrorExitsSeventyNotOne) {
+  for (const char* threads : {"1", "3"}) {
+    SCOPED_TRACE(std::string("threads ") + threads);
+    nlohmann::json budget = nlohmann::json::parse(test::slurp(kPass));
+    budget["monte_carlo"]["samples_per_pose"] = 100000;
+    budget["monte_carlo"]["threads"] = std::stoi(threads);
+    const std::string path = test::temp_path("budget.json");
+    test::write_file(path, budget.dump());
+    const auto r = run_cli("check --budget " + path + " --preset paper-prototype", "ulimit -v 100000; ");
+    EXPECT_EQ(r.exit_code, 70) << describe(r);
+    EXPECT_TRUE(contains(r.err, "internal error")) << r.err;
+  }
 }
 
 TEST(CheckCommand, PredictedAccuracyFromACalibratedModelFile) {
