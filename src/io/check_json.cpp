@@ -67,12 +67,8 @@ AccuracyBudget budget_from_root(const json& value) {
   }
   const json& limits = require_array(require_field(value, "limits", ""), "/limits");
   for (size_t k = 0; k < limits.size(); ++k) b.limits.push_back(limit_from_json(limits[k], child("/limits", k)));
-  const double solves = static_cast<double>(b.workspace.poses.size()) * b.monte_carlo.samples_per_pose;
-  if (solves > kMaxStudySolves) {
-    throw InvalidInput("/monte_carlo/samples_per_pose", std::to_string(b.monte_carlo.samples_per_pose),
-                       "poses x samples = " + std::to_string(static_cast<long long>(solves)) +
-                           " FK solves; a check may hold at most 1e9 per candidate");
-  }
+  require_study_size(b.workspace.poses.size(), b.monte_carlo.samples_per_pose, "/monte_carlo/samples_per_pose",
+                     "a check (per candidate)");
   validate_accuracy_budget(b);
   return b;
 }

@@ -93,6 +93,16 @@ Workspace workspace_from_json(const json& value, const std::string& pointer) {
   return workspace_from_poses(std::move(poses));
 }
 
+void require_study_size(size_t poses, int samples_per_pose, const std::string& samples_pointer,
+                        const std::string& scope) {
+  const double solves = static_cast<double>(poses) * samples_per_pose;
+  if (solves > kMaxStudySolves) {
+    throw InvalidInput(samples_pointer, std::to_string(samples_per_pose),
+                       "poses x samples = " + std::to_string(static_cast<long long>(solves)) + " FK solves; " + scope +
+                           " may hold at most 1e9");
+  }
+}
+
 StudyRequest study_request_from_json(const json& request, bool check_reachability) {
   require_object(request, "");
   reject_unknown_fields(request, {"preset", "geometry", "tolerances", "workspace", "samples_per_pose", "seed",
@@ -112,12 +122,7 @@ StudyRequest study_request_from_json(const json& request, bool check_reachabilit
     r.options.threads = read_int(request["threads"], "/threads");
   }
   validate_study_options(r.options);
-  const double solves = static_cast<double>(r.workspace.poses.size()) * r.options.samples_per_pose;
-  if (solves > kMaxStudySolves) {
-    throw InvalidInput("/samples_per_pose", std::to_string(r.options.samples_per_pose),
-                       "poses x samples = " + std::to_string(static_cast<long long>(solves)) +
-                           " FK solves; a study may hold at most 1e9");
-  }
+  require_study_size(r.workspace.poses.size(), r.options.samples_per_pose, "/samples_per_pose", "a study");
   if (check_reachability) require_reachable(r.geometry, r.workspace, request["workspace"]);
   return r;
 }

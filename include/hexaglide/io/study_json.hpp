@@ -25,7 +25,15 @@ struct StudyRequest {
 // beyond a stroke.
 StudyRequest study_request_from_json(const nlohmann::json& request, bool check_reachability = true);
 
+// The largest Monte Carlo a request may ask for: poses × samples per pose FK solves (for a check, per
+// candidate). One rule for the study and the check requests: require_study_size.
 constexpr double kMaxStudySolves = 1e9;
+
+// Throws InvalidInput(samples_pointer, samples_per_pose, "poses x samples = N FK solves; <scope> may
+// hold at most 1e9") when poses × samples_per_pose exceeds kMaxStudySolves; scope names the request
+// ("a study", "a check (per candidate)").
+void require_study_size(size_t poses, int samples_per_pose, const std::string& samples_pointer,
+                        const std::string& scope);
 
 // Throws InvalidInput if the nominal geometry cannot reach a workspace pose: pointer
 // "/workspace/poses/<k>" for a pose list, "/workspace/grid" (value: the position) for a grid.

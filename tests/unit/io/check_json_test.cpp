@@ -59,6 +59,19 @@ TEST(AccuracyBudgetJson, ReadsEveryField) {
   EXPECT_EQ(again.workspace.poses.size(), b.workspace.poses.size());
 }
 
+TEST(AccuracyBudgetJson, MoreThan1e9FkSolvesPerCandidateIsRefusedAtSamplesPerPose) {
+  json b = budget_json();
+  b["workspace"]["grid"]["x_mm"] = {{"min", -50}, {"max", 50}, {"step", 1}};  // 101 × 100 = 10100 poses
+  b["workspace"]["grid"]["y_mm"] = {{"min", 0}, {"max", 99}, {"step", 1}};
+  b["monte_carlo"]["samples_per_pose"] = 99000;  // 999,900,000 FK solves: accepted
+  EXPECT_EQ(io::accuracy_budget_from_json(b).workspace.poses.size(), 10100u);
+  b["monte_carlo"]["samples_per_pose"] = 100000;
+  const InvalidInput e = test::expect_invalid([&] { io::accuracy_budget_from_json(b); });
+  EXPECT_EQ(e.pointer(), "/monte_carlo/samples_per_pose");
+  EXPECT_EQ(e.value(), "100000");
+  EXPECT_EQ(e.reason(), "poses x samples = 1010000000 FK solves; a check (per candidate) may hold at most 1e9");
+}
+
 TEST(AccuracyBudgetJson, ExampleBudgetsParse) {
   for (const char* name : {"prototype-budget.json", "prototype-0.1mm-budget.json"}) {
     const std::string path = std::string(HEXAGLIDE_EXAMPLES_DIR) + "/check/" + name;

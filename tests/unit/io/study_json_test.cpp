@@ -228,6 +228,19 @@ TEST(StudyResultJson, MeanQuantileAndTheSamplesTheMaximumNeeds) {
 
 // --- geometry: preset or inline ---------------------------------------------------------------------
 
+TEST(StudyRequestBadInput, MoreThan1e9FkSolvesIsRefusedAtSamplesPerPose) {
+  json j = valid_request();
+  j["workspace"]["grid"]["x_mm"] = axis(-50, 49, 1);  // 100 × 10 = 1000 poses
+  j["workspace"]["grid"]["y_mm"] = axis(0, 9, 1);
+  j["samples_per_pose"] = 1000000;                    // 1e9 FK solves: the limit itself
+  EXPECT_EQ(io::study_request_from_json(j, false).workspace.poses.size(), 1000u);
+  j["workspace"]["grid"]["x_mm"] = axis(-50, 50, 1);  // 1010 poses
+  const InvalidInput e = expect_invalid([&] { io::study_request_from_json(j, false); });
+  EXPECT_EQ(e.pointer(), "/samples_per_pose");
+  EXPECT_EQ(e.value(), "1000000");
+  EXPECT_EQ(e.reason(), "poses x samples = 1010000000 FK solves; a study may hold at most 1e9");
+}
+
 TEST(StudyRequestBadInput, NeitherPresetNorGeometry) {
   json j = valid_request();
   j.erase("preset");
