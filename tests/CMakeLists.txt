@@ -88,8 +88,9 @@ add_dependencies(commissioning_command_test hexaglide)
 
 # Issue 12 blind proof. Always: the synthesizer's concealed effects, the scorer and the case table.
 # The DEV blind criteria (ctest -L discovery_dev) are registered with -DHEXAGLIDE_DISCOVERY_DEV=ON
-# once the estimator's method is merged; the SEALED diagnoses are never registered: the coordinator
-# runs build/tests/discovery_sealed_scores (sealed2, sealed3) once, at the end.
+# once the estimator's method is merged; the SEALED sets' diagnoses are never registered: the
+# coordinator runs build/tests/discovery_sealed{,2,3}_scores once each, at the end (ctest runs only
+# SEALED3's --check-synthesis, which diagnoses nothing).
 option(HEXAGLIDE_DISCOVERY_DEV "register the issue-12 DEV blind test (ctest label discovery_dev)" OFF)
 add_library(discovery_proof_support STATIC acceptance/discovery_cases.cpp acceptance/discovery_proof_scoring.cpp
   acceptance/discovery_synthesis_check.cpp)
