@@ -22,6 +22,7 @@ foreach(path
     unit/kinematics/workspace_test
     unit/study/tolerance_study_test
     unit/study/first_order_test
+    unit/study/parallel_indices_test
     acceptance/paper_reproduction_test
     unit/io/json_reader_test
     unit/io/geometry_json_test
@@ -69,6 +70,7 @@ foreach(path
   hexaglide_unit_test(${path})
 endforeach()
 target_include_directories(epigraph_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # an internal header
+target_include_directories(parallel_indices_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # an internal header
 # Recording assembly from raw traces (issue 18).
 foreach(path
     unit/diagnosis/trace_assembly_test
@@ -86,10 +88,12 @@ add_dependencies(commissioning_command_test hexaglide)
 
 # Issue 12 blind proof. Always: the synthesizer's concealed effects, the scorer and the case table.
 # The DEV blind criteria (ctest -L discovery_dev) are registered with -DHEXAGLIDE_DISCOVERY_DEV=ON
-# once the estimator's method is merged; the SEALED scores are never registered: the coordinator
-# runs build/tests/discovery_sealed_scores once, at the end.
+# once the estimator's method is merged; the SEALED sets' diagnoses are never registered: the
+# coordinator runs build/tests/discovery_sealed{,2,3}_scores once each, at the end (ctest runs only
+# SEALED3's --check-synthesis, which diagnoses nothing).
 option(HEXAGLIDE_DISCOVERY_DEV "register the issue-12 DEV blind test (ctest label discovery_dev)" OFF)
-add_library(discovery_proof_support STATIC acceptance/discovery_cases.cpp acceptance/discovery_proof_scoring.cpp)
+add_library(discovery_proof_support STATIC acceptance/discovery_cases.cpp acceptance/discovery_proof_scoring.cpp
+  acceptance/discovery_synthesis_check.cpp)
 target_link_libraries(discovery_proof_support PUBLIC hexaglide::io)
 target_include_directories(discovery_proof_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 hexaglide_unit_test(unit/io/recording_synthesis_json_test)
@@ -121,6 +125,19 @@ add_executable(discovery_floor_report EXCLUDE_FROM_ALL acceptance/discovery_floo
 target_link_libraries(discovery_floor_report PRIVATE discovery_proof_support)
 target_compile_definitions(discovery_floor_report PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
 add_dependencies(discovery_floor_report hexaglide)
+
+# The third SEALED set (issue 12, round 3): built only when asked for; the coordinator runs
+# build/tests/discovery_sealed3_scores once, after the merge. ctest runs only its --check-synthesis
+# (no diagnosis): the fixture builds the target first, as it is not in the default build.
+add_executable(discovery_sealed3_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed3_scores.cpp
+  acceptance/discovery_sealed3_cases.cpp)
+target_link_libraries(discovery_sealed3_scores PRIVATE discovery_proof_support)
+target_compile_definitions(discovery_sealed3_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
+add_dependencies(discovery_sealed3_scores hexaglide)
+add_test(NAME discovery_sealed3_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target discovery_sealed3_scores)
+set_tests_properties(discovery_sealed3_build PROPERTIES FIXTURES_SETUP discovery_sealed3 TIMEOUT 600)
+add_test(NAME discovery_sealed3_check_synthesis COMMAND discovery_sealed3_scores --check-synthesis)
+set_tests_properties(discovery_sealed3_check_synthesis PROPERTIES FIXTURES_REQUIRED discovery_sealed3 TIMEOUT 300)
 add_test(NAME example.synth_effect_spec COMMAND hexaglide synth --stops 200 --effect-spec
   ${PROJECT_SOURCE_DIR}/examples/recordings/concealed-effects.spec.json --out ${CMAKE_CURRENT_BINARY_DIR}/concealed.csv
   --truth ${CMAKE_CURRENT_BINARY_DIR}/concealed.truth.json)
