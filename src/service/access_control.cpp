@@ -1,6 +1,8 @@
 #include "access_control.hpp"
 
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <httplib.h>
 #include <cstdlib>
 #include <fstream>
@@ -97,8 +99,14 @@ std::vector<std::string> load_api_tokens(const std::string& path) {
   }
   std::vector<std::string> tokens;
   if (!file.empty()) {
+    errno = 0;
     std::ifstream in(file);
-    if (!in) throw std::runtime_error("cannot read the API token file " + file);
+    if (!in) {
+      // The reason (no such file, permission denied) is what an operator needs to fix a mount.
+      const int reason = errno;
+      throw std::runtime_error("cannot read the API token file " + file +
+                               (reason != 0 ? std::string(": ") + std::strerror(reason) : std::string()));
+    }
     std::string line;
     while (std::getline(in, line)) {
       while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();

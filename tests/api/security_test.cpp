@@ -14,6 +14,7 @@
 
 #include "api/raw_http.hpp"
 #include "api/test_server.hpp"
+#include "service/access_control.hpp"
 
 using hexaglide::service::ServiceConfig;
 using hexaglide::test::TestServer;
@@ -333,6 +334,20 @@ TEST(Security, BearerTokensGuardTheApiAndSeparateCallers) {
   EXPECT_EQ(bob.Get(location.c_str())->status, 404);
   EXPECT_EQ(bob.Delete(location.c_str())->status, 404);
   EXPECT_EQ(alice.Get(location.c_str())->status, 200);
+}
+
+TEST(Security, AnUnreadableTokenFileIsNamedWithTheReason) {
+  const std::filesystem::path dir = hexaglide::test::fresh_temp_dir("hexaglide-token-file");
+  const std::string missing = (dir / "api-tokens").string();
+  try {
+    hexaglide::service::load_api_tokens(missing);
+    ADD_FAILURE() << "a missing token file was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot read the API token file " + missing + ": No such file or directory");
+  }
+  std::ofstream(missing) << "# one token per line\n  carol-token-0123456789  \n";
+  EXPECT_EQ(hexaglide::service::load_api_tokens(missing), std::vector<std::string>{"carol-token-0123456789"});
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Security, NonLoopbackHostNeedsAToken) {
