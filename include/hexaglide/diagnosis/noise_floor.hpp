@@ -18,6 +18,8 @@ struct DifferenceSignals {
   // The sign of each component of the commanded pose's change into the stop (x, y, z, rx, ry, rz;
   // +1, −1, 0 for the first stop or no change); empty: unknown.
   std::vector<Vector6> pose_move_sign;
+  // Every covariate column (load_N, temp_C, ...), each with a value per stop.
+  std::vector<Covariate> covariates;
 };
 
 // The pairing signals of a recording: joints, time, directions of travel, and the signs of the
@@ -32,17 +34,31 @@ struct DifferenceCandidate {
   // way on leg i), "leg_directions" (the nearest stop in joint travel and time among those with
   // the same direction of travel on every leg), "pose_move_signs" (likewise among those whose
   // commanded pose moved with the same signs), "joint_and_time" (the mean of the 4 nearest
-  // stops in joint travel and time: the estimator of issue 12 round 1).
+  // stops in joint travel and time: the estimator of issue 12 round 1), "all_signals" (the
+  // nearest stop in a standardised space of every recorded signal at once — joints, time, each
+  // leg's direction, the pose-move signs, every covariate — with each signal's distance weighted
+  // by how much a pair's disagreement on it inflates the pair's difference: see
+  // robust_difference_noise_estimate).
   std::string pairing;
   double sigma = std::numeric_limits<double>::quiet_NaN();  // 1σ per component, the residual's units
   double standard_error = std::numeric_limits<double>::quiet_NaN();
   int pseudo_residuals = 0;  // stops that got a pseudo-residual
+  // "all_signals" only (NaN otherwise): how much structure the pairs' remaining disagreement on
+  // the signals can have added to sigma (the residual's units): sigma − sqrt(sigma² − b²), b² the
+  // mean over the pairs of Σ_j β_j·Δ_j² (see robust_difference_noise_estimate). A floor this much
+  // lower is as consistent with the recording as sigma itself.
+  double bias_bound = std::numeric_limits<double>::quiet_NaN();
+  // "all_signals" only: the signals in the order of their weights, the heaviest first, with the
+  // weight (relative to a signal that does not predict the difference: 1).
+  std::vector<std::pair<std::string, double>> signal_weights;
 };
 
 struct DifferenceEstimate {
   double sigma = std::numeric_limits<double>::quiet_NaN();  // NaN if no pairing was well determined
   double standard_error = std::numeric_limits<double>::quiet_NaN();
   std::string pairing;  // the smallest well-determined pairing, which gave sigma
+  // The bias bound of the all-signal pairing (DifferenceCandidate::bias_bound; NaN without it).
+  double bias_bound = std::numeric_limits<double>::quiet_NaN();
   // The well-determined pairings within consistent_z standard errors of the smallest, the smallest
   // first: every pairing on a recording without structure, the ones that cancel it on one with.
   std::vector<std::string> consistent;
@@ -79,6 +95,15 @@ struct NoiseFloorOptions {
 // structure the smallest of ten correlated estimates: a few per cent low). Under a smooth effect
 // f of the pairing's signal, a three-point pseudo-residual keeps (h₋·h₊/2)·f''/sqrt(a² + b² + 1) of
 // it (h: the spacings to the two neighbours), so σ² grows by about the mean square of that.
+// The general principle behind the pairings: an effect that is a function f of the recorded
+// signals cancels in a difference only where the pair agrees on the signals f depends on; for a
+// smooth f the pair's half squared difference keeps about Σ_j (∂f/∂s_j)²·Δs_j²/2. The all-signal
+// pairing measures that directly: it pairs each stop with its nearest in a standardised space of
+// every signal (uniform weights), regresses the pairs' e² on their squared disagreements Δ_j²
+// (an empirical variogram: β_j estimates (∂f/∂s_j)²/2 and the intercept σ²), weights each signal
+// by 1 + 50·max(0, β_j)/intercept and pairs again; a residual that depends on load is then paired
+// on load, one that depends on direction × load on both. b² = mean over the final pairs of
+// Σ_j max(0, β_j)·Δ_j² (refitted on them) bounds what the pairing leaves of f.
 DifferenceEstimate robust_difference_noise_estimate(const DifferenceSignals& signals, const std::vector<Vector3>& residual,
                                                     const std::vector<bool>& valid, const DifferenceOptions& options = {});
 
@@ -94,6 +119,8 @@ struct NoiseFloor {
   int difference_stops = 0;
   std::string difference_pairing;  // the pairing that gave difference_mm (DifferenceEstimate::pairing)
   double difference_standard_error_mm = std::numeric_limits<double>::quiet_NaN();
+  // How much structure the all-signal pairing may have left in its estimate (mm; NaN without it).
+  double difference_bias_bound_mm = std::numeric_limits<double>::quiet_NaN();
   std::vector<DifferenceCandidate> difference_candidates;  // every pairing, on the geometry-only residual
   // The same estimate on the final model's residual (NaN until set by refine_noise_floor).
   double difference_final_mm = std::numeric_limits<double>::quiet_NaN();

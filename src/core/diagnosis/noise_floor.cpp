@@ -6,6 +6,8 @@
 #include <limits>
 #include <map>
 
+#include <Eigen/Cholesky>
+
 #include "hexaglide/number_text.hpp"
 #include "hexaglide/invalid_input.hpp"
 #include "hexaglide/units.hpp"
@@ -191,6 +193,170 @@ SquaredPseudoResiduals nearest_in_group(const DifferenceSignals& s, const std::v
   return out;
 }
 
+// The all-signal pairing (DifferenceCandidate "all_signals"): every recorded signal standardised
+// to unit spread over the valid stops (a signal constant over them is left out).
+struct SignalSpace {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> values;  // values[j][k]: signal j at stop k, standardised
+};
+
+SignalSpace signal_space(const DifferenceSignals& s, const std::vector<int>& stops) {
+  SignalSpace space;
+  const size_t n = s.q_mm.size();
+  auto add = [&](const std::string& name, std::vector<double> v) {
+    double mean = 0.0, m2 = 0.0;
+    for (int k : stops) mean += v[k];
+    mean /= stops.size();
+    for (int k : stops) m2 += (v[k] - mean) * (v[k] - mean);
+    const double sd = std::sqrt(m2 / stops.size());
+    if (!(sd > 0.0) || !std::isfinite(sd)) return;
+    for (double& x : v) x = (x - mean) / sd;
+    space.names.push_back(name);
+    space.values.push_back(std::move(v));
+  };
+  for (int i = 0; i < kLegCount; ++i) {
+    std::vector<double> v(n);
+    for (size_t k = 0; k < n; ++k) v[k] = s.q_mm[k][i];
+    add("q" + std::to_string(i + 1) + "_mm", std::move(v));
+  }
+  if (s.time_s.size() == n) add("t_s", s.time_s);
+  if (s.direction.size() == n) {
+    for (int i = 0; i < kLegCount; ++i) {
+      std::vector<double> v(n);
+      for (size_t k = 0; k < n; ++k) v[k] = s.direction[k][i];
+      add("direction_leg" + std::to_string(i + 1), std::move(v));
+    }
+  }
+  if (s.pose_move_sign.size() == n) {
+    for (int c = 0; c < 6; ++c) {
+      std::vector<double> v(n);
+      for (size_t k = 0; k < n; ++k) v[k] = s.pose_move_sign[k][c];
+      add(std::string("pose_move_sign_") + kPoseAxisNames[c], std::move(v));
+    }
+  }
+  for (const Covariate& c : s.covariates) {
+    if (c.values.size() != n) continue;
+    bool finite = true;
+    for (int k : stops) finite = finite && std::isfinite(c.values[k]);
+    if (finite) add(c.name, c.values);
+  }
+  return space;
+}
+
+// Each valid stop's nearest other stop in Σ_j w_j·(s_j(a) − s_j(b))².
+std::vector<int> weighted_nearest(const SignalSpace& space, const std::vector<double>& w, const std::vector<int>& stops) {
+  const size_t m = space.names.size(), count = stops.size();
+  // Row-major copies of the stops' coordinates, scaled by sqrt(w).
+  std::vector<double> x(count * m);
+  for (size_t a = 0; a < count; ++a) {
+    for (size_t j = 0; j < m; ++j) x[a * m + j] = std::sqrt(w[j]) * space.values[j][stops[a]];
+  }
+  std::vector<int> nearest(count, -1);
+  std::vector<double> best(count, std::numeric_limits<double>::infinity());
+  for (size_t a = 0; a < count; ++a) {
+    const double* xa = &x[a * m];
+    for (size_t b = a + 1; b < count; ++b) {
+      const double* xb = &x[b * m];
+      double d = 0.0;
+      for (size_t j = 0; j < m; ++j) d += (xa[j] - xb[j]) * (xa[j] - xb[j]);
+      if (d < best[a]) {
+        best[a] = d;
+        nearest[a] = static_cast<int>(b);
+      }
+      if (d < best[b]) {
+        best[b] = d;
+        nearest[b] = static_cast<int>(a);
+      }
+    }
+  }
+  return nearest;
+}
+
+// The variogram regression of the pairs' half squared differences (per component, averaged over
+// the three) on their squared disagreements, by least squares with a small ridge on the slopes:
+// the intercept and the slopes β_1..β_m, each slope set to 0 unless it exceeds 3 of its
+// standard errors (a signal the difference does not measurably depend on gets no weight).
+struct Variogram {
+  double intercept = 0.0;
+  std::vector<double> slope;  // ≥ 0
+};
+
+Variogram pair_variogram(const SignalSpace& space, const std::vector<int>& stops, const std::vector<int>& nearest,
+                         const std::vector<Vector3>& r) {
+  const int m = static_cast<int>(space.names.size());
+  Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(m + 1, m + 1);
+  Eigen::VectorXd aty = Eigen::VectorXd::Zero(m + 1);
+  Eigen::VectorXd row(m + 1);
+  double yy = 0.0;
+  int pairs = 0;
+  for (size_t a = 0; a < stops.size(); ++a) {
+    if (nearest[a] < 0) continue;
+    const int ka = stops[a], kb = stops[nearest[a]];
+    row[0] = 1.0;
+    for (int j = 0; j < m; ++j) row[j + 1] = std::pow(space.values[j][ka] - space.values[j][kb], 2);
+    const double y = (r[ka] - r[kb]).squaredNorm() / 6.0;
+    ata.selfadjointView<Eigen::Lower>().rankUpdate(row);
+    aty += y * row;
+    yy += y * y;
+    ++pairs;
+  }
+  ata = ata.selfadjointView<Eigen::Lower>();
+  const double ridge = 1e-6 * (ata.diagonal().tail(m).sum() / std::max(1, m) + 1e-300);
+  for (int j = 1; j <= m; ++j) ata(j, j) += ridge;
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(ata);
+  const Eigen::VectorXd beta = ldlt.solve(aty);
+  const double ss = std::max(0.0, yy - beta.dot(aty));
+  const double s2 = ss / std::max(1, pairs - m - 1);
+  const Eigen::MatrixXd inverse = ldlt.solve(Eigen::MatrixXd::Identity(m + 1, m + 1));
+  Variogram v;
+  v.intercept = beta[0];
+  v.slope.assign(m, 0.0);
+  for (int j = 0; j < m; ++j) {
+    const double se = std::sqrt(std::max(0.0, s2 * inverse(j + 1, j + 1)));
+    if (beta[j + 1] > 3.0 * se) v.slope[j] = beta[j + 1];
+  }
+  return v;
+}
+
+// The all-signal pairing: uniform weights, the variogram of those pairs, the weights
+// 1 + kWeightGain·max(0, β_j)/intercept, pairs again; the bias bound from the variogram refitted
+// on the final pairs.
+DifferenceCandidate all_signal_pairing(const DifferenceSignals& s, const std::vector<Vector3>& r,
+                                       const std::vector<int>& stops) {
+  constexpr double kWeightGain = 50.0;
+  DifferenceCandidate c;
+  c.pairing = "all_signals";
+  const SignalSpace space = signal_space(s, stops);
+  const size_t m = space.names.size();
+  if (m == 0 || stops.size() < m + 10) return c;
+  std::vector<double> w(m, 1.0);
+  std::vector<int> nearest = weighted_nearest(space, w, stops);
+  Variogram v = pair_variogram(space, stops, nearest, r);
+  const double intercept = std::max(v.intercept, 1e-30);
+  for (size_t j = 0; j < m; ++j) w[j] = 1.0 + kWeightGain * v.slope[j] / intercept;
+  nearest = weighted_nearest(space, w, stops);
+  SquaredPseudoResiduals p;
+  for (size_t a = 0; a < stops.size(); ++a) {
+    if (nearest[a] >= 0) p.add((r[stops[a]] - r[stops[nearest[a]]]) / std::sqrt(2.0));
+  }
+  c = candidate_from("all_signals", p);
+  v = pair_variogram(space, stops, nearest, r);
+  double b2 = 0.0;
+  int pairs = 0;
+  for (size_t a = 0; a < stops.size(); ++a) {
+    if (nearest[a] < 0) continue;
+    const int ka = stops[a], kb = stops[nearest[a]];
+    for (size_t j = 0; j < m; ++j) b2 += v.slope[j] * std::pow(space.values[j][ka] - space.values[j][kb], 2);
+    ++pairs;
+  }
+  b2 = pairs > 0 ? b2 / pairs : 0.0;
+  if (std::isfinite(c.sigma)) c.bias_bound = c.sigma - std::sqrt(std::max(0.0, c.sigma * c.sigma - b2));
+  for (size_t j = 0; j < m; ++j) c.signal_weights.emplace_back(space.names[j], w[j]);
+  std::stable_sort(c.signal_weights.begin(), c.signal_weights.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  return c;
+}
+
 std::vector<int> valid_stops(const std::vector<bool>& valid, size_t n) {
   std::vector<int> stops;
   for (size_t k = 0; k < n; ++k) {
@@ -224,6 +390,9 @@ DifferenceSignals difference_signals(const Recording& recording, const MotionHis
   for (size_t k = 0; k < n; ++k) s.q_mm[k] = recording.stops[k].q_mm;
   if (recording.time_s.size() == n) s.time_s = recording.time_s;
   if (history.direction.size() == n) s.direction = history.direction;
+  for (const Covariate& c : recording.covariates) {
+    if (c.values.size() == n) s.covariates.push_back(c);
+  }
   if (poses.size() == n) {
     s.pose_move_sign.assign(n, Vector6::Zero());
     for (size_t k = 1; k < n; ++k) {
@@ -280,6 +449,10 @@ DifferenceEstimate robust_difference_noise_estimate(const DifferenceSignals& s, 
     out.candidates.push_back(candidate_from("pose_move_signs", nearest_in_group(s, r, stops, key)));
   }
   out.candidates.push_back(candidate_from("joint_and_time", nearest_mean(s, r, stops, 4)));
+  out.candidates.push_back(all_signal_pairing(s, r, stops));
+  for (const DifferenceCandidate& c : out.candidates) {
+    if (c.pairing == "all_signals") out.bias_bound = c.bias_bound;
+  }
 
   // The smallest well-determined pairing: structure a pairing leaves can only inflate its
   // estimate. The pairings consistent with it (within consistent_z standard errors of the
@@ -346,6 +519,20 @@ std::string pairing_text(const DifferenceEstimate& e, double scale, const char* 
   return t;
 }
 
+// The all-signal pairing's bias bound and its heaviest signals, or nothing without it.
+std::string bias_text(const DifferenceEstimate& e, double scale, const char* format) {
+  for (const DifferenceCandidate& c : e.candidates) {
+    if (c.pairing != "all_signals" || !std::isfinite(c.bias_bound)) continue;
+    std::string heaviest;
+    for (size_t j = 0; j < c.signal_weights.size() && j < 3; ++j) {
+      heaviest += (j ? ", " : "") + c.signal_weights[j].first + format_number(" x%.3g", c.signal_weights[j].second);
+    }
+    return "; the all-signal pairing (weights " + heaviest + ") may keep up to " +
+           format_number(format, scale * c.bias_bound) + " of structure";
+  }
+  return "";
+}
+
 // One sentence on a difference estimate: which pairing gave it, with what error, and the others.
 std::string difference_text(const DifferenceEstimate& e, const std::string& residual, double scale, const char* format) {
   std::string consistent;
@@ -354,7 +541,7 @@ std::string difference_text(const DifferenceEstimate& e, const std::string& resi
          e.pairing + " (" + std::to_string(e.stops) + " stops" +
          (consistent.empty() ? "; no other pairing agrees" : "; agreeing within 2 standard errors: " + consistent) +
          "): " + format_number(format, scale * e.sigma) + " +/- " + format_number(format, scale * e.standard_error) +
-         " (every pairing: " + pairing_text(e, scale, format) + ")";
+         " (every pairing: " + pairing_text(e, scale, format) + ")" + bias_text(e, scale, format);
 }
 
 }  // namespace
@@ -374,6 +561,7 @@ NoiseFloor estimate_noise_floor(const Recording& recording, const MotionHistory&
   f.difference_pairing = e.pairing;
   f.difference_standard_error_mm = e.standard_error;
   f.difference_candidates = e.candidates;
+  f.difference_bias_bound_mm = e.bias_bound;
   if (options.declared_position_mm > 0.0) {
     f.position_mm = f.declared_mm;
     f.method = "declared";
@@ -421,6 +609,7 @@ void refine_noise_floor(NoiseFloor& f, const Recording& recording, const MotionH
   f.difference_pairing = e.pairing;
   f.difference_standard_error_mm = e.standard_error;
   f.difference_stops = e.stops;
+  f.difference_bias_bound_mm = e.bias_bound;
 }
 
 void estimate_rotation_noise_floor(NoiseFloor& f, const Recording& recording, const MotionHistory& history,

@@ -142,6 +142,67 @@ StructureTest grouped_test(const Series& series, const std::vector<int>& group_o
   return grouped_anova(series, idx, group, groups, bins);
 }
 
+// The interaction of a sign with another signal's bins, beyond both main effects: cell
+// c = 2·bin + (sign > 0) (−1: left out). The additive fit (sign effect + bin effect) by
+// backfitting, the cell-means fit, and the F test of the cell means' improvement over the
+// additive fit with (cells − bins − signs + 1) degrees of freedom (those with stops): a residual that depends on the
+// sign alone or on the other signal alone is not an interaction and scores nothing here.
+StructureTest interaction_test(const Series& series, const std::vector<int>& cell_of_stop, int cells) {
+  StructureTest t;
+  std::vector<int> idx;
+  for (size_t k = 0; k < cell_of_stop.size(); ++k) {
+    if (series.valid[k] && cell_of_stop[k] >= 0) idx.push_back(static_cast<int>(k));
+  }
+  const int n = static_cast<int>(idx.size());
+  const int bins = cells / 2;
+  if (bins < 2 || n < 6 * bins) return t;
+  std::vector<double> cell_sum(cells, 0.0);
+  std::vector<int> cell_count(cells, 0);
+  double mean = 0.0;
+  for (int k : idx) {
+    cell_sum[cell_of_stop[k]] += series.y[k];
+    ++cell_count[cell_of_stop[k]];
+    mean += series.y[k];
+  }
+  mean /= n;
+  int used_cells = 0;
+  for (int c : cell_count) used_cells += c > 0 ? 1 : 0;
+  std::vector<double> a(2, 0.0), b(bins, 0.0);
+  for (int it = 0; it < 8; ++it) {
+    std::vector<double> sa(2, 0.0), sb(bins, 0.0);
+    std::vector<int> na(2, 0), nb(bins, 0);
+    for (int k : idx) {
+      const int c = cell_of_stop[k];
+      sa[c % 2] += series.y[k] - mean - b[c / 2];
+      ++na[c % 2];
+    }
+    for (int g = 0; g < 2; ++g) a[g] = na[g] ? sa[g] / na[g] : 0.0;
+    for (int k : idx) {
+      const int c = cell_of_stop[k];
+      sb[c / 2] += series.y[k] - mean - a[c % 2];
+      ++nb[c / 2];
+    }
+    for (int g = 0; g < bins; ++g) b[g] = nb[g] ? sb[g] / nb[g] : 0.0;
+  }
+  double ss_additive = 0.0, ss_cells = 0.0, ss_total = 0.0;
+  for (int k : idx) {
+    const int c = cell_of_stop[k];
+    ss_additive += std::pow(series.y[k] - mean - a[c % 2] - b[c / 2], 2);
+    ss_cells += std::pow(series.y[k] - cell_sum[c] / cell_count[c], 2);
+    ss_total += std::pow(series.y[k] - mean, 2);
+  }
+  std::set<int> used_bins, used_signs;
+  for (int k : idx) {
+    used_bins.insert(cell_of_stop[k] / 2);
+    used_signs.insert(cell_of_stop[k] % 2);
+  }
+  const int dof = used_cells - static_cast<int>(used_bins.size()) - static_cast<int>(used_signs.size()) + 1;
+  if (dof < 1 || n - used_cells < 1) return t;
+  t.score = f_score(std::max(0.0, ss_additive - ss_cells), dof, ss_cells, n - used_cells);
+  t.effect_size = ss_total > 0.0 ? std::sqrt(std::max(0.0, ss_additive - ss_cells) / ss_total) : 0.0;
+  return t;
+}
+
 // Binned one-way ANOVA of y against s (quantile bins over the series' valid stops; a signal with
 // at most `bins` distinct values is binned by value).
 StructureTest binned_test(const Series& series, const std::vector<double>& s, int bins) {
@@ -383,6 +444,7 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     // Precomputed groups (an interaction of two signals), used instead of binning values.
     std::vector<int> groups;
     int group_count = 0;
+    bool interaction = false;  // groups are the cells of a sign × another signal (interaction_test)
   };
   std::vector<Signal> common;
   if (!signals.time_s.empty()) common.push_back({"t_s", "time", signals.time_s});
@@ -423,6 +485,49 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
       common.push_back({c.name + "_lagged", covariate_family(c.name), lowpass(c.values, signals.time_s, time_span / 8.0)});
     }
   }
+  // Interactions of two families: a residual that is a function of a sign (a leg's direction of
+  // travel, a pose-move sign) jointly with another signal (a covariate, time, another sign), which
+  // neither predicts alone when the sign's mean effect averages out over the other (friction that
+  // grows with the load, a wind-up that fades in time, a play that depends on two moves). Groups:
+  // the sign's two values × quantile bins of the other signal (its own values if it has few).
+  auto by_sign = [&](const std::string& name, const std::string& family, const std::vector<double>& sign,
+                     const std::vector<double>& other, int leg) {
+    Signal g{name, family, {}, leg};
+    int bins = 0;
+    const std::vector<int> xb = quantile_groups(other, std::max(2, options.bins / 2), &bins);
+    g.groups.assign(n, -1);
+    for (int k = 0; k < n; ++k) {
+      if (xb[k] >= 0 && sign[k] != 0.0) g.groups[k] = 2 * xb[k] + (sign[k] > 0.0 ? 1 : 0);
+    }
+    g.group_count = 2 * bins;
+    g.interaction = true;
+    return g;
+  };
+  // The other signals of an interaction: every covariate, and time.
+  std::vector<std::pair<std::string, const std::vector<double>*>> others;
+  for (const Covariate& c : signals.covariates) {
+    if (static_cast<int>(c.values.size()) == n) others.emplace_back(c.name, &c.values);
+  }
+  if (static_cast<int>(signals.time_s.size()) == n) others.emplace_back("t_s", &signals.time_s);
+  if (static_cast<int>(signals.nominal_poses.size()) == n) {
+    std::vector<std::vector<double>> move_sign(6, std::vector<double>(n, 0.0));
+    for (int c = 0; c < 6; ++c) {
+      for (int k = 1; k < n; ++k) {
+        const double d = signals.nominal_poses[k].components()[c] - signals.nominal_poses[k - 1].components()[c];
+        move_sign[c][k] = d > 1e-9 ? 1.0 : (d < -1e-9 ? -1.0 : 0.0);
+      }
+    }
+    for (int c = 0; c < 6; ++c) {
+      const std::string sign_name = std::string("pose_move_sign_") + kPoseAxisNames[c];
+      for (const auto& [name, values] : others) {
+        common.push_back(by_sign(sign_name + "_x_" + name, "direction", move_sign[c], *values, -1));
+      }
+      for (int c2 = c + 1; c2 < 6; ++c2) {
+        common.push_back(by_sign(sign_name + "_x_pose_move_sign_" + kPoseAxisNames[c2], "direction", move_sign[c],
+                                 move_sign[c2], -1));
+      }
+    }
+  }
   std::vector<Signal> per_leg;
   for (int i = 0; i < kLegCount; ++i) {
     Signal d{"direction_of_travel", "direction", std::vector<double>(n), i};
@@ -451,6 +556,14 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     for (int k = 0; k < n; ++k) q[k] = signals.q_mm[k][i];
     per_leg.push_back(by_direction("direction_by_travel", "direction", q));
     per_leg.push_back(by_direction("travel_since_reversal_by_direction", "reversal_travel", r.values));
+    for (const auto& [name, values] : others) {
+      per_leg.push_back(by_sign("direction_x_" + name, "direction", d.values, *values, i));
+    }
+    if (!signals.load_N.empty()) {
+      std::vector<double> force(n);
+      for (int k = 0; k < n; ++k) force[k] = signals.force_per_load[k][i] * signals.load_N[k];
+      per_leg.push_back(by_sign("direction_x_leg_force_N", "direction", d.values, force, i));
+    }
     per_leg.push_back(std::move(d));
     per_leg.push_back(std::move(r));
     per_leg.push_back(std::move(v));
@@ -482,14 +595,16 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
   };
   for (const Series& s : series) {
     if (s.count < 3 * options.bins) continue;
-    for (const Signal& sig : common) add(s, binned_test(s, sig.values, options.bins), sig.name, sig.family);
+    auto test_of = [&](const Signal& sig) {
+      if (sig.interaction) return interaction_test(s, sig.groups, sig.group_count);
+      return sig.groups.empty() ? binned_test(s, sig.values, options.bins)
+                                : grouped_test(s, sig.groups, sig.group_count, options.bins);
+    };
+    for (const Signal& sig : common) add(s, test_of(sig), sig.name, sig.family);
     for (const Signal& sig : per_leg) {
       if (s.leg >= 0 && sig.leg != s.leg) continue;
       const std::string name = s.leg >= 0 ? sig.name : sig.name + "_leg" + std::to_string(sig.leg + 1);
-      add(s,
-          sig.groups.empty() ? binned_test(s, sig.values, options.bins)
-                             : grouped_test(s, sig.groups, sig.group_count, options.bins),
-          name, sig.family);
+      add(s, test_of(sig), name, sig.family);
     }
     // Harmonics of time: the strongest period of a sine–cosine periodogram in t (a cycle of the
     // shop's air or of the instrument's stand that 8 bins of t average away).

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -220,14 +221,18 @@ TEST(NoiseFloor, EveryPairingEstimatesPureNoiseAndTheSmallestIsAFewPercentLow) {
   for (unsigned seed = 1; seed <= seeds; ++seed) {
     const Stops s = random_stops_with_history(500, 0.005, 100 + seed);
     const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
-    ASSERT_EQ(e.candidates.size(), 10u);  // time, six legs' travel, leg directions, pose move signs, joint and time
+    // time, six legs' travel, leg directions, pose move signs, joint and time, all signals
+    ASSERT_EQ(e.candidates.size(), 11u);
     for (const DifferenceCandidate& c : e.candidates) {
       EXPECT_GE(c.pseudo_residuals, 300) << c.pairing;
       // Each pairing alone is unbiased: within 4 of its standard errors (0.80·σ·sqrt(2/(3N))).
       EXPECT_NEAR(c.sigma, 0.005, 4.0 * c.standard_error) << c.pairing << " seed " << seed;
       EXPECT_NEAR(c.standard_error / c.sigma, 0.80 * std::sqrt(2.0 / (3.0 * c.pseudo_residuals)), 1e-3);
     }
-    EXPECT_GE(e.consistent.size(), 8u) << "on pure noise the pairings agree";
+    EXPECT_GE(e.consistent.size(), 9u) << "on pure noise the pairings agree";
+    // No signal predicts pure noise: the all-signal pairing's bias bound is a small fraction of σ
+    // (a slope passes its 3-standard-error gate by chance among the ~25 signals now and then).
+    EXPECT_LT(pairing(e, "all_signals").bias_bound, 0.1 * 0.005) << "seed " << seed;
     sum += e.sigma / 0.005;
   }
   // The smallest of ten correlated estimates: low by a few per cent on average, never by 20 %.
@@ -312,4 +317,74 @@ TEST(NoiseFloor, TooFewStopsGiveNoEstimateAndNoPairingIsTrustedBelowItsMinimum) 
   const DifferenceEstimate e = robust_difference_noise_estimate(m.signals, m.r, m.valid, o);
   EXPECT_TRUE(std::isnan(e.sigma));
   EXPECT_FALSE(e.candidates.empty());  // the pairings are still reported
+}
+
+namespace {
+
+// A load per stop (N), drawn here: a payload changed at every stop, 0–250 N.
+std::vector<double> random_loads(int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 250.0);
+  std::vector<double> load(n);
+  for (double& l : load) l = u(rng);
+  return load;
+}
+
+}  // namespace
+
+TEST(NoiseFloor, AFrictionGrowingWithTheLoadOnOneLegIsPairedOnDirectionAndLoad) {
+  // −c·direction·load on leg 3 (c = 1.2e-4 mm/N: 30 um at 250 N), seen along a fixed direction of
+  // the position residual, after a constant backlash took its mean out: c·dir·(load − mean). No
+  // pairing of round 3 agrees on the load, so each keeps part of it; pairing on all signals at
+  // once, weighted by what predicts the difference, does.
+  for (unsigned seed : {31u, 32u, 33u}) {
+    Stops s = random_stops_with_history(400, 0.006, seed);
+    const std::vector<double> load = random_loads(400, seed + 100);
+    s.signals.covariates = {{"load_N", load}};
+    double mean = 0.0;
+    for (double l : load) mean += l / load.size();
+    const Vector3 along = Vector3(0.5, 0.4, -0.77).normalized();
+    for (size_t k = 0; k < s.r.size(); ++k) s.r[k] += along * -1.2e-4 * s.signals.direction[k][2] * (load[k] - mean);
+    const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+    for (const DifferenceCandidate& c : e.candidates) {
+      if (c.pairing != "all_signals") EXPECT_GT(c.sigma, 1.2 * 0.006) << c.pairing << " seed " << seed;
+    }
+    EXPECT_EQ(e.pairing, "all_signals") << "seed " << seed;
+    EXPECT_LT(e.sigma, 1.2 * 0.006) << "seed " << seed;
+    EXPECT_GT(e.sigma, 0.85 * 0.006) << "seed " << seed;
+    const DifferenceCandidate& all = pairing(e, "all_signals");
+    // The pairs were made to agree on the load: it weighs more than a signal that does not
+    // predict the difference (weight 1).
+    bool load_weighted = false;
+    for (const auto& [name, weight] : all.signal_weights) load_weighted = load_weighted || (name == "load_N" && weight > 2.0);
+    EXPECT_TRUE(load_weighted) << "seed " << seed;
+    // The bias bound covers what the floor keeps of the effect.
+    EXPECT_GE(all.bias_bound, 0.0);
+    EXPECT_GE(all.bias_bound, all.sigma - 0.006 - 2.0 * all.standard_error)
+        << "seed " << seed;
+  }
+}
+
+TEST(NoiseFloor, AStepInTimeIsCancelledByPairingsInTime) {
+  // A coupling that slips once: every stop after the slip is 25 um off along one direction.
+  Stops s = random_stops_with_history(400, 0.006, 34);
+  const Vector3 along = Vector3(0.2, -0.9, 0.4).normalized();
+  for (size_t k = 0; k < s.r.size(); ++k) {
+    if (s.signals.time_s[k] > 0.4 * s.signals.time_s.back()) s.r[k] += along * 0.025;
+  }
+  const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+  EXPECT_GT(pairing(e, "leg_directions").sigma, 1.3 * 0.006);
+  EXPECT_LT(e.sigma, 1.1 * 0.006);
+  EXPECT_LT(pairing(e, "all_signals").sigma, 1.2 * 0.006);
+}
+
+TEST(NoiseFloor, AnInteractionOfTwoPoseMoveSignsIsPairedOnBoth) {
+  Stops s = random_stops_with_history(400, 0.006, 35);
+  for (size_t k = 0; k < s.r.size(); ++k) {
+    s.r[k] += Vector3(0.0, 0.010, -0.006) * s.signals.pose_move_sign[k][0] * s.signals.pose_move_sign[k][4];
+  }
+  const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+  EXPECT_GT(pairing(e, "joint_and_time").sigma, 1.3 * 0.006);
+  EXPECT_LT(pairing(e, "all_signals").sigma, 1.15 * 0.006);
+  EXPECT_LT(e.sigma, 1.1 * 0.006);
 }

@@ -210,3 +210,84 @@ TEST(ResidualStructure, ATimeCycleIsFoundByThePeriodogramInTimeWithItsPeriod) {
   EXPECT_GT(found->scanned, 100);
   EXPECT_NEAR(found->ranking_score(), found->score - std::log10(found->scanned), 1e-9);
 }
+
+namespace {
+
+// A load per stop (N): a payload changed between blocks of 7 stops, 0–250 N.
+std::vector<double> block_loads(int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 250.0);
+  std::vector<double> load(n);
+  double value = 0.0;
+  for (int k = 0; k < n; ++k) {
+    if (k % 7 == 0) value = u(rng);
+    load[k] = value;
+  }
+  return load;
+}
+
+Pose random_pose(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vector3 p(10 * u(rng), 10 * u(rng), 300 + 5 * u(rng));
+  const Vector3 e(0.02 * u(rng), 0.02 * u(rng), 0.02 * u(rng));
+  return Pose::from_euler(p, e);
+}
+
+// The sign of each commanded pose component's move, as the structure test forms it.
+double move_sign(const EffectSignals& s, int k, int c) {
+  if (k == 0) return 0.0;
+  const double d = s.nominal_poses[k].components()[c] - s.nominal_poses[k - 1].components()[c];
+  return d > 1e-9 ? 1.0 : (d < -1e-9 ? -1.0 : 0.0);
+}
+
+}  // namespace
+
+TEST(ResidualStructure, NoiseHasNoStructureWithALoadAndPosesToInteractWith) {
+  for (unsigned seed : {41u, 42u, 43u, 44u, 45u}) {
+    Case c = noise_case(600, seed);
+    c.signals.covariates.push_back({"load_N", block_loads(600, seed)});
+    std::mt19937_64 rng(seed);
+    for (int k = 0; k < 600; ++k) c.signals.nominal_poses.push_back(random_pose(rng));
+    const ResidualStructure s = run(c);
+    EXPECT_FALSE(s.structure_found()) << "seed " << seed << ": " << s.tests.front().series << " ~ "
+                                      << s.tests.front().signal << " score " << s.tests.front().score;
+  }
+}
+
+TEST(ResidualStructure, FindsAFrictionThatGrowsWithTheLoadByDirectionOnTheRightLeg) {
+  // c·dir·(load − mean load) on leg 4: what a constant backlash leaves of a friction that grows
+  // with the load. Neither the direction nor the load predicts it alone.
+  Case c = noise_case(600, 46);
+  const std::vector<double> load = block_loads(600, 46);
+  c.signals.covariates.push_back({"load_N", load});
+  double mean = 0.0;
+  for (double l : load) mean += l / load.size();
+  for (size_t k = 0; k < c.joint.size(); ++k) c.joint[k][3] += 6e-5 * c.signals.history.direction[k][3] * (load[k] - mean);
+  const ResidualStructure s = run(c);
+  ASSERT_TRUE(s.structure_found());
+  EXPECT_EQ(s.tests.front().series, "leg 4");
+  EXPECT_EQ(s.tests.front().signal, "direction_x_load_N");
+  for (const StructureTest& t : s.significant()) {
+    if (t.leg >= 0) EXPECT_EQ(t.leg, 3) << t.series << " ~ " << t.signal;
+  }
+}
+
+TEST(ResidualStructure, FindsAnInteractionOfTwoPoseMoveSigns) {
+  Case c = noise_case(600, 47);
+  std::mt19937_64 rng(47);
+  for (int k = 0; k < 600; ++k) c.signals.nominal_poses.push_back(random_pose(rng));
+  for (int k = 0; k < 600; ++k) c.position[k].y() += 0.008 * move_sign(c.signals, k, 0) * move_sign(c.signals, k, 4);
+  const ResidualStructure s = run(c);
+  ASSERT_TRUE(s.structure_found());
+  EXPECT_EQ(s.tests.front().series, "y");
+  EXPECT_EQ(s.tests.front().signal, "pose_move_sign_x_x_pose_move_sign_ry");
+}
+
+TEST(ResidualStructure, FindsAStepInTime) {
+  Case c = noise_case(600, 48);
+  for (int k = 300; k < 600; ++k) c.joint[k][1] += 0.006;
+  const ResidualStructure s = run(c);
+  ASSERT_TRUE(s.structure_found());
+  EXPECT_EQ(s.tests.front().series, "leg 2");
+  EXPECT_EQ(s.tests.front().family, "time");
+}
