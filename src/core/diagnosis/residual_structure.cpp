@@ -191,12 +191,14 @@ StructureTest interaction_test(const Series& series, const std::vector<int>& cel
     ss_cells += std::pow(series.y[k] - cell_sum[c] / cell_count[c], 2);
     ss_total += std::pow(series.y[k] - mean, 2);
   }
-  std::set<int> used_bins, used_signs;
-  for (int k : idx) {
-    used_bins.insert(cell_of_stop[k] / 2);
-    used_signs.insert(cell_of_stop[k] % 2);
+  int used_bins = 0, used_signs = 0;
+  for (int g = 0; g < bins; ++g) used_bins += cell_count[2 * g] + cell_count[2 * g + 1] > 0 ? 1 : 0;
+  for (int sign = 0; sign < 2; ++sign) {
+    int members = 0;
+    for (int g = 0; g < bins; ++g) members += cell_count[2 * g + sign];
+    used_signs += members > 0 ? 1 : 0;
   }
-  const int dof = used_cells - static_cast<int>(used_bins.size()) - static_cast<int>(used_signs.size()) + 1;
+  const int dof = used_cells - used_bins - used_signs + 1;
   if (dof < 1 || n - used_cells < 1) return t;
   t.score = f_score(std::max(0.0, ss_additive - ss_cells), dof, ss_cells, n - used_cells);
   t.effect_size = ss_total > 0.0 ? std::sqrt(std::max(0.0, ss_additive - ss_cells) / ss_total) : 0.0;
