@@ -16,7 +16,12 @@ namespace hexaglide {
 // commanded pose move component; reversal_travel — each leg's travel since reversal, alone and by
 // direction; screw_phase — the strongest period of each leg's q; velocity — each leg's last move;
 // pose — the commanded pose; load, temperature, covariate — the covariates and their lags; order —
-// stop index and the lag-1 autocorrelation.
+// stop index and the lag-1 autocorrelation. Interactions (family "direction"): each leg's
+// direction of travel × each covariate, × time and × the leg's axial force ("direction_x_load_N",
+// ...), each pose-move sign × each covariate, × time and × each other pose-move sign
+// ("pose_move_sign_x_x_pose_move_sign_ry"), each tested beyond both main effects (the cell means
+// of sign × quantile bins against the additive fit), so that a residual neither signal predicts
+// alone is still found and named by the pair.
 struct StructureTest {
   std::string series;  // "leg 3" (its equivalent joint residual) or "x", "y", "z" (position residual)
   int leg = -1;        // 0-based for a leg series, −1 for a position component
