@@ -239,11 +239,12 @@ json diagnosis_to_json(const Diagnosis& d, const Geometry& nominal, const Diagno
                           {"difference_stops", f.difference_stops},
                           {"difference_pairing", f.difference_pairing},
                           {"difference_standard_error_mm", number(f.difference_standard_error_mm)},
+                          {"difference_bias_bound_mm", number(f.difference_bias_bound_mm)},
                           {"text", f.text}};
     json pairings = json::array();
     for (const DifferenceCandidate& c : f.difference_candidates) {
       pairings.push_back({{"pairing", c.pairing}, {"mm", number(c.sigma)}, {"standard_error_mm", number(c.standard_error)},
-                          {"pseudo_residuals", c.pseudo_residuals}});
+                          {"pseudo_residuals", c.pseudo_residuals}, {"bias_bound_mm", number(c.bias_bound)}});
     }
     out["noise_floor"]["difference_pairings"] = pairings;
     if (d.rotation_measured) {

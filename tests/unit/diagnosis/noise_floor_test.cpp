@@ -235,7 +235,7 @@ TEST(NoiseFloor, EveryPairingEstimatesPureNoiseAndTheSmallestIsAFewPercentLow) {
     EXPECT_LT(pairing(e, "all_signals").bias_bound, 0.1 * 0.005) << "seed " << seed;
     sum += e.sigma / 0.005;
   }
-  // The smallest of ten correlated estimates: low by a few per cent on average, never by 20 %.
+  // The smallest of eleven correlated estimates: low by a few per cent on average, never by 20 %.
   EXPECT_GT(sum / seeds, 0.93);
   EXPECT_LT(sum / seeds, 1.0);
 }
