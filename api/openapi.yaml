@@ -5001,11 +5001,15 @@ components:
         difference_stops: {type: integer, minimum: 0}
         difference_pairing:
           type: string
-          description: 'The pairing of neighbouring stops whose differences gave the difference estimate (the smallest well-determined one): "time", "leg<i>_travel", "leg_directions", "pose_move_signs" or "joint_and_time"; empty if none could be formed.'
+          description: 'The pairing of neighbouring stops whose differences gave the difference estimate (the smallest well-determined one): "time", "leg<i>_travel", "leg_directions", "pose_move_signs", "joint_and_time" or "all_signals"; empty if none could be formed.'
         difference_standard_error_mm:
           type: [number, 'null']
           minimum: 0
           description: 1σ uncertainty of the difference estimate.
+        difference_bias_bound_mm:
+          type: [number, 'null']
+          minimum: 0
+          description: How much structure the all-signal pairing's remaining disagreement on the signals may have added to its estimate (null without that pairing).
         difference_pairings:
           type: array
           description: Every pairing's estimate on the geometry-only residual.
@@ -5017,6 +5021,10 @@ components:
               mm: {type: [number, 'null'], minimum: 0}
               standard_error_mm: {type: [number, 'null'], minimum: 0}
               pseudo_residuals: {type: integer, minimum: 0}
+              bias_bound_mm:
+                type: [number, 'null']
+                minimum: 0
+                description: The all-signal pairing's bias bound; null for the other pairings.
         text:
           type: string
         rotation_deg:

@@ -2435,16 +2435,20 @@ export interface components {
             repeated_groups: number;
             repeated_dof: number;
             difference_stops: number;
-            /** @description The pairing of neighbouring stops whose differences gave the difference estimate (the smallest well-determined one): "time", "leg<i>_travel", "leg_directions", "pose_move_signs" or "joint_and_time"; empty if none could be formed. */
+            /** @description The pairing of neighbouring stops whose differences gave the difference estimate (the smallest well-determined one): "time", "leg<i>_travel", "leg_directions", "pose_move_signs", "joint_and_time" or "all_signals"; empty if none could be formed. */
             difference_pairing?: string;
             /** @description 1σ uncertainty of the difference estimate. */
             difference_standard_error_mm?: number | null;
+            /** @description How much structure the all-signal pairing's remaining disagreement on the signals may have added to its estimate (null without that pairing). */
+            difference_bias_bound_mm?: number | null;
             /** @description Every pairing's estimate on the geometry-only residual. */
             difference_pairings?: {
                 pairing: string;
                 mm: number | null;
                 standard_error_mm: number | null;
                 pseudo_residuals: number;
+                /** @description The all-signal pairing's bias bound; null for the other pairings. */
+                bias_bound_mm?: number | null;
             }[];
             text: string;
             /** @description Where rotations were measured, the rotation floor, 1σ per rotation component (deg). */
