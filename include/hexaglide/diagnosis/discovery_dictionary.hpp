@@ -32,7 +32,12 @@ namespace hexaglide {
 //  measurement: instrument_drift (x, y, z following a time response, its constant scanned),
 //               instrument_periodic_in_time (sine and cosine of time at the periods of
 //               EffectSignals::candidate_periods_s, the period refined), instrument_rotation_drift,
-//               instrument_scale, measurement_lag.
+//               instrument_scale, measurement_lag;
+//  change points (a step once in stop order, the break stop scanned around
+//               EffectSignals::candidate_break_stops and reported with its 1σ): leg_step_in_order
+//               (one leg's joint reads a constant more from the break on: a coupling that slips),
+//               instrument_frame_step (the instrument's x, y, z zero jumps at the break: a tracker
+//               beam re-acquired).
 // Rival readings of one residual share a PhysicsEffect::rival_group ("travel P2", "travel P3",
 // "direction", "time", "scale"), which decide_rival_readings weighs on the held-out stops.
 // Terms whose signals the recording lacks are not made.
@@ -47,5 +52,13 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
 // (EffectSignals::candidate_periods_s).
 std::vector<double> residual_time_periods(const std::vector<double>& time_s, const std::vector<Vector3>& residual_mm,
                                           const std::vector<bool>& valid, int count = 3);
+
+// The `count` stops (0-based, the first stop of the new level) where a position residual most
+// likely steps once in stop order: the statistic Σ_c S_c(k)²·n/(k·(n − k)) of the cumulative sums
+// S_c(k) of each component's deviation from its mean over the first k valid stops (the likelihood
+// ratio of one mean shift at k under equal noise), its highest maxima at least n/10 stops apart,
+// at least max(5, n/50) stops from either end. Empty with fewer than 30 valid stops.
+std::vector<int> residual_change_points(const std::vector<Vector3>& residual_mm, const std::vector<bool>& valid,
+                                        int count = 2);
 
 }  // namespace hexaglide

@@ -61,6 +61,10 @@ struct EffectSignals {
   // geometry-calibrated residual against t_s (residual_time_periods, discovery_dictionary.hpp):
   // the periods the dictionary's periodic-in-time terms scan.
   std::vector<double> candidate_periods_s;
+  // Stops (0-based, the first of the new level) where the position residual most likely steps
+  // once in stop order, found by the cumulative sums of the geometry-calibrated residual
+  // (residual_change_points, discovery_dictionary.hpp): the breaks the dictionary's step terms scan.
+  std::vector<int> candidate_break_stops;
   SeriesCache cache;
 
   int stop_count() const { return static_cast<int>(q_mm.size()); }
@@ -143,6 +147,9 @@ class PhysicsEffect {
   virtual double constant() const { return 0.0; }
   virtual double constant_uncertainty() const { return 0.0; }
   virtual bool constant_log_scale() const { return false; }
+  // The constant takes discrete values only (a stop index): its grid is scanned without
+  // refinement and its 1σ is read from the profile of the screening BIC over the grid.
+  virtual bool constant_discrete() const { return false; }
   virtual std::vector<double> constant_grid(const EffectSignals&) const { return {}; }
   // The value that needs no fit (the declared lead; 0 for the linear form), NaN if none: any other
   // value counts as one more fitted parameter in the information criterion.

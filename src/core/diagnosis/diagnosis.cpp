@@ -418,6 +418,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     const ResidualAnalysis training_geometry = analyse_residuals(recording, signals, nominal, geometry_fit.model, e, 1);
     signals.candidate_periods_mm = residual_periods(training_geometry, recording, signals, options.structure);
     if (!signals.time_s.empty()) signals.candidate_periods_s = residual_time_periods(signals.time_s, r, valid);
+    signals.candidate_break_stops = residual_change_points(r, valid);
   }
   SelectionOptions selection_options = options.selection;
   if (options.discover) selection_options.discovered = discovery_dictionary(signals, nominal);

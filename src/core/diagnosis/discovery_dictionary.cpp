@@ -29,6 +29,7 @@ struct TermForm {
   std::string constant_name;
   double constant = 0.0, constant_std = 0.0;
   bool log_scale = true;
+  bool discrete = false;  // PhysicsEffect::constant_discrete
   std::vector<double> grid;
   double nominal = std::numeric_limits<double>::quiet_NaN();  // the value that needs no fit
   std::function<TermForm(double)> make;
@@ -66,6 +67,7 @@ class DictionaryEffect final : public PhysicsEffect {
   double constant() const override { return f_.constant; }
   double constant_uncertainty() const override { return f_.constant_std; }
   bool constant_log_scale() const override { return f_.log_scale; }
+  bool constant_discrete() const override { return f_.discrete; }
   std::vector<double> constant_grid(const EffectSignals&) const override { return f_.make ? f_.grid : std::vector<double>{}; }
   double nominal_constant(const EffectSignals&) const override { return f_.nominal; }
   std::vector<int> acting_legs() const override { return f_.legs; }
@@ -541,6 +543,102 @@ TermForm instrument_periodic(double period_s, const EffectSignals& s0) {
 }
 }  // namespace
 
+namespace {
+
+// The break stops a step term scans: each candidate break ±4 stops, within 1..n − 1.
+std::vector<double> break_stop_grid(const EffectSignals& s) {
+  std::vector<double> grid;
+  const int n = s.stop_count();
+  for (int b : s.candidate_break_stops) {
+    for (int k = b - 4; k <= b + 4; ++k) {
+      if (k >= 1 && k <= n - 1) grid.push_back(k);
+    }
+  }
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  return grid;
+}
+
+// A change point: a step once in stop order, from stop `from_stop` (0-based) on. At the leg site,
+// one leg's joint (a coupling that slips once); at the measurement site, the instrument's x, y, z
+// zero (a tracker beam broken and re-acquired).
+TermForm step_in_order(ModelSite site, int from_stop, const EffectSignals& s0) {
+  TermForm f;
+  f.site = site;
+  f.signal_name = "stop_index";
+  f.family = "order";
+  f.rival = "step";
+  const std::string at = std::to_string(from_stop + 1);
+  if (site == ModelSite::leg) {
+    f.name = "leg_step_in_order";
+    f.coefficients = {"step_mm"};
+    f.formula = "dq_i = c_i for stops from " + at + " on (1-based), 0 before";
+    f.physics = "The leg's joint reading jumps once during the run and keeps the offset (a motor coupling or a "
+                "clamp that slipped once, an encoder that lost counts): a step in stop order, not a drift.";
+    f.evidence = "steps once, at stop " + at + ", and keeps the new level";
+    f.joint = [from_stop](const EffectSignals&, int stop, int, double* b) { b[0] = stop >= from_stop ? 1.0 : 0.0; };
+  } else {
+    f.name = "instrument_frame_step";
+    f.coefficients = {"step_x_mm", "step_y_mm", "step_z_mm"};
+    f.formula = "d(x, y, z)_measured = (a, b, c) for stops from " + at + " on (1-based), 0 before";
+    f.physics = "The instrument's zero jumps once during the run and keeps the offset (a tracker whose beam was "
+                "broken and re-acquired, an instrument moved or re-homed): every later reading is shifted alike, "
+                "wherever the platform is.";
+    f.evidence = "steps once, at stop " + at + ", by the same vector everywhere in the workspace";
+    f.pose = [from_stop](const EffectSignals&, int stop, const ParameterJacobian&, double* a) {
+      const double x = stop >= from_stop ? 1.0 : 0.0;
+      for (int c = 0; c < 3; ++c) a[6 * c + c] = x;
+    };
+  }
+  f.signal = [](const EffectSignals&, int stop, int) { return static_cast<double>(stop); };
+  f.constant_name = "break_stop";
+  f.constant = from_stop;
+  f.log_scale = false;
+  f.discrete = true;
+  f.grid = break_stop_grid(s0);
+  const EffectSignals* sp = &s0;
+  f.make = [site, sp](double v) { return step_in_order(site, static_cast<int>(std::lround(v)), *sp); };
+  return f;
+}
+
+}  // namespace
+
+std::vector<int> residual_change_points(const std::vector<Vector3>& residual_mm, const std::vector<bool>& valid,
+                                        int count) {
+  std::vector<int> index;
+  std::vector<Vector3> r;
+  for (size_t k = 0; k < residual_mm.size() && k < valid.size(); ++k) {
+    if (!valid[k] || !residual_mm[k].allFinite()) continue;
+    index.push_back(static_cast<int>(k));
+    r.push_back(residual_mm[k]);
+  }
+  const int m = static_cast<int>(r.size());
+  if (m < 30 || count <= 0) return {};
+  Vector3 mean = Vector3::Zero();
+  for (const Vector3& v : r) mean += v;
+  mean /= m;
+  // statistic[k]: a shift between valid stops k − 1 and k.
+  std::vector<double> statistic(m, 0.0);
+  Vector3 S = Vector3::Zero();
+  for (int k = 1; k < m; ++k) {
+    S += r[k - 1] - mean;
+    statistic[k] = S.squaredNorm() * m / (static_cast<double>(k) * (m - k));
+  }
+  const int margin = std::max(5, m / 50), apart = std::max(1, m / 10);
+  std::vector<int> breaks;
+  std::vector<bool> taken(m, false);
+  for (int j = 0; j < count; ++j) {
+    int best = -1;
+    for (int k = margin; k <= m - margin; ++k) {
+      if (!taken[k] && (best < 0 || statistic[k] > statistic[best])) best = k;
+    }
+    if (best < 0) break;
+    breaks.push_back(index[best]);
+    for (int k = std::max(0, best - apart); k <= std::min(m - 1, best + apart); ++k) taken[k] = true;
+  }
+  return breaks;
+}
+
 std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const EffectSignals& s, const Geometry& nominal) {
   std::vector<std::shared_ptr<const PhysicsEffect>> out;
   auto add = [&](TermForm f) { out.push_back(std::make_shared<DictionaryEffect>(std::move(f))); };
@@ -880,6 +978,12 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     f.signal = [home](const EffectSignals& sig, int stop, int) { return (sig.nominal_poses[stop].position_B_mm - home).norm(); };
     f.rival = "scale";
     add(f);
+  }
+  // Change points: a step once in stop order, at the leg and the measurement site.
+  if (!s.candidate_break_stops.empty()) {
+    const int b = s.candidate_break_stops.front();
+    add(step_in_order(ModelSite::leg, b, s));
+    add(step_in_order(ModelSite::measurement, b, s));
   }
   if (static_cast<int>(s.nominal_poses.size()) == s.stop_count()) {
     TermForm f;

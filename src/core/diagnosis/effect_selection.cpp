@@ -178,9 +178,11 @@ Screening screen_family(const CalibrationProblem& problem, const CalibrationFit&
   auto is_nominal = [&](double v) { return std::isfinite(nominal) && std::abs(v - nominal) <= 1e-9 * std::max(1.0, std::abs(nominal)); };
   Screening best;
   size_t best_index = 0;
+  std::vector<double> profile(sorted.size());
   for (size_t i = 0; i < sorted.size(); ++i) {
     Screening s = is_nominal(sorted[i]) ? screen_effect(problem, fit, l, family, min_bic_decrease) : at(sorted[i]);
     if (!is_nominal(sorted[i])) s.bic_change += penalty;
+    profile[i] = s.bic_change;
     if (s.bic_change < best.bic_change) {
       best = std::move(s);
       best_index = i;
@@ -188,6 +190,22 @@ Screening screen_family(const CalibrationProblem& problem, const CalibrationFit&
   }
   if (!best.effect) return best;
   const double v0 = sorted[best_index];
+  if (family->constant_discrete()) {
+    // A discrete constant (a break stop): not refined; its 1σ the half-width of the contiguous
+    // grid values whose BIC is within 1 of the best (Δχ² = 1), at least half a grid step.
+    double step = std::numeric_limits<double>::infinity();
+    if (best_index > 0) step = std::min(step, v0 - sorted[best_index - 1]);
+    if (best_index + 1 < sorted.size()) step = std::min(step, sorted[best_index + 1] - v0);
+    double width = std::isfinite(step) ? 0.5 * step : 0.0;
+    for (size_t i = best_index; i-- > 0 && profile[i] - profile[best_index] <= 1.0;) width = std::max(width, v0 - sorted[i]);
+    for (size_t i = best_index + 1; i < sorted.size() && profile[i] - profile[best_index] <= 1.0; ++i) {
+      width = std::max(width, sorted[i] - v0);
+    }
+    best.owned = family->with_constant(v0, width);
+    best.effect = best.owned.get();
+    best.family = family;
+    return best;
+  }
   if (is_nominal(v0) || !(v0 > 0.0)) return best;  // the nominal form (or the linear one) is not refined
   const bool log_scale = family->constant_log_scale();
   double lo, hi;

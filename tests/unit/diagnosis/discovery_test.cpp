@@ -299,3 +299,57 @@ TEST(Discovery, OneCubicOfEveryScrewIsOneCommonTerm) {
   e.factors = {signal_factor("q_mm", SignalForm::cube)};
   expect_discovered_at(diagnose(concealing(e, 35).recording, paper_prototype()), ModelSite::all_legs);
 }
+
+TEST(Discovery, ChangePointsOfAResidualAreFoundByCumulativeSums) {
+  std::vector<Vector3> r;
+  std::uint64_t z = 11;
+  auto noise = [&z] {
+    z = z * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (static_cast<double>(z >> 11) / 9007199254740992.0 - 0.5) * 0.01;
+  };
+  for (int k = 0; k < 600; ++k) r.push_back(Vector3(noise() + (k >= 217 ? 0.006 : 0.0), noise(), noise()));
+  std::vector<bool> valid(r.size(), true);
+  valid[100] = false;  // a stop left out does not shift the reported index
+  const std::vector<int> breaks = residual_change_points(r, valid, 2);
+  ASSERT_EQ(breaks.size(), 2u);
+  EXPECT_NEAR(breaks[0], 217, 3);
+  EXPECT_GE(std::abs(breaks[1] - breaks[0]), 59);  // the second at least n/10 stops away
+  EXPECT_TRUE(residual_change_points(r, std::vector<bool>(r.size(), false)).empty());
+}
+
+TEST(Discovery, AnInstrumentZeroThatJumpsOnceIsFoundAtTheMeasurementWithItsBreakStop) {
+  // The instrument's z zero jumps by 25 µm from stop 330 (0-based) on.
+  ConcealedEffect e;
+  e.effect = "instrument_zero_jump";
+  e.site = SynthesisSite::measurement;
+  e.target = "frame_z_mm";
+  e.size = 0.025;
+  SignalFactor s = signal_factor("stop_index", SignalForm::step);
+  s.threshold = 330.0;
+  e.factors = {s};
+  const Diagnosis d = diagnose(concealing(e, 35).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::measurement);
+  ASSERT_FALSE(d.findings.empty());
+  ASSERT_EQ(d.findings.front().constants.size(), 1u);
+  EXPECT_EQ(d.findings.front().constants[0].name, "break_stop");
+  EXPECT_NEAR(d.findings.front().constants[0].value, 330.0, 2.0);
+  EXPECT_GT(d.findings.front().constants[0].uncertainty, 0.0);
+  EXPECT_LT(d.findings.front().constants[0].uncertainty, 5.0);
+}
+
+TEST(Discovery, AJointThatSlipsOnceIsFoundOnItsLeg) {
+  // Leg 4's coupling slips once at t = 3000 s: from then on its joint reads 12 µm more.
+  ConcealedEffect e;
+  e.effect = "coupling_slips_once";
+  e.site = SynthesisSite::leg;
+  e.legs = {3};
+  e.size = 0.012;
+  SignalFactor s = signal_factor("t_s", SignalForm::step);
+  s.threshold = 3000.0;
+  e.factors = {s};
+  const Diagnosis d = diagnose(concealing(e, 36).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::leg);
+  ASSERT_FALSE(d.findings.empty());
+  EXPECT_EQ(d.findings.front().effect, "leg_step_in_order");
+  EXPECT_EQ(d.findings.front().legs, std::vector<int>{3});
+}
