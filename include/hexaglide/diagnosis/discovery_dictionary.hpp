@@ -18,6 +18,11 @@ namespace hexaglide {
 //               s0 scanned), following_error (c·last move), compliance_along_travel (load force ×
 //               normalised travel), screw_second_harmonic (sin, cos of 4πq/lead),
 //               thermal_along_travel (temperature rise, else time, × q);
+//  products:    <a>_times_<b> per leg and common_<a>_times_<b> for all legs, generated from the
+//               base signals direction, load_N, a time response (exp(−(t − t0)/τ), τ scanned;
+//               τ = 0: (t − t0)/h) and P1, P2 of the normalised travel, pairwise, except the
+//               pairs a family here already spans (direction × P1, P2; load × P1; time × P1;
+//               P1 × P2);
 //  all_legs:    common_thermal_growth (first-order time constant scanned), common_lead_scale,
 //               common_travel_quadratic, common_travel_cubic, common_dead_band_along_travel,
 //               common_servo_lag, common_compliance;

@@ -601,6 +601,76 @@ TermForm step_in_order(ModelSite site, int from_stop, const EffectSignals& s0) {
   return f;
 }
 
+// A base signal of the joint sites that products are made of: its value at (stop, leg), at a
+// time constant where it is a time response.
+struct JointSignal {
+  std::string name, family, text;
+  std::function<double(const EffectSignals&, int, int, double)> value;
+  bool timed = false;  // a time response: exp(−(t − t0)/τ), τ scanned (τ = 0: (t − t0)/h)
+};
+
+std::vector<JointSignal> joint_signals(const EffectSignals& s, const Scales& sc) {
+  std::vector<JointSignal> out;
+  if (!s.history.direction.empty()) {
+    out.push_back({"direction", "direction", "direction_i",
+                   [](const EffectSignals& g, int stop, int leg, double) { return g.history.direction[stop][leg]; }});
+  }
+  if (!s.load_N.empty()) {
+    out.push_back({"load_N", "load", "load_N", [](const EffectSignals& g, int stop, int, double) { return g.load_N[stop]; }});
+  }
+  if (!s.time_s.empty()) {
+    // A factor that fades with time (a cold start wearing off): exp(−(t − t0)/τ); τ = 0: (t − t0)/h.
+    JointSignal t{"t_s", "time", "r(t)", [](const EffectSignals& g, int stop, int, double tau) {
+                    const double r = time_response(g, tau, true)[stop];
+                    return tau > 0.0 ? 1.0 - r : r;
+                  }};
+    t.timed = true;
+    out.push_back(t);
+  }
+  for (int k = 1; k <= 2; ++k) {
+    out.push_back({"q_mm", "joint", "P" + std::to_string(k) + "(u_i)", [sc, k](const EffectSignals& g, int stop, int leg, double) {
+                     return legendre(k, normalised_travel(sc, g, stop, leg));
+                   }});
+  }
+  return out;
+}
+
+// The product of two base signals at the leg site (one coefficient per leg) or common to all
+// legs; a timed factor's τ is the form's constant.
+TermForm signal_product(const JointSignal& a, const JointSignal& b, bool common, double tau, const EffectSignals& s0) {
+  TermForm f;
+  const std::string factor_b = b.name == "q_mm" ? b.text.substr(0, 2) + "_of_travel" : b.name;
+  f.name = std::string(common ? "common_" : "") + a.name + "_times_" + factor_b;
+  f.site = common ? ModelSite::all_legs : ModelSite::leg;
+  f.coefficients = {"product_coefficient"};
+  f.signal_name = a.name;
+  f.family = a.family;
+  const bool timed = a.timed || b.timed;
+  const std::string r = timed ? (tau > 0.0 ? "exp(-(t - t0)/" + format_number("%.4g", tau) + " s)" : "(t - t0)/h") : "";
+  auto text = [&](const JointSignal& x) { return x.timed ? r : x.text; };
+  f.formula = "dq_i = c" + std::string(common ? "" : "_i") + " * " + text(a) + " * " + text(b) +
+              (common ? " for every leg i" : "") + " (u_i the travel normalised to -1..1, P_k Legendre polynomials)";
+  f.physics = "An effect that is the product of two signals, " + a.name + " and " + b.name +
+              (common ? ", alike on every leg" : "") +
+              " (one signal scales the other's effect: a friction wind-up that grows with the load or fades as the "
+              "machine warms, a compliance that changes along the travel): a generated product of the base signals, "
+              "not a form of the library.";
+  f.evidence = "follows " + a.name + " times " + b.name;
+  f.joint = [a, b, tau](const EffectSignals& g, int stop, int leg, double* out) {
+    out[0] = a.value(g, stop, leg, tau) * b.value(g, stop, leg, tau);
+  };
+  f.signal = [a](const EffectSignals& g, int stop, int leg) { return a.value(g, stop, leg, 0.0); };
+  if (a.family == "direction") f.rival = "direction";
+  if (timed) {
+    f.constant_name = "time_constant_s";
+    f.grid = time_constant_grid(s0);
+    f.nominal = 0.0;
+    const EffectSignals* sp = &s0;
+    f.make = [a, b, common, sp](double v) { return signal_product(a, b, common, v, *sp); };
+  }
+  return f;
+}
+
 }  // namespace
 
 std::vector<int> residual_change_points(const std::vector<Vector3>& residual_mm, const std::vector<bool>& valid,
@@ -747,6 +817,28 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
       return has_temp ? sig.temperature_C[stop] : sig.time_s[stop];
     };
     add(f);
+  }
+
+  // Products of two base signals (direction, the payload load_N, a time response, P1 and P2 of
+  // the travel), per leg and common to all legs. Products a family above already spans are not
+  // made: direction × P1, P2 (dead_band_along_travel), load × P1 (compliance_along_travel reads
+  // the leg force × the travel),
+  // time × P1 (thermal_along_travel with thermal_growth), P1 × P2 (the travel polynomials).
+  {
+    const std::vector<JointSignal> base = joint_signals(s, sc);
+    const std::vector<JointSignal> common_base = joint_signals(s, common_sc);
+    auto spanned = [](const JointSignal& a, const JointSignal& b) {
+      if (b.name != "q_mm") return false;
+      if (a.name == "q_mm") return true;
+      return a.name == "direction" || b.text.rfind("P1", 0) == 0;
+    };
+    for (size_t i = 0; i < base.size(); ++i) {
+      for (size_t j = i + 1; j < base.size(); ++j) {
+        if (spanned(base[i], base[j])) continue;
+        add(signal_product(base[i], base[j], false, 0.0, s));
+        add(signal_product(common_base[i], common_base[j], true, 0.0, s));
+      }
+    }
   }
 
   // All legs as one.

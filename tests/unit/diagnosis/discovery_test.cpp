@@ -353,3 +353,19 @@ TEST(Discovery, AJointThatSlipsOnceIsFoundOnItsLeg) {
   EXPECT_EQ(d.findings.front().effect, "leg_step_in_order");
   EXPECT_EQ(d.findings.front().legs, std::vector<int>{3});
 }
+
+TEST(Discovery, AProductOfDirectionAndLoadIsFoundAsAGeneratedProductNotAsBacklash) {
+  // Leg 2 winds up against its motion in proportion to the payload: −5e-5 mm/N · direction · load_N
+  // (friction that grows with the load; none without a payload). Not the library's backlash.
+  ConcealedEffect e;
+  e.effect = "friction_growing_with_load";
+  e.site = SynthesisSite::leg;
+  e.legs = {1};
+  e.size = -5e-5;
+  e.factors = {signal_factor("direction"), signal_factor("load_N")};
+  const Diagnosis d = diagnose(concealing(e, 37).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::leg);
+  ASSERT_FALSE(d.findings.empty());
+  EXPECT_EQ(d.findings.front().effect, "direction_times_load_N");
+  EXPECT_EQ(d.findings.front().legs, std::vector<int>{1});
+}
