@@ -642,10 +642,16 @@ TermForm signal_product(const JointSignal& a, const JointSignal& b, bool common,
   const std::string factor_b = b.name == "q_mm" ? b.text.substr(0, 2) + "_of_travel" : b.name;
   f.name = std::string(common ? "common_" : "") + a.name + "_times_" + factor_b;
   f.site = common ? ModelSite::all_legs : ModelSite::leg;
-  f.coefficients = {"product_coefficient"};
+  const bool timed = a.timed || b.timed;
+  // The coefficient's unit: mm per unit of the dimensioned factors (load_N; time at τ = 0).
+  std::string unit = "coefficient_mm";
+  for (const JointSignal* x : {&a, &b}) {
+    if (x->name == "load_N") unit += "_per_N";
+    if (x->timed && !(tau > 0.0)) unit += "_per_h";
+  }
+  f.coefficients = {unit};
   f.signal_name = a.name;
   f.family = a.family;
-  const bool timed = a.timed || b.timed;
   const std::string r = timed ? (tau > 0.0 ? "exp(-(t - t0)/" + format_number("%.4g", tau) + " s)" : "(t - t0)/h") : "";
   auto text = [&](const JointSignal& x) { return x.timed ? r : x.text; };
   f.formula = "dq_i = c" + std::string(common ? "" : "_i") + " * " + text(a) + " * " + text(b) +
