@@ -29,6 +29,7 @@ struct TermForm {
   std::string constant_name;
   double constant = 0.0, constant_std = 0.0;
   bool log_scale = true;
+  bool discrete = false;  // PhysicsEffect::constant_discrete
   std::vector<double> grid;
   double nominal = std::numeric_limits<double>::quiet_NaN();  // the value that needs no fit
   std::function<TermForm(double)> make;
@@ -66,6 +67,7 @@ class DictionaryEffect final : public PhysicsEffect {
   double constant() const override { return f_.constant; }
   double constant_uncertainty() const override { return f_.constant_std; }
   bool constant_log_scale() const override { return f_.log_scale; }
+  bool constant_discrete() const override { return f_.discrete; }
   std::vector<double> constant_grid(const EffectSignals&) const override { return f_.make ? f_.grid : std::vector<double>{}; }
   double nominal_constant(const EffectSignals&) const override { return f_.nominal; }
   std::vector<int> acting_legs() const override { return f_.legs; }
@@ -541,6 +543,178 @@ TermForm instrument_periodic(double period_s, const EffectSignals& s0) {
 }
 }  // namespace
 
+namespace {
+
+// The break stops a step term scans: each candidate break ±4 stops, within 1..n − 1.
+std::vector<double> break_stop_grid(const EffectSignals& s) {
+  std::vector<double> grid;
+  const int n = s.stop_count();
+  for (int b : s.candidate_break_stops) {
+    for (int k = b - 4; k <= b + 4; ++k) {
+      if (k >= 1 && k <= n - 1) grid.push_back(k);
+    }
+  }
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  return grid;
+}
+
+// A change point: a step once in stop order, from stop `from_stop` (0-based) on. At the leg site,
+// one leg's joint (a coupling that slips once); at the measurement site, the instrument's x, y, z
+// zero (a tracker beam broken and re-acquired).
+TermForm step_in_order(ModelSite site, int from_stop, const EffectSignals& s0) {
+  TermForm f;
+  f.site = site;
+  f.signal_name = "stop_index";
+  f.family = "order";
+  f.rival = "step";
+  const std::string at = std::to_string(from_stop + 1);
+  if (site == ModelSite::leg) {
+    f.name = "leg_step_in_order";
+    f.coefficients = {"step_mm"};
+    f.formula = "dq_i = c_i for stops from " + at + " on (1-based), 0 before";
+    f.physics = "The leg's joint reading jumps once during the run and keeps the offset (a motor coupling or a "
+                "clamp that slipped once, an encoder that lost counts): a step in stop order, not a drift.";
+    f.evidence = "steps once, at stop " + at + ", and keeps the new level";
+    f.joint = [from_stop](const EffectSignals&, int stop, int, double* b) { b[0] = stop >= from_stop ? 1.0 : 0.0; };
+  } else {
+    f.name = "instrument_frame_step";
+    f.coefficients = {"step_x_mm", "step_y_mm", "step_z_mm"};
+    f.formula = "d(x, y, z)_measured = (a, b, c) for stops from " + at + " on (1-based), 0 before";
+    f.physics = "The instrument's zero jumps once during the run and keeps the offset (a tracker whose beam was "
+                "broken and re-acquired, an instrument moved or re-homed): every later reading is shifted alike, "
+                "wherever the platform is.";
+    f.evidence = "steps once, at stop " + at + ", by the same vector everywhere in the workspace";
+    f.pose = [from_stop](const EffectSignals&, int stop, const ParameterJacobian&, double* a) {
+      const double x = stop >= from_stop ? 1.0 : 0.0;
+      for (int c = 0; c < 3; ++c) a[6 * c + c] = x;
+    };
+  }
+  f.signal = [](const EffectSignals&, int stop, int) { return static_cast<double>(stop); };
+  f.constant_name = "break_stop";
+  f.constant = from_stop;
+  f.log_scale = false;
+  f.discrete = true;
+  f.grid = break_stop_grid(s0);
+  const EffectSignals* sp = &s0;
+  f.make = [site, sp](double v) { return step_in_order(site, static_cast<int>(std::lround(v)), *sp); };
+  return f;
+}
+
+// A base signal of the joint sites that products are made of: its value at (stop, leg), at a
+// time constant where it is a time response.
+struct JointSignal {
+  std::string name, family, text;
+  std::function<double(const EffectSignals&, int, int, double)> value;
+  bool timed = false;  // a time response: exp(−(t − t0)/τ), τ scanned (τ = 0: (t − t0)/h)
+};
+
+std::vector<JointSignal> joint_signals(const EffectSignals& s, const Scales& sc) {
+  std::vector<JointSignal> out;
+  if (!s.history.direction.empty()) {
+    out.push_back({"direction", "direction", "direction_i",
+                   [](const EffectSignals& g, int stop, int leg, double) { return g.history.direction[stop][leg]; }});
+  }
+  if (!s.load_N.empty()) {
+    out.push_back({"load_N", "load", "load_N", [](const EffectSignals& g, int stop, int, double) { return g.load_N[stop]; }});
+  }
+  if (!s.time_s.empty()) {
+    // A factor that fades with time (a cold start wearing off): exp(−(t − t0)/τ); τ = 0: (t − t0)/h.
+    JointSignal t{"t_s", "time", "r(t)", [](const EffectSignals& g, int stop, int, double tau) {
+                    const double r = time_response(g, tau, true)[stop];
+                    return tau > 0.0 ? 1.0 - r : r;
+                  }};
+    t.timed = true;
+    out.push_back(t);
+  }
+  for (int k = 1; k <= 2; ++k) {
+    out.push_back({"q_mm", "joint", "P" + std::to_string(k) + "(u_i)", [sc, k](const EffectSignals& g, int stop, int leg, double) {
+                     return legendre(k, normalised_travel(sc, g, stop, leg));
+                   }});
+  }
+  return out;
+}
+
+// The product of two base signals at the leg site (one coefficient per leg) or common to all
+// legs; a timed factor's τ is the form's constant.
+TermForm signal_product(const JointSignal& a, const JointSignal& b, bool common, double tau, const EffectSignals& s0) {
+  TermForm f;
+  const std::string factor_b = b.name == "q_mm" ? b.text.substr(0, 2) + "_of_travel" : b.name;
+  f.name = std::string(common ? "common_" : "") + a.name + "_times_" + factor_b;
+  f.site = common ? ModelSite::all_legs : ModelSite::leg;
+  const bool timed = a.timed || b.timed;
+  // The coefficient's unit: mm per unit of the dimensioned factors (load_N; time at τ = 0).
+  std::string unit = "coefficient_mm";
+  for (const JointSignal* x : {&a, &b}) {
+    if (x->name == "load_N") unit += "_per_N";
+    if (x->timed && !(tau > 0.0)) unit += "_per_h";
+  }
+  f.coefficients = {unit};
+  f.signal_name = a.name;
+  f.family = a.family;
+  const std::string r = timed ? (tau > 0.0 ? "exp(-(t - t0)/" + format_number("%.4g", tau) + " s)" : "(t - t0)/h") : "";
+  auto text = [&](const JointSignal& x) { return x.timed ? r : x.text; };
+  f.formula = "dq_i = c" + std::string(common ? "" : "_i") + " * " + text(a) + " * " + text(b) +
+              (common ? " for every leg i" : "") + " (u_i the travel normalised to -1..1, P_k Legendre polynomials)";
+  f.physics = "An effect that is the product of two signals, " + a.name + " and " + b.name +
+              (common ? ", alike on every leg" : "") +
+              " (one signal scales the other's effect: a friction wind-up that grows with the load or fades as the "
+              "machine warms, a compliance that changes along the travel): a generated product of the base signals, "
+              "not a form of the library.";
+  f.evidence = "follows " + a.name + " times " + b.name;
+  f.joint = [a, b, tau](const EffectSignals& g, int stop, int leg, double* out) {
+    out[0] = a.value(g, stop, leg, tau) * b.value(g, stop, leg, tau);
+  };
+  f.signal = [a](const EffectSignals& g, int stop, int leg) { return a.value(g, stop, leg, 0.0); };
+  if (a.family == "direction") f.rival = "direction";
+  if (timed) {
+    f.constant_name = "time_constant_s";
+    f.grid = time_constant_grid(s0);
+    f.nominal = 0.0;
+    const EffectSignals* sp = &s0;
+    f.make = [a, b, common, sp](double v) { return signal_product(a, b, common, v, *sp); };
+  }
+  return f;
+}
+
+}  // namespace
+
+std::vector<int> residual_change_points(const std::vector<Vector3>& residual_mm, const std::vector<bool>& valid,
+                                        int count) {
+  std::vector<int> index;
+  std::vector<Vector3> r;
+  for (size_t k = 0; k < residual_mm.size() && k < valid.size(); ++k) {
+    if (!valid[k] || !residual_mm[k].allFinite()) continue;
+    index.push_back(static_cast<int>(k));
+    r.push_back(residual_mm[k]);
+  }
+  const int m = static_cast<int>(r.size());
+  if (m < 30 || count <= 0) return {};
+  Vector3 mean = Vector3::Zero();
+  for (const Vector3& v : r) mean += v;
+  mean /= m;
+  // statistic[k]: a shift between valid stops k − 1 and k.
+  std::vector<double> statistic(m, 0.0);
+  Vector3 S = Vector3::Zero();
+  for (int k = 1; k < m; ++k) {
+    S += r[k - 1] - mean;
+    statistic[k] = S.squaredNorm() * m / (static_cast<double>(k) * (m - k));
+  }
+  const int margin = std::max(5, m / 50), apart = std::max(1, m / 10);
+  std::vector<int> breaks;
+  std::vector<bool> taken(m, false);
+  for (int j = 0; j < count; ++j) {
+    int best = -1;
+    for (int k = margin; k <= m - margin; ++k) {
+      if (!taken[k] && (best < 0 || statistic[k] > statistic[best])) best = k;
+    }
+    if (best < 0) break;
+    breaks.push_back(index[best]);
+    for (int k = std::max(0, best - apart); k <= std::min(m - 1, best + apart); ++k) taken[k] = true;
+  }
+  return breaks;
+}
+
 std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const EffectSignals& s, const Geometry& nominal) {
   std::vector<std::shared_ptr<const PhysicsEffect>> out;
   auto add = [&](TermForm f) { out.push_back(std::make_shared<DictionaryEffect>(std::move(f))); };
@@ -649,6 +823,28 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
       return has_temp ? sig.temperature_C[stop] : sig.time_s[stop];
     };
     add(f);
+  }
+
+  // Products of two base signals (direction, the payload load_N, a time response, P1 and P2 of
+  // the travel), per leg and common to all legs. Products a family above already spans are not
+  // made: direction × P1, P2 (dead_band_along_travel), load × P1 (compliance_along_travel reads
+  // the leg force × the travel),
+  // time × P1 (thermal_along_travel with thermal_growth), P1 × P2 (the travel polynomials).
+  {
+    const std::vector<JointSignal> base = joint_signals(s, sc);
+    const std::vector<JointSignal> common_base = joint_signals(s, common_sc);
+    auto spanned = [](const JointSignal& a, const JointSignal& b) {
+      if (b.name != "q_mm") return false;
+      if (a.name == "q_mm") return true;
+      return a.name == "direction" || b.text.rfind("P1", 0) == 0;
+    };
+    for (size_t i = 0; i < base.size(); ++i) {
+      for (size_t j = i + 1; j < base.size(); ++j) {
+        if (spanned(base[i], base[j])) continue;
+        add(signal_product(base[i], base[j], false, 0.0, s));
+        add(signal_product(common_base[i], common_base[j], true, 0.0, s));
+      }
+    }
   }
 
   // All legs as one.
@@ -880,6 +1076,12 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     f.signal = [home](const EffectSignals& sig, int stop, int) { return (sig.nominal_poses[stop].position_B_mm - home).norm(); };
     f.rival = "scale";
     add(f);
+  }
+  // Change points: a step once in stop order, at the leg and the measurement site.
+  if (!s.candidate_break_stops.empty()) {
+    const int b = s.candidate_break_stops.front();
+    add(step_in_order(ModelSite::leg, b, s));
+    add(step_in_order(ModelSite::measurement, b, s));
   }
   if (static_cast<int>(s.nominal_poses.size()) == s.stop_count()) {
     TermForm f;
