@@ -89,8 +89,8 @@ add_dependencies(commissioning_command_test hexaglide)
 # Issue 12 blind proof. Always: the synthesizer's concealed effects, the scorer and the case table.
 # The DEV blind criteria (ctest -L discovery_dev) are registered with -DHEXAGLIDE_DISCOVERY_DEV=ON
 # once the estimator's method is merged; the SEALED sets' diagnoses are never registered: the
-# coordinator runs build/tests/discovery_sealed{,2,3}_scores once each, at the end (ctest runs only
-# SEALED3's --check-synthesis, which diagnoses nothing).
+# coordinator runs build/tests/discovery_sealed{,2,3,4}_scores once each, at the end (ctest runs only
+# SEALED3's and SEALED4's --check-synthesis, which diagnose nothing).
 option(HEXAGLIDE_DISCOVERY_DEV "register the issue-12 DEV blind test (ctest label discovery_dev)" OFF)
 add_library(discovery_proof_support STATIC acceptance/discovery_cases.cpp acceptance/discovery_proof_scoring.cpp
   acceptance/discovery_synthesis_check.cpp)
@@ -138,6 +138,17 @@ add_test(NAME discovery_sealed3_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_B
 set_tests_properties(discovery_sealed3_build PROPERTIES FIXTURES_SETUP discovery_sealed3 TIMEOUT 600)
 add_test(NAME discovery_sealed3_check_synthesis COMMAND discovery_sealed3_scores --check-synthesis)
 set_tests_properties(discovery_sealed3_check_synthesis PROPERTIES FIXTURES_REQUIRED discovery_sealed3 TIMEOUT 300)
+# The fourth SEALED set (issue 12, round 4): as the third, built only when asked for; the coordinator
+# runs build/tests/discovery_sealed4_scores once, after the merge; ctest runs only its --check-synthesis.
+add_executable(discovery_sealed4_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed4_scores.cpp
+  acceptance/discovery_sealed4_cases.cpp)
+target_link_libraries(discovery_sealed4_scores PRIVATE discovery_proof_support)
+target_compile_definitions(discovery_sealed4_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
+add_dependencies(discovery_sealed4_scores hexaglide)
+add_test(NAME discovery_sealed4_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target discovery_sealed4_scores)
+set_tests_properties(discovery_sealed4_build PROPERTIES FIXTURES_SETUP discovery_sealed4 TIMEOUT 600)
+add_test(NAME discovery_sealed4_check_synthesis COMMAND discovery_sealed4_scores --check-synthesis)
+set_tests_properties(discovery_sealed4_check_synthesis PROPERTIES FIXTURES_REQUIRED discovery_sealed4 TIMEOUT 300)
 add_test(NAME example.synth_effect_spec COMMAND hexaglide synth --stops 200 --effect-spec
   ${PROJECT_SOURCE_DIR}/examples/recordings/concealed-effects.spec.json --out ${CMAKE_CURRENT_BINARY_DIR}/concealed.csv
   --truth ${CMAKE_CURRENT_BINARY_DIR}/concealed.truth.json)
