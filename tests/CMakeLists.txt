@@ -93,7 +93,7 @@ add_dependencies(commissioning_command_test hexaglide)
 # SEALED3's and SEALED4's --check-synthesis, which diagnose nothing).
 option(HEXAGLIDE_DISCOVERY_DEV "register the issue-12 DEV blind test (ctest label discovery_dev)" OFF)
 add_library(discovery_proof_support STATIC acceptance/discovery_cases.cpp acceptance/discovery_proof_scoring.cpp
-  acceptance/discovery_synthesis_check.cpp)
+  acceptance/discovery_synthesis_check.cpp acceptance/discovery_sealed_main.cpp)
 target_link_libraries(discovery_proof_support PUBLIC hexaglide::io)
 target_include_directories(discovery_proof_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 hexaglide_unit_test(unit/io/recording_synthesis_json_test)
@@ -107,48 +107,46 @@ if(HEXAGLIDE_DISCOVERY_DEV)
   add_test(NAME discovery_dev COMMAND discovery_proof_test)
   set_tests_properties(discovery_dev PROPERTIES LABELS discovery_dev TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
-add_executable(discovery_sealed_scores acceptance/discovery_sealed_scores.cpp acceptance/discovery_sealed_cases.cpp)
-target_link_libraries(discovery_sealed_scores PRIVATE discovery_proof_support)
-target_compile_definitions(discovery_sealed_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
-add_dependencies(discovery_sealed_scores hexaglide)
+# An executable that diagnoses cases with the CLI: discovery_scores(NAME [EXCLUDE_FROM_ALL] SOURCES...).
+function(discovery_scores name)
+  cmake_parse_arguments(arg "EXCLUDE_FROM_ALL" "" "" ${ARGN})
+  if(arg_EXCLUDE_FROM_ALL)
+    add_executable(${name} EXCLUDE_FROM_ALL ${arg_UNPARSED_ARGUMENTS})
+  else()
+    add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  endif()
+  target_link_libraries(${name} PRIVATE discovery_proof_support)
+  target_compile_definitions(${name} PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
+  add_dependencies(${name} hexaglide)
+endfunction()
+# A sealed set's --check-synthesis in ctest (no diagnosis): a fixture builds the target first, as it
+# is not in the default build.
+function(discovery_check_synthesis_test set)
+  add_test(NAME discovery_${set}_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target discovery_${set}_scores)
+  set_tests_properties(discovery_${set}_build PROPERTIES FIXTURES_SETUP discovery_${set} TIMEOUT 600)
+  add_test(NAME discovery_${set}_check_synthesis COMMAND discovery_${set}_scores --check-synthesis)
+  set_tests_properties(discovery_${set}_check_synthesis PROPERTIES FIXTURES_REQUIRED discovery_${set} TIMEOUT 300)
+endfunction()
+discovery_scores(discovery_sealed_scores acceptance/discovery_sealed_scores.cpp acceptance/discovery_sealed_cases.cpp)
 # The second SEALED set (issue 12, round 2): built only when asked for (never by default, never in ctest);
 # the coordinator runs build/tests/discovery_sealed2_scores once, after the merge.
-add_executable(discovery_sealed2_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed2_scores.cpp
+discovery_scores(discovery_sealed2_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed2_scores.cpp
   acceptance/discovery_sealed2_cases.cpp)
-target_link_libraries(discovery_sealed2_scores PRIVATE discovery_proof_support)
-target_compile_definitions(discovery_sealed2_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
-add_dependencies(discovery_sealed2_scores hexaglide)
 # The noise floor and the verdict's signals over DEV, SEALED and SEALED2 (issue 12, round 3; tuned-on
 # data, not blind): built only when asked for, never in ctest.
-add_executable(discovery_floor_report EXCLUDE_FROM_ALL acceptance/discovery_floor_report.cpp
+discovery_scores(discovery_floor_report EXCLUDE_FROM_ALL acceptance/discovery_floor_report.cpp
   acceptance/discovery_sealed_cases.cpp acceptance/discovery_sealed2_cases.cpp)
-target_link_libraries(discovery_floor_report PRIVATE discovery_proof_support)
-target_compile_definitions(discovery_floor_report PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
-add_dependencies(discovery_floor_report hexaglide)
 
 # The third SEALED set (issue 12, round 3): built only when asked for; the coordinator runs
-# build/tests/discovery_sealed3_scores once, after the merge. ctest runs only its --check-synthesis
-# (no diagnosis): the fixture builds the target first, as it is not in the default build.
-add_executable(discovery_sealed3_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed3_scores.cpp
+# build/tests/discovery_sealed3_scores once, after the merge. ctest runs only its --check-synthesis.
+discovery_scores(discovery_sealed3_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed3_scores.cpp
   acceptance/discovery_sealed3_cases.cpp)
-target_link_libraries(discovery_sealed3_scores PRIVATE discovery_proof_support)
-target_compile_definitions(discovery_sealed3_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
-add_dependencies(discovery_sealed3_scores hexaglide)
-add_test(NAME discovery_sealed3_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target discovery_sealed3_scores)
-set_tests_properties(discovery_sealed3_build PROPERTIES FIXTURES_SETUP discovery_sealed3 TIMEOUT 600)
-add_test(NAME discovery_sealed3_check_synthesis COMMAND discovery_sealed3_scores --check-synthesis)
-set_tests_properties(discovery_sealed3_check_synthesis PROPERTIES FIXTURES_REQUIRED discovery_sealed3 TIMEOUT 300)
+discovery_check_synthesis_test(sealed3)
 # The fourth SEALED set (issue 12, round 4): as the third, built only when asked for; the coordinator
 # runs build/tests/discovery_sealed4_scores once, after the merge; ctest runs only its --check-synthesis.
-add_executable(discovery_sealed4_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed4_scores.cpp
+discovery_scores(discovery_sealed4_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed4_scores.cpp
   acceptance/discovery_sealed4_cases.cpp)
-target_link_libraries(discovery_sealed4_scores PRIVATE discovery_proof_support)
-target_compile_definitions(discovery_sealed4_scores PRIVATE HEXAGLIDE_CLI_PATH="$<TARGET_FILE:hexaglide>")
-add_dependencies(discovery_sealed4_scores hexaglide)
-add_test(NAME discovery_sealed4_build COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target discovery_sealed4_scores)
-set_tests_properties(discovery_sealed4_build PROPERTIES FIXTURES_SETUP discovery_sealed4 TIMEOUT 600)
-add_test(NAME discovery_sealed4_check_synthesis COMMAND discovery_sealed4_scores --check-synthesis)
-set_tests_properties(discovery_sealed4_check_synthesis PROPERTIES FIXTURES_REQUIRED discovery_sealed4 TIMEOUT 300)
+discovery_check_synthesis_test(sealed4)
 add_test(NAME example.synth_effect_spec COMMAND hexaglide synth --stops 200 --effect-spec
   ${PROJECT_SOURCE_DIR}/examples/recordings/concealed-effects.spec.json --out ${CMAKE_CURRENT_BINARY_DIR}/concealed.csv
   --truth ${CMAKE_CURRENT_BINARY_DIR}/concealed.truth.json)

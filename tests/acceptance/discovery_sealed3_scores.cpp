@@ -4,27 +4,10 @@
 //   build/tests/discovery_sealed3_scores --check-synthesis   only check that each case's effects are in
 //                                                            its recording (no diagnosis is run)
 // Exit 0 when the criteria are met (or the synthesis check passes), 1 otherwise.
-#include <cstdio>
-#include <cstring>
-
-#include "acceptance/discovery_proof_scoring.hpp"
 #include "acceptance/discovery_sealed3_cases.hpp"
-#include "acceptance/discovery_synthesis_check.hpp"
-
-using namespace hexaglide;
-using namespace hexaglide::discovery;
+#include "acceptance/discovery_sealed_main.hpp"
 
 int main(int argc, char** argv) {
-  const std::vector<DiscoveryCase>& cases = sealed3_cases();
-  if (argc > 1 && std::strcmp(argv[1], "--check-synthesis") == 0) return check_synthesis(cases);
-  if (argc > 1) {
-    std::fprintf(stderr, "usage: discovery_sealed3_scores [--check-synthesis]\n");
-    return 2;
-  }
-  const std::vector<RunScore> scores = run_cases(cases, HEXAGLIDE_CLI_PATH);
-  std::printf("\nSEALED3 blind scores\n\n%s\n", score_table(cases, scores).c_str());
-  const std::vector<std::string> unmet = unmet_criteria(cases, scores);
-  for (const std::string& u : unmet) std::printf("unmet: %s\n", u.c_str());
-  if (unmet.empty()) std::printf("all criteria met\n");
-  return unmet.empty() ? 0 : 1;
+  return hexaglide::discovery::sealed_scores_main(argc, argv, hexaglide::discovery::sealed3_cases(),
+                                                  "discovery_sealed3_scores", "SEALED3", HEXAGLIDE_CLI_PATH);
 }
