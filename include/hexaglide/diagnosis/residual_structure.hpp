@@ -89,6 +89,11 @@ struct PeriodPeak {
 };
 PeriodPeak strongest_period(const std::vector<double>& q_mm, const std::vector<double>& y,
                             const std::vector<bool>& valid, double min_period_mm, double max_period_mm);
+// strongest_period of several series against one q at the same valid stops, in one pass over
+// the stops per frequency (the phases and the design's sums are shared): the same peaks, to the
+// bit, as one call per series.
+std::vector<PeriodPeak> strongest_periods(const std::vector<double>& q_mm, const std::vector<const std::vector<double>*>& ys,
+                                          const std::vector<bool>& valid, double min_period_mm, double max_period_mm);
 
 // −log10 of the upper tail of a χ² distribution with `dof` degrees of freedom at x.
 double chi_square_tail_score(double x, double dof);

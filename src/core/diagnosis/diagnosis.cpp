@@ -305,8 +305,10 @@ std::vector<double> residual_periods(const ResidualAnalysis& a, const Recording&
         series.push_back({y, &position_valid});
       }
     }
-    for (const auto& [y, valid] : series) {
-      const PeriodPeak p = strongest_period(q, y, *valid, o.min_period_mm, o.max_period_mm);
+    std::vector<const std::vector<double>*> ys;
+    for (const auto& entry : series) ys.push_back(&entry.first);
+    // Every series has the same valid stops: one scan serves them all.
+    for (const PeriodPeak& p : strongest_periods(q, ys, *series.front().second, o.min_period_mm, o.max_period_mm)) {
       const double threshold = -std::log10(o.alpha / std::max(1, 6 * p.frequencies_scanned));
       if (p.score > threshold) {
         bool near = false;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <set>
 #include "hexaglide/number_text.hpp"
@@ -149,55 +150,56 @@ StructureTest grouped_test(const Series& series, const std::vector<int>& group_o
 // sign alone or on the other signal alone is not an interaction and scores nothing here.
 StructureTest interaction_test(const Series& series, const std::vector<int>& cell_of_stop, int cells) {
   StructureTest t;
-  std::vector<int> idx;
-  for (size_t k = 0; k < cell_of_stop.size(); ++k) {
-    if (series.valid[k] && cell_of_stop[k] >= 0) idx.push_back(static_cast<int>(k));
-  }
-  const int n = static_cast<int>(idx.size());
   const int bins = cells / 2;
-  if (bins < 2 || n < 6 * bins) return t;
-  std::vector<double> cell_sum(cells, 0.0);
-  std::vector<int> cell_count(cells, 0);
+  int n = 0;
   double mean = 0.0;
-  for (int k : idx) {
-    cell_sum[cell_of_stop[k]] += series.y[k];
-    ++cell_count[cell_of_stop[k]];
-    mean += series.y[k];
+  for (size_t k = 0; k < cell_of_stop.size(); ++k) {
+    if (series.valid[k] && cell_of_stop[k] >= 0) {
+      mean += series.y[k];
+      ++n;
+    }
   }
+  if (bins < 2 || n < 6 * bins) return t;
   mean /= n;
+  // Every sum the fits need, per cell, of the residual about its mean: the backfitting and the
+  // sums of squares then cost O(cells) each instead of a pass over the stops.
+  std::vector<double> cell_sum(cells, 0.0), cell_square(cells, 0.0);
+  std::vector<int> cell_count(cells, 0);
+  for (size_t k = 0; k < cell_of_stop.size(); ++k) {
+    const int c = cell_of_stop[k];
+    if (!series.valid[k] || c < 0) continue;
+    const double d = series.y[k] - mean;
+    cell_sum[c] += d;
+    cell_square[c] += d * d;
+    ++cell_count[c];
+  }
   int used_cells = 0;
   for (int c : cell_count) used_cells += c > 0 ? 1 : 0;
   std::vector<double> a(2, 0.0), b(bins, 0.0);
+  std::vector<int> na(2, 0), nb(bins, 0);
+  for (int c = 0; c < cells; ++c) {
+    na[c % 2] += cell_count[c];
+    nb[c / 2] += cell_count[c];
+  }
   for (int it = 0; it < 8; ++it) {
     std::vector<double> sa(2, 0.0), sb(bins, 0.0);
-    std::vector<int> na(2, 0), nb(bins, 0);
-    for (int k : idx) {
-      const int c = cell_of_stop[k];
-      sa[c % 2] += series.y[k] - mean - b[c / 2];
-      ++na[c % 2];
-    }
+    for (int c = 0; c < cells; ++c) sa[c % 2] += cell_sum[c] - cell_count[c] * b[c / 2];
     for (int g = 0; g < 2; ++g) a[g] = na[g] ? sa[g] / na[g] : 0.0;
-    for (int k : idx) {
-      const int c = cell_of_stop[k];
-      sb[c / 2] += series.y[k] - mean - a[c % 2];
-      ++nb[c / 2];
-    }
+    for (int c = 0; c < cells; ++c) sb[c / 2] += cell_sum[c] - cell_count[c] * a[c % 2];
     for (int g = 0; g < bins; ++g) b[g] = nb[g] ? sb[g] / nb[g] : 0.0;
   }
   double ss_additive = 0.0, ss_cells = 0.0, ss_total = 0.0;
-  for (int k : idx) {
-    const int c = cell_of_stop[k];
-    ss_additive += std::pow(series.y[k] - mean - a[c % 2] - b[c / 2], 2);
-    ss_cells += std::pow(series.y[k] - cell_sum[c] / cell_count[c], 2);
-    ss_total += std::pow(series.y[k] - mean, 2);
+  for (int c = 0; c < cells; ++c) {
+    if (cell_count[c] == 0) continue;
+    const double fit = a[c % 2] + b[c / 2];
+    ss_additive += cell_square[c] - 2.0 * fit * cell_sum[c] + cell_count[c] * fit * fit;
+    ss_cells += std::max(0.0, cell_square[c] - cell_sum[c] * cell_sum[c] / cell_count[c]);
+    ss_total += cell_square[c];
   }
+  ss_additive = std::max(ss_additive, ss_cells);
   int used_bins = 0, used_signs = 0;
   for (int g = 0; g < bins; ++g) used_bins += cell_count[2 * g] + cell_count[2 * g + 1] > 0 ? 1 : 0;
-  for (int sign = 0; sign < 2; ++sign) {
-    int members = 0;
-    for (int g = 0; g < bins; ++g) members += cell_count[2 * g + sign];
-    used_signs += members > 0 ? 1 : 0;
-  }
+  for (int sign = 0; sign < 2; ++sign) used_signs += na[sign] > 0 ? 1 : 0;
   const int dof = used_cells - used_bins - used_signs + 1;
   if (dof < 1 || n - used_cells < 1) return t;
   t.score = f_score(std::max(0.0, ss_additive - ss_cells), dof, ss_cells, n - used_cells);
@@ -205,57 +207,43 @@ StructureTest interaction_test(const Series& series, const std::vector<int>& cel
   return t;
 }
 
-// Binned one-way ANOVA of y against s (quantile bins over the series' valid stops; a signal with
-// at most `bins` distinct values is binned by value).
-StructureTest binned_test(const Series& series, const std::vector<double>& s, int bins) {
+// The quantile bins of s over the series' valid stops (a signal with at most `bins` distinct
+// values is binned by value), as binned one-way ANOVA of y against s uses them.
+std::vector<int> masked_quantile_groups(const Series& series, const std::vector<double>& s, int bins, int* groups) {
   std::vector<double> masked(s.size(), std::numeric_limits<double>::quiet_NaN());
   for (size_t k = 0; k < s.size(); ++k) {
     if (series.valid[k]) masked[k] = s[k];
   }
-  int groups = 0;
-  const std::vector<int> g = quantile_groups(masked, bins, &groups);
-  if (groups < 2) return StructureTest{};
-  return grouped_test(series, g, groups, bins);
+  return quantile_groups(masked, bins, groups);
 }
 
-// Sine–cosine regression (with intercept) of y on the phase: F with 2 dof. sn, cs: sin and cos
-// of the phase per entry of idx.
-void sine_fit_values(const std::vector<double>& y, const std::vector<int>& idx, const double* sn, const double* cs,
-                     double* score, double* effect) {
-  double S[3][3] = {{0}}, b[3] = {0}, yy = 0.0, ysum = 0.0;
+// Sine–cosine regression (with intercept) of y on the phase 2π·q/period at the stops idx: F with 2 dof.
+void sine_fit(const std::vector<double>& q, const std::vector<double>& y, const std::vector<int>& idx,
+              double period, double* score, double* effect) {
+  // The normal equations' sums, each accumulated in stop order.
+  double s1 = 0.0, c1 = 0.0, s2 = 0.0, sc = 0.0, c2 = 0.0, ys = 0.0, yc = 0.0, yy = 0.0, ysum = 0.0;
   const size_t n = idx.size();
   for (size_t j = 0; j < n; ++j) {
-    const double x[3] = {1.0, sn[j], cs[j]};
-    const double v = y[idx[j]];
-    for (int i = 0; i < 3; ++i) {
-      b[i] += x[i] * v;
-      for (int k = i; k < 3; ++k) S[i][k] += x[i] * x[k];
-    }
-    yy += v * v;
+    const double a = 2.0 * kPi * q[idx[j]] / period;
+    const double sn = std::sin(a), cs = std::cos(a), v = y[idx[j]];
     ysum += v;
+    ys += sn * v;
+    yc += cs * v;
+    s1 += sn;
+    c1 += cs;
+    s2 += sn * sn;
+    sc += sn * cs;
+    c2 += cs * cs;
+    yy += v * v;
   }
   Eigen::Matrix3d M;
-  Eigen::Vector3d vec;
-  for (int i = 0; i < 3; ++i) {
-    vec[i] = b[i];
-    for (int k = 0; k < 3; ++k) M(i, k) = k >= i ? S[i][k] : S[k][i];
-  }
+  M << static_cast<double>(n), s1, c1, s1, s2, sc, c1, sc, c2;
+  const Eigen::Vector3d vec(ysum, ys, yc);
   const Eigen::Vector3d beta = M.ldlt().solve(vec);
   const double sst = yy - ysum * ysum / n;
   const double ssr = std::max(0.0, beta.dot(vec) - ysum * ysum / n);
   *score = f_score(ssr, 2.0, std::max(1e-300, sst - ssr), static_cast<double>(n) - 3.0);
   *effect = sst > 0.0 ? std::sqrt(std::min(1.0, ssr / sst)) : 0.0;
-}
-
-void sine_fit(const std::vector<double>& q, const std::vector<double>& y, const std::vector<int>& idx,
-              double period, double* score, double* effect) {
-  std::vector<double> sn(idx.size()), cs(idx.size());
-  for (size_t j = 0; j < idx.size(); ++j) {
-    const double a = 2.0 * kPi * q[idx[j]] / period;
-    sn[j] = std::sin(a);
-    cs[j] = std::cos(a);
-  }
-  sine_fit_values(y, idx, sn.data(), cs.data(), score, effect);
 }
 
 std::vector<double> lowpass(const std::vector<double>& x, const std::vector<double>& time_s, double tau_s) {
@@ -285,9 +273,68 @@ std::string covariate_family(const std::string& name) {
   return "covariate";
 }
 
-PeriodPeak strongest_period(const std::vector<double>& q, const std::vector<double>& y, const std::vector<bool>& valid,
-                            double min_period_mm, double max_period_mm) {
-  PeriodPeak peak;
+namespace {
+
+// The sums of the sine–cosine regression at one frequency for K series at once: the design's
+// (Σ sin, Σ cos, Σ sin², Σ sin·cos, Σ cos²; computed when `design`) and each series' (Σ y·sin,
+// Σ y·cos), each accumulated in stop order as sine_fit does, so that the values are the same
+// to the bit as one series' scan.
+struct DesignSums {
+  double s = 0.0, c = 0.0, ss = 0.0, sc = 0.0, cc = 0.0;
+};
+template <int K>
+void accumulate_sine_sums(size_t m, const double* sn, const double* cs, const double* const* y, bool design,
+                          DesignSums* d, double* ys, double* yc) {
+  double as[K], ac[K];
+  for (int k = 0; k < K; ++k) as[k] = ac[k] = 0.0;
+  if (design) {
+    double s1 = 0.0, c1 = 0.0, s2 = 0.0, sc = 0.0, c2 = 0.0;
+    for (size_t j = 0; j < m; ++j) {
+      const double s = sn[j], c = cs[j];
+      s1 += s;
+      c1 += c;
+      s2 += s * s;
+      sc += s * c;
+      c2 += c * c;
+      for (int k = 0; k < K; ++k) {
+        as[k] += s * y[k][j];
+        ac[k] += c * y[k][j];
+      }
+    }
+    *d = {s1, c1, s2, sc, c2};
+  } else {
+    for (size_t j = 0; j < m; ++j) {
+      for (int k = 0; k < K; ++k) {
+        as[k] += sn[j] * y[k][j];
+        ac[k] += cs[j] * y[k][j];
+      }
+    }
+  }
+  for (int k = 0; k < K; ++k) {
+    ys[k] = as[k];
+    yc[k] = ac[k];
+  }
+}
+
+// Score and effect of the sine–cosine regression from its sums (sine_fit's algebra).
+void sine_fit_from_sums(size_t n, const DesignSums& d, double ysum, double ys, double yc, double yy, double* score,
+                        double* effect) {
+  Eigen::Matrix3d M;
+  M << static_cast<double>(n), d.s, d.c, d.s, d.ss, d.sc, d.c, d.sc, d.cc;
+  const Eigen::Vector3d vec(ysum, ys, yc);
+  const Eigen::Vector3d beta = M.ldlt().solve(vec);
+  const double sst = yy - ysum * ysum / n;
+  const double ssr = std::max(0.0, beta.dot(vec) - ysum * ysum / n);
+  *score = f_score(ssr, 2.0, std::max(1e-300, sst - ssr), static_cast<double>(n) - 3.0);
+  *effect = sst > 0.0 ? std::sqrt(std::min(1.0, ssr / sst)) : 0.0;
+}
+
+}  // namespace
+
+std::vector<PeriodPeak> strongest_periods(const std::vector<double>& q, const std::vector<const std::vector<double>*>& ys,
+                                          const std::vector<bool>& valid, double min_period_mm, double max_period_mm) {
+  const size_t series = ys.size();
+  std::vector<PeriodPeak> peaks(series);
   std::vector<int> idx;
   double lo = 1e300, hi = -1e300;
   for (size_t k = 0; k < q.size(); ++k) {
@@ -296,16 +343,29 @@ PeriodPeak strongest_period(const std::vector<double>& q, const std::vector<doub
     lo = std::min(lo, q[k]);
     hi = std::max(hi, q[k]);
   }
-  if (idx.size() < 10 || !(hi > lo)) return peak;
+  if (series == 0 || idx.size() < 10 || !(hi > lo)) return peaks;
   const double span = hi - lo;
   const double df = 1.0 / (4.0 * span);
   const double f_lo = 1.0 / max_period_mm, f_hi = 1.0 / min_period_mm;
-  double best_f = 0.0, best = -1.0, best_effect = 0.0;
-  // The phases at successive frequencies by rotation (one complex product per stop and step,
-  // recomputed exactly every 64 steps).
   const size_t m = idx.size();
+  // Each series' values at the valid stops, contiguous, and their sums (the same at every frequency).
+  std::vector<std::vector<double>> y(series, std::vector<double>(m));
+  std::vector<double> ysum(series, 0.0), yy(series, 0.0);
+  std::vector<const double*> y_ptr(series);
+  for (size_t s = 0; s < series; ++s) {
+    for (size_t j = 0; j < m; ++j) {
+      const double v = (*ys[s])[idx[j]];
+      y[s][j] = v;
+      yy[s] += v * v;
+      ysum[s] += v;
+    }
+    y_ptr[s] = y[s].data();
+  }
+  std::vector<double> best_f(series, 0.0), best(series, -1.0), best_effect(series, 0.0), sum_s(series), sum_c(series);
+  // The phases at successive frequencies by rotation (one complex product per stop and step,
+  // recomputed exactly every 64 steps); one pass over the stops per frequency serves every series.
   std::vector<double> sn(m), cs(m), step_sin(m), step_cos(m);
-  int step = 0;
+  int step = 0, scanned = 0;
   for (double f = f_lo; f <= f_hi; f += df, ++step) {
     if (step % 64 == 0) {
       for (size_t j = 0; j < m; ++j) {
@@ -319,13 +379,26 @@ PeriodPeak strongest_period(const std::vector<double>& q, const std::vector<doub
         }
       }
     }
-    double score, effect;
-    sine_fit_values(y, idx, sn.data(), cs.data(), &score, &effect);
-    ++peak.frequencies_scanned;
-    if (score > best) {
-      best = score;
-      best_f = f;
-      best_effect = effect;
+    DesignSums design;
+    for (size_t first = 0; first < series; first += 4) {
+      const size_t count = std::min<size_t>(4, series - first);
+      const bool with_design = first == 0;
+      switch (count) {
+        case 1: accumulate_sine_sums<1>(m, sn.data(), cs.data(), &y_ptr[first], with_design, &design, &sum_s[first], &sum_c[first]); break;
+        case 2: accumulate_sine_sums<2>(m, sn.data(), cs.data(), &y_ptr[first], with_design, &design, &sum_s[first], &sum_c[first]); break;
+        case 3: accumulate_sine_sums<3>(m, sn.data(), cs.data(), &y_ptr[first], with_design, &design, &sum_s[first], &sum_c[first]); break;
+        default: accumulate_sine_sums<4>(m, sn.data(), cs.data(), &y_ptr[first], with_design, &design, &sum_s[first], &sum_c[first]); break;
+      }
+    }
+    ++scanned;
+    for (size_t s = 0; s < series; ++s) {
+      double score, effect;
+      sine_fit_from_sums(m, design, ysum[s], sum_s[s], sum_c[s], yy[s], &score, &effect);
+      if (score > best[s]) {
+        best[s] = score;
+        best_f[s] = f;
+        best_effect[s] = effect;
+      }
     }
     for (size_t j = 0; j < m; ++j) {
       const double s_next = sn[j] * step_cos[j] + cs[j] * step_sin[j];
@@ -333,42 +406,51 @@ PeriodPeak strongest_period(const std::vector<double>& q, const std::vector<doub
       sn[j] = s_next;
     }
   }
-  // Golden section on the frequency within one grid step either side.
-  double a = std::max(f_lo, best_f - df), b = std::min(f_hi, best_f + df);
-  const double g = 0.6180339887498949;
-  auto value = [&](double f) {
-    double score, effect;
-    sine_fit(q, y, idx, 1.0 / f, &score, &effect);
-    return score;
-  };
-  double c = b - g * (b - a), d = a + g * (b - a), fc = value(c), fd = value(d);
-  for (int it = 0; it < 25; ++it) {
-    if (fc > fd) {
-      b = d;
-      d = c;
-      fd = fc;
-      c = b - g * (b - a);
-      fc = value(c);
-    } else {
-      a = c;
-      c = d;
-      fc = fd;
-      d = a + g * (b - a);
-      fd = value(d);
+  for (size_t s = 0; s < series; ++s) {
+    // Golden section on the frequency within one grid step either side.
+    const std::vector<double>& ys_s = *ys[s];
+    double a = std::max(f_lo, best_f[s] - df), b = std::min(f_hi, best_f[s] + df);
+    const double g = 0.6180339887498949;
+    auto value = [&](double f) {
+      double score, effect;
+      sine_fit(q, ys_s, idx, 1.0 / f, &score, &effect);
+      return score;
+    };
+    double c = b - g * (b - a), d = a + g * (b - a), fc = value(c), fd = value(d);
+    for (int it = 0; it < 25; ++it) {
+      if (fc > fd) {
+        b = d;
+        d = c;
+        fd = fc;
+        c = b - g * (b - a);
+        fc = value(c);
+      } else {
+        a = c;
+        c = d;
+        fc = fd;
+        d = a + g * (b - a);
+        fd = value(d);
+      }
     }
+    const double f_best = 0.5 * (a + b);
+    double score, effect;
+    sine_fit(q, ys_s, idx, 1.0 / f_best, &score, &effect);
+    if (score >= best[s]) {
+      best[s] = score;
+      best_f[s] = f_best;
+      best_effect[s] = effect;
+    }
+    peaks[s].period_mm = 1.0 / best_f[s];
+    peaks[s].score = best[s];
+    peaks[s].effect_size = best_effect[s];
+    peaks[s].frequencies_scanned = scanned;
   }
-  const double f_best = 0.5 * (a + b);
-  double score, effect;
-  sine_fit(q, y, idx, 1.0 / f_best, &score, &effect);
-  if (score >= best) {
-    best = score;
-    best_f = f_best;
-    best_effect = effect;
-  }
-  peak.period_mm = 1.0 / best_f;
-  peak.score = best;
-  peak.effect_size = best_effect;
-  return peak;
+  return peaks;
+}
+
+PeriodPeak strongest_period(const std::vector<double>& q, const std::vector<double>& y, const std::vector<bool>& valid,
+                            double min_period_mm, double max_period_mm) {
+  return strongest_periods(q, {&y}, valid, min_period_mm, max_period_mm).front();
 }
 
 double StructureTest::ranking_score() const { return score - std::log10(std::max(1, scanned)); }
@@ -585,6 +667,44 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     time_period_min_s = std::max(options.min_period_steps * steps[steps.size() / 2], 1e-9);
     time_period_max_s = time_span;
   }
+  // The periodograms, computed before the tests: each signal scanned once for every tested series
+  // with the same valid stops (one pass over the stops per frequency serves them all).
+  auto peaks_of = [&](const std::vector<double>& x, const std::vector<size_t>& members, double min_period,
+                      double max_period, std::vector<PeriodPeak>& out) {
+    std::vector<bool> done(members.size(), false);
+    for (size_t a = 0; a < members.size(); ++a) {
+      if (done[a]) continue;
+      std::vector<size_t> group;
+      std::vector<const std::vector<double>*> ys;
+      for (size_t b = a; b < members.size(); ++b) {
+        if (!done[b] && series[members[b]].valid == series[members[a]].valid) {
+          done[b] = true;
+          group.push_back(members[b]);
+          ys.push_back(&series[members[b]].y);
+        }
+      }
+      const std::vector<PeriodPeak> p = strongest_periods(x, ys, series[members[a]].valid, min_period, max_period);
+      for (size_t g = 0; g < group.size(); ++g) out[group[g]] = p[g];
+    }
+  };
+  std::vector<size_t> tested;
+  for (size_t k = 0; k < series.size(); ++k) {
+    if (series[k].count >= 3 * options.bins) tested.push_back(k);
+  }
+  std::vector<PeriodPeak> time_peaks(series.size());
+  if (time_period_max_s > time_period_min_s) {
+    peaks_of(signals.time_s, tested, time_period_min_s, time_period_max_s, time_peaks);
+  }
+  std::vector<std::vector<PeriodPeak>> screw_peaks(kLegCount, std::vector<PeriodPeak>(series.size()));
+  for (int i = 0; i < kLegCount; ++i) {
+    std::vector<double> q(n);
+    for (int k = 0; k < n; ++k) q[k] = signals.q_mm[k][i];
+    std::vector<size_t> members;
+    for (size_t k : tested) {
+      if (series[k].leg < 0 || series[k].leg == i) members.push_back(k);
+    }
+    peaks_of(q, members, options.min_period_mm, options.max_period_mm, screw_peaks[i]);
+  }
   int count = 0;
   auto add = [&](const Series& s, StructureTest t, const std::string& signal, const std::string& family) {
     t.series = s.name;
@@ -595,12 +715,28 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     result.tests.push_back(std::move(t));
     ++count;
   };
-  for (const Series& s : series) {
-    if (s.count < 3 * options.bins) continue;
+  // The quantile bins of a signal over a series' valid stops, sorted once for every series with
+  // the same valid stops (mask: the first series with them).
+  std::vector<size_t> mask_of(series.size());
+  for (size_t k = 0; k < series.size(); ++k) {
+    mask_of[k] = k;
+    for (size_t j = 0; j < k; ++j) {
+      if (series[j].valid == series[k].valid) {
+        mask_of[k] = mask_of[j];
+        break;
+      }
+    }
+  }
+  std::map<std::pair<const Signal*, size_t>, std::pair<std::vector<int>, int>> bins_of;
+  for (size_t series_index : tested) {
+    const Series& s = series[series_index];
     auto test_of = [&](const Signal& sig) {
       if (sig.interaction) return interaction_test(s, sig.groups, sig.group_count);
-      return sig.groups.empty() ? binned_test(s, sig.values, options.bins)
-                                : grouped_test(s, sig.groups, sig.group_count, options.bins);
+      if (!sig.groups.empty()) return grouped_test(s, sig.groups, sig.group_count, options.bins);
+      auto [it, inserted] = bins_of.try_emplace({&sig, mask_of[series_index]});
+      if (inserted) it->second.first = masked_quantile_groups(s, sig.values, options.bins, &it->second.second);
+      if (it->second.second < 2) return StructureTest{};
+      return grouped_test(s, it->second.first, it->second.second, options.bins);
     };
     for (const Signal& sig : common) add(s, test_of(sig), sig.name, sig.family);
     for (const Signal& sig : per_leg) {
@@ -611,7 +747,7 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     // Harmonics of time: the strongest period of a sine–cosine periodogram in t (a cycle of the
     // shop's air or of the instrument's stand that 8 bins of t average away).
     if (time_period_max_s > time_period_min_s) {
-      const PeriodPeak p = strongest_period(signals.time_s, s.y, s.valid, time_period_min_s, time_period_max_s);
+      const PeriodPeak& p = time_peaks[series_index];
       if (p.frequencies_scanned > 0) {
         StructureTest t;
         t.score = p.score;
@@ -649,9 +785,7 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     // Screw phase of each leg's joint at the strongest period (the scan counts as its frequencies).
     for (int i = 0; i < kLegCount; ++i) {
       if (s.leg >= 0 && s.leg != i) continue;
-      std::vector<double> q(n);
-      for (int k = 0; k < n; ++k) q[k] = signals.q_mm[k][i];
-      const PeriodPeak p = strongest_period(q, s.y, s.valid, options.min_period_mm, options.max_period_mm);
+      const PeriodPeak& p = screw_peaks[i][series_index];
       StructureTest t;
       t.score = p.score;
       t.effect_size = p.effect_size;

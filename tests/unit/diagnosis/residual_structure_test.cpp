@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include <cmath>
 #include <functional>
 #include <random>
@@ -117,6 +119,62 @@ TEST(ResidualStructure, StrongestPeriodRecoversThePeriod) {
   EXPECT_NEAR(p.period_mm, 7.3, 0.055);
   EXPECT_GT(p.score, 10.0);
   EXPECT_GT(p.frequencies_scanned, 100);
+}
+
+// The one-pass scan of several series gives each series the peak its own scan gives, to the bit,
+// and that peak is the best of a direct sine–cosine regression (sin and cos per stop) on the grid.
+TEST(ResidualStructure, OnePassPeriodogramOfSeveralSeriesMatchesEachSeriesOwnScan) {
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> u(-40.0, 40.0);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const int n = 500;
+  std::vector<double> q(n);
+  std::vector<std::vector<double>> y(6, std::vector<double>(n));
+  std::vector<bool> valid(n, true);
+  for (int k = 0; k < n; ++k) {
+    q[k] = u(rng);
+    valid[k] = k % 17 != 3;
+    for (int s = 0; s < 6; ++s) y[s][k] = (s % 2 ? 0.0 : 0.5) * std::sin(2 * kPi * q[k] / (4.0 + s) + s) + noise(rng);
+  }
+  std::vector<const std::vector<double>*> ys;
+  for (const auto& v : y) ys.push_back(&v);
+  const std::vector<PeriodPeak> together = strongest_periods(q, ys, valid, 1.5, 60.0);
+  ASSERT_EQ(together.size(), 6u);
+  for (int s = 0; s < 6; ++s) {
+    const PeriodPeak alone = strongest_period(q, y[s], valid, 1.5, 60.0);
+    EXPECT_EQ(together[s].period_mm, alone.period_mm) << s;
+    EXPECT_EQ(together[s].score, alone.score) << s;
+    EXPECT_EQ(together[s].effect_size, alone.effect_size) << s;
+    EXPECT_EQ(together[s].frequencies_scanned, alone.frequencies_scanned) << s;
+  }
+  for (int s : {0, 2, 4}) EXPECT_NEAR(together[s].period_mm, 4.0 + s, 0.05) << s;
+  // Direct reference for series 0: the regression's R² at the grid's best frequency by a 3 × 3
+  // solve with sin and cos evaluated per stop; the scan's refined peak is at least as good.
+  double lo = 1e300, hi = -1e300;
+  for (int k = 0; k < n; ++k) {
+    if (valid[k]) lo = std::min(lo, q[k]), hi = std::max(hi, q[k]);
+  }
+  const double df = 1.0 / (4.0 * (hi - lo));
+  double best_r2 = 0.0;
+  for (double f = 1.0 / 60.0; f <= 1.0 / 1.5; f += df) {
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    double sy = 0.0, syy = 0.0;
+    int m = 0;
+    for (int k = 0; k < n; ++k) {
+      if (!valid[k]) continue;
+      const Eigen::Vector3d x(1.0, std::sin(2 * kPi * f * q[k]), std::cos(2 * kPi * f * q[k]));
+      M += x * x.transpose();
+      b += x * y[0][k];
+      sy += y[0][k];
+      syy += y[0][k] * y[0][k];
+      ++m;
+    }
+    const double sst = syy - sy * sy / m;
+    best_r2 = std::max(best_r2, (M.ldlt().solve(b).dot(b) - sy * sy / m) / sst);
+  }
+  EXPECT_GE(together[0].effect_size, std::sqrt(best_r2) - 1e-9);
+  EXPECT_LE(together[0].effect_size, std::sqrt(best_r2) + 0.02);
 }
 
 namespace {
