@@ -18,6 +18,8 @@ struct DifferenceSignals {
   // The sign of each component of the commanded pose's change into the stop (x, y, z, rx, ry, rz;
   // +1, −1, 0 for the first stop or no change); empty: unknown.
   std::vector<Vector6> pose_move_sign;
+  // The commanded pose's components per stop (x, y, z mm, rx, ry, rz rad); empty: unknown.
+  std::vector<Vector6> pose;
   // Every covariate column (load_N, temp_C, ...), each with a value per stop.
   std::vector<Covariate> covariates;
 };
@@ -38,7 +40,10 @@ struct DifferenceCandidate {
   // nearest stop in a standardised space of every recorded signal at once — joints, time, each
   // leg's direction, the pose-move signs, every covariate — with each signal's distance weighted
   // by how much a pair's disagreement on it inflates the pair's difference: see
-  // robust_difference_noise_estimate).
+  // robust_difference_noise_estimate), "pose_<c>" (with the stops before and after it in the
+  // commanded pose component c: structure of that component alone cancels, however fast it
+  // varies along the others — a cyclic error of the instrument's distance meter along x),
+  // "covariate_<name>" (likewise along one covariate).
   std::string pairing;
   double sigma = std::numeric_limits<double>::quiet_NaN();  // 1σ per component, the residual's units
   double standard_error = std::numeric_limits<double>::quiet_NaN();

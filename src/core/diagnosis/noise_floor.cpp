@@ -220,6 +220,13 @@ SignalSpace signal_space(const DifferenceSignals& s, const std::vector<int>& sto
     add("q" + std::to_string(i + 1) + "_mm", std::move(v));
   }
   if (s.time_s.size() == n) add("t_s", s.time_s);
+  if (s.pose.size() == n) {
+    for (int c = 0; c < 6; ++c) {
+      std::vector<double> v(n);
+      for (size_t k = 0; k < n; ++k) v[k] = s.pose[k][c];
+      add(std::string("pose_") + kPoseAxisNames[c], std::move(v));
+    }
+  }
   if (s.direction.size() == n) {
     for (int i = 0; i < kLegCount; ++i) {
       std::vector<double> v(n);
@@ -394,6 +401,7 @@ DifferenceSignals difference_signals(const Recording& recording, const MotionHis
     if (c.values.size() == n) s.covariates.push_back(c);
   }
   if (poses.size() == n) {
+    s.pose = poses;
     s.pose_move_sign.assign(n, Vector6::Zero());
     for (size_t k = 1; k < n; ++k) {
       const Vector6 d = poses[k] - poses[k - 1];
@@ -447,6 +455,29 @@ DifferenceEstimate robust_difference_noise_estimate(const DifferenceSignals& s, 
       for (int c = 0; c < 6; ++c) key[k].push_back(static_cast<long long>(s.pose_move_sign[k][c]));
     }
     out.candidates.push_back(candidate_from("pose_move_signs", nearest_in_group(s, r, stops, key)));
+  }
+  // Neighbours along one commanded pose component, and along one covariate: the closest pairs
+  // there can be in that signal (its span over the stops, not the all-signal space's nearest
+  // distance), so that structure of that signal alone cancels however fast it varies with it.
+  auto along = [&](const std::string& name, const std::vector<double>& x) {
+    std::vector<int> sorted = stops;
+    std::stable_sort(sorted.begin(), sorted.end(), [&](int a, int b) { return x[a] < x[b]; });
+    SquaredPseudoResiduals p;
+    three_point(sorted, x, r, p);
+    out.candidates.push_back(candidate_from(name, p));
+  };
+  if (s.pose.size() == n) {
+    for (int c = 0; c < 6; ++c) {
+      std::vector<double> x(n);
+      for (size_t k = 0; k < n; ++k) x[k] = s.pose[k][c];
+      along(std::string("pose_") + kPoseAxisNames[c], x);
+    }
+  }
+  for (const Covariate& c : s.covariates) {
+    if (c.values.size() != n) continue;
+    bool finite = true;
+    for (int k : stops) finite = finite && std::isfinite(c.values[k]);
+    if (finite) along("covariate_" + c.name, c.values);
   }
   out.candidates.push_back(candidate_from("joint_and_time", nearest_mean(s, r, stops, 4)));
   out.candidates.push_back(all_signal_pairing(s, r, stops));

@@ -388,3 +388,59 @@ TEST(NoiseFloor, AnInteractionOfTwoPoseMoveSignsIsPairedOnBoth) {
   EXPECT_LT(pairing(e, "all_signals").sigma, 1.15 * 0.006);
   EXPECT_LT(e.sigma, 1.1 * 0.006);
 }
+
+namespace {
+
+// random_stops_with_history with commanded poses drawn independently of the joints (x, y, z
+// ±60 mm, rotations ±0.05 rad) and a load column uniform in 0–250 N.
+Stops random_stops_with_poses(int n, double sigma, unsigned seed) {
+  Stops s = random_stops_with_history(n, sigma, seed);
+  std::mt19937_64 rng(seed + 1000);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Covariate load{"load_N", {}};
+  for (int k = 0; k < n; ++k) {
+    Vector6 p;
+    for (int c = 0; c < 6; ++c) p[c] = (c < 3 ? 60.0 : 0.05) * u(rng);
+    s.signals.pose.push_back(p);
+    load.values.push_back(125.0 * (1.0 + u(rng)));
+  }
+  s.signals.covariates.push_back(std::move(load));
+  return s;
+}
+
+}  // namespace
+
+TEST(NoiseFloor, PairingsAlongThePoseAndTheCovariatesEstimatePureNoise) {
+  double sum = 0.0;
+  const int seeds = 10;
+  for (unsigned seed = 1; seed <= seeds; ++seed) {
+    const Stops s = random_stops_with_poses(500, 0.005, 300 + seed);
+    const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+    // the eleven of before, six pose components, one covariate
+    ASSERT_EQ(e.candidates.size(), 18u);
+    for (const DifferenceCandidate& c : e.candidates) {
+      EXPECT_NEAR(c.sigma, 0.005, 4.0 * c.standard_error) << c.pairing << " seed " << seed;
+    }
+    sum += e.sigma / 0.005;
+  }
+  // The smallest of eighteen correlated estimates: a few per cent low, never by 20 %.
+  EXPECT_GT(sum / seeds, 0.9);
+  EXPECT_LT(sum / seeds, 1.0);
+}
+
+TEST(NoiseFloor, AFastCycleOfOnePoseComponentIsCancelledAlongThatComponent) {
+  // A tracker's distance-meter cyclic error: x reads 12 um·sin(2π·x/25 mm) too far. Stops far
+  // apart in the pose (500 over ±60 mm in six components) are no nearer in x than ~10 mm, where
+  // the cycle has turned by a large fraction: every pairing in joints, time or all the signals
+  // at once keeps most of it; sorted along x, neighbours are 0.24 mm apart and it cancels.
+  for (unsigned seed : {41u, 42u, 43u}) {
+    Stops s = random_stops_with_poses(500, 0.003, seed);
+    for (size_t k = 0; k < s.r.size(); ++k) s.r[k].x() += 0.012 * std::sin(2.0 * kPi * s.signals.pose[k][0] / 25.0 + 0.7);
+    const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+    EXPECT_GT(pairing(e, "joint_and_time").sigma, 1.5 * 0.003) << seed;
+    EXPECT_GT(pairing(e, "time").sigma, 1.5 * 0.003) << seed;
+    EXPECT_EQ(e.pairing, "pose_x") << seed;
+    EXPECT_LT(e.sigma, 1.1 * 0.003) << seed;
+    EXPECT_GT(e.sigma, 0.9 * 0.003) << seed;
+  }
+}
