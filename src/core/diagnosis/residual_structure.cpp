@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -148,9 +149,9 @@ StructureTest grouped_test(const Series& series, const std::vector<int>& group_o
 // backfitting, the cell-means fit, and the F test of the cell means' improvement over the
 // additive fit with (cells − bins − signs + 1) degrees of freedom (those with stops): a residual that depends on the
 // sign alone or on the other signal alone is not an interaction and scores nothing here.
-StructureTest interaction_test(const Series& series, const std::vector<int>& cell_of_stop, int cells) {
+StructureTest interaction_test(const Series& series, const std::vector<int>& cell_of_stop, int cells, int cols = 2) {
   StructureTest t;
-  const int bins = cells / 2;
+  const int rows = cells / cols;
   int n = 0;
   double mean = 0.0;
   for (size_t k = 0; k < cell_of_stop.size(); ++k) {
@@ -159,7 +160,7 @@ StructureTest interaction_test(const Series& series, const std::vector<int>& cel
       ++n;
     }
   }
-  if (bins < 2 || n < 6 * bins) return t;
+  if (rows < 2 || cols < 2 || n < 3 * cells) return t;
   mean /= n;
   // Every sum the fits need, per cell, of the residual about its mean: the backfitting and the
   // sums of squares then cost O(cells) each instead of a pass over the stops.
@@ -175,32 +176,33 @@ StructureTest interaction_test(const Series& series, const std::vector<int>& cel
   }
   int used_cells = 0;
   for (int c : cell_count) used_cells += c > 0 ? 1 : 0;
-  std::vector<double> a(2, 0.0), b(bins, 0.0);
-  std::vector<int> na(2, 0), nb(bins, 0);
+  // a: the column effect (the sign), b: the row effect (the other signal's bin).
+  std::vector<double> a(cols, 0.0), b(rows, 0.0);
+  std::vector<int> na(cols, 0), nb(rows, 0);
   for (int c = 0; c < cells; ++c) {
-    na[c % 2] += cell_count[c];
-    nb[c / 2] += cell_count[c];
+    na[c % cols] += cell_count[c];
+    nb[c / cols] += cell_count[c];
   }
   for (int it = 0; it < 8; ++it) {
-    std::vector<double> sa(2, 0.0), sb(bins, 0.0);
-    for (int c = 0; c < cells; ++c) sa[c % 2] += cell_sum[c] - cell_count[c] * b[c / 2];
-    for (int g = 0; g < 2; ++g) a[g] = na[g] ? sa[g] / na[g] : 0.0;
-    for (int c = 0; c < cells; ++c) sb[c / 2] += cell_sum[c] - cell_count[c] * a[c % 2];
-    for (int g = 0; g < bins; ++g) b[g] = nb[g] ? sb[g] / nb[g] : 0.0;
+    std::vector<double> sa(cols, 0.0), sb(rows, 0.0);
+    for (int c = 0; c < cells; ++c) sa[c % cols] += cell_sum[c] - cell_count[c] * b[c / cols];
+    for (int g = 0; g < cols; ++g) a[g] = na[g] ? sa[g] / na[g] : 0.0;
+    for (int c = 0; c < cells; ++c) sb[c / cols] += cell_sum[c] - cell_count[c] * a[c % cols];
+    for (int g = 0; g < rows; ++g) b[g] = nb[g] ? sb[g] / nb[g] : 0.0;
   }
   double ss_additive = 0.0, ss_cells = 0.0, ss_total = 0.0;
   for (int c = 0; c < cells; ++c) {
     if (cell_count[c] == 0) continue;
-    const double fit = a[c % 2] + b[c / 2];
+    const double fit = a[c % cols] + b[c / cols];
     ss_additive += cell_square[c] - 2.0 * fit * cell_sum[c] + cell_count[c] * fit * fit;
     ss_cells += std::max(0.0, cell_square[c] - cell_sum[c] * cell_sum[c] / cell_count[c]);
     ss_total += cell_square[c];
   }
   ss_additive = std::max(ss_additive, ss_cells);
-  int used_bins = 0, used_signs = 0;
-  for (int g = 0; g < bins; ++g) used_bins += cell_count[2 * g] + cell_count[2 * g + 1] > 0 ? 1 : 0;
-  for (int sign = 0; sign < 2; ++sign) used_signs += na[sign] > 0 ? 1 : 0;
-  const int dof = used_cells - used_bins - used_signs + 1;
+  int used_rows = 0, used_cols = 0;
+  for (int g = 0; g < rows; ++g) used_rows += nb[g] > 0 ? 1 : 0;
+  for (int g = 0; g < cols; ++g) used_cols += na[g] > 0 ? 1 : 0;
+  const int dof = used_cells - used_rows - used_cols + 1;
   if (dof < 1 || n - used_cells < 1) return t;
   t.score = f_score(std::max(0.0, ss_additive - ss_cells), dof, ss_cells, n - used_cells);
   t.effect_size = ss_total > 0.0 ? std::sqrt(std::max(0.0, ss_additive - ss_cells) / ss_total) : 0.0;
@@ -256,6 +258,132 @@ std::vector<double> lowpass(const std::vector<double>& x, const std::vector<doub
     out[k] = out[k - 1] + a * (x[k] - out[k - 1]);
   }
   return out;
+}
+
+// k-nearest-neighbour regression judged on held-out stops. The valid stops are split by their
+// rank (even: the reference half A, odd: the judged half B); each stop of B is predicted by the
+// mean of its kKnn nearest stops of A in one or two standardised signals; the test is the
+// regression of y_B on that prediction (one predictor, with intercept). Under "the residual does
+// not depend on the signals" y_B is independent of a prediction made from A alone, so the F test
+// is exact whatever the neighbours are; the signals of a pair are chosen on A alone (leave-one-out
+// within A), so that choice does not bias the test on B either.
+constexpr int kKnn = 10;
+
+struct KnnSplit {
+  std::vector<int> a, b;  // stop indices
+};
+
+KnnSplit knn_split(const std::vector<bool>& valid) {
+  KnnSplit split;
+  int rank = 0;
+  for (size_t k = 0; k < valid.size(); ++k) {
+    if (!valid[k]) continue;
+    (rank++ % 2 == 0 ? split.a : split.b).push_back(static_cast<int>(k));
+  }
+  return split;
+}
+
+// For each query stop, its kKnn nearest reference stops in one signal x (by a sorted order of the
+// references; `exclude_self`: a query that is itself a reference skips itself).
+std::vector<std::array<int, kKnn>> knn_1d(const std::vector<double>& x, const std::vector<int>& reference,
+                                          const std::vector<int>& query, bool exclude_self) {
+  std::vector<int> sorted = reference;
+  std::sort(sorted.begin(), sorted.end(), [&](int p, int q) { return x[p] < x[q]; });
+  std::vector<double> xs(sorted.size());
+  for (size_t j = 0; j < sorted.size(); ++j) xs[j] = x[sorted[j]];
+  std::vector<std::array<int, kKnn>> out(query.size());
+  const int m = static_cast<int>(sorted.size());
+  for (size_t qi = 0; qi < query.size(); ++qi) {
+    const int stop = query[qi];
+    const double v = x[stop];
+    int hi = static_cast<int>(std::lower_bound(xs.begin(), xs.end(), v) - xs.begin()), lo = hi - 1;
+    int got = 0;
+    while (got < kKnn && (lo >= 0 || hi < m)) {
+      const bool take_lo = hi >= m || (lo >= 0 && v - xs[lo] <= xs[hi] - v);
+      const int j = take_lo ? lo-- : hi++;
+      if (exclude_self && sorted[j] == stop) continue;
+      out[qi][got++] = sorted[j];
+    }
+    for (; got < kKnn; ++got) out[qi][got] = out[qi][0];
+  }
+  return out;
+}
+
+// As knn_1d in two signals (Euclidean in the standardised pair), by a sweep along the first.
+std::vector<std::array<int, kKnn>> knn_2d(const std::vector<double>& x, const std::vector<double>& y,
+                                          const std::vector<int>& reference, const std::vector<int>& query) {
+  std::vector<int> sorted = reference;
+  std::sort(sorted.begin(), sorted.end(), [&](int p, int q) { return x[p] < x[q]; });
+  std::vector<double> xs(sorted.size());
+  for (size_t j = 0; j < sorted.size(); ++j) xs[j] = x[sorted[j]];
+  const int m = static_cast<int>(sorted.size());
+  std::vector<std::array<int, kKnn>> out(query.size());
+  std::vector<std::pair<double, int>> heap;
+  for (size_t qi = 0; qi < query.size(); ++qi) {
+    const int stop = query[qi];
+    const double vx = x[stop], vy = y[stop];
+    heap.clear();
+    const int start = static_cast<int>(std::lower_bound(xs.begin(), xs.end(), vx) - xs.begin());
+    auto consider = [&](int j) {
+      const double dx = xs[j] - vx, dy = y[sorted[j]] - vy, d = dx * dx + dy * dy;
+      if (static_cast<int>(heap.size()) < kKnn) {
+        heap.emplace_back(d, sorted[j]);
+        std::push_heap(heap.begin(), heap.end());
+      } else if (d < heap.front().first) {
+        std::pop_heap(heap.begin(), heap.end());
+        heap.back() = {d, sorted[j]};
+        std::push_heap(heap.begin(), heap.end());
+      }
+    };
+    auto full_and_beyond = [&](double dx) {
+      return static_cast<int>(heap.size()) == kKnn && dx * dx >= heap.front().first;
+    };
+    for (int j = start; j < m && !full_and_beyond(xs[j] - vx); ++j) consider(j);
+    for (int j = start - 1; j >= 0 && !full_and_beyond(vx - xs[j]); --j) consider(j);
+    for (int g = 0; g < kKnn; ++g) out[qi][g] = heap[std::min<size_t>(g, heap.size() - 1)].second;
+  }
+  return out;
+}
+
+// The F test of y on the neighbours' mean at the query stops: score and |r|.
+StructureTest knn_score(const std::vector<double>& y, const std::vector<int>& query,
+                        const std::vector<std::array<int, kKnn>>& nn) {
+  StructureTest t;
+  const size_t m = query.size();
+  if (m < 20) return t;
+  double sy = 0.0, sp = 0.0;
+  std::vector<double> pred(m);
+  for (size_t j = 0; j < m; ++j) {
+    double v = 0.0;
+    for (int g = 0; g < kKnn; ++g) v += y[nn[j][g]];
+    pred[j] = v / kKnn;
+    sy += y[query[j]];
+    sp += pred[j];
+  }
+  const double my = sy / m, mp = sp / m;
+  double syy = 0.0, spp = 0.0, syp = 0.0;
+  for (size_t j = 0; j < m; ++j) {
+    const double dy = y[query[j]] - my, dp = pred[j] - mp;
+    syy += dy * dy;
+    spp += dp * dp;
+    syp += dy * dp;
+  }
+  if (!(syy > 0.0) || !(spp > 0.0)) return t;
+  const double r = syp / std::sqrt(syy * spp);
+  // One-sided: a prediction that anti-correlates with y is no structure.
+  if (r <= 0.0) return t;
+  const double ss_explained = r * r * syy;
+  // (The two-sided p-value: conservative for this one-sided test.)
+  t.score = f_score(ss_explained, 1.0, std::max(1e-300, syy - ss_explained), static_cast<double>(m) - 2.0);
+  t.effect_size = r;
+  return t;
+}
+
+// Leave-one-out r of y within the reference half, predicted from its kKnn nearest others.
+double knn_loo_r(const std::vector<double>& y, const std::vector<int>& reference,
+                 const std::vector<std::array<int, kKnn>>& nn) {
+  const StructureTest t = knn_score(y, reference, nn);
+  return t.effect_size;
 }
 
 }  // namespace
@@ -529,6 +657,7 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     std::vector<int> groups;
     int group_count = 0;
     bool interaction = false;  // groups are the cells of a sign × another signal (interaction_test)
+    int cols = 2;              // an interaction's cells: row · cols + column
   };
   std::vector<Signal> common;
   if (!signals.time_s.empty()) common.push_back({"t_s", "time", signals.time_s});
@@ -609,6 +738,56 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
       for (int c2 = c + 1; c2 < 6; ++c2) {
         common.push_back(by_sign(sign_name + "_x_pose_move_sign_" + kPoseAxisNames[c2], "direction", move_sign[c],
                                  move_sign[c2], -1));
+      }
+    }
+  }
+  // Interactions of two continuous signals: quantile bins of each (4 × 4 cells), the cell means
+  // tested beyond both main effects (interaction_test): pose × pose, pose × each covariate and
+  // time, each leg's travel × each covariate and time, covariate × covariate and × time — a
+  // residual like c·x·(load − its mean), which neither signal predicts alone. The family is the
+  // covariate's (or time's) where there is one, else "pose".
+  {
+    struct Axis {
+      std::string name, family;
+      const std::vector<double>* values;
+      int kind;  // 0 pose, 1 joint travel, 2 covariate or time
+    };
+    std::vector<std::vector<double>> storage;
+    storage.reserve(12);
+    std::vector<Axis> axes;
+    if (static_cast<int>(signals.nominal_poses.size()) == n) {
+      for (int c = 0; c < 6; ++c) {
+        storage.emplace_back(n);
+        for (int k = 0; k < n; ++k) storage.back()[k] = signals.nominal_poses[k].components()[c];
+        axes.push_back({kPoseComponentNames[c], "pose", &storage.back(), 0});
+      }
+    }
+    for (int i = 0; i < kLegCount; ++i) {
+      storage.emplace_back(n);
+      for (int k = 0; k < n; ++k) storage.back()[k] = signals.q_mm[k][i];
+      axes.push_back({"q" + std::to_string(i + 1) + "_mm", "joint", &storage.back(), 1});
+    }
+    for (const auto& [name, values] : others) {
+      axes.push_back({name, name == "t_s" ? "time" : covariate_family(name), values, 2});
+    }
+    const int bins = std::max(2, options.bins / 2);
+    std::vector<std::vector<int>> bin_of(axes.size());
+    std::vector<int> bin_count(axes.size(), 0);
+    for (size_t j = 0; j < axes.size(); ++j) bin_of[j] = quantile_groups(*axes[j].values, bins, &bin_count[j]);
+    for (size_t j1 = 0; j1 < axes.size(); ++j1) {
+      for (size_t j2 = j1 + 1; j2 < axes.size(); ++j2) {
+        const int k1 = axes[j1].kind, k2 = axes[j2].kind;
+        const bool wanted = (k1 == 0 && k2 == 0) || (k1 != 2 && k2 == 2) || (k1 == 2 && k2 == 2);
+        if (!wanted || bin_count[j1] < 2 || bin_count[j2] < 2) continue;
+        Signal g{axes[j1].name + "_x_" + axes[j2].name, k2 == 2 ? axes[j2].family : "pose", {}, -1};
+        g.groups.assign(n, -1);
+        for (int k = 0; k < n; ++k) {
+          if (bin_of[j1][k] >= 0 && bin_of[j2][k] >= 0) g.groups[k] = bin_of[j1][k] * bin_count[j2] + bin_of[j2][k];
+        }
+        g.group_count = bin_count[j1] * bin_count[j2];
+        g.cols = bin_count[j2];
+        g.interaction = true;
+        common.push_back(std::move(g));
       }
     }
   }
@@ -705,16 +884,6 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     }
     peaks_of(q, members, options.min_period_mm, options.max_period_mm, screw_peaks[i]);
   }
-  int count = 0;
-  auto add = [&](const Series& s, StructureTest t, const std::string& signal, const std::string& family) {
-    t.series = s.name;
-    t.leg = s.leg;
-    t.component = s.component;
-    t.signal = signal;
-    t.family = family;
-    result.tests.push_back(std::move(t));
-    ++count;
-  };
   // The quantile bins of a signal over a series' valid stops, sorted once for every series with
   // the same valid stops (mask: the first series with them).
   std::vector<size_t> mask_of(series.size());
@@ -727,11 +896,103 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
       }
     }
   }
+  // k-nearest-neighbour regressions (knn_score): each series on each continuous signal alone
+  // (any function of one signal, however fast it varies with it: a cyclic error along x), and on
+  // the pair of signals that predicts it best on the reference half (a function of two that
+  // neither predicts alone: pose × pose, pose × covariate, travel × covariate), judged on the
+  // other half.
+  struct Continuous {
+    std::string name, family;
+    std::vector<double> values;  // standardised over the stops
+  };
+  std::vector<Continuous> continuous;
+  auto add_continuous = [&](const std::string& name, const std::string& family, std::vector<double> v) {
+    if (static_cast<int>(v.size()) != n) return;
+    double mean = 0.0, m2 = 0.0;
+    for (double x : v) mean += x;
+    mean /= n;
+    for (double x : v) m2 += (x - mean) * (x - mean);
+    const double sd = std::sqrt(m2 / n);
+    if (!(sd > 0.0) || !std::isfinite(sd)) return;
+    for (double& x : v) x = (x - mean) / sd;
+    continuous.push_back({name, family, std::move(v)});
+  };
+  for (int i = 0; i < kLegCount; ++i) {
+    std::vector<double> q(n);
+    for (int k = 0; k < n; ++k) q[k] = signals.q_mm[k][i];
+    add_continuous("q" + std::to_string(i + 1) + "_mm", "joint", std::move(q));
+  }
+  if (static_cast<int>(signals.nominal_poses.size()) == n) {
+    for (int c = 0; c < 6; ++c) {
+      std::vector<double> p(n);
+      for (int k = 0; k < n; ++k) p[k] = signals.nominal_poses[k].components()[c];
+      add_continuous(kPoseComponentNames[c], "pose", std::move(p));
+    }
+  }
+  if (static_cast<int>(signals.time_s.size()) == n) add_continuous("t_s", "time", signals.time_s);
+  for (const Covariate& c : signals.covariates) {
+    bool finite = static_cast<int>(c.values.size()) == n;
+    for (size_t k = 0; finite && k < c.values.size(); ++k) finite = std::isfinite(c.values[k]);
+    if (finite) add_continuous(c.name, covariate_family(c.name), c.values);
+  }
+  std::vector<std::vector<std::pair<std::string, StructureTest>>> knn_tests(series.size());
+  {
+    std::vector<bool> done(series.size(), false);
+    for (size_t first : tested) {
+      if (done[first]) continue;
+      const KnnSplit split = knn_split(series[first].valid);
+      if (split.b.size() < 40 || split.a.size() < 2 * kKnn) {
+        for (size_t k : tested) done[k] = done[k] || mask_of[k] == mask_of[first];
+        continue;
+      }
+      const size_t signal_count = continuous.size();
+      std::vector<std::vector<std::array<int, kKnn>>> to_b(signal_count), within_a(signal_count);
+      for (size_t j = 0; j < signal_count; ++j) {
+        to_b[j] = knn_1d(continuous[j].values, split.a, split.b, false);
+        within_a[j] = knn_1d(continuous[j].values, split.a, split.a, true);
+      }
+      std::map<std::pair<size_t, size_t>, std::vector<std::array<int, kKnn>>> pairs;
+      for (size_t k : tested) {
+        if (mask_of[k] != mask_of[first]) continue;
+        done[k] = true;
+        const Series& sk = series[k];
+        std::vector<std::pair<double, size_t>> loo;
+        for (size_t j = 0; j < signal_count; ++j) {
+          StructureTest t = knn_score(sk.y, split.b, to_b[j]);
+          t.family = continuous[j].family;
+          knn_tests[k].emplace_back("knn_" + continuous[j].name, t);
+          loo.emplace_back(knn_loo_r(sk.y, split.a, within_a[j]), j);
+        }
+        std::sort(loo.begin(), loo.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        if (loo.size() >= 2) {
+          const size_t j1 = loo[0].second, j2 = loo[1].second;
+          auto it = pairs.find({j1, j2});
+          if (it == pairs.end()) {
+            it = pairs.emplace(std::make_pair(j1, j2),
+                               knn_2d(continuous[j1].values, continuous[j2].values, split.a, split.b)).first;
+          }
+          StructureTest t = knn_score(sk.y, split.b, it->second);
+          t.family = continuous[j1].family;
+          knn_tests[k].emplace_back("knn_" + continuous[j1].name + "_x_" + continuous[j2].name, t);
+        }
+      }
+    }
+  }
+  int count = 0;
+  auto add = [&](const Series& s, StructureTest t, const std::string& signal, const std::string& family) {
+    t.series = s.name;
+    t.leg = s.leg;
+    t.component = s.component;
+    t.signal = signal;
+    t.family = family;
+    result.tests.push_back(std::move(t));
+    ++count;
+  };
   std::map<std::pair<const Signal*, size_t>, std::pair<std::vector<int>, int>> bins_of;
   for (size_t series_index : tested) {
     const Series& s = series[series_index];
     auto test_of = [&](const Signal& sig) {
-      if (sig.interaction) return interaction_test(s, sig.groups, sig.group_count);
+      if (sig.interaction) return interaction_test(s, sig.groups, sig.group_count, sig.cols);
       if (!sig.groups.empty()) return grouped_test(s, sig.groups, sig.group_count, options.bins);
       auto [it, inserted] = bins_of.try_emplace({&sig, mask_of[series_index]});
       if (inserted) it->second.first = masked_quantile_groups(s, sig.values, options.bins, &it->second.second);
@@ -796,6 +1057,7 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
       add(s, t, name, "screw_phase");
       count += std::max(0, p.frequencies_scanned - 1);
     }
+    for (const auto& [name, t] : knn_tests[series_index]) add(s, t, name, t.family);
   }
   result.test_count = count;
   result.threshold_score = -std::log10(options.alpha / std::max(1, count));

@@ -349,3 +349,82 @@ TEST(ResidualStructure, FindsAStepInTime) {
   EXPECT_EQ(s.tests.front().series, "leg 2");
   EXPECT_EQ(s.tests.front().family, "time");
 }
+
+namespace {
+
+const StructureTest* find_test(const ResidualStructure& r, const std::string& series, const std::string& signal) {
+  for (const StructureTest& t : r.tests) {
+    if (t.series == series && t.signal == signal) return &t;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+// A fast cycle of one pose component (a tracker's distance-meter error: 8 um with a 7 mm period
+// of x over ±30 mm): eight quantile bins of x average it away, the nearest neighbours along x
+// (held-out half predicted from the other) follow it, and name x.
+TEST(ResidualStructure, AFastCycleOfAPoseComponentIsFoundByItsNearestNeighboursAlongIt) {
+  for (unsigned seed : {61u, 62u, 63u}) {
+    Case c = case_with_poses(600, seed);
+    for (int k = 0; k < 600; ++k) {
+      c.position[k].x() += 0.008 * std::sin(2 * kPi * c.signals.nominal_poses[k].components()[0] / 7.0 + 0.4);
+    }
+    const ResidualStructure r = run(c);
+    ASSERT_TRUE(r.structure_found()) << seed;
+    const StructureTest* binned = find_test(r, "x", "x_mm");
+    const StructureTest* knn = find_test(r, "x", "knn_x_mm");
+    ASSERT_TRUE(binned && knn);
+    EXPECT_LT(binned->score, r.threshold_score) << seed;
+    EXPECT_GT(knn->score, r.threshold_score + 5.0) << seed;
+    const std::vector<StructureTest> sig = r.significant();
+    ASSERT_FALSE(sig.empty());
+    EXPECT_EQ(sig.front().family, "pose") << seed;
+    EXPECT_EQ(sig.front().series, "x") << seed;
+  }
+}
+
+// c·x·(load − mean): neither x nor the load predicts it alone (each main effect is zero), the
+// cells of x's bins × the load's bins do, beyond both main effects, and the test names the load.
+TEST(ResidualStructure, AnInteractionOfAPoseComponentAndACovariateIsFoundByTheirCells) {
+  for (unsigned seed : {71u, 72u, 73u}) {
+    Case c = case_with_poses(600, seed);
+    for (int k = 0; k < 600; ++k) {
+      const double x = c.signals.nominal_poses[k].components()[0] / 30.0;
+      c.position[k].z() += 0.012 * x * (c.signals.load_N[k] - 100.0) / 100.0;
+    }
+    const ResidualStructure r = run(c);
+    ASSERT_TRUE(r.structure_found()) << seed;
+    const StructureTest* x_alone = find_test(r, "z", "x_mm");
+    const StructureTest* load_alone = find_test(r, "z", "load_N");
+    const StructureTest* both = find_test(r, "z", "x_mm_x_load_N");
+    ASSERT_TRUE(x_alone && load_alone && both);
+    EXPECT_LT(x_alone->score, r.threshold_score) << seed;
+    EXPECT_LT(load_alone->score, r.threshold_score) << seed;
+    EXPECT_GT(both->score, r.threshold_score + 5.0) << seed;
+    EXPECT_EQ(both->family, "load");
+  }
+}
+
+// Pure noise with poses and a load: none of the nearest-neighbour or continuous-interaction
+// tests is significant (their p-values are exact under noise: the judged half is independent of
+// the prediction made from the other).
+TEST(ResidualStructure, NearestNeighbourAndContinuousInteractionTestsAreQuietOnNoise) {
+  int false_alarms = 0, knn_tests = 0;
+  double knn_max = 0.0;
+  for (unsigned seed = 80; seed < 90; ++seed) {
+    const ResidualStructure r = run(case_with_poses(500, seed));
+    for (const StructureTest& t : r.tests) {
+      const bool knn = t.signal.rfind("knn_", 0) == 0;
+      const bool continuous_pair = t.signal.find("_mm_x_") != std::string::npos;
+      if (!knn && !continuous_pair) continue;
+      knn_tests += knn ? 1 : 0;
+      if (knn) knn_max = std::max(knn_max, t.score);
+      false_alarms += t.score > r.threshold_score ? 1 : 0;
+    }
+  }
+  EXPECT_GT(knn_tests, 1000);
+  EXPECT_EQ(false_alarms, 0);
+  // The largest of ~2,000 exact p-values: about −log10(1/2000) = 3.3, rarely above 5.
+  EXPECT_LT(knn_max, 5.5);
+}
