@@ -50,8 +50,11 @@ void validate_diagnosis_options(const DiagnosisOptions& options);
 // The report's conclusion. explained: the final held-out RMS is within kExplainedRmsRatio of the
 // noise floor (the position's, and the rotation's where it was measured) and no signal predicts
 // the final residual (its position, rotation or equivalent joint residual) (the only case in which the report says
-// the model explains the recording); otherwise an unexplained residual, its size above the floor,
-// where it is and the signals that predict it.
+// the model explains the recording), with a floor that can be trusted: a difference floor whose
+// pairing grows with the distance between its pairs (NoiseFloor::difference_may_be_inflated) may
+// be inflated by the very structure it should sit below, and the verdict is then unexplained;
+// otherwise an unexplained residual, its size above the floor, where it is and the signals that
+// predict it.
 struct DiagnosisVerdict {
   bool explained = false;
   std::string text;

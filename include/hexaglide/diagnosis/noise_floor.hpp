@@ -56,6 +56,14 @@ struct DifferenceCandidate {
   // "all_signals" only: the signals in the order of their weights, the heaviest first, with the
   // weight (relative to a signal that does not predict the difference: 1).
   std::vector<std::pair<std::string, double>> signal_weights;
+  // What a difference estimator cannot see is structure that varies as fast as its pairs are far
+  // apart; what it can see is whether its estimate grows with the spacing. The orderings (time,
+  // leg travel, pose, covariate): the same pseudo-residuals with the second neighbours either side
+  // (twice the spacing; under noise the same σ, under a smooth effect the interpolation error
+  // grows 16-fold) and spacing_z = (that σ − sigma)/hypot of their standard errors. The
+  // all-signal pairing: spacing_z = bias_bound / standard_error. NaN for the other pairings.
+  double sigma_double_spacing = std::numeric_limits<double>::quiet_NaN();
+  double spacing_z = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct DifferenceEstimate {
@@ -67,6 +75,11 @@ struct DifferenceEstimate {
   // The well-determined pairings within consistent_z standard errors of the smallest, the smallest
   // first: every pairing on a recording without structure, the ones that cancel it on one with.
   std::vector<std::string> consistent;
+  // The smallest pairing's spacing_z, and whether it exceeds DifferenceOptions::inflated_z: its
+  // pairs are far enough apart for the structure to differ between them, so the floor may be
+  // inflated by structure (the verdict cannot be "explained" on it).
+  double spacing_z = std::numeric_limits<double>::quiet_NaN();
+  bool may_be_inflated = false;
   int stops = 0;  // pseudo-residuals of the smallest pairing
   std::vector<DifferenceCandidate> candidates;
 };
@@ -77,6 +90,9 @@ struct DifferenceOptions {
   // Pairings within this many standard errors of their difference from the smallest are
   // reported as consistent with it.
   double consistent_z = 2.0;
+  // The floor may be inflated when the smallest pairing's spacing_z exceeds this (one-sided; a
+  // false alarm on pure noise about once in a thousand recordings).
+  double inflated_z = 3.0;
 };
 
 struct NoiseFloorOptions {
@@ -126,6 +142,10 @@ struct NoiseFloor {
   double difference_standard_error_mm = std::numeric_limits<double>::quiet_NaN();
   // How much structure the all-signal pairing may have left in its estimate (mm; NaN without it).
   double difference_bias_bound_mm = std::numeric_limits<double>::quiet_NaN();
+  // The floor's pairing grows with its spacing (DifferenceEstimate::may_be_inflated), with z; only
+  // with the difference method.
+  bool difference_may_be_inflated = false;
+  double difference_spacing_z = std::numeric_limits<double>::quiet_NaN();
   std::vector<DifferenceCandidate> difference_candidates;  // every pairing, on the geometry-only residual
   // The same estimate on the final model's residual (NaN until set by refine_noise_floor).
   double difference_final_mm = std::numeric_limits<double>::quiet_NaN();

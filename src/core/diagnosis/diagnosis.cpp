@@ -117,13 +117,14 @@ DiagnosisVerdict make_verdict(const Diagnosis& d, const Recording& recording) {
   const bool rotation_consistent =
       !rotation_judged || (floor_deg > 0.0 && v.rotation_heldout_to_floor <= kExplainedRmsRatio);
   const bool consistent = position_consistent && rotation_consistent;
+  const bool floor_inflated = d.noise_floor.method == "difference" && d.noise_floor.difference_may_be_inflated;
   const std::string floor_text = format_number("%.2f um", 1000.0 * floor_mm) + " (" + d.noise_floor.method + ")";
   const std::string rotation_text =
       rotation_judged ? "; the rotation's, " + format_number("%.5f deg", rms_deg) + " per component, is " +
                             format_number("%.2f", v.rotation_heldout_to_floor) + " times its floor of " +
                             format_number("%.5f deg", floor_deg) + " (" + d.noise_floor.rotation_method + ")"
                       : std::string();
-  if (consistent && !structure) {
+  if (consistent && !structure && !floor_inflated) {
     v.explained = true;
     v.text = "The calibrated model explains the recording: its held-out RMS, " + format_number("%.2f um", 1000.0 * rms) +
              " per coordinate, is " + format_number("%.2f", v.heldout_to_floor) + " times the noise floor of " + floor_text +
@@ -183,7 +184,14 @@ DiagnosisVerdict make_verdict(const Diagnosis& d, const Recording& recording) {
                       : std::string("no workspace map")) +
                "; RMS " + format_number("%.2f um", 1000.0 * std::sqrt(early / std::max(1, ne))) + " in the first third of the run, " +
                format_number("%.2f um", 1000.0 * std::sqrt(late / std::max(1, nl))) + " in the last";
-  if (consistent) {
+  if (consistent && !structure) {
+    v.text = "Unexplained residual: the held-out RMS, " + format_number("%.2f um", 1000.0 * rms) + " per coordinate, is " +
+             format_number("%.2f", v.heldout_to_floor) + " times the estimated noise floor of " + floor_text + rotation_text +
+             ", but that floor may be inflated: its pairing (" + d.noise_floor.difference_pairing +
+             ") grows with the distance between its pairs (z = " + format_number("%.1f", d.noise_floor.difference_spacing_z) +
+             "), so structure that changes over that distance may sit in the floor itself (declare the instrument's "
+             "noise with measurement_noise_mm to size it)";
+  } else if (consistent) {
     v.text = "Unexplained residual: the held-out RMS, " + format_number("%.2f um", 1000.0 * rms) + " per coordinate, is " +
              format_number("%.2f", v.heldout_to_floor) + " times the estimated noise floor of " + floor_text + rotation_text +
              ", but what remains has structure, which a floor estimated from the recording itself cannot tell "

@@ -85,13 +85,24 @@ DifferenceCandidate candidate_from(const std::string& pairing, const SquaredPseu
   return c;
 }
 
+// The estimate of the same ordering with twice the spacing, and whether it is significantly larger.
+DifferenceCandidate with_double_spacing(DifferenceCandidate c, const SquaredPseudoResiduals& p2) {
+  const DifferenceCandidate d = candidate_from(c.pairing, p2);
+  c.sigma_double_spacing = d.sigma;
+  if (std::isfinite(c.sigma) && std::isfinite(d.sigma)) {
+    c.spacing_z = (d.sigma - c.sigma) / std::hypot(c.standard_error, d.standard_error);
+  }
+  return c;
+}
+
 // Three-point pseudo-residuals along an ordering (Gasser, Sroka & Jennings-Steinmetz 1986): for
 // stops sorted by x, e_j = (a·r_{j−1} + b·r_{j+1} − r_j)/sqrt(a² + b² + 1), a = (x_{j+1} − x_j)/(x_{j+1} −
 // x_{j−1}), b = 1 − a: any function of x linear between the neighbours cancels exactly.
+// `step` 2: the second neighbours either side (twice the spacing; see DifferenceCandidate::sigma_double_spacing).
 void three_point(const std::vector<int>& sorted, const std::vector<double>& x, const std::vector<Vector3>& r,
-                 SquaredPseudoResiduals& out) {
-  for (size_t j = 1; j + 1 < sorted.size(); ++j) {
-    const int lo = sorted[j - 1], mid = sorted[j], hi = sorted[j + 1];
+                 SquaredPseudoResiduals& out, size_t step = 1) {
+  for (size_t j = step; j + step < sorted.size(); ++j) {
+    const int lo = sorted[j - step], mid = sorted[j], hi = sorted[j + step];
     const double span = x[hi] - x[lo];
     const double a = span > 0.0 ? (x[hi] - x[mid]) / span : 0.5;
     const double b = 1.0 - a;
@@ -358,6 +369,7 @@ DifferenceCandidate all_signal_pairing(const DifferenceSignals& s, const std::ve
   }
   b2 = pairs > 0 ? b2 / pairs : 0.0;
   if (std::isfinite(c.sigma)) c.bias_bound = c.sigma - std::sqrt(std::max(0.0, c.sigma * c.sigma - b2));
+  if (std::isfinite(c.bias_bound) && c.standard_error > 0.0) c.spacing_z = c.bias_bound / c.standard_error;
   for (size_t j = 0; j < m; ++j) c.signal_weights.emplace_back(space.names[j], w[j]);
   std::stable_sort(c.signal_weights.begin(), c.signal_weights.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });
@@ -422,15 +434,16 @@ DifferenceEstimate robust_difference_noise_estimate(const DifferenceSignals& s, 
   if (s.time_s.size() == n) {
     std::vector<int> sorted = stops;
     std::stable_sort(sorted.begin(), sorted.end(), [&](int a, int b) { return s.time_s[a] < s.time_s[b]; });
-    SquaredPseudoResiduals p;
+    SquaredPseudoResiduals p, p2;
     three_point(sorted, s.time_s, r, p);
-    out.candidates.push_back(candidate_from("time", p));
+    three_point(sorted, s.time_s, r, p2, 2);
+    out.candidates.push_back(with_double_spacing(candidate_from("time", p), p2));
   }
   // Neighbours along one leg's travel, reached moving the same way on that leg (structure of that
   // leg's position and direction cancels: dead bands, lost motion, screw errors on that leg).
   if (s.direction.size() == n) {
     for (int i = 0; i < kLegCount; ++i) {
-      SquaredPseudoResiduals p;
+      SquaredPseudoResiduals p, p2;
       std::vector<double> x(n);
       for (size_t k = 0; k < n; ++k) x[k] = s.q_mm[k][i];
       for (double sign : {-1.0, 1.0}) {
@@ -440,8 +453,9 @@ DifferenceEstimate robust_difference_noise_estimate(const DifferenceSignals& s, 
         }
         std::stable_sort(sorted.begin(), sorted.end(), [&](int a, int b) { return x[a] < x[b]; });
         three_point(sorted, x, r, p);
+        three_point(sorted, x, r, p2, 2);
       }
-      out.candidates.push_back(candidate_from("leg" + std::to_string(i + 1) + "_travel", p));
+      out.candidates.push_back(with_double_spacing(candidate_from("leg" + std::to_string(i + 1) + "_travel", p), p2));
     }
     std::vector<std::vector<long long>> key(n);
     for (size_t k = 0; k < n; ++k) {
@@ -462,9 +476,10 @@ DifferenceEstimate robust_difference_noise_estimate(const DifferenceSignals& s, 
   auto along = [&](const std::string& name, const std::vector<double>& x) {
     std::vector<int> sorted = stops;
     std::stable_sort(sorted.begin(), sorted.end(), [&](int a, int b) { return x[a] < x[b]; });
-    SquaredPseudoResiduals p;
+    SquaredPseudoResiduals p, p2;
     three_point(sorted, x, r, p);
-    out.candidates.push_back(candidate_from(name, p));
+    three_point(sorted, x, r, p2, 2);
+    out.candidates.push_back(with_double_spacing(candidate_from(name, p), p2));
   };
   if (s.pose.size() == n) {
     for (int c = 0; c < 6; ++c) {
@@ -503,6 +518,8 @@ DifferenceEstimate robust_difference_noise_estimate(const DifferenceSignals& s, 
   std::sort(consistent.begin(), consistent.end());
   for (const auto& [sigma, name] : consistent) out.consistent.push_back(name);
   out.sigma = smallest->sigma;
+  out.spacing_z = smallest->spacing_z;
+  out.may_be_inflated = std::isfinite(smallest->spacing_z) && smallest->spacing_z > options.inflated_z;
   out.standard_error = smallest->standard_error;
   out.pairing = smallest->pairing;
   out.stops = smallest->pseudo_residuals;
@@ -575,6 +592,14 @@ std::string difference_text(const DifferenceEstimate& e, const std::string& resi
          " (every pairing: " + pairing_text(e, scale, format) + ")" + bias_text(e, scale, format);
 }
 
+// The warning when the floor's pairing grows with its spacing, or nothing.
+std::string inflation_text(const NoiseFloor& f) {
+  if (!f.difference_may_be_inflated) return "";
+  return "; the floor's pairing (" + f.difference_pairing + ") grows with the distance between its pairs (z = " +
+         format_number("%.1f", f.difference_spacing_z) +
+         "): structure that changes over that distance may inflate the floor";
+}
+
 }  // namespace
 
 NoiseFloor estimate_noise_floor(const Recording& recording, const MotionHistory& history,
@@ -607,6 +632,8 @@ NoiseFloor estimate_noise_floor(const Recording& recording, const MotionHistory&
     f.method = "difference";
     f.text = std::isfinite(f.difference_mm) ? difference_text(e, "geometry-only", 1000.0, "%.2f um")
                                             : std::string("too few stops for a difference estimate");
+    f.difference_may_be_inflated = e.may_be_inflated;
+    f.difference_spacing_z = e.spacing_z;
   }
   std::string others;
   if (f.method != "repeated_stops" && std::isfinite(f.repeated_stops_mm)) {
@@ -631,6 +658,10 @@ void refine_noise_floor(NoiseFloor& f, const Recording& recording, const MotionH
   if (!(f.difference_final_mm < f.position_mm)) {
     f.text += "; on the final model's residual " + format_number("%.2f um", 1000.0 * f.difference_final_mm) + " (" +
               e.pairing + ")";
+    // A final estimate at least as large that does not grow with its spacing bounds the floor
+    // from above: the floor is then not inflated either.
+    if (!e.may_be_inflated) f.difference_may_be_inflated = false;
+    f.text += inflation_text(f);
     return;
   }
   f.text = difference_text(e, "final model's", 1000.0, "%.2f um") + "; on the geometry-only residual " +
@@ -641,6 +672,9 @@ void refine_noise_floor(NoiseFloor& f, const Recording& recording, const MotionH
   f.difference_standard_error_mm = e.standard_error;
   f.difference_stops = e.stops;
   f.difference_bias_bound_mm = e.bias_bound;
+  f.difference_may_be_inflated = e.may_be_inflated;
+  f.difference_spacing_z = e.spacing_z;
+  f.text += inflation_text(f);
 }
 
 void estimate_rotation_noise_floor(NoiseFloor& f, const Recording& recording, const MotionHistory& history,

@@ -444,3 +444,33 @@ TEST(NoiseFloor, AFastCycleOfOnePoseComponentIsCancelledAlongThatComponent) {
     EXPECT_GT(e.sigma, 0.9 * 0.003) << seed;
   }
 }
+
+// Pure noise: no floor is flagged as possibly inflated (the spacing test's false alarms are rare).
+TEST(NoiseFloor, PureNoiseFloorIsNotFlaggedAsInflated) {
+  int flagged = 0;
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    const Stops s = random_stops_with_poses(500, 0.005, 500 + seed);
+    const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+    flagged += e.may_be_inflated ? 1 : 0;
+  }
+  EXPECT_LE(flagged, 1);
+}
+
+// What a difference estimator can see of the structure it keeps: its growth with the spacing. A
+// cycle in time of 10 stops' period (the instrument's stand swaying): the time pairing is the
+// smallest (every other pairing keeps it whole) but keeps part of it, and with the second
+// neighbours (twice the spacing) it keeps more: the floor is flagged. Where the cycle is as fast
+// as the pairs' spacing, nothing can tell it from noise (the two spacings keep it alike).
+TEST(NoiseFloor, AFloorWhosePairingGrowsWithItsSpacingIsFlaggedAsPossiblyInflated) {
+  for (unsigned seed : {51u, 52u, 53u}) {
+    Stops s = random_stops_with_poses(500, 0.004, seed);
+    for (size_t k = 0; k < s.r.size(); ++k) {
+      s.r[k] += Vector3(0.015, -0.015, 0.015) * std::sin(2.0 * kPi * s.signals.time_s[k] / 90.0);
+    }
+    const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+    EXPECT_EQ(e.pairing, "time") << seed;
+    EXPECT_GT(e.sigma, 1.03 * 0.004) << seed;  // kept: about 1.05 × the noise (1.08 before trimming)
+    EXPECT_TRUE(e.may_be_inflated) << seed << " " << e.pairing << " z " << e.spacing_z;
+    EXPECT_GT(pairing(e, "time").sigma_double_spacing, e.sigma) << seed;
+  }
+}
