@@ -194,8 +194,11 @@ DiagnosisVerdict make_verdict(const Diagnosis& d, const Recording& recording) {
   } else if (consistent) {
     v.text = "Unexplained residual: the held-out RMS, " + format_number("%.2f um", 1000.0 * rms) + " per coordinate, is " +
              format_number("%.2f", v.heldout_to_floor) + " times the estimated noise floor of " + floor_text + rotation_text +
-             ", but what remains has structure, which a floor estimated from the recording itself cannot tell "
-             "from noise (declare the instrument's noise with measurement_noise_mm to size it)";
+             ", but the final model's residual over all the stops has structure: either it lies where the " +
+             std::to_string(d.heldout_stops) +
+             " held-out stops (the last in time) do not reach, or it is no larger than the noise, which a floor "
+             "estimated from the recording itself cannot size (declare the instrument's noise with "
+             "measurement_noise_mm)";
   } else if (position_consistent) {
     v.text = "Unexplained residual in the rotation: the held-out position RMS, " + format_number("%.2f um", 1000.0 * rms) +
              " per coordinate, is " + format_number("%.2f", v.heldout_to_floor) + " times the noise floor of " + floor_text +
