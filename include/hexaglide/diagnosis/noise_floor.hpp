@@ -113,7 +113,7 @@ struct NoiseFloorOptions {
 // and a standard error 0.80·σ·sqrt(2/(3N)) (the trimmed mean's asymptotic variance, doubled for the
 // overlap of neighbouring pseudo-residuals). Structure that a pairing does not cancel can only
 // inflate its estimate, so the floor is the smallest well-determined one (on a recording without
-// structure the smallest of eleven correlated estimates: a few per cent low). Under a smooth effect
+// structure the smallest of up to eighteen correlated estimates: a few per cent low). Under a smooth effect
 // f of the pairing's signal, a three-point pseudo-residual keeps (h₋·h₊/2)·f''/sqrt(a² + b² + 1) of
 // it (h: the spacings to the two neighbours), so σ² grows by about the mean square of that.
 // The general principle behind the pairings: an effect that is a function f of the recorded

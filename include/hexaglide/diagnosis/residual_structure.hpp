@@ -21,7 +21,14 @@ namespace hexaglide {
 // ...), each pose-move sign × each covariate, × time and × each other pose-move sign
 // ("pose_move_sign_x_x_pose_move_sign_ry"), each tested beyond both main effects (the cell means
 // of sign × quantile bins against the additive fit), so that a residual neither signal predicts
-// alone is still found and named by the pair.
+// alone is still found and named by the pair. Continuous interactions (the covariate's or
+// time's family, else "pose"): 4 × 4 quantile cells of pose × pose, pose × each covariate and
+// time, each leg's q × each covariate and time, covariate × covariate and × time
+// ("x_mm_x_load_N"), beyond both main effects. Nearest neighbours ("knn_<signal>", the signal's
+// family): the odd-ranked valid stops predicted by their 10 nearest even-ranked ones in one
+// continuous signal (q, pose, time, covariates), and in the pair of signals that predicts best
+// within the even half ("knn_x_mm_x_load_N"); the F test of y on that prediction on the odd half
+// is exact under noise (the prediction uses the other half only).
 struct StructureTest {
   std::string series;  // "leg 3" (its equivalent joint residual) or "x", "y", "z" (position residual)
   int leg = -1;        // 0-based for a leg series, −1 for a position component
