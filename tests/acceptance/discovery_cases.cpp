@@ -263,7 +263,42 @@ std::vector<DiscoveryCase> make_dev_cases() {
         return o;
       });
 
+  // DEV cases added in round 5 (issue 12) for the pose sites: harmonics of the pose and a product
+  // with the pose, none a SEALED recipe (other components, periods and factors). DEV: tuned on.
+  add("tracker_cyclic_y", CaseKind::out_of_library,
+      "measurement / frame y, 20 um sine of the y position, 14 mm (pose) [DEV, round 5]", [](int seed) {
+        // A tracker whose line of sight is the y axis: its distance meter's cyclic error.
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("tracker_cyclic_y", SynthesisSite::measurement, "frame_y_mm", {}, 0.020, "mm", "pose",
+                                 {periodic("pose_y_mm", 14.0)}, {{"period_mm", 14.0}})};
+        return o;
+      });
+  add("platform_rz_wave_in_x", CaseKind::out_of_library,
+      "platform / rz, 2.5e-4 rad sine of the x position, 20 mm (pose) [DEV, round 5]", [](int seed) {
+        // A guide's waviness (or a bar's periodic form error) twists the platform as it moves in x.
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("platform_rz_wave_in_x", SynthesisSite::platform, "rz_rad", {}, 2.5e-4, "rad", "pose",
+                                 {periodic("pose_x_mm", 20.0)}, {{"period_mm", 20.0}})};
+        return o;
+      });
+  add("platform_rx_load_times_y", CaseKind::out_of_library,
+      "platform / rx with load × y, 1.2e-7 rad/(N mm) (load) [DEV, round 5]", [](int seed) {
+        // The payload's moment about the platform's joints grows with the reach in y.
+        SynthesisOptions o = base_options(seed);
+        o.concealed = {concealed("platform_rx_load_times_y", SynthesisSite::platform, "rx_rad", {}, 1.2e-7, "rad_per_N_mm",
+                                 "load", {factor("load_N"), factor("pose_y_mm")})};
+        return o;
+      });
+
   // Two and three effects at once.
+  add("combo_backlash_tracker_z", CaseKind::combination,
+      "backlash (leg) + frame z sine of the z position, 30 mm (measurement) [DEV, round 5]", [](int seed) {
+        SynthesisOptions o = base_options(seed);
+        o.effects = {{"backlash", drawn_legs(seed, 501, 1), 0.020}};
+        o.concealed = {concealed("tracker_cyclic_z", SynthesisSite::measurement, "frame_z_mm", {}, 0.020, "mm", "pose",
+                                 {periodic("pose_z_mm", 30.0)}, {{"period_mm", 30.0}})};
+        return o;
+      });
   add("combo_backlash_lead_5mm", CaseKind::combination, "backlash (leg) + lead_periodic 5 mm (leg)", [](int seed) {
     SynthesisOptions o = base_options(seed);
     const std::vector<int> legs = drawn_legs(seed, 7, 2);

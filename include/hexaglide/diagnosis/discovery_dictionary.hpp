@@ -43,6 +43,16 @@ namespace hexaglide {
 //               (one leg's joint reads a constant more from the break on: a coupling that slips),
 //               instrument_frame_step (the instrument's x, y, z zero jumps at the break: a tracker
 //               beam re-acquired).
+//  pose sites, scanned (round 5; made only where the geometry-calibrated training residual,
+//               EffectSignals::geometry_residual, shows them): <site>_<t>_periodic_in_<c>, sine and
+//               cosine of 2π·c/P for one residual component t (x, y, z at the measurement: an
+//               instrument's cyclic error; rx, ry, rz at the platform: a joint's, a bar's or a
+//               guide's periodic error) against one commanded pose component c, P from
+//               residual_pose_periods and refined by the selection with its 1σ;
+//               <site>_<t>_with_<a>_times_<b>, one coefficient: a commanded pose component a
+//               times load_N, the temperature response or a time response (τ scanned), or times
+//               another pose component b where no pose quadratic spans the pair (either of them a
+//               rotation), kept by a pre-screen (residual_pose_products) on the same residual.
 // Rival readings of one residual share a PhysicsEffect::rival_group ("travel P2", "travel P3",
 // "direction", "time", "scale"), which decide_rival_readings weighs on the held-out stops.
 // Terms whose signals the recording lacks are not made.
@@ -65,5 +75,54 @@ std::vector<double> residual_time_periods(const std::vector<double>& time_s, con
 // at least max(5, n/50) stops from either end. Empty with fewer than 30 valid stops.
 std::vector<int> residual_change_points(const std::vector<Vector3>& residual_mm, const std::vector<bool>& valid,
                                         int count = 2);
+
+// One periodic reading of a pose-site residual: residual component `target` (0..5: x, y, z mm,
+// rx, ry, rz rad) repeating with commanded pose component `driver` (same numbering) at
+// `period` (the driver's unit, mm or rad).
+struct PosePeriod {
+  int driver = 0;
+  int target = 0;
+  double period = 0.0;
+  double score = 0.0;  // the least-squares power z of the sine and cosine at the peak (χ² with 2 dof under noise)
+};
+
+// The periodogram of the pose sites. For every commanded pose component c that varies (x, y, z;
+// rx, ry, rz when the residual has a measured rotation) and every residual component t with at
+// least 20 finite values (NaN: not measured, or not a training stop): t's residual, its mean and
+// linear trend in c removed, against c, from one cycle over c's span to the Nyquist frequency of
+// the pose sampling (half the distinct values of c per span, at most 8192 cycles), in steps of a
+// quarter of 1/span. The sums are computed on a uniform grid of c (the residual spread linearly
+// onto its two nearest nodes) by one FFT per (c, t); each local maximum within 0.8 of the gate is
+// refined by golden section on the exact sums and judged by its least-squares power z = bᵀG⁻¹b/σ²
+// (sine and cosine with the mean and trend, σ² the detrended residual's variance). Kept: z above
+// 2·ln(T/alpha), T the number of independent frequencies of all (c, t) pairs (a false alarm rate
+// of alpha per recording on pure noise); at most two peaks per (c, t), the `count` strongest.
+// commanded_pose: each stop's commanded pose components (Pose::components()); residual: the
+// pose residual per stop (measured − predicted), NaN where not to be used.
+std::vector<PosePeriod> residual_pose_periods(const std::vector<Vector6>& commanded_pose,
+                                              const std::vector<Vector6>& residual, int count = 3,
+                                              double alpha = 0.01);
+
+// One product a pre-screen keeps: residual component `target` following pose component
+// `pose_factor` (relative to home) times a second factor: "load_N", "temp_C" (its rise, lagged by
+// time_constant_s when > 0), "t_s" ((t − t0)/h, or 1 − exp(−(t − t0)/τ)), or a pose component
+// "pose:<k>" (k = 0..5).
+struct PoseProduct {
+  int target = 0;
+  int pose_factor = 0;
+  std::string factor;
+  double time_constant_s = 0.0;
+  double score = 0.0;  // the partial F of the product beyond [1, both factors] (χ² with 1 dof under noise)
+};
+
+// The products of the pose sites worth screening: for every residual component t of
+// signals.geometry_residual with at least 20 finite values and every product g = a·b (a a
+// commanded pose component relative to `home`, b load_N, the temperature response, the time
+// response — each time constant of the grid the dictionary scans — or another pose component
+// where either is a rotation), the partial F of g in the least-squares fit of t's residual on
+// [1, a, b, g]. Kept: F above the χ²₁ quantile of alpha/T (T the number of tests), the best time
+// constant of each (t, a, b), the `count` strongest.
+std::vector<PoseProduct> residual_pose_products(const EffectSignals& signals, const Vector6& home, int count = 4,
+                                                double alpha = 0.01);
 
 }  // namespace hexaglide

@@ -65,6 +65,11 @@ struct EffectSignals {
   // once in stop order, found by the cumulative sums of the geometry-calibrated residual
   // (residual_change_points, discovery_dictionary.hpp): the breaks the dictionary's step terms scan.
   std::vector<int> candidate_break_stops;
+  // The geometry-calibrated pose residual (measured − predicted: x, y, z mm, rx, ry, rz rad) on
+  // the training stops, NaN where a component was not measured, the prediction failed or the stop
+  // is held out: the pose-site scans of the discovery dictionary read it (residual_pose_periods,
+  // residual_pose_products, discovery_dictionary.hpp). Empty: no pose-site scan.
+  std::vector<Vector6> geometry_residual;
   SeriesCache cache;
 
   int stop_count() const { return static_cast<int>(q_mm.size()); }

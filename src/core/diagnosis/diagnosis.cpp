@@ -419,6 +419,13 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     signals.candidate_periods_mm = residual_periods(training_geometry, recording, signals, options.structure);
     if (!signals.time_s.empty()) signals.candidate_periods_s = residual_time_periods(signals.time_s, r, valid);
     signals.candidate_break_stops = residual_change_points(r, valid);
+    // The training stops' residual, for the dictionary's pose-site scans (the held-out stops judge them).
+    signals.geometry_residual.assign(n, Vector6::Constant(std::numeric_limits<double>::quiet_NaN()));
+    for (int k : training) {
+      for (int c = 0; c < 6; ++c) {
+        if (e.ok[k] && recording.stops[k].measured[c]) signals.geometry_residual[k][c] = e.residual[k][c];
+      }
+    }
   }
   SelectionOptions selection_options = options.selection;
   if (options.discover) selection_options.discovered = discovery_dictionary(signals, nominal);

@@ -1,8 +1,12 @@
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <unsupported/Eigen/FFT>
+#include <array>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <limits>
 #include "hexaglide/number_text.hpp"
@@ -35,6 +39,8 @@ struct TermForm {
   std::function<TermForm(double)> make;
   std::vector<int> legs;  // a pose-site term acting on these legs' dimensions only
   std::string rival;      // PhysicsEffect::rival_group
+  // PhysicsEffect::reported_parameters (beta, row-major covariance); empty: the coefficients.
+  std::function<std::vector<NamedValue>(const double*, const double*)> report;
 };
 
 class DictionaryEffect final : public PhysicsEffect {
@@ -72,6 +78,10 @@ class DictionaryEffect final : public PhysicsEffect {
   double nominal_constant(const EffectSignals&) const override { return f_.nominal; }
   std::vector<int> acting_legs() const override { return f_.legs; }
   std::string rival_group() const override { return f_.rival; }
+  std::vector<NamedValue> reported_parameters(const EffectSignals& s, const double* beta,
+                                              const double* covariance) const override {
+    return f_.report ? f_.report(beta, covariance) : PhysicsEffect::reported_parameters(s, beta, covariance);
+  }
   std::shared_ptr<const PhysicsEffect> with_constant(double value, double uncertainty) const override {
     if (!f_.make) return nullptr;
     TermForm g = f_.make(value);
@@ -715,6 +725,511 @@ std::vector<int> residual_change_points(const std::vector<Vector3>& residual_mm,
   return breaks;
 }
 
+// ---- Issue 12, round 5: the pose sites, scanned (harmonics of the pose, products with the pose) ----
+namespace {
+
+const char* const kPoseSignal[6] = {"x_mm", "y_mm", "z_mm", "rx_rad", "ry_rad", "rz_rad"};
+
+// Component c (x, y, z mm; rx, ry, rz rad) of a stop's commanded pose.
+double pose_component(const EffectSignals& s, int stop, int c) {
+  const Pose& p = s.nominal_poses[stop];
+  return c < 3 ? p.position_B_mm[c] : p.euler_rad()[c - 3];
+}
+
+// The least-squares power of a sine and cosine of 2π·ν·u in y (y already free of its mean and
+// trend in u; uc: u centred, uc2 = Σ uc²): the columns' mean and trend are removed, then
+// z = bᵀG⁻¹b / var with G their Gram matrix and b their products with y.
+double harmonic_power(const std::vector<double>& u, const std::vector<double>& uc, double uc2,
+                      const std::vector<double>& y, double nu, double var) {
+  const size_t m = u.size();
+  std::vector<double> sv(m), cv(m);
+  double ms = 0.0, mc = 0.0, su = 0.0, cu = 0.0, bs = 0.0, bc = 0.0;
+  for (size_t k = 0; k < m; ++k) {
+    const double a = 2.0 * kPi * nu * u[k];
+    sv[k] = std::sin(a);
+    cv[k] = std::cos(a);
+    ms += sv[k];
+    mc += cv[k];
+    su += sv[k] * uc[k];
+    cu += cv[k] * uc[k];
+    bs += sv[k] * y[k];
+    bc += cv[k] * y[k];
+  }
+  ms /= m;
+  mc /= m;
+  su = uc2 > 0.0 ? su / uc2 : 0.0;
+  cu = uc2 > 0.0 ? cu / uc2 : 0.0;
+  double gss = 0.0, gcc = 0.0, gsc = 0.0;
+  for (size_t k = 0; k < m; ++k) {
+    const double s = sv[k] - ms - su * uc[k], c = cv[k] - mc - cu * uc[k];
+    gss += s * s;
+    gcc += c * c;
+    gsc += s * c;
+  }
+  const double det = gss * gcc - gsc * gsc;
+  if (!(det > 1e-12 * gss * gcc) || !(var > 0.0)) return 0.0;
+  return (gcc * bs * bs - 2.0 * gsc * bs * bc + gss * bc * bc) / det / var;
+}
+
+// The commanded pose components relative to home at every stop.
+std::vector<Vector6> commanded_offsets(const EffectSignals& s, const Vector6& home) {
+  std::vector<Vector6> p(s.nominal_poses.size());
+  for (size_t k = 0; k < p.size(); ++k) p[k] = s.nominal_poses[k].components() - home;
+  return p;
+}
+
+// A harmonic of the pose: residual component `target` follows A sin + B cos of 2π·(c − c_home)/P,
+// c the commanded pose component `driver`; at the measurement for a position target (the
+// instrument's reading), at the platform for a rotation (the platform's and the instrument's
+// position offsets are the same columns of the model; a rotation at the measurement is the
+// instrument's frame turning about home, which moves the position too). `step`: the relative
+// spacing of the period grid the selection scans about P (a quarter of the periodogram's
+// resolution).
+TermForm pose_harmonic(int driver, int target, double period, double step, const Vector6& home) {
+  TermForm f;
+  const bool instrument = target < 3;
+  const std::string t = kPoseComponent[target], c = kPoseComponent[driver], unit = kPoseUnit[driver];
+  f.name = std::string(instrument ? "instrument_" : "platform_") + t + "_periodic_in_" + c;
+  f.site = instrument ? ModelSite::measurement : ModelSite::platform;
+  f.coefficients = {"sine_" + t + "_" + kPoseUnit[target], "cosine_" + t + "_" + kPoseUnit[target]};
+  f.signal_name = kPoseSignal[driver];
+  f.family = "pose";
+  f.formula = "d" + t + (instrument ? "_measured" : "_platform") + " = A sin(2*pi*(" + c + " - " + c + "_home)/P) + B cos(2*pi*(" +
+              c + " - " + c + "_home)/P), P = " + format_number("%.5g", period) + " " + unit + " (" + c + " commanded)";
+  f.physics = instrument
+                  ? "The instrument's " + t + " reading repeats with the platform's " + c + " every " +
+                        format_number("%.4g", period) + " " + unit +
+                        ", the same at any time: a cyclic error of the measurement (a laser tracker's distance meter "
+                        "or an interferometer's periodic non-linearity, tied to its optics or its scale's pitch), "
+                        "which no dimension of the machine produces."
+                  : "The platform's " + t + " orientation repeats with its " + c + " every " + format_number("%.4g", period) +
+                        " " + unit +
+                        ": a periodic error along the motion (a ball joint or a bar with a periodic form error, a "
+                        "guide's waviness), which no link length produces.";
+  f.evidence = "repeats with the commanded " + c + " every " + format_number("%.4g", period) + " " + unit;
+  f.pose = [driver, target, period, home](const EffectSignals& sig, int stop, const ParameterJacobian&, double* a) {
+    const double w = 2.0 * kPi * (pose_component(sig, stop, driver) - home[driver]) / period;
+    a[target] = std::sin(w);
+    a[6 + target] = std::cos(w);
+  };
+  f.signal = [driver](const EffectSignals& sig, int stop, int) { return pose_component(sig, stop, driver); };
+  // Reported as amplitude and phase, A sin w + B cos w = R sin(w + φ), 1σ by the delta method.
+  const std::string target_unit = kPoseUnit[target];
+  f.report = [target_unit](const double* beta, const double* cov) {
+    const double a = beta[0], b = beta[1], R = std::hypot(a, b);
+    const double gR[2] = {R > 0.0 ? a / R : 0.0, R > 0.0 ? b / R : 0.0};
+    const double gP[2] = {R > 0.0 ? -b / (R * R) : 0.0, R > 0.0 ? a / (R * R) : 0.0};
+    auto sd = [cov](const double* g) {
+      return std::sqrt(std::max(0.0, g[0] * g[0] * cov[0] + 2.0 * g[0] * g[1] * cov[1] + g[1] * g[1] * cov[3]));
+    };
+    return std::vector<NamedValue>{{"amplitude_" + target_unit, R, sd(gR)},
+                                   {"phase_deg", std::atan2(b, a) * kDegPerRad, sd(gP) * kDegPerRad},
+                                   {"sine_" + target_unit, a, std::sqrt(std::max(0.0, cov[0]))},
+                                   {"cosine_" + target_unit, b, std::sqrt(std::max(0.0, cov[3]))}};
+  };
+  f.constant_name = std::string("period_") + unit;
+  f.constant = period;
+  f.grid = {period * (1.0 - step), period, period * (1.0 + step)};
+  f.make = [driver, target, step, home](double v) { return pose_harmonic(driver, target, v, step, home); };
+  return f;
+}
+
+// The second factor of a pose product at a stop (its time constant where it is a response).
+double product_factor(const EffectSignals& s, const std::string& factor, double tau, int stop, const Vector6& home) {
+  if (factor == "load_N") return s.load_N[stop];
+  if (factor == "temp_C") return time_response(s, tau, false)[stop];
+  if (factor == "t_s") return time_response(s, tau, true)[stop];
+  const int b = factor.back() - '0';  // "pose:<k>"
+  return pose_component(s, stop, b) - home[b];
+}
+
+// A product with the pose: residual component `target` = c · (a − a_home) · factor, one
+// coefficient; at the platform for a rotation, a load or a second pose component, at the
+// measurement for a position with the temperature or time (the instrument's scale or alignment
+// changing as it warms).
+TermForm pose_product(const PoseProduct& p, double tau, const EffectSignals& s0, const Vector6& home) {
+  TermForm f;
+  const std::string t = kPoseComponent[p.target], a = kPoseComponent[p.pose_factor];
+  const bool pose_pair = p.factor.rfind("pose:", 0) == 0;
+  const int b = pose_pair ? p.factor.back() - '0' : -1;
+  const bool timed = p.factor == "temp_C" || p.factor == "t_s";
+  const bool instrument = p.target < 3 && timed;
+  const std::string factor_name = pose_pair ? std::string(kPoseComponent[b]) : p.factor;
+  f.name = std::string(instrument ? "instrument_" : "platform_") + t + "_with_" + a + "_times_" + factor_name;
+  f.site = instrument ? ModelSite::measurement : ModelSite::platform;
+  std::string unit = std::string(kPoseUnit[p.pose_factor]);
+  if (p.factor == "load_N") unit += "_N";
+  else if (p.factor == "temp_C") unit += "_K";
+  else if (p.factor == "t_s" && !(tau > 0.0)) unit += "_h";
+  else if (pose_pair) unit += std::string("_") + kPoseUnit[b];
+  f.coefficients = {t + "_" + kPoseUnit[p.target] + "_per_" + unit};
+  std::string text;
+  if (pose_pair) text = "(" + factor_name + " - " + factor_name + "_home)";
+  else if (p.factor == "load_N") text = "load_N";
+  else text = response_text(s0, tau, p.factor == "t_s");
+  f.formula = "d" + t + (instrument ? "_measured" : "_platform") + " = c * (" + a + " - " + a + "_home) * " + text +
+              " (the commanded pose)";
+  f.family = pose_pair ? "pose" : p.factor == "load_N" ? "load" : p.factor == "temp_C" ? "temperature" : "time";
+  f.signal_name = pose_pair ? std::string(kPoseSignal[b]) : p.factor;
+  if (pose_pair) {
+    f.physics = "The platform's " + t + " error depends on two components of its pose together, " + a + " times " +
+                factor_name + ": a tilt acting through a lever arm (an Abbe offset), a joint whose error depends on "
+                "the orientation as well as the position; a product of the pose that no pose quadratic of the "
+                "position spans.";
+  } else if (p.factor == "load_N") {
+    f.physics = "The platform's " + t + " error grows with the payload and with its " + a +
+                " together: the load's moment about the joints, or the plate's bending, changes with the pose. "
+                "Neither the load alone nor the pose alone gives it.";
+  } else {
+    f.physics = "The instrument's " + t + " reading changes with the platform's " + a + " as " +
+                (p.factor == "temp_C" ? std::string("the temperature rises") : std::string("time goes on")) +
+                ": a scale or alignment of the instrument that drifts (the air's refractive index along the beam, "
+                "its stand warming), a product of the pose and " + p.factor + ".";
+  }
+  f.evidence = "follows the commanded " + a + " times " + factor_name;
+  const PoseProduct q = p;
+  f.pose = [q, tau, home](const EffectSignals& sig, int stop, const ParameterJacobian&, double* col) {
+    col[q.target] = (pose_component(sig, stop, q.pose_factor) - home[q.pose_factor]) *
+                    product_factor(sig, q.factor, tau, stop, home);
+  };
+  f.signal = [q, b](const EffectSignals& sig, int stop, int) {
+    if (b >= 0) return pose_component(sig, stop, b);
+    if (q.factor == "load_N") return sig.load_N[stop];
+    return q.factor == "temp_C" ? sig.temperature_C[stop] : sig.time_s[stop];
+  };
+  if (timed) {
+    f.constant_name = "time_constant_s";
+    f.grid = time_constant_grid(s0);
+    f.nominal = 0.0;
+    const EffectSignals* sp = &s0;
+    f.make = [q, sp, home](double v) { return pose_product(q, v, *sp, home); };
+  }
+  return f;
+}
+
+// The pose-site terms the scans of the geometry-calibrated training residual call for.
+void append_pose_site_terms(const EffectSignals& s, const Geometry& nominal,
+                            std::vector<std::shared_ptr<const PhysicsEffect>>& out) {
+  const int n = s.stop_count();
+  if (static_cast<int>(s.geometry_residual.size()) != n || static_cast<int>(s.nominal_poses.size()) != n) return;
+  const Vector6 home = nominal.home.components();
+  std::vector<Vector6> commanded(n);
+  for (int k = 0; k < n; ++k) commanded[k] = s.nominal_poses[k].components();
+  for (const PosePeriod& p : residual_pose_periods(commanded, s.geometry_residual)) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int k = 0; k < n; ++k) {
+      if (!std::isfinite(s.geometry_residual[k][p.target])) continue;
+      lo = std::min(lo, commanded[k][p.driver]);
+      hi = std::max(hi, commanded[k][p.driver]);
+    }
+    const double step = std::clamp(0.25 * p.period / std::max(1e-300, hi - lo), 0.005, 0.1);
+    out.push_back(std::make_shared<DictionaryEffect>(pose_harmonic(p.driver, p.target, p.period, step, home)));
+  }
+  for (const PoseProduct& p : residual_pose_products(s, home)) {
+    out.push_back(std::make_shared<DictionaryEffect>(pose_product(p, 0.0, s, home)));
+  }
+}
+
+// The upper-tail χ² quantile with 1 degree of freedom: z with erfc(sqrt(z/2)) = p.
+double chi2_1_quantile_upper(double p) {
+  double lo = 0.0, hi = 400.0;
+  for (int it = 0; it < 80; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (std::erfc(std::sqrt(0.5 * mid)) > p) lo = mid;
+    else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+std::vector<PosePeriod> residual_pose_periods(const std::vector<Vector6>& commanded_pose,
+                                              const std::vector<Vector6>& residual, int count, double alpha) {
+  const size_t n = std::min(commanded_pose.size(), residual.size());
+  if (count <= 0 || n < 20) return {};
+  constexpr int kOversampling = 4;  // frequency step: a quarter of 1/span
+  constexpr double kMaxCycles = 8192.0;
+  // Residual components with the same finite stops share the driver's values and sampling.
+  struct Group {
+    std::vector<size_t> stops;
+    std::vector<int> targets;
+  };
+  std::vector<Group> groups;
+  for (int t = 0; t < 6; ++t) {
+    std::vector<size_t> stops;
+    for (size_t k = 0; k < n; ++k) {
+      if (std::isfinite(residual[k][t]) && commanded_pose[k].allFinite()) stops.push_back(k);
+    }
+    if (stops.size() < 20) continue;
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.stops == stops; });
+    if (it == groups.end()) groups.push_back({std::move(stops), {t}});
+    else it->targets.push_back(t);
+  }
+  bool rotation = false;
+  for (const Group& g : groups) {
+    for (int t : g.targets) rotation = rotation || t >= 3;
+  }
+  struct Scan {
+    int driver = 0, target = 0, j_lo = 0, j_hi = 0;
+    double span = 0.0, var = 0.0, uc2 = 0.0;
+    std::vector<double> u, uc, y;
+  };
+  std::vector<Scan> scans;
+  double independent = 0.0;
+  for (int d = 0; d < (rotation ? 6 : 3); ++d) {
+    for (const Group& g : groups) {
+      const size_t m = g.stops.size();
+      std::vector<double> u(m);
+      for (size_t i = 0; i < m; ++i) u[i] = commanded_pose[g.stops[i]][d];
+      std::vector<double> sorted = u;
+      std::sort(sorted.begin(), sorted.end());
+      const double lo = sorted.front(), span = sorted.back() - sorted.front();
+      if (!(span > 1e-9 * std::max(1.0, std::abs(sorted.back())))) continue;
+      // The Nyquist frequency of the pose sampling: half the distinct values per span.
+      int distinct = 1;
+      for (size_t k = 1; k < m; ++k) distinct += sorted[k] - sorted[k - 1] > 1e-9 * span ? 1 : 0;
+      const int j_hi = static_cast<int>(std::floor(kOversampling * std::min(kMaxCycles, 0.5 * (distinct - 1))));
+      if (j_hi <= kOversampling + 1) continue;
+      double mu = 0.0;
+      for (double& v : u) {
+        v -= lo;
+        mu += v;
+      }
+      mu /= m;
+      std::vector<double> uc(m);
+      double uc2 = 0.0;
+      for (size_t i = 0; i < m; ++i) {
+        uc[i] = u[i] - mu;
+        uc2 += uc[i] * uc[i];
+      }
+      for (int t : g.targets) {
+        Scan sc;
+        sc.driver = d;
+        sc.target = t;
+        sc.span = span;
+        sc.j_lo = kOversampling;
+        sc.j_hi = j_hi;
+        sc.u = u;
+        sc.uc = uc;
+        sc.uc2 = uc2;
+        // Mean and linear trend in c removed.
+        sc.y.resize(m);
+        double my = 0.0, suy = 0.0;
+        for (size_t i = 0; i < m; ++i) my += residual[g.stops[i]][t];
+        my /= m;
+        for (size_t i = 0; i < m; ++i) suy += uc[i] * (residual[g.stops[i]][t] - my);
+        const double slope = uc2 > 0.0 ? suy / uc2 : 0.0;
+        double ss = 0.0;
+        for (size_t i = 0; i < m; ++i) {
+          sc.y[i] = residual[g.stops[i]][t] - my - slope * uc[i];
+          ss += sc.y[i] * sc.y[i];
+        }
+        sc.var = ss / std::max<double>(1.0, static_cast<double>(m) - 2.0);
+        if (!(sc.var > 0.0)) continue;
+        independent += static_cast<double>(sc.j_hi - sc.j_lo) / kOversampling;
+        scans.push_back(std::move(sc));
+      }
+    }
+  }
+  if (scans.empty()) return {};
+  const double gate = 2.0 * std::log(std::max(1.0, independent) / alpha);
+  std::vector<PosePeriod> found;
+  Eigen::FFT<double> fft;
+  std::vector<double> grid;
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  std::vector<std::complex<double>> spectrum;
+  std::vector<double> attenuation;
+  int attenuation_L = 0;
+  for (const Scan& sc : scans) {
+    const size_t m = sc.u.size();
+    // The sums Σ y·exp(−2πiνu) at ν_j = j/(4·span) by one FFT: y spread linearly onto a grid of L
+    // nodes over [0, 4·span) (the data fill its first quarter), the spreading's attenuation
+    // sinc²(j/L) of the sums divided out (j/L ≤ 0.4: what folds back from above L/2 is attenuated
+    // at least 8 times more than what it lands on).
+    int L = 64;
+    while (L < 2.5 * sc.j_hi) L *= 2;
+    if (static_cast<int>(attenuation.size()) != sc.j_hi + 1 || attenuation_L != L) {
+      attenuation.assign(sc.j_hi + 1, 1.0);
+      attenuation_L = L;
+      for (int j = 1; j <= sc.j_hi; ++j) {
+        const double x = kPi * j / L, sinc = std::sin(x) / x;
+        attenuation[j] = sinc * sinc * sinc * sinc;
+      }
+    }
+    const double h = kOversampling * sc.span / L;
+    grid.assign(L, 0.0);
+    for (size_t k = 0; k < m; ++k) {
+      const double x = sc.u[k] / h;
+      const int i = std::min(L - 1, static_cast<int>(std::floor(x)));
+      const double w = x - i;
+      grid[i] += (1.0 - w) * sc.y[k];
+      if (i + 1 < L) grid[i + 1] += w * sc.y[k];
+    }
+    fft.fwd(spectrum, grid);
+    const double norm = 0.5 * static_cast<double>(m) * sc.var;
+    std::vector<double> z(sc.j_hi + 1, 0.0);
+    for (int j = sc.j_lo; j <= sc.j_hi; ++j) z[j] = std::norm(spectrum[j]) / (norm * attenuation[j]);
+    std::vector<std::pair<double, int>> peaks;
+    for (int j = sc.j_lo + 1; j < sc.j_hi; ++j) {  // interior maxima only: a period shows as a peak
+      if (z[j] >= 0.8 * gate && z[j] >= z[j - 1] && z[j] > z[j + 1]) peaks.push_back({z[j], j});
+    }
+    std::sort(peaks.begin(), peaks.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    if (peaks.size() > 2) peaks.resize(2);
+    for (const auto& peak : peaks) {
+      // Golden section on the exact least-squares power between the neighbouring grid frequencies.
+      const int j = peak.second;
+      auto exact = [&](double nu) { return harmonic_power(sc.u, sc.uc, sc.uc2, sc.y, nu, sc.var); };
+      const double g = 0.6180339887498949, step = 1.0 / (kOversampling * sc.span);
+      double a = (j - 1) * step, b = (j + 1) * step, c = b - g * (b - a), d = a + g * (b - a);
+      double fc = exact(c), fd = exact(d);
+      for (int it = 0; it < 16; ++it) {
+        if (fc > fd) {
+          b = d;
+          d = c;
+          fd = fc;
+          c = b - g * (b - a);
+          fc = exact(c);
+        } else {
+          a = c;
+          c = d;
+          fc = fd;
+          d = a + g * (b - a);
+          fd = exact(d);
+        }
+      }
+      const double nu = 0.5 * (a + b), score = exact(nu);
+      if (score >= gate && nu > 0.0) found.push_back({sc.driver, sc.target, 1.0 / nu, score});
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const PosePeriod& a, const PosePeriod& b) { return a.score > b.score; });
+  if (static_cast<int>(found.size()) > count) found.resize(count);
+  return found;
+}
+
+std::vector<PoseProduct> residual_pose_products(const EffectSignals& s, const Vector6& home, int count, double alpha) {
+  const int n = s.stop_count();
+  const std::vector<Vector6>& r = s.geometry_residual;
+  if (count <= 0 || static_cast<int>(r.size()) != n || static_cast<int>(s.nominal_poses.size()) != n) return {};
+  const std::vector<Vector6> p = commanded_offsets(s, home);
+  // The second factors: the load, the temperature's and time's responses at every other time
+  // constant of the grid the selection scans (0, 0.06, 0.25 and 1 × the span: the pre-screen
+  // flags a product, the selection fits its constant), and the pose components.
+  struct Factor {
+    std::string name;
+    double tau = 0.0;
+    std::vector<double> v;
+  };
+  std::vector<Factor> second;
+  if (!s.load_N.empty()) second.push_back({"load_N", 0.0, s.load_N});
+  const std::vector<double> grid = time_constant_grid(s);
+  std::vector<double> taus;
+  for (size_t i = 0; i < grid.size(); i += 2) taus.push_back(grid[i]);
+  if (!s.temperature_C.empty() && !s.time_s.empty()) {
+    for (double tau : taus) second.push_back({"temp_C", tau, time_response(s, tau, false)});
+  }
+  if (!s.time_s.empty()) {
+    for (double tau : taus) second.push_back({"t_s", tau, time_response(s, tau, true)});
+  }
+  for (int b = 0; b < 6; ++b) {
+    std::vector<double> v(n);
+    for (int k = 0; k < n; ++k) v[k] = p[k][b];
+    second.push_back({"pose:" + std::to_string(b), 0.0, std::move(v)});
+  }
+  // Residual components with the same finite stops are screened together.
+  struct Group {
+    std::vector<int> stops, targets;
+  };
+  std::vector<Group> groups;
+  for (int t = 0; t < 6; ++t) {
+    std::vector<int> stops;
+    for (int k = 0; k < n; ++k) {
+      if (std::isfinite(r[k][t])) stops.push_back(k);
+    }
+    if (stops.size() < 20) continue;
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.stops == stops; });
+    if (it == groups.end()) groups.push_back({std::move(stops), {t}});
+    else it->targets.push_back(t);
+  }
+  auto skipped = [](int a, const Factor& f) {
+    if (f.name.rfind("pose:", 0) != 0) return false;
+    const int b = f.name.back() - '0';
+    return b < a || (a < 3 && b < 3);  // each pair once; pairs of positions: the pose quadratics
+  };
+  int tests = 0;
+  for (const Group& g : groups) {
+    for (int a = 0; a < 6; ++a) {
+      for (const Factor& f : second) tests += skipped(a, f) ? 0 : static_cast<int>(g.targets.size());
+    }
+  }
+  if (tests == 0) return {};
+  const double gate = chi2_1_quantile_upper(alpha / tests);
+  std::vector<PoseProduct> kept;
+  for (const Group& g : groups) {
+    const int m = static_cast<int>(g.stops.size());
+    const int targets = static_cast<int>(g.targets.size());
+    std::vector<double> y(static_cast<size_t>(m) * targets), yy(targets, 0.0);
+    for (int j = 0; j < targets; ++j) {
+      for (int i = 0; i < m; ++i) {
+        y[j * m + i] = r[g.stops[i]][g.targets[j]];
+        yy[j] += y[j * m + i] * y[j * m + i];
+      }
+    }
+    for (int a = 0; a < 6; ++a) {
+      for (const Factor& f : second) {
+        if (skipped(a, f)) continue;
+        const bool square = f.name == "pose:" + std::to_string(a);
+        // Columns 1, a, (b), g = a·b; the partial F of g beyond the others.
+        const int cols = square ? 3 : 4;
+        Eigen::Matrix4d G = Eigen::Matrix4d::Zero();
+        Eigen::Matrix<double, 4, Eigen::Dynamic> h = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, targets);
+        for (int i = 0; i < m; ++i) {
+          const int k = g.stops[i];
+          const double va = p[k][a], vb = f.v[k];
+          const Eigen::Vector4d x = square ? Eigen::Vector4d(1.0, va, va * vb, 0.0) : Eigen::Vector4d(1.0, va, vb, va * vb);
+          G.noalias() += x * x.transpose();
+          for (int j = 0; j < targets; ++j) h.col(j) += x * y[j * m + i];
+        }
+        if (m <= cols + 1) continue;
+        // Scaled to a unit diagonal (the factors' units differ by orders of magnitude).
+        std::array<double, 4> scale{};
+        bool degenerate = false;
+        for (int i = 0; i < cols; ++i) {
+          degenerate = degenerate || !(G(i, i) > 0.0);
+          scale[i] = degenerate ? 0.0 : 1.0 / std::sqrt(G(i, i));
+        }
+        if (degenerate) continue;
+        Eigen::MatrixXd Gs(cols, cols);
+        for (int i = 0; i < cols; ++i) {
+          for (int j = 0; j < cols; ++j) Gs(i, j) = scale[i] * G(i, j) * scale[j];
+        }
+        const Eigen::LDLT<Eigen::MatrixXd> main_fit(Gs.topLeftCorner(cols - 1, cols - 1)), full_fit(Gs);
+        if (main_fit.info() != Eigen::Success || full_fit.info() != Eigen::Success ||
+            !(main_fit.vectorD().minCoeff() > 1e-10) || !(full_fit.vectorD().minCoeff() > 1e-10)) {
+          continue;
+        }
+        for (int j = 0; j < targets; ++j) {
+          Eigen::VectorXd hs(cols);
+          for (int i = 0; i < cols; ++i) hs[i] = scale[i] * h(i, j);
+          const double rss_main = yy[j] - hs.head(cols - 1).dot(main_fit.solve(hs.head(cols - 1)));
+          const double rss_full = yy[j] - hs.dot(full_fit.solve(hs));
+          if (!(rss_full > 0.0)) continue;
+          const double F = (rss_main - rss_full) / (rss_full / (m - cols));
+          if (!(F > gate)) continue;
+          const int t = g.targets[j];
+          auto same = [&](const PoseProduct& q) { return q.target == t && q.pose_factor == a && q.factor == f.name; };
+          auto it = std::find_if(kept.begin(), kept.end(), same);
+          if (it == kept.end()) kept.push_back({t, a, f.name, f.tau, F});
+          else if (F > it->score) *it = {t, a, f.name, f.tau, F};
+        }
+      }
+    }
+  }
+  std::sort(kept.begin(), kept.end(), [](const PoseProduct& a, const PoseProduct& b) { return a.score > b.score; });
+  if (static_cast<int>(kept.size()) > count) kept.resize(count);
+  return kept;
+}
+// ---- end of issue 12, round 5: the pose sites ----
+
 std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const EffectSignals& s, const Geometry& nominal) {
   std::vector<std::shared_ptr<const PhysicsEffect>> out;
   auto add = [&](TermForm f) { out.push_back(std::make_shared<DictionaryEffect>(std::move(f))); };
@@ -1102,6 +1617,8 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
     f.signal = [](const EffectSignals&, int stop, int) { return static_cast<double>(stop); };
     add(f);
   }
+  // Issue 12, round 5: harmonics of the pose and products with the pose, where the scans see them.
+  append_pose_site_terms(s, nominal, out);
   return out;
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "hexaglide/diagnosis/diagnosis.hpp"
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
@@ -368,4 +369,143 @@ TEST(Discovery, AProductOfDirectionAndLoadIsFoundAsAGeneratedProductNotAsBacklas
   ASSERT_FALSE(d.findings.empty());
   EXPECT_EQ(d.findings.front().effect, "direction_times_load_N");
   EXPECT_EQ(d.findings.front().legs, std::vector<int>{1});
+}
+
+// Issue 12, round 5: harmonics of the pose and products with the pose.
+namespace {
+
+// n stops drawn uniformly in home ± (30 mm, 30 mm, 40 mm, 3°, 3°, 3°), a payload of 0..250 N, a
+// stop every 6 s, a warm-up of 4 K; the residual is `effect` of the commanded offset from home,
+// the load and the time, plus Gaussian noise (noise_mm in position, 5e-5 rad in rotation).
+EffectSignals pose_signals(std::uint64_t seed, int n, double noise_mm,
+                           const std::function<Vector6(const Vector6&, double, double)>& effect) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + 1;
+  auto uniform = [&z] {
+    z = z * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(z >> 11) / 9007199254740992.0;
+  };
+  auto gauss = [&] { return std::sqrt(-2.0 * std::log(1.0 - uniform())) * std::cos(2.0 * kPi * uniform()); };
+  const Pose home = paper_prototype().home;
+  const Vector6 half = (Vector6() << 30.0, 30.0, 40.0, 0.0523598775598, 0.0523598775598, 0.0523598775598).finished();
+  EffectSignals s;
+  for (int k = 0; k < n; ++k) {
+    Vector6 offset;
+    for (int c = 0; c < 6; ++c) offset[c] = (2.0 * uniform() - 1.0) * half[c];
+    const Vector6 pose = home.components() + offset;
+    s.nominal_poses.push_back(Pose::from_euler(pose.head<3>(), pose.tail<3>()));
+    s.q_mm.push_back(JointVector::Zero());
+    s.time_s.push_back(6.0 * k);
+    s.temperature_C.push_back(20.0 + 4.0 * (1.0 - std::exp(-6.0 * k / 1800.0)));
+    s.load_N.push_back(250.0 * uniform());
+    Vector6 r = effect(offset, s.load_N.back(), s.time_s.back());
+    for (int c = 0; c < 6; ++c) r[c] += (c < 3 ? noise_mm : 5e-5) * gauss();
+    s.geometry_residual.push_back(r);
+  }
+  return s;
+}
+
+std::vector<Vector6> commanded(const EffectSignals& s) {
+  std::vector<Vector6> p;
+  for (const Pose& x : s.nominal_poses) p.push_back(x.components());
+  return p;
+}
+
+Vector6 nothing(const Vector6&, double, double) { return Vector6::Zero(); }
+
+}  // namespace
+
+TEST(Discovery, PosePeriodsOfAResidualAreFoundByThePeriodogram) {
+  // x reads 12 µm · sin(2π·x/25 mm + 0.7) more (3 µm noise); z's residual is pure noise.
+  const EffectSignals s = pose_signals(41, 600, 0.003, [](const Vector6& p, double, double) {
+    Vector6 r = Vector6::Zero();
+    r[0] = 0.012 * std::sin(2.0 * kPi * p[0] / 25.0 + 0.7);
+    return r;
+  });
+  const std::vector<PosePeriod> periods = residual_pose_periods(commanded(s), s.geometry_residual);
+  ASSERT_FALSE(periods.empty());
+  EXPECT_EQ(periods[0].driver, 0);
+  EXPECT_EQ(periods[0].target, 0);
+  EXPECT_NEAR(periods[0].period, 25.0, 0.25);
+  for (const PosePeriod& p : periods) EXPECT_EQ(p.target, 0) << "a period in component " << p.target;
+  // Unmeasured everywhere: nothing to scan.
+  std::vector<Vector6> unmeasured(s.geometry_residual.size(), Vector6::Constant(std::nan("")));
+  EXPECT_TRUE(residual_pose_periods(commanded(s), unmeasured).empty());
+}
+
+TEST(Discovery, PureNoiseGivesNoPosePeriodAndNoPoseProduct) {
+  // The scans' gates hold a false alarm rate of 1 % per recording each: on 20 recordings of pure
+  // noise, at most one may raise a candidate.
+  int periods = 0, products = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const EffectSignals s = pose_signals(100 + seed, 500, 0.005, nothing);
+    periods += residual_pose_periods(commanded(s), s.geometry_residual).empty() ? 0 : 1;
+    products += residual_pose_products(s, paper_prototype().home.components()).empty() ? 0 : 1;
+  }
+  EXPECT_LE(periods, 1);
+  EXPECT_LE(products, 1);
+}
+
+TEST(Discovery, AProductOfThePoseAndTheLoadPassesThePreScreen) {
+  // The platform's rx grows with the payload times its x reach: 4e-8 rad/(mm·N) (3e-4 rad at
+  // 30 mm and 250 N).
+  const EffectSignals s = pose_signals(42, 500, 0.005, [](const Vector6& p, double load, double) {
+    Vector6 r = Vector6::Zero();
+    r[3] = 4e-8 * p[0] * load;
+    return r;
+  });
+  const std::vector<PoseProduct> kept = residual_pose_products(s, paper_prototype().home.components());
+  ASSERT_FALSE(kept.empty());
+  EXPECT_EQ(kept[0].target, 3);
+  EXPECT_EQ(kept[0].pose_factor, 0);
+  EXPECT_EQ(kept[0].factor, "load_N");
+}
+
+TEST(Discovery, ASineOfThePositionInTheInstrumentFrameIsFoundWithItsPeriodAndAmplitude) {
+  // The instrument's x reads 15 µm · sin(2π·x/18 mm + φ) more (a distance meter's cyclic error),
+  // φ drawn per seed. Over 8 seeds: found at the measurement site as a harmonic of x, amplitude
+  // within 20 %, period within 3σ every time and within 1σ in at least 4 of 8 (68 % expected).
+  int within_one_sigma = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    ConcealedEffect e;
+    e.effect = "tracker_cyclic_error";
+    e.site = SynthesisSite::measurement;
+    e.target = "frame_x_mm";
+    e.size = 0.015;
+    SignalFactor f = signal_factor("pose_x_mm", SignalForm::sine);
+    f.period = 18.0;
+    f.draw_phase = true;
+    e.factors = {f};
+    const Diagnosis d = diagnose(concealing(e, 50 + seed).recording, paper_prototype());
+    expect_discovered_at(d, ModelSite::measurement);
+    ASSERT_EQ(d.findings.size(), 1u) << "seed " << seed << ": " << d.verdict.text;
+    const EffectFinding& found = d.findings[0];
+    EXPECT_EQ(found.effect, "instrument_x_periodic_in_x");
+    ASSERT_EQ(found.constants.size(), 1u);
+    EXPECT_EQ(found.constants[0].name, "period_mm");
+    const double sigma = found.constants[0].uncertainty;
+    ASSERT_GT(sigma, 0.0);
+    EXPECT_LT(std::abs(found.constants[0].value - 18.0), 3.0 * sigma) << "seed " << seed << ": " << found.constants[0].value << " ± " << sigma;
+    within_one_sigma += std::abs(found.constants[0].value - 18.0) <= sigma ? 1 : 0;
+    ASSERT_FALSE(found.parameters.empty());
+    EXPECT_EQ(found.parameters[0][0].name, "amplitude_mm");
+    EXPECT_NEAR(found.parameters[0][0].value, 0.015, 0.003) << "seed " << seed;
+  }
+  EXPECT_GE(within_one_sigma, 4);
+}
+
+TEST(Discovery, ARotationGrowingWithTheLoadAndTheReachIsAProductAtThePlatform) {
+  // The platform's rx grows with the payload times its x reach, 4e-8 rad/(mm·N): a product of the
+  // pose and the load, which neither gives alone.
+  ConcealedEffect e;
+  e.effect = "payload_moment_with_reach";
+  e.site = SynthesisSite::platform;
+  e.target = "rx_rad";
+  e.size = 4e-8;
+  e.factors = {signal_factor("pose_x_mm"), signal_factor("load_N")};
+  const Diagnosis d = diagnose(concealing(e, 43).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::platform);
+  ASSERT_EQ(d.findings.size(), 1u) << d.verdict.text;
+  EXPECT_EQ(d.findings[0].effect, "platform_rx_with_x_times_load_N");
+  EXPECT_NEAR(d.findings[0].size, 4e-8, 0.8e-8);
+  EXPECT_LT(d.heldout_rms_deg.final_model, 1.5 * kDegPerRad * 5e-5) << d.verdict.text;
 }
