@@ -118,8 +118,9 @@ struct PoseProduct {
 // The products of the pose sites worth screening: for every residual component t of
 // signals.geometry_residual with at least 20 finite values and every product g = a·b (a a
 // commanded pose component relative to `home`, b load_N, the temperature response, the time
-// response — each time constant of the grid the dictionary scans — or another pose component
-// where either is a rotation), the partial F of g in the least-squares fit of t's residual on
+// response — at every other time constant of the grid the selection scans: 0, 0.06, 0.25 and 1 ×
+// the run's span — or another pose component where either is a rotation), the partial F of g in
+// the least-squares fit of t's residual on
 // [1, a, b, g]. Kept: F above the χ²₁ quantile of alpha/T (T the number of tests), the best time
 // constant of each (t, a, b), the `count` strongest.
 std::vector<PoseProduct> residual_pose_products(const EffectSignals& signals, const Vector6& home, int count = 4,

@@ -881,10 +881,13 @@ TermForm pose_product(const PoseProduct& p, double tau, const EffectSignals& s0,
                 " together: the load's moment about the joints, or the plate's bending, changes with the pose. "
                 "Neither the load alone nor the pose alone gives it.";
   } else {
-    f.physics = "The instrument's " + t + " reading changes with the platform's " + a + " as " +
-                (p.factor == "temp_C" ? std::string("the temperature rises") : std::string("time goes on")) +
-                ": a scale or alignment of the instrument that drifts (the air's refractive index along the beam, "
-                "its stand warming), a product of the pose and " + p.factor + ".";
+    const std::string when = p.factor == "temp_C" ? "the temperature rises" : "time goes on";
+    f.physics = instrument ? "The instrument's " + t + " reading changes with the platform's " + a + " as " + when +
+                                 ": a scale or alignment of the instrument that drifts (the air's refractive index along "
+                                 "the beam, its stand warming), a product of the pose and " + p.factor + "."
+                           : "The platform's " + t + " orientation changes with its " + a + " as " + when +
+                                 ": a joint or support warming unevenly tilts the platform more the further it reaches, "
+                                 "a product of the pose and " + p.factor + ".";
   }
   f.evidence = "follows the commanded " + a + " times " + factor_name;
   const PoseProduct q = p;

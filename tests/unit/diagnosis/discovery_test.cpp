@@ -99,10 +99,15 @@ TEST(Discovery, DiscoversAnInstrumentThatSettlesInTime) {
 }
 
 TEST(Discovery, AnEffectNoTermCanModelIsCalledUnexplainedWithItsSignal) {
-  // A height error that ripples with the platform's x position (a wavy guide), 15 um, period 24 mm
-  // of x: no library effect and no dictionary term has this form.
+  // A narrow dent in the height along the platform's x position (a guide dented 8 mm from home),
+  // 80 um deep, 3 mm wide: no library effect and no dictionary term has this form (harmonics of
+  // the pose and pose quadratics follow it only in part). Until round 5 this test used a 24 mm
+  // ripple of x, which the pose harmonics now model (ASineOfThePositionInTheInstrumentFrame...).
   SynthesizedRecording m = machine({}, 25);
-  for (RecordedStop& s : m.recording.stops) s.measured_pose[kZ] += 0.015 * std::sin(2 * 3.14159265358979 * s.measured_pose[kX] / 24.0);
+  const double x_home = paper_prototype().home.position_B_mm.x();
+  for (RecordedStop& s : m.recording.stops) {
+    s.measured_pose[kZ] += 0.080 * std::exp(-std::pow((s.measured_pose[kX] - x_home - 8.0) / 3.0, 2));
+  }
   const Diagnosis d = diagnose(m.recording, paper_prototype());
   EXPECT_FALSE(any_library_finding(d));
   EXPECT_GT(d.heldout_rms_mm.final_model, 1.5 * 0.005);
