@@ -57,6 +57,9 @@ struct SelectionStep {
   const PhysicsEffect* runner_up = nullptr;
   std::vector<int> runner_up_legs;
   double runner_up_bic_change = 0.0;  // its screening BIC change (NaN if none)
+  // The best-screened discovered candidate of the round (its family, before its constant was
+  // fitted), or nullptr: a kept library effect is weighed against it (decide_rival_readings).
+  const PhysicsEffect* discovered_rival = nullptr;
 };
 
 struct SelectionResult {
@@ -105,12 +108,16 @@ void prune_selection(CalibrationProblem& problem, SelectionResult& selection, co
 // fitted in the kept one's place and judged on the held-out stops (the weighted position and rotation error). Then:
 //  - a kept per-leg effect is screened again for its legs with the other kept terms in the model
 //    (its legs were chosen before they were), and that reading competes as a rival;
-//  - a kept library effect stays (on the legs the generic rule below picks among its readings)
-//    unless a discovered rival predicts the held-out stops significantly better
-//    (rival_min_heldout_z and min_heldout_improvement): a
-//    richer form of the same physics (a dead band that changes along the travel against a
-//    constant backlash; an instrument drift against a screw's thermal growth) takes the finding,
-//    the library effect becoming its runner-up;
+//  - a kept library effect is weighed against its group and against the best-screened discovered
+//    candidate of the round that kept it (SelectionStep::discovered_rival, whatever its group). It
+//    stays (on the legs the generic rule below picks among its readings) unless a discovered rival
+//    predicts the held-out stops significantly better (rival_min_heldout_z and
+//    min_heldout_improvement): a richer form of the same physics (a dead band that changes along
+//    the travel against a constant backlash; an instrument drift against a screw's thermal growth)
+//    takes the finding, the library effect becoming its runner-up; or explains them as well
+//    (held-out RMS within 0.5 %) with no more parameters (coefficients plus
+//    PhysicsEffect::constant_count): the library label is not claimed for an effect a discovered
+//    form explains as well (a lead step along one screw read as lead_periodic);
 //  - otherwise the reading with the lowest held-out RMS wins; readings within 0.5 % of it are
 //    tied, and among tied ones the one with fewer coefficients, then the one whose calibrated
 //    geometry departs less from the nominal, wins (a library rival is thus kept over a discovered

@@ -40,6 +40,17 @@ class SeriesCache {
 std::vector<double> first_order_lag(const std::vector<double>& x, const std::vector<double>& time_s, double tau_s);
 
 // The signals of one recording that effects read, computed once (index: stop, then leg).
+// A local basis or usage response found by the matched-filter pre-scan of the residual
+// (local_basis_candidates, local_bases.hpp).
+struct LocalBasisCandidate {
+  std::string signal;  // "travel" (a leg's q_mm), "time" (t_s, else the stop index), "usage" (accumulated travel)
+  std::string shape;   // "step" (tanh), "ramp" (softplus), "bump" (Gaussian); usage: "level", "direction"
+  int leg = -1;        // the leg whose signal it is; −1: every leg alike (the all-legs reading)
+  double centre = 0.0;  // in the signal's unit (mm, s, stop); usage: the travel constant (mm)
+  double width = 0.0;   // in the signal's unit; 0 for usage
+  double score = 0.0;   // the matched-filter statistic over the noise floor's variance (χ²-like)
+};
+
 struct EffectSignals {
   std::vector<JointVector> q_mm;  // commanded joint travel
   MotionHistory history;
@@ -65,6 +76,11 @@ struct EffectSignals {
   // once in stop order, found by the cumulative sums of the geometry-calibrated residual
   // (residual_change_points, discovery_dictionary.hpp): the breaks the dictionary's step terms scan.
   std::vector<int> candidate_break_stops;
+  // Where a local basis (a smooth step, ramp or bump along a leg's travel or in time) and a usage
+  // response (to the accumulated travel) stand out of the geometry-calibrated position residual
+  // (local_basis_candidates, local_bases.hpp): the local and usage families of the dictionary are
+  // made only for these, and scan their constant around them.
+  std::vector<LocalBasisCandidate> candidate_local_bases;
   SeriesCache cache;
 
   int stop_count() const { return static_cast<int>(q_mm.size()); }
@@ -144,6 +160,10 @@ class PhysicsEffect {
   virtual std::string formula(const EffectSignals& signals) const;
   // Its nonlinear constant: name with unit (empty: none), value and 1σ (0 until fitted).
   virtual std::string constant_name() const { return ""; }
+  // How many nonlinear constants the form was chosen with (its scanned constant and any other
+  // picked on a grid, such as a local basis's width): counted with the coefficients when a
+  // library effect and a discovered reading are compared at equal parameters.
+  virtual int constant_count() const { return constant_name().empty() ? 0 : 1; }
   virtual double constant() const { return 0.0; }
   virtual double constant_uncertainty() const { return 0.0; }
   virtual bool constant_log_scale() const { return false; }

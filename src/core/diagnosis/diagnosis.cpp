@@ -8,6 +8,7 @@
 #include <set>
 
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
+#include "hexaglide/diagnosis/local_bases.hpp"
 #include "hexaglide/diagnosis/row_alignment.hpp"
 #include "hexaglide/number_text.hpp"
 #include "hexaglide/invalid_input.hpp"
@@ -419,6 +420,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     signals.candidate_periods_mm = residual_periods(training_geometry, recording, signals, options.structure);
     if (!signals.time_s.empty()) signals.candidate_periods_s = residual_time_periods(signals.time_s, r, valid);
     signals.candidate_break_stops = residual_change_points(r, valid);
+    if (options.discover) signals.candidate_local_bases = local_basis_candidates(signals, r, valid, d.noise_floor.position_mm);
   }
   SelectionOptions selection_options = options.selection;
   if (options.discover) selection_options.discovered = discovery_dictionary(signals, nominal);

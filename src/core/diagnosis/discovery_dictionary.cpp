@@ -1,4 +1,5 @@
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
+#include "hexaglide/diagnosis/local_bases.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -1100,8 +1101,11 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
       for (int c = 0; c < 6; ++c) a[c] = d[c];
     };
     f.signal = [](const EffectSignals&, int stop, int) { return static_cast<double>(stop); };
+    f.rival = "move";  // weighed against common_move_into_stop, the joint-space reading
     add(f);
   }
+  // Local bases and usage responses (local_bases.hpp).
+  add_local_families(s, out);
   return out;
 }
 

@@ -375,6 +375,7 @@ SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit
         if (runner->owned) result.owned.push_back(runner->owned);
       }
       step.screening_bic_change = tried.bic_change;
+      if (best_discovered.effect) step.discovered_rival = best_discovered.family;
       step.heldout_rms_before_mm = result.heldout.position_rms_mm;
       if (!(tried.bic_change <= -options.min_bic_decrease)) {
         step.bic_change = std::numeric_limits<double>::quiet_NaN();  // not refitted
@@ -481,11 +482,20 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
     const CalibrationFit base_fit = fit_calibration(problem, base, training, selection.fit.model);
     const Linearization l = linearize(problem, base_fit);
     std::vector<Screening> rivals;
+    // A library effect is also weighed against the best discovered candidate of the round that
+    // kept it, whatever its group (the label rule).
+    const PhysicsEffect* round_rival = nullptr;
+    if (effect->library()) {
+      for (const SelectionStep& st : selection.steps) {
+        if (st.accepted && st.effect == effect) round_rival = st.discovered_rival;
+      }
+    }
     for (const PhysicsEffect* c : candidates) {
       // The same effect is screened again for its legs (chosen in its round, before the terms
       // kept after it explained their part: a leg can ride along with the true one).
       const bool same = same_family(c, effect);
-      if (same ? !per_leg : group.empty() || c->rival_group() != group) continue;
+      const bool in_group = !group.empty() && c->rival_group() == group;
+      if (same ? !per_leg : !(in_group || (round_rival && c == round_rival))) continue;
       bool in_model = false;
       for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
       if (in_model) continue;
@@ -518,6 +528,9 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
     }
     if (readings.empty()) continue;
     const Reading* winner = &own;
+    // Parameters of a reading: its coefficients and the constants its form was chosen with.
+    auto parameters = [](const Reading& r) { return r.coefficients + r.effect->constant_count(); };
+    bool label_tie = false;
     auto tie_break = [](const Reading& a, const Reading& b) {  // a preferred over b among tied ones
       if (a.coefficients != b.coefficients) return a.coefficients < b.coefficients;
       return a.departure < b.departure;
@@ -538,6 +551,19 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
         if (z >= options.rival_min_heldout_z && improvement >= options.min_heldout_improvement &&
             judged_rms(r.heldout) < judged_rms(winner->heldout)) {
           winner = &r;
+          label_tie = false;
+        }
+      }
+      if (winner == library_reading) {
+        // As well on the held-out stops with no more parameters: the discovered reading.
+        for (const Reading& r : readings) {
+          if (r.effect->library()) continue;
+          const bool as_well = judged_rms(r.heldout) <= 1.005 * judged_rms(library_reading->heldout);
+          if (as_well && parameters(r) <= parameters(*library_reading) &&
+              (winner == library_reading || judged_rms(r.heldout) < judged_rms(winner->heldout))) {
+            winner = &r;
+            label_tie = true;
+          }
         }
       }
     } else {
@@ -567,7 +593,12 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
         "), " + std::to_string(winner->coefficients) + " against " + std::to_string(runner->coefficients) +
         " coefficients; training BIC " + format_number("%.1f", winner->fit.information_criterion) + " against " +
         format_number("%.1f", runner->fit.information_criterion);
-    if (effect->library() && winner != &own && !winner->effect->library()) {
+    if (effect->library() && winner != &own && !winner->effect->library() && label_tie) {
+      evidence += "; the library effect is the runner-up: this discovered reading explains the held-out stops as "
+                  "well with no more parameters (" + std::to_string(parameters(*winner)) + " against " +
+                  std::to_string(parameters(*runner)) + ", coefficients and constants), so the library label is not "
+                  "claimed";
+    } else if (effect->library() && winner != &own && !winner->effect->library()) {
       evidence += "; the library effect is the runner-up: this discovered reading (a richer form of the same "
                   "physics, or another site) predicts the held-out stops significantly better";
     } else if (effect->library() && winner != &own) {

@@ -1,0 +1,448 @@
+// Local bases (a smooth step, ramp or bump along a signal) and usage responses (to the accumulated
+// travel) of the discovery dictionary, and the matched-filter pre-scan that places them.
+#include "hexaglide/diagnosis/local_bases.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "hexaglide/number_text.hpp"
+
+namespace hexaglide {
+namespace {
+
+enum class Shape { step, ramp, bump, level, direction };
+
+const char* shape_name(Shape s) {
+  switch (s) {
+    case Shape::step: return "step";
+    case Shape::ramp: return "ramp";
+    case Shape::bump: return "bump";
+    case Shape::level: return "level";
+    case Shape::direction: return "direction";
+  }
+  return "step";
+}
+
+Shape shape_of(const std::string& name) {
+  if (name == "ramp") return Shape::ramp;
+  if (name == "bump") return Shape::bump;
+  if (name == "level") return Shape::level;
+  if (name == "direction") return Shape::direction;
+  return Shape::step;
+}
+
+// The local shapes of x about centre c with width w: step tanh(z), ramp w·ln(1 + e^z) (slope 0
+// before c, 1 after), bump exp(−z²); z = (x − c)/w.
+double local_shape(Shape shape, double x, double c, double w) {
+  const double z = (x - c) / w;
+  switch (shape) {
+    case Shape::step: return std::tanh(z);
+    case Shape::ramp: return w * (z > 0.0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z)));
+    default: return std::exp(-z * z);
+  }
+}
+
+double saturating(double a_mm, double s0_mm) { return 1.0 - std::exp(-a_mm / s0_mm); }
+
+// The matched-filter statistic of one basis column b over the valid stops `index`.
+double matched_statistic(const std::vector<double>& b, const std::vector<Vector3>& r, const std::vector<int>& index,
+                         double variance) {
+  double mean = 0.0;
+  for (int k : index) mean += b[k];
+  mean /= static_cast<double>(index.size());
+  Vector3 p = Vector3::Zero();
+  double bb = 0.0;
+  for (int k : index) {
+    const double d = b[k] - mean;
+    p += d * r[k];
+    bb += d * d;
+  }
+  return bb > 1e-300 ? p.squaredNorm() / (bb * variance) : 0.0;
+}
+
+constexpr double kGate = 25.0;          // one leg, or time: about a 3-component χ² at 1e-5
+constexpr double kCommonGate = 45.0;    // the sum over six legs: χ²₁₈ at about 2e-4
+constexpr double kExcessGate = 1.06;   // residual RMS over the floor below which nothing is scanned
+constexpr int kCentreSteps = 5;         // the term's centre grid: ±5 steps around the pre-scan's
+constexpr double kTravelGridSteps = 80.0, kTimeGridSteps = 160.0;
+
+}  // namespace
+
+std::vector<JointVector> accumulated_travel_mm(const EffectSignals& s) {
+  const size_t n = s.q_mm.size();
+  std::vector<JointVector> out(n, JointVector::Zero());
+  for (size_t k = 1; k < n; ++k) out[k] = out[k - 1] + (s.q_mm[k] - s.q_mm[k - 1]).cwiseAbs();
+  return out;
+}
+
+std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, const std::vector<Vector3>& residual_mm,
+                                                        const std::vector<bool>& valid, double sigma_mm) {
+  std::vector<LocalBasisCandidate> out;
+  const int n = s.stop_count();
+  std::vector<int> index;
+  for (int k = 0; k < n && k < static_cast<int>(residual_mm.size()) && k < static_cast<int>(valid.size()); ++k) {
+    if (valid[k] && residual_mm[k].allFinite()) index.push_back(k);
+  }
+  if (index.size() < 50 || !(sigma_mm > 0.0)) return out;
+  const double variance = sigma_mm * sigma_mm;
+  // The cheap gate first: a residual within kExcessGate of the floor has nothing a local basis
+  // could bring above the held-out rule's reach.
+  double ss = 0.0;
+  for (int k : index) ss += residual_mm[k].squaredNorm();
+  if (ss / (3.0 * index.size()) <= kExcessGate * kExcessGate * variance) return out;
+  std::vector<double> b(n, 0.0);
+
+  // Along the travel: per leg, and summed over the six legs on one grid of absolute travel.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int k : index) {
+    lo = std::min(lo, s.q_mm[k].minCoeff());
+    hi = std::max(hi, s.q_mm[k].maxCoeff());
+  }
+  const double range = hi - lo;
+  if (range > 1e-6) {
+    constexpr int kCentres = 20;
+    for (Shape shape : {Shape::step, Shape::ramp}) {
+      LocalBasisCandidate best_leg, best_common;
+      for (double fraction : {0.025, 0.06, 0.15}) {
+        const double w = fraction * range;
+        for (int j = 0; j < kCentres; ++j) {
+          const double c = lo + range * (0.05 + 0.9 * j / (kCentres - 1));
+          double sum = 0.0;
+          for (int leg = 0; leg < kLegCount; ++leg) {
+            for (int k : index) b[k] = local_shape(shape, s.q_mm[k][leg], c, w);
+            const double t = matched_statistic(b, residual_mm, index, variance);
+            sum += t;
+            if (t > best_leg.score) best_leg = {"travel", shape_name(shape), leg, c, w, t};
+          }
+          if (sum > best_common.score) best_common = {"travel", shape_name(shape), -1, c, w, sum};
+        }
+      }
+      if (best_leg.score > kGate) out.push_back(best_leg);
+      if (best_common.score > kCommonGate) out.push_back(best_common);
+    }
+  }
+
+  // In time (else in stop order): a bump at the measurement.
+  {
+    std::vector<double> x(n);
+    for (int k = 0; k < n; ++k) x[k] = s.time_s.empty() ? static_cast<double>(k) : s.time_s[k];
+    const double x0 = x[index.front()], x1 = x[index.back()], span = x1 - x0;
+    if (span > 0.0) {
+      constexpr int kCentres = 40;
+      LocalBasisCandidate best;
+      for (double fraction : {0.02, 0.05, 0.12}) {
+        const double w = fraction * span;
+        for (int j = 0; j < kCentres; ++j) {
+          const double c = x0 + span * (0.05 + 0.9 * j / (kCentres - 1));
+          for (int k : index) b[k] = local_shape(Shape::bump, x[k], c, w);
+          const double t = matched_statistic(b, residual_mm, index, variance);
+          if (t > best.score) best = {"time", "bump", -1, c, w, t};
+        }
+      }
+      if (best.score > kGate) out.push_back(best);
+    }
+  }
+
+  // Usage: a first-order response to the accumulated travel, per leg and for all legs (the mean).
+  {
+    const std::vector<JointVector> A = accumulated_travel_mm(s);
+    for (Shape shape : {Shape::level, Shape::direction}) {
+      if (shape == Shape::direction && s.history.direction.empty()) continue;
+      LocalBasisCandidate best_leg, best_common;
+      for (int leg = -1; leg < kLegCount; ++leg) {
+        auto used = [&](int k) { return leg < 0 ? A[k].mean() : A[k][leg]; };
+        const double a_end = used(n - 1);
+        if (!(a_end > 0.0)) continue;
+        for (double fraction : {0.05, 0.15, 0.5, 1.5}) {
+          const double s0 = fraction * a_end;
+          double sum = 0.0;
+          // All legs: the same response on every leg, summed over the legs' statistics (as above).
+          for (int l = leg < 0 ? 0 : leg; l < (leg < 0 ? kLegCount : leg + 1); ++l) {
+            for (int k : index) {
+              const double r = saturating(used(k), s0);
+              b[k] = shape == Shape::level ? r : s.history.direction[k][l] * r;
+            }
+            sum += matched_statistic(b, residual_mm, index, variance);
+          }
+          LocalBasisCandidate& slot = leg < 0 ? best_common : best_leg;
+          if (sum > slot.score) slot = {"usage", shape_name(shape), leg, s0, 0.0, sum};
+        }
+      }
+      if (best_leg.score > kGate) out.push_back(best_leg);
+      if (best_common.score > kCommonGate) out.push_back(best_common);
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// One local or usage term: its texts, basis and scanned constant.
+struct LocalForm {
+  std::string name;
+  ModelSite site = ModelSite::leg;
+  std::vector<std::string> coefficients;
+  std::string signal_name, family, physics, formula, evidence, rival;
+  std::function<void(const EffectSignals&, int, int, double*)> joint;  // joint sites
+  std::function<void(const EffectSignals&, int, double*)> pose;        // the measurement: 6 × k
+  std::function<double(const EffectSignals&, int, int)> signal;
+  std::string constant_name;
+  double constant = 0.0, constant_std = 0.0;
+  int constants = 0;
+  std::vector<double> grid;
+  std::function<LocalForm(double)> make;
+};
+
+class LocalTerm final : public PhysicsEffect {
+ public:
+  explicit LocalTerm(LocalForm form) : f_(std::move(form)) {}
+  const char* name() const override { return f_.name.c_str(); }
+  bool library() const override { return false; }
+  ModelSite site() const override { return f_.site; }
+  int parameters_per_leg() const override { return static_cast<int>(f_.coefficients.size()); }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals& s, int stop, int leg, double* b) const override {
+    if (f_.joint) f_.joint(s, stop, leg, b);
+    else for (size_t k = 0; k < f_.coefficients.size(); ++k) b[k] = 0.0;
+  }
+  void pose_basis(const EffectSignals& s, int stop, const ParameterJacobian&, double* a) const override {
+    for (size_t k = 0; k < 6 * f_.coefficients.size(); ++k) a[k] = 0.0;
+    if (f_.pose) f_.pose(s, stop, a);
+  }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override { return f_.coefficients; }
+  std::string signal_name(const EffectSignals&) const override { return f_.signal_name; }
+  double signal(const EffectSignals& s, int stop, int leg) const override { return f_.signal(s, stop, leg); }
+  std::string signal_family(const EffectSignals&) const override { return f_.family; }
+  std::string physics(const EffectSignals&) const override { return f_.physics; }
+  std::string evidence_phrase(const EffectSignals&, int leg) const override {
+    return (leg >= 0 ? "leg " + std::to_string(leg + 1) + "'s joint residual " : std::string("the residual ")) + f_.evidence;
+  }
+  std::string formula(const EffectSignals&) const override { return f_.formula; }
+  std::string constant_name() const override { return f_.constant_name; }
+  double constant() const override { return f_.constant; }
+  double constant_uncertainty() const override { return f_.constant_std; }
+  bool constant_discrete() const override { return !f_.grid.empty(); }
+  int constant_count() const override { return f_.constants; }
+  std::vector<double> constant_grid(const EffectSignals&) const override { return f_.make ? f_.grid : std::vector<double>{}; }
+  std::string rival_group() const override { return f_.rival; }
+  std::shared_ptr<const PhysicsEffect> with_constant(double value, double uncertainty) const override {
+    if (!f_.make) return nullptr;
+    LocalForm g = f_.make(value);
+    g.constant = value;
+    g.constant_std = uncertainty;
+    return std::make_shared<LocalTerm>(std::move(g));
+  }
+
+ private:
+  LocalForm f_;
+};
+
+std::vector<double> centre_grid(double centre, double step) {
+  std::vector<double> grid;
+  for (int j = -kCentreSteps; j <= kCentreSteps; ++j) grid.push_back(centre + j * step);
+  return grid;
+}
+
+// A step or ramp along the travel, on one leg (common false) or alike on every leg, at centre c
+// (mm of q) with the pre-scan's width w; the centre is the scanned constant.
+LocalForm travel_local(Shape shape, bool common, double c, double w, double step_mm) {
+  LocalForm f;
+  const bool ramp = shape == Shape::ramp;
+  f.name = std::string(common ? "common_" : "") + (ramp ? "travel_ramp_local" : "travel_step_local");
+  f.site = common ? ModelSite::all_legs : ModelSite::leg;
+  f.coefficients = {ramp ? "lead_change_mm_per_mm" : "half_step_mm"};
+  f.signal_name = "q_mm";
+  f.family = "joint";
+  const std::string cw = format_number("%.4g", c) + " mm";
+  const std::string wt = format_number("%.3g", w) + " mm";
+  f.formula = "dq_i = c" + std::string(common ? "" : "_i") + " * " +
+              (ramp ? "w*ln(1 + exp((q_i - " + cw + ")/w))" : "tanh((q_i - " + cw + ")/w)") + ", w = " + wt +
+              (common ? " for every leg i" : "") + " (centre scanned, width from the pre-scan's grid)";
+  f.physics = std::string(common ? "Every screw's" : "The screw's") +
+              (ramp ? " lead changes over part of its length (a section reground or worn): the travel error bends "
+                      "there and grows in proportion beyond it"
+                    : " travel error steps over a short part of its length (a reground or worn section, a joint "
+                      "between two screw lengths): an offset that changes across one region of the travel") +
+              ", not a smooth function of the whole stroke.";
+  f.evidence = ramp ? "bends at one point of its travel" : "steps across one region of its travel";
+  f.joint = [shape, c, w](const EffectSignals& s, int stop, int leg, double* b) {
+    b[0] = local_shape(shape, s.q_mm[stop][leg], c, w);
+  };
+  f.signal = [](const EffectSignals& s, int stop, int leg) { return s.q_mm[stop][leg]; };
+  f.constant_name = "centre_mm";
+  f.constant = c;
+  f.constants = 2;  // the centre, and the width picked on the pre-scan's grid
+  f.grid = centre_grid(c, step_mm);
+  f.make = [shape, common, w, step_mm, grid = f.grid](double v) {
+    LocalForm g = travel_local(shape, common, v, w, step_mm);
+    g.grid = grid;
+    return g;
+  };
+  return f;
+}
+
+// A bump in time (else in stop order) of the instrument's x, y, z zero: an event that comes and
+// goes (a load set down beside the instrument, a door open for a while).
+LocalForm instrument_bump(bool in_time, double c, double w, double step) {
+  LocalForm f;
+  f.name = "instrument_bump_in_time";
+  f.site = ModelSite::measurement;
+  f.coefficients = {"bump_x_mm", "bump_y_mm", "bump_z_mm"};
+  f.signal_name = in_time ? "t_s" : "stop_index";
+  f.family = in_time ? "time" : "order";
+  const std::string unit = in_time ? " s" : " stops";
+  f.formula = "d(x, y, z)_measured = (a, b, c) * exp(-((" + std::string(in_time ? "t" : "k") + " - " +
+              format_number("%.5g", c) + unit + ")/" + format_number("%.3g", w) + unit +
+              ")^2) (centre scanned, width from the pre-scan's grid)";
+  f.physics = "The instrument's reading shifts for a while and comes back (its stand or the floor under it moved by "
+              "an event that came and went: a load set down nearby, a door, a crane): a bump in time, wherever the "
+              "platform is, not a drift and not a step.";
+  f.evidence = "rises and falls again once during the run, by the same vector everywhere in the workspace";
+  f.pose = [in_time, c, w](const EffectSignals& s, int stop, double* a) {
+    const double x = in_time ? s.time_s[stop] : static_cast<double>(stop);
+    const double v = local_shape(Shape::bump, x, c, w);
+    for (int comp = 0; comp < 3; ++comp) a[6 * comp + comp] = v;
+  };
+  f.signal = [in_time](const EffectSignals& s, int stop, int) { return in_time ? s.time_s[stop] : static_cast<double>(stop); };
+  f.constant_name = in_time ? "centre_s" : "centre_stop";
+  f.constant = c;
+  f.constants = 2;
+  f.grid = centre_grid(c, step);
+  f.make = [in_time, w, step, grid = f.grid](double v) {
+    LocalForm g = instrument_bump(in_time, v, w, step);
+    g.grid = grid;
+    return g;
+  };
+  return f;
+}
+
+struct TravelScale {
+  JointVector mid = JointVector::Zero(), half = JointVector::Ones();
+};
+
+// A first-order response to the accumulated travel A (the leg's own, or the mean of the six
+// legs for the all-legs reading), s0 the travel constant: (c0 + c1·u_i)·(1 − exp(−A/s0)) (level),
+// or −c/2·direction_i·(1 − exp(−A/s0)) (direction).
+LocalForm usage_response(Shape shape, bool common, double s0, const TravelScale& sc, const std::vector<double>& grid) {
+  LocalForm f;
+  const bool dir = shape == Shape::direction;
+  f.name = std::string(common ? "common_" : "") + (dir ? "direction_times_usage" : "usage_response");
+  f.site = common ? ModelSite::all_legs : ModelSite::leg;
+  f.coefficients = dir ? std::vector<std::string>{"dead_band_mm"} : std::vector<std::string>{"usage_mm", "usage_P1_mm"};
+  f.signal_name = "accumulated_travel_mm";
+  f.family = dir ? "direction" : "joint";
+  const std::string a = common ? "A" : "A_i";
+  const std::string r = "(1 - exp(-" + a + "/" + format_number("%.4g", s0) + " mm))";
+  f.formula = dir ? "dq_i = -c" + std::string(common ? "" : "_i") + "/2 * direction_i * " + r
+                  : "dq_i = (c0 + c1*u_i) * " + r;
+  f.formula += std::string(common ? " for every leg i, A the mean accumulated travel of the six legs"
+                                  : ", A_i the leg's accumulated travel") +
+               " (sum of |moves| since the first stop" + (dir ? ")" : "; u_i the travel normalised to -1..1)");
+  f.physics = dir ? std::string(common ? "Every drive's" : "The drive's") +
+                        " dead band opens (or closes) as it runs: a nut preload that falls as the nut warms with its "
+                        "own friction, or wears in, over the first metres of use."
+                  : std::string(common ? "Every screw" : "The screw") +
+                        " changes its travel as it is used, not as time passes: a screw or nut heating with its own "
+                        "friction (growing from its fixed bearing, so along the travel too) that saturates with "
+                        "the accumulated travel.";
+  f.evidence = dir ? "flips with the direction of travel by an amount that follows the accumulated travel"
+                   : "follows the accumulated travel of the drive, saturating";
+  const bool use_mean = common;
+  auto used = [use_mean](const EffectSignals& s, int stop, int leg) {
+    const std::vector<double>& flat = s.cache.get("local accumulated travel", [&s] {
+      const std::vector<JointVector> A = accumulated_travel_mm(s);
+      std::vector<double> v(A.size() * (kLegCount + 1));
+      for (size_t k = 0; k < A.size(); ++k) {
+        for (int i = 0; i < kLegCount; ++i) v[k * (kLegCount + 1) + i] = A[k][i];
+        v[k * (kLegCount + 1) + kLegCount] = A[k].mean();
+      }
+      return v;
+    });
+    return flat[stop * (kLegCount + 1) + (use_mean ? kLegCount : leg)];
+  };
+  f.joint = [dir, s0, sc, used](const EffectSignals& s, int stop, int leg, double* b) {
+    const double resp = saturating(used(s, stop, leg), s0);
+    if (dir) {
+      b[0] = -0.5 * s.history.direction[stop][leg] * resp;
+    } else {
+      b[0] = resp;
+      b[1] = resp * (s.q_mm[stop][leg] - sc.mid[leg]) / sc.half[leg];
+    }
+  };
+  f.signal = used;
+  f.constant_name = "travel_constant_mm";
+  f.constant = s0;
+  f.constants = 1;
+  f.grid = grid;
+  f.make = [shape, common, sc, grid](double v) { return usage_response(shape, common, v, sc, grid); };
+  return f;
+}
+
+// The drives short of (or past) their target by a fraction of the move into the stop, alike on
+// every leg: a joint-space reading of a residual that follows the last move.
+LocalForm move_into_stop() {
+  LocalForm f;
+  f.name = "common_move_into_stop";
+  f.site = ModelSite::all_legs;
+  f.coefficients = {"fraction_of_move"};
+  f.signal_name = "move_mm";
+  f.family = "velocity";
+  f.rival = "move";
+  f.formula = "dq_i(k) = c * (q_i(k) - q_i(k-1)) for every leg i (the move into the stop)";
+  f.physics = "Every drive reports its position before it has settled: each joint stands short of (or past) its "
+              "target by the same fraction of the move into the stop (an in-position window, a following error "
+              "still decaying), in joint space, leg by leg.";
+  f.evidence = "follows each leg's own move into the stop, with one fraction for every leg";
+  auto move = [](const EffectSignals& s, int stop, int leg) {
+    return stop == 0 ? 0.0 : s.q_mm[stop][leg] - s.q_mm[stop - 1][leg];
+  };
+  f.joint = [move](const EffectSignals& s, int stop, int leg, double* b) { b[0] = move(s, stop, leg); };
+  f.signal = move;
+  return f;
+}
+
+}  // namespace
+
+void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<const PhysicsEffect>>& out) {
+  const int n = s.stop_count();
+  if (n < 2) return;
+  auto add = [&out](LocalForm f) { out.push_back(std::make_shared<LocalTerm>(std::move(f))); };
+  add(move_into_stop());
+  if (s.candidate_local_bases.empty()) return;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  TravelScale sc, common_sc;
+  for (int i = 0; i < kLegCount; ++i) {
+    double l = std::numeric_limits<double>::infinity(), h = -l;
+    for (const JointVector& q : s.q_mm) {
+      l = std::min(l, q[i]);
+      h = std::max(h, q[i]);
+    }
+    sc.mid[i] = 0.5 * (l + h);
+    sc.half[i] = std::max(1e-6, 0.5 * (h - l));
+    lo = std::min(lo, l);
+    hi = std::max(hi, h);
+  }
+  const double q_max = std::max({1e-6, std::abs(lo), std::abs(hi)});
+  common_sc.half.setConstant(q_max);
+  for (const LocalBasisCandidate& c : s.candidate_local_bases) {
+    const Shape shape = shape_of(c.shape);
+    const bool common = c.leg < 0;
+    if (c.signal == "travel") {
+      add(travel_local(shape, common, c.centre, c.width, (hi - lo) / kTravelGridSteps));
+    } else if (c.signal == "time") {
+      const bool in_time = !s.time_s.empty();
+      const double span = in_time ? s.time_s.back() - s.time_s.front() : static_cast<double>(n - 1);
+      add(instrument_bump(in_time, c.centre, c.width, span / kTimeGridSteps));
+    } else if (c.signal == "usage") {
+      if (shape == Shape::direction && s.history.direction.empty()) continue;
+      std::vector<double> grid;
+      for (double f : {0.4, 0.55, 0.75, 1.0, 1.35, 1.8, 2.5}) grid.push_back(f * c.centre);
+      add(usage_response(shape, common, c.centre, common ? common_sc : sc, grid));
+    }
+  }
+}
+
+}  // namespace hexaglide
