@@ -163,7 +163,7 @@ class PhysicsEffect {
   // How many nonlinear constants the form was chosen with (its scanned constant and any other
   // picked on a grid, such as a local basis's width): counted with the coefficients when a
   // library effect and a discovered reading are compared at equal parameters.
-  virtual int constant_count() const { return constant_name().empty() ? 0 : 1; }
+  virtual int constant_count() const { return (constant_name().empty() ? 0 : 1) + (second_constant_name().empty() ? 0 : 1); }
   virtual double constant() const { return 0.0; }
   virtual double constant_uncertainty() const { return 0.0; }
   virtual bool constant_log_scale() const { return false; }
@@ -175,6 +175,14 @@ class PhysicsEffect {
   // value counts as one more fitted parameter in the information criterion.
   virtual double nominal_constant(const EffectSignals&) const;
   virtual std::shared_ptr<const PhysicsEffect> with_constant(double value, double uncertainty) const;
+  // A second nonlinear constant (a local basis's width; empty name: none), scanned on its grid
+  // at the best first constant, then the first scanned again at the best second (coordinate
+  // descent, screen_family); with_second_constant keeps the first constant and its grid.
+  virtual std::string second_constant_name() const { return ""; }
+  virtual double second_constant() const { return 0.0; }
+  virtual double second_constant_uncertainty() const { return 0.0; }
+  virtual std::vector<double> second_constant_grid(const EffectSignals&) const { return {}; }
+  virtual std::shared_ptr<const PhysicsEffect> with_second_constant(double, double) const { return nullptr; }
   // Physically implausible fitted coefficients (a negative dead band, a screw shrinking as it warms):
   // the reason, else empty. beta: this term's coefficients.
   virtual std::string implausibility(const EffectSignals& signals, const double* beta) const;

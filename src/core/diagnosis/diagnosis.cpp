@@ -538,8 +538,12 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     f.signal_name = effect->signal_name(signals);
     f.signal_family = effect->signal_family(signals);
     f.physics = effect->physics(signals);
-    if (!effect->constant_name().empty() && effect->constant() > 0.0) {
+    // A discrete constant (a break stop, a local basis's centre) may be zero or negative.
+    if (!effect->constant_name().empty() && (effect->constant() > 0.0 || effect->constant_discrete())) {
       f.constants.push_back({effect->constant_name(), effect->constant(), effect->constant_uncertainty()});
+    }
+    if (!effect->second_constant_name().empty()) {
+      f.constants.push_back({effect->second_constant_name(), effect->second_constant(), effect->second_constant_uncertainty()});
     }
     f.heldout_rms_with_mm = selection.heldout.position_rms_mm;
     std::vector<EffectTerm> others;

@@ -67,7 +67,7 @@ constexpr double kGate = 25.0;          // one leg, or time: about a 3-component
 constexpr double kCommonGate = 45.0;    // the sum over six legs: χ²₁₈ at about 2e-4
 constexpr double kExcessGate = 1.06;   // residual RMS over the floor below which nothing is scanned
 constexpr int kCentreSteps = 5;         // the term's centre grid: ±5 steps around the pre-scan's
-constexpr double kTravelGridSteps = 80.0, kTimeGridSteps = 160.0;
+constexpr double kTravelGridSteps = 80.0, kTimeGridSteps = 80.0;
 
 }  // namespace
 
@@ -194,6 +194,11 @@ struct LocalForm {
   int constants = 0;
   std::vector<double> grid;
   std::function<LocalForm(double)> make;
+  // The width of a local basis: a second constant (PhysicsEffect::second_constant_name).
+  std::string second_name;
+  double second = 0.0, second_std = 0.0;
+  std::vector<double> second_grid;
+  std::function<LocalForm(double, double)> make_second;  // at another width (value, 1σ)
 };
 
 class LocalTerm final : public PhysicsEffect {
@@ -235,6 +240,16 @@ class LocalTerm final : public PhysicsEffect {
     g.constant_std = uncertainty;
     return std::make_shared<LocalTerm>(std::move(g));
   }
+  std::string second_constant_name() const override { return f_.second_name; }
+  double second_constant() const override { return f_.second; }
+  double second_constant_uncertainty() const override { return f_.second_std; }
+  std::vector<double> second_constant_grid(const EffectSignals&) const override { return f_.second_grid; }
+  std::shared_ptr<const PhysicsEffect> with_second_constant(double value, double uncertainty) const override {
+    if (!f_.make_second) return nullptr;
+    LocalForm g = f_.make_second(value, uncertainty);
+    g.constant_std = f_.constant_std;
+    return std::make_shared<LocalTerm>(std::move(g));
+  }
 
  private:
   LocalForm f_;
@@ -248,7 +263,22 @@ std::vector<double> centre_grid(double centre, double step) {
 
 // A step or ramp along the travel, on one leg (common false) or alike on every leg, at centre c
 // (mm of q) with the pre-scan's width w; the centre is the scanned constant.
-LocalForm travel_local(Shape shape, bool common, double c, double w, double step_mm) {
+std::vector<double> width_grid(double w) {
+  std::vector<double> grid;
+  for (double f : {0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0}) grid.push_back(f * w);
+  return grid;
+}
+
+// The width-related parts of a local form: its second constant, grid and remake at a width.
+void set_width(LocalForm& f, double w, double w_std, const std::vector<double>& widths, const std::string& name) {
+  f.second_name = name;
+  f.second = w;
+  f.second_std = w_std;
+  f.second_grid = widths;
+}
+
+LocalForm travel_local(Shape shape, bool common, double c, double w, double step_mm, double w_std,
+                       const std::vector<double>& centres, const std::vector<double>& widths) {
   LocalForm f;
   const bool ramp = shape == Shape::ramp;
   f.name = std::string(common ? "common_" : "") + (ramp ? "travel_ramp_local" : "travel_step_local");
@@ -260,7 +290,7 @@ LocalForm travel_local(Shape shape, bool common, double c, double w, double step
   const std::string wt = format_number("%.3g", w) + " mm";
   f.formula = "dq_i = c" + std::string(common ? "" : "_i") + " * " +
               (ramp ? "w*ln(1 + exp((q_i - " + cw + ")/w))" : "tanh((q_i - " + cw + ")/w)") + ", w = " + wt +
-              (common ? " for every leg i" : "") + " (centre scanned, width from the pre-scan's grid)";
+              (common ? " for every leg i" : "") + " (centre and width scanned)";
   f.physics = std::string(common ? "Every screw's" : "The screw's") +
               (ramp ? " lead changes over part of its length (a section reground or worn): the travel error bends "
                       "there and grows in proportion beyond it"
@@ -274,19 +304,22 @@ LocalForm travel_local(Shape shape, bool common, double c, double w, double step
   f.signal = [](const EffectSignals& s, int stop, int leg) { return s.q_mm[stop][leg]; };
   f.constant_name = "centre_mm";
   f.constant = c;
-  f.constants = 2;  // the centre, and the width picked on the pre-scan's grid
-  f.grid = centre_grid(c, step_mm);
-  f.make = [shape, common, w, step_mm, grid = f.grid](double v) {
-    LocalForm g = travel_local(shape, common, v, w, step_mm);
-    g.grid = grid;
-    return g;
+  f.constants = 2;  // the centre and the width
+  f.grid = centres;
+  set_width(f, w, w_std, widths, "width_mm");
+  f.make = [shape, common, w, step_mm, w_std, centres, widths](double v) {
+    return travel_local(shape, common, v, w, step_mm, w_std, centres, widths);
+  };
+  f.make_second = [shape, common, c, step_mm, centres, widths](double v, double sd) {
+    return travel_local(shape, common, c, v, step_mm, sd, centres, widths);
   };
   return f;
 }
 
 // A bump in time (else in stop order) of the instrument's x, y, z zero: an event that comes and
 // goes (a load set down beside the instrument, a door open for a while).
-LocalForm instrument_bump(bool in_time, double c, double w, double step) {
+LocalForm instrument_bump(bool in_time, double c, double w, double w_std, const std::vector<double>& centres,
+                          const std::vector<double>& widths) {
   LocalForm f;
   f.name = "instrument_bump_in_time";
   f.site = ModelSite::measurement;
@@ -296,7 +329,7 @@ LocalForm instrument_bump(bool in_time, double c, double w, double step) {
   const std::string unit = in_time ? " s" : " stops";
   f.formula = "d(x, y, z)_measured = (a, b, c) * exp(-((" + std::string(in_time ? "t" : "k") + " - " +
               format_number("%.5g", c) + unit + ")/" + format_number("%.3g", w) + unit +
-              ")^2) (centre scanned, width from the pre-scan's grid)";
+              ")^2) (centre and width scanned)";
   f.physics = "The instrument's reading shifts for a while and comes back (its stand or the floor under it moved by "
               "an event that came and went: a load set down nearby, a door, a crane): a bump in time, wherever the "
               "platform is, not a drift and not a step.";
@@ -310,11 +343,11 @@ LocalForm instrument_bump(bool in_time, double c, double w, double step) {
   f.constant_name = in_time ? "centre_s" : "centre_stop";
   f.constant = c;
   f.constants = 2;
-  f.grid = centre_grid(c, step);
-  f.make = [in_time, w, step, grid = f.grid](double v) {
-    LocalForm g = instrument_bump(in_time, v, w, step);
-    g.grid = grid;
-    return g;
+  f.grid = centres;
+  set_width(f, w, w_std, widths, in_time ? "width_s" : "width_stops");
+  f.make = [in_time, w, w_std, centres, widths](double v) { return instrument_bump(in_time, v, w, w_std, centres, widths); };
+  f.make_second = [in_time, c, centres, widths](double v, double sd) {
+    return instrument_bump(in_time, c, v, sd, centres, widths);
   };
   return f;
 }
@@ -431,11 +464,12 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
     const Shape shape = shape_of(c.shape);
     const bool common = c.leg < 0;
     if (c.signal == "travel") {
-      add(travel_local(shape, common, c.centre, c.width, (hi - lo) / kTravelGridSteps));
+      const double step = (hi - lo) / kTravelGridSteps;
+      add(travel_local(shape, common, c.centre, c.width, step, 0.0, centre_grid(c.centre, step), width_grid(c.width)));
     } else if (c.signal == "time") {
       const bool in_time = !s.time_s.empty();
       const double span = in_time ? s.time_s.back() - s.time_s.front() : static_cast<double>(n - 1);
-      add(instrument_bump(in_time, c.centre, c.width, span / kTimeGridSteps));
+      add(instrument_bump(in_time, c.centre, c.width, 0.0, centre_grid(c.centre, span / kTimeGridSteps), width_grid(c.width)));
     } else if (c.signal == "usage") {
       if (shape == Shape::direction && s.history.direction.empty()) continue;
       std::vector<double> grid;

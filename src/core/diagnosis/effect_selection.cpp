@@ -159,8 +159,8 @@ Screening screen_effect(const CalibrationProblem& problem, const CalibrationFit&
 // value refined by golden section on the screening BIC (±half the distance to its grid neighbours;
 // ±0.5 % for a linear-scale constant), and its 1σ from the curvature there (a BIC change of 1
 // corresponds to Δχ² = 1, so σ² = 2 / BIC'').
-Screening screen_family(const CalibrationProblem& problem, const CalibrationFit& fit, const Linearization& l,
-                        const PhysicsEffect* family, double min_bic_decrease) {
+Screening screen_first_constant(const CalibrationProblem& problem, const CalibrationFit& fit, const Linearization& l,
+                                const PhysicsEffect* family, double min_bic_decrease) {
   const std::vector<double> grid = family->constant_grid(*problem.signals);
   if (grid.empty()) return screen_effect(problem, fit, l, family, min_bic_decrease);
   auto at = [&](double v) {
@@ -252,6 +252,45 @@ Screening screen_family(const CalibrationProblem& problem, const CalibrationFit&
   refined.effect = refined.owned.get();
   refined.family = family;
   return refined;
+}
+
+// A form with a second constant (PhysicsEffect::second_constant_grid): the first scanned at the
+// second's value, the second then scanned on its grid at the best first (its 1σ from the profile
+// as for a discrete constant: the half-width of the contiguous grid values within 1 of the best
+// BIC, at least half a grid step), and the first scanned again at the best second.
+Screening screen_family(const CalibrationProblem& problem, const CalibrationFit& fit, const Linearization& l,
+                        const PhysicsEffect* family, double min_bic_decrease) {
+  std::vector<double> widths = family->second_constant_grid(*problem.signals);
+  Screening first = screen_first_constant(problem, fit, l, family, min_bic_decrease);
+  if (widths.empty() || !first.effect) return first;
+  std::sort(widths.begin(), widths.end());
+  std::vector<double> profile(widths.size(), std::numeric_limits<double>::infinity());
+  size_t best_index = 0;
+  for (size_t i = 0; i < widths.size(); ++i) {
+    const std::shared_ptr<const PhysicsEffect> e = first.effect->with_second_constant(widths[i], 0.0);
+    if (!e) return first;
+    profile[i] = screen_effect(problem, fit, l, e.get(), min_bic_decrease).bic_change;
+    if (profile[i] < profile[best_index]) best_index = i;
+  }
+  const double w0 = widths[best_index];
+  double step = std::numeric_limits<double>::infinity();
+  if (best_index > 0) step = std::min(step, w0 - widths[best_index - 1]);
+  if (best_index + 1 < widths.size()) step = std::min(step, widths[best_index + 1] - w0);
+  double width = std::isfinite(step) ? 0.5 * step : 0.0;
+  for (size_t i = best_index; i-- > 0 && profile[i] - profile[best_index] <= 1.0;) width = std::max(width, w0 - widths[i]);
+  for (size_t i = best_index + 1; i < widths.size() && profile[i] - profile[best_index] <= 1.0; ++i) {
+    width = std::max(width, widths[i] - w0);
+  }
+  const std::shared_ptr<const PhysicsEffect> at_width = family->with_second_constant(w0, width);
+  if (!at_width) return first;
+  Screening again = screen_first_constant(problem, fit, l, at_width.get(), min_bic_decrease);
+  if (!again.effect || !(again.bic_change <= first.bic_change)) return first;
+  again.family = family;
+  if (!again.owned) {
+    again.owned = at_width;
+    again.effect = at_width.get();
+  }
+  return again;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "hexaglide/diagnosis/diagnosis.hpp"
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
+#include "hexaglide/diagnosis/local_bases.hpp"
 #include "hexaglide/diagnosis/recording_synthesis.hpp"
 #include "hexaglide/study/paper_reference.hpp"
 
@@ -368,4 +369,118 @@ TEST(Discovery, AProductOfDirectionAndLoadIsFoundAsAGeneratedProductNotAsBacklas
   ASSERT_FALSE(d.findings.empty());
   EXPECT_EQ(d.findings.front().effect, "direction_times_load_N");
   EXPECT_EQ(d.findings.front().legs, std::vector<int>{1});
+}
+
+namespace {
+
+const EffectFinding* finding_named(const Diagnosis& d, const std::string& name) {
+  for (const EffectFinding& f : d.findings) {
+    if (f.effect == name) return &f;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(Discovery, AStepInTheLeadAlongOneScrewIsFoundWithItsLocation) {
+  // Leg 2's screw was reground around q = 10 mm: its travel error steps by 2 × 12 µm there,
+  // 12 µm·tanh((q − 10 mm)/6 mm). A local basis, not a library lead error.
+  ConcealedEffect e;
+  e.effect = "screw_reground_section";
+  e.site = SynthesisSite::leg;
+  e.legs = {1};
+  e.size = 0.012;
+  SignalFactor q = signal_factor("q_mm", SignalForm::tanh);
+  q.scale = 6.0;
+  q.centre = 10.0;
+  e.factors = {q};
+  const Diagnosis d = diagnose(concealing(e, 41).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::leg);
+  const EffectFinding* f = finding_named(d, "travel_step_local");
+  ASSERT_NE(f, nullptr) << d.verdict.text;
+  EXPECT_EQ(f->legs, std::vector<int>{1});
+  ASSERT_EQ(f->constants.size(), 2u);
+  EXPECT_EQ(f->constants[0].name, "centre_mm");
+  EXPECT_EQ(f->constants[1].name, "width_mm");
+  EXPECT_GT(f->constants[1].value, 3.0);
+  EXPECT_LT(f->constants[1].value, 12.0);
+  EXPECT_GT(f->constants[0].uncertainty, 0.0);
+  EXPECT_LE(std::abs(f->constants[0].value - 10.0), f->constants[0].uncertainty)
+      << f->constants[0].value << " ± " << f->constants[0].uncertainty;
+}
+
+TEST(Discovery, AResponseToTheAccumulatedTravelIsFoundAsAUsageResponse) {
+  // Leg 5's screw heats with its own use: 9.2e-5 × (q + 130 mm) × (1 − exp(−A/6 m)), A the leg's
+  // accumulated travel; no temperature sensor sees it.
+  ConcealedEffect e;
+  e.effect = "screw_heating_with_use";
+  e.site = SynthesisSite::leg;
+  e.legs = {4};
+  e.size = 9.2e-5;
+  SignalFactor q = signal_factor("q_mm");
+  q.centre = -130.0;
+  SignalFactor a = signal_factor("accumulated_travel_mm", SignalForm::saturating);
+  a.time_constant = 6000.0;
+  e.factors = {q, a};
+  const Diagnosis d = diagnose(concealing(e, 42).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::leg);
+  const EffectFinding* f = finding_named(d, "usage_response");
+  ASSERT_NE(f, nullptr) << d.verdict.text;
+  EXPECT_EQ(f->legs, std::vector<int>{4});
+  ASSERT_EQ(f->constants.size(), 1u);
+  EXPECT_EQ(f->constants[0].name, "travel_constant_mm");
+  EXPECT_GT(f->constants[0].value, 3000.0);
+  EXPECT_LT(f->constants[0].value, 12000.0);
+}
+
+TEST(Discovery, ABumpInTimeOfTheInstrumentIsFoundWithItsCentre) {
+  // The instrument leans 30 µm along y for about half an hour around t = 4000 s.
+  ConcealedEffect e;
+  e.effect = "instrument_leans_for_a_while";
+  e.site = SynthesisSite::measurement;
+  e.target = "frame_y_mm";
+  e.size = 0.030;
+  SignalFactor t = signal_factor("t_s", SignalForm::gaussian);
+  t.scale = 900.0;
+  t.centre = 4000.0;
+  e.factors = {t};
+  const Diagnosis d = diagnose(concealing(e, 43).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::measurement);
+  const EffectFinding* f = finding_named(d, "instrument_bump_in_time");
+  ASSERT_NE(f, nullptr) << d.verdict.text;
+  ASSERT_EQ(f->constants.size(), 2u);
+  EXPECT_EQ(f->constants[1].name, "width_s");
+  EXPECT_LE(std::abs(f->constants[0].value - 4000.0), f->constants[0].uncertainty)
+      << f->constants[0].value << " ± " << f->constants[0].uncertainty;
+}
+
+TEST(Discovery, ThePreScanFindsAStepAlongOneLegsTravelAndNothingInNoise) {
+  // The position residual steps with leg 3's travel at q = −5 mm (a 10 µm shift in x, 4 µm noise).
+  SynthesisOptions o;
+  o.stops = 500;
+  o.seed = 44;
+  const SynthesizedRecording m = synthesize_recording(paper_prototype(), o);
+  EffectSignals s;
+  for (const RecordedStop& stop : m.recording.stops) s.q_mm.push_back(stop.q_mm);
+  std::uint64_t z = 11;
+  auto noise = [&z] {
+    z = z * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (static_cast<double>(z >> 11) / 9007199254740992.0 - 0.5) * 0.004 * std::sqrt(12.0);
+  };
+  std::vector<Vector3> r, pure;
+  for (const JointVector& q : s.q_mm) {
+    pure.push_back(Vector3(noise(), noise(), noise()));
+    r.push_back(pure.back() + Vector3(0.010 * std::tanh((q[2] + 5.0) / 3.0), 0.0, 0.0));
+  }
+  const std::vector<bool> valid(r.size(), true);
+  const std::vector<LocalBasisCandidate> found = local_basis_candidates(s, r, valid, 0.004);
+  const LocalBasisCandidate* step = nullptr;
+  for (const LocalBasisCandidate& c : found) {
+    if (c.signal == "travel" && c.shape == "step" && c.leg >= 0) step = &c;
+  }
+  ASSERT_NE(step, nullptr);
+  EXPECT_EQ(step->leg, 2);
+  EXPECT_NEAR(step->centre, -5.0, 5.0);
+  EXPECT_GT(step->score, 25.0);
+  EXPECT_TRUE(local_basis_candidates(s, pure, valid, 0.004).empty());
 }

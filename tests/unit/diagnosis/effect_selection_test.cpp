@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "hexaglide/study/paper_reference.hpp"
@@ -160,4 +161,87 @@ TEST(EffectSelection, ALibraryEffectOnAnExtraLegIsReadAgainOnItsOwnLegs) {
   ASSERT_EQ(decided.size(), 1u);
   EXPECT_EQ(decided[0].kept, backlash);
   EXPECT_EQ(decided[0].runner_up, "backlash on legs 2,5");
+}
+
+namespace {
+
+// A discovered reading of a screw's travel error: c·q (the lead_scale form under another name),
+// with `extra` more coefficients (c_k·(q/45 mm)^(k+2), k < extra) to make it a richer form.
+class DiscoveredTravelReading final : public PhysicsEffect {
+ public:
+  explicit DiscoveredTravelReading(int extra) : extra_(extra) {}
+  const char* name() const override { return extra_ == 0 ? "travel_in_proportion" : "travel_polynomial"; }
+  bool library() const override { return false; }
+  int parameters_per_leg() const override { return 1 + extra_; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals& s, int stop, int leg, double* b) const override {
+    const double q = s.q_mm[stop][leg];
+    b[0] = q;
+    for (int k = 0; k < extra_; ++k) b[1 + k] = std::pow(q / 45.0, k + 2);
+  }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override {
+    std::vector<std::string> names = {"scale_mm_per_mm"};
+    for (int k = 0; k < extra_; ++k) names.push_back("c" + std::to_string(k + 2) + "_mm");
+    return names;
+  }
+  std::string signal_name(const EffectSignals&) const override { return "q_mm"; }
+  double signal(const EffectSignals& s, int stop, int leg) const override { return s.q_mm[stop][leg]; }
+  std::string physics(const EffectSignals&) const override { return "a travel error"; }
+  std::string evidence_phrase(const EffectSignals&, int) const override { return "grows with the travel"; }
+
+ private:
+  int extra_;
+};
+
+// The kept model: lead_scale on leg 1, kept in a round whose best discovered candidate was `rival`.
+SelectionResult kept_lead_scale(SelectionCase& run, const PhysicsEffect* rival) {
+  const PhysicsEffect* scale = find_physics_effect("lead_scale");
+  SelectionResult r;
+  r.terms = {{scale, 0}};
+  r.fit = fit_calibration(run.problem, r.terms, run.training, run.geometry.model);
+  r.heldout = evaluate_model(run.problem, r.fit.model, run.heldout);
+  SelectionStep step;
+  step.effect = scale;
+  step.legs = {0};
+  step.accepted = true;
+  step.discovered_rival = rival;
+  r.steps.push_back(step);
+  return r;
+}
+
+}  // namespace
+
+TEST(EffectSelection, ALibraryLabelIsNotClaimedWhereADiscoveredReadingIsAsGoodWithNoMoreParameters) {
+  // The residual is c·q on leg 1; a discovered reading of the same form (one coefficient, no
+  // constant) predicts the held-out stops exactly as well: the library label gives way.
+  SelectionCase run({{"lead_scale", {0}, 4e-4}}, 43);
+  const DiscoveredTravelReading rival(0);
+  SelectionResult r = kept_lead_scale(run, &rival);
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&rival);
+  const std::vector<RivalReading> decided =
+      decide_rival_readings(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(decided[0].kept, &rival);
+  EXPECT_EQ(decided[0].runner_up, "lead_scale on leg 1");
+  EXPECT_NE(decided[0].evidence.find("no more parameters"), std::string::npos) << decided[0].evidence;
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect, &rival);
+}
+
+TEST(EffectSelection, ATrueLibraryEffectKeepsItsLabelAgainstARicherReadingThatTies) {
+  // The same residual against a discovered reading with two more coefficients: as good on the
+  // held-out stops, not better, with more parameters: lead_scale keeps the finding.
+  SelectionCase run({{"lead_scale", {0}, 4e-4}}, 43);
+  const DiscoveredTravelReading rival(2);
+  SelectionResult r = kept_lead_scale(run, &rival);
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&rival);
+  const std::vector<RivalReading> decided =
+      decide_rival_readings(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(decided[0].kept, find_physics_effect("lead_scale"));
+  EXPECT_EQ(decided[0].runner_up, "travel_polynomial on leg 1");
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect, find_physics_effect("lead_scale"));
 }
