@@ -94,6 +94,37 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
   for (int k : index) ss += residual_mm[k].squaredNorm();
   if (ss / (3.0 * index.size()) <= kExcessGate * kExcessGate * variance) return out;
   std::vector<double> b(n, 0.0);
+  auto score = [&](const std::function<double(int)>& basis) {
+    for (int k : index) b[k] = basis(k);
+    return matched_statistic(b, residual_mm, index, variance);
+  };
+  const bool has_direction = !s.history.direction.empty();
+  const bool in_time = !s.time_s.empty();
+  std::vector<double> x_time(n);
+  for (int k = 0; k < n; ++k) x_time[k] = in_time ? s.time_s[k] : static_cast<double>(k);
+  const double t0 = x_time[index.front()], span = x_time[index.back()] - t0;
+
+  // The global bases of each signal a local one must beat (by the gate) to be scanned: a local
+  // basis earns its cost only where it explains more than the forms the dictionary already has.
+  // Time: linear, and saturating at three time constants.
+  double time_reference = 0.0;
+  if (span > 0.0) {
+    time_reference = score([&](int k) { return x_time[k]; });
+    for (double f : {0.1, 0.3, 1.0}) {
+      time_reference = std::max(time_reference, score([&](int k) { return saturating(x_time[k] - t0, f * span); }));
+    }
+  }
+  // Per leg: the direction of travel (on random stops it follows the position, so a dead band
+  // scores on every basis of the travel). The travel polynomials are no reference: this crude
+  // filter (the pose residual against one leg's signal) gives them as much as a real step.
+  JointVector direction_reference = JointVector::Zero();
+  double common_direction_reference = 0.0;
+  for (int leg = 0; leg < kLegCount && has_direction; ++leg) {
+    direction_reference[leg] = score([&](int k) { return s.history.direction[k][leg]; });
+    common_direction_reference += direction_reference[leg];
+  }
+  const JointVector& travel_reference = direction_reference;
+  const double common_travel_reference = common_direction_reference;
 
   // Along the travel: per leg, and summed over the six legs on one grid of absolute travel.
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -106,73 +137,84 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
     constexpr int kCentres = 20;
     for (Shape shape : {Shape::step, Shape::ramp}) {
       LocalBasisCandidate best_leg, best_common;
+      double best_leg_excess = 0.0;
       for (double fraction : {0.025, 0.06, 0.15}) {
         const double w = fraction * range;
         for (int j = 0; j < kCentres; ++j) {
           const double c = lo + range * (0.05 + 0.9 * j / (kCentres - 1));
           double sum = 0.0;
           for (int leg = 0; leg < kLegCount; ++leg) {
-            for (int k : index) b[k] = local_shape(shape, s.q_mm[k][leg], c, w);
-            const double t = matched_statistic(b, residual_mm, index, variance);
+            const double t = score([&](int k) { return local_shape(shape, s.q_mm[k][leg], c, w); });
             sum += t;
-            if (t > best_leg.score) best_leg = {"travel", shape_name(shape), leg, c, w, t};
+            if (t - travel_reference[leg] > best_leg_excess) {
+              best_leg_excess = t - travel_reference[leg];
+              best_leg = {"travel", shape_name(shape), leg, c, w, t};
+            }
           }
           if (sum > best_common.score) best_common = {"travel", shape_name(shape), -1, c, w, sum};
         }
       }
-      if (best_leg.score > kGate) out.push_back(best_leg);
-      if (best_common.score > kCommonGate) out.push_back(best_common);
+      if (best_leg_excess > kGate) out.push_back(best_leg);
+      if (best_common.score - common_travel_reference > kCommonGate) out.push_back(best_common);
     }
   }
 
   // In time (else in stop order): a bump at the measurement.
-  {
-    std::vector<double> x(n);
-    for (int k = 0; k < n; ++k) x[k] = s.time_s.empty() ? static_cast<double>(k) : s.time_s[k];
-    const double x0 = x[index.front()], x1 = x[index.back()], span = x1 - x0;
-    if (span > 0.0) {
-      constexpr int kCentres = 40;
-      LocalBasisCandidate best;
-      for (double fraction : {0.02, 0.05, 0.12}) {
-        const double w = fraction * span;
-        for (int j = 0; j < kCentres; ++j) {
-          const double c = x0 + span * (0.05 + 0.9 * j / (kCentres - 1));
-          for (int k : index) b[k] = local_shape(Shape::bump, x[k], c, w);
-          const double t = matched_statistic(b, residual_mm, index, variance);
-          if (t > best.score) best = {"time", "bump", -1, c, w, t};
-        }
+  if (span > 0.0) {
+    constexpr int kCentres = 40;
+    LocalBasisCandidate best;
+    for (double fraction : {0.02, 0.05, 0.12}) {
+      const double w = fraction * span;
+      for (int j = 0; j < kCentres; ++j) {
+        const double c = t0 + span * (0.05 + 0.9 * j / (kCentres - 1));
+        const double t = score([&](int k) { return local_shape(Shape::bump, x_time[k], c, w); });
+        if (t > best.score) best = {"time", "bump", -1, c, w, t};
       }
-      if (best.score > kGate) out.push_back(best);
     }
+    if (best.score - time_reference > kGate) out.push_back(best);
   }
 
   // Usage: a first-order response to the accumulated travel, per leg and for all legs (the mean).
+  // Its global forms: linear in the accumulated travel (s0 → ∞; level); the plain direction of
+  // travel (s0 → 0; direction). (Not the time responses: a leg's own usage and a time response
+  // look alike to this filter, and only the fit at the leg tells them apart.)
   {
     const std::vector<JointVector> A = accumulated_travel_mm(s);
     for (Shape shape : {Shape::level, Shape::direction}) {
-      if (shape == Shape::direction && s.history.direction.empty()) continue;
+      if (shape == Shape::direction && !has_direction) continue;
       LocalBasisCandidate best_leg, best_common;
+      double best_leg_excess = 0.0, best_common_excess = 0.0;
       for (int leg = -1; leg < kLegCount; ++leg) {
         auto used = [&](int k) { return leg < 0 ? A[k].mean() : A[k][leg]; };
         const double a_end = used(n - 1);
         if (!(a_end > 0.0)) continue;
+        const int first = leg < 0 ? 0 : leg, last = leg < 0 ? kLegCount : leg + 1;
+        double reference = 0.0;
+        if (shape == Shape::level) {
+          reference = score([&](int k) { return used(k); });
+        } else {
+          reference = leg < 0 ? common_direction_reference : direction_reference[leg];
+        }
         for (double fraction : {0.05, 0.15, 0.5, 1.5}) {
           const double s0 = fraction * a_end;
           double sum = 0.0;
           // All legs: the same response on every leg, summed over the legs' statistics (as above).
-          for (int l = leg < 0 ? 0 : leg; l < (leg < 0 ? kLegCount : leg + 1); ++l) {
-            for (int k : index) {
+          for (int l = first; l < last; ++l) {
+            sum += score([&](int k) {
               const double r = saturating(used(k), s0);
-              b[k] = shape == Shape::level ? r : s.history.direction[k][l] * r;
-            }
-            sum += matched_statistic(b, residual_mm, index, variance);
+              return shape == Shape::level ? r : s.history.direction[k][l] * r;
+            });
           }
-          LocalBasisCandidate& slot = leg < 0 ? best_common : best_leg;
-          if (sum > slot.score) slot = {"usage", shape_name(shape), leg, s0, 0.0, sum};
+          const double excess = sum - reference;
+          double& best_excess = leg < 0 ? best_common_excess : best_leg_excess;
+          if (excess > best_excess) {
+            best_excess = excess;
+            (leg < 0 ? best_common : best_leg) = {"usage", shape_name(shape), leg, s0, 0.0, sum};
+          }
         }
       }
-      if (best_leg.score > kGate) out.push_back(best_leg);
-      if (best_common.score > kCommonGate) out.push_back(best_common);
+      if (best_leg_excess > kGate) out.push_back(best_leg);
+      if (best_common_excess > kCommonGate) out.push_back(best_common);
     }
   }
   return out;

@@ -594,9 +594,12 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
         }
       }
       if (winner == library_reading) {
-        // As well on the held-out stops with no more parameters: the discovered reading.
+        // As well on the held-out stops with no more parameters, reading another signal: the
+        // discovered reading. (One of the library effect's own signal family is the same physics
+        // in another form, a 10 mm screw's second harmonic for a 5 mm lead: the library name stays.)
+        const std::string family = effect->signal_family(*problem.signals);
         for (const Reading& r : readings) {
-          if (r.effect->library()) continue;
+          if (r.effect->library() || r.effect->signal_family(*problem.signals) == family) continue;
           const bool as_well = judged_rms(r.heldout) <= 1.005 * judged_rms(library_reading->heldout);
           if (as_well && parameters(r) <= parameters(*library_reading) &&
               (winner == library_reading || judged_rms(r.heldout) < judged_rms(winner->heldout))) {

@@ -167,9 +167,11 @@ namespace {
 
 // A discovered reading of a screw's travel error: c·q (the lead_scale form under another name),
 // with `extra` more coefficients (c_k·(q/45 mm)^(k+2), k < extra) to make it a richer form.
+// It reports itself as a reading of `family` (the library's lead_scale reads "joint").
 class DiscoveredTravelReading final : public PhysicsEffect {
  public:
-  explicit DiscoveredTravelReading(int extra) : extra_(extra) {}
+  explicit DiscoveredTravelReading(int extra, std::string family = "usage") : extra_(extra), family_(std::move(family)) {}
+  std::string signal_family(const EffectSignals&) const override { return family_; }
   const char* name() const override { return extra_ == 0 ? "travel_in_proportion" : "travel_polynomial"; }
   bool library() const override { return false; }
   int parameters_per_leg() const override { return 1 + extra_; }
@@ -191,6 +193,7 @@ class DiscoveredTravelReading final : public PhysicsEffect {
 
  private:
   int extra_;
+  std::string family_;
 };
 
 // The kept model: lead_scale on leg 1, kept in a round whose best discovered candidate was `rival`.
@@ -212,8 +215,9 @@ SelectionResult kept_lead_scale(SelectionCase& run, const PhysicsEffect* rival) 
 }  // namespace
 
 TEST(EffectSelection, ALibraryLabelIsNotClaimedWhereADiscoveredReadingIsAsGoodWithNoMoreParameters) {
-  // The residual is c·q on leg 1; a discovered reading of the same form (one coefficient, no
-  // constant) predicts the held-out stops exactly as well: the library label gives way.
+  // The residual is c·q on leg 1; a discovered reading of another signal family whose values are
+  // the same (one coefficient, no constant) predicts the held-out stops exactly as well: the
+  // library label gives way.
   SelectionCase run({{"lead_scale", {0}, 4e-4}}, 43);
   const DiscoveredTravelReading rival(0);
   SelectionResult r = kept_lead_scale(run, &rival);
@@ -244,4 +248,18 @@ TEST(EffectSelection, ATrueLibraryEffectKeepsItsLabelAgainstARicherReadingThatTi
   EXPECT_EQ(decided[0].runner_up, "travel_polynomial on leg 1");
   ASSERT_EQ(r.terms.size(), 1u);
   EXPECT_EQ(r.terms[0].effect, find_physics_effect("lead_scale"));
+}
+
+TEST(EffectSelection, ALibraryLabelStaysAgainstATieOfItsOwnSignalFamily) {
+  // The same tie, the discovered reading of the library effect's own family ("joint"): the same
+  // physics in another form, not significantly better: lead_scale keeps the finding.
+  SelectionCase run({{"lead_scale", {0}, 4e-4}}, 43);
+  const DiscoveredTravelReading rival(0, "joint");
+  SelectionResult r = kept_lead_scale(run, &rival);
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&rival);
+  const std::vector<RivalReading> decided =
+      decide_rival_readings(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(decided[0].kept, find_physics_effect("lead_scale"));
 }
