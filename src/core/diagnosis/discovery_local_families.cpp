@@ -305,9 +305,15 @@ std::vector<double> centre_grid(double centre, double step) {
 
 // A step or ramp along the travel, on one leg (common false) or alike on every leg, at centre c
 // (mm of q) with the pre-scan's width w; the centre is the scanned constant.
-std::vector<double> width_grid(double w) {
+// The widths a local basis scans: the pre-scan's × 0.5 .. 2, none above kMaxWidth of the
+// signal's range (broader, a step is a global S-curve, the travel polynomials' and time
+// responses' part).
+constexpr double kMaxWidth = 0.2;
+std::vector<double> width_grid(double w, double range) {
   std::vector<double> grid;
-  for (double f : {0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0}) grid.push_back(f * w);
+  for (double f : {0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0}) {
+    if (f * w <= kMaxWidth * range) grid.push_back(f * w);
+  }
   return grid;
 }
 
@@ -507,11 +513,11 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
     const bool common = c.leg < 0;
     if (c.signal == "travel") {
       const double step = (hi - lo) / kTravelGridSteps;
-      add(travel_local(shape, common, c.centre, c.width, step, 0.0, centre_grid(c.centre, step), width_grid(c.width)));
+      add(travel_local(shape, common, c.centre, c.width, step, 0.0, centre_grid(c.centre, step), width_grid(c.width, hi - lo)));
     } else if (c.signal == "time") {
       const bool in_time = !s.time_s.empty();
       const double span = in_time ? s.time_s.back() - s.time_s.front() : static_cast<double>(n - 1);
-      add(instrument_bump(in_time, c.centre, c.width, 0.0, centre_grid(c.centre, span / kTimeGridSteps), width_grid(c.width)));
+      add(instrument_bump(in_time, c.centre, c.width, 0.0, centre_grid(c.centre, span / kTimeGridSteps), width_grid(c.width, span)));
     } else if (c.signal == "usage") {
       if (shape == Shape::direction && s.history.direction.empty()) continue;
       std::vector<double> grid;

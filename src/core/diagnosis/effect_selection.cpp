@@ -263,6 +263,8 @@ Screening screen_family(const CalibrationProblem& problem, const CalibrationFit&
   std::vector<double> widths = family->second_constant_grid(*problem.signals);
   Screening first = screen_first_constant(problem, fit, l, family, min_bic_decrease);
   if (widths.empty() || !first.effect) return first;
+  // The second constant is one more fitted parameter: ln(n) more in the BIC, as for the first.
+  first.bic_change += std::log(std::max<double>(2.0, static_cast<double>(l.r.size())));
   std::sort(widths.begin(), widths.end());
   std::vector<double> profile(widths.size(), std::numeric_limits<double>::infinity());
   size_t best_index = 0;
@@ -284,6 +286,7 @@ Screening screen_family(const CalibrationProblem& problem, const CalibrationFit&
   const std::shared_ptr<const PhysicsEffect> at_width = family->with_second_constant(w0, width);
   if (!at_width) return first;
   Screening again = screen_first_constant(problem, fit, l, at_width.get(), min_bic_decrease);
+  if (again.effect) again.bic_change += std::log(std::max<double>(2.0, static_cast<double>(l.r.size())));
   if (!again.effect || !(again.bic_change <= first.bic_change)) return first;
   again.family = family;
   if (!again.owned) {
@@ -594,12 +597,16 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
         }
       }
       if (winner == library_reading) {
-        // As well on the held-out stops with no more parameters, reading another signal: the
-        // discovered reading. (One of the library effect's own signal family is the same physics
-        // in another form, a 10 mm screw's second harmonic for a 5 mm lead: the library name stays.)
+        // As well on the held-out stops with no more parameters, at the same site, reading another
+        // signal: the discovered reading. (One of the library effect's own signal family is the
+        // same physics in another form, a 10 mm screw's second harmonic for a 5 mm lead; one at
+        // another site answers the site question, which needs significance: the library name stays.)
         const std::string family = effect->signal_family(*problem.signals);
         for (const Reading& r : readings) {
-          if (r.effect->library() || r.effect->signal_family(*problem.signals) == family) continue;
+          if (r.effect->library() || r.effect->site() != effect->site() ||
+              r.effect->signal_family(*problem.signals) == family) {
+            continue;
+          }
           const bool as_well = judged_rms(r.heldout) <= 1.005 * judged_rms(library_reading->heldout);
           if (as_well && parameters(r) <= parameters(*library_reading) &&
               (winner == library_reading || judged_rms(r.heldout) < judged_rms(winner->heldout))) {
