@@ -114,13 +114,14 @@ void prune_selection(CalibrationProblem& problem, SelectionResult& selection, co
 //    predicts the held-out stops significantly better (rival_min_heldout_z and
 //    min_heldout_improvement): a richer form of the same physics (a dead band that changes along
 //    the travel against a constant backlash; an instrument drift against a screw's thermal growth)
-//    takes the finding, the library effect becoming its runner-up; or, at the same site, reads
-//    another signal family and explains them as well (held-out RMS within 0.5 %) with no more
-//    parameters (coefficients plus PhysicsEffect::constant_count): the library label is not
+//    takes the finding, the library effect becoming its runner-up; or reads another signal family
+//    and explains them as well (held-out RMS within 0.5 %) with no more parameters at the same
+//    site, fewer at another (coefficients plus PhysicsEffect::constant_count): the library label is not
 //    claimed for an effect a discovered form of another signal explains as well (a lead step
 //    along one screw, a function of the travel, read as lead_periodic, a function of the screw
 //    phase). A discovered reading of the library effect's own family (the same physics in another
-//    form) or at another site (the site question) must be significantly better;
+//    form), or at another site with as many parameters (the site question), must be significantly
+//    better;
 //  - otherwise the reading with the lowest held-out RMS wins; readings within 0.5 % of it are
 //    tied, and among tied ones the one with fewer coefficients, then the one whose calibrated
 //    geometry departs less from the nominal, wins (a library rival is thus kept over a discovered

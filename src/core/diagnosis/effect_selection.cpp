@@ -597,18 +597,19 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
         }
       }
       if (winner == library_reading) {
-        // As well on the held-out stops with no more parameters, at the same site, reading another
-        // signal: the discovered reading. (One of the library effect's own signal family is the
-        // same physics in another form, a 10 mm screw's second harmonic for a 5 mm lead; one at
-        // another site answers the site question, which needs significance: the library name stays.)
+        // As well on the held-out stops, reading another signal, with no more parameters at the
+        // same site or fewer at another: the discovered reading. (One of the library effect's own
+        // signal family is the same physics in another form, a 10 mm screw's second harmonic for a
+        // 5 mm lead; at another site an equal count leaves the site question to significance, a
+        // lagged temperature and a time response alike: the library name stays.)
         const std::string family = effect->signal_family(*problem.signals);
         for (const Reading& r : readings) {
-          if (r.effect->library() || r.effect->site() != effect->site() ||
-              r.effect->signal_family(*problem.signals) == family) {
-            continue;
-          }
+          if (r.effect->library() || r.effect->signal_family(*problem.signals) == family) continue;
+          const bool same_site = r.effect->site() == effect->site();
+          const bool fewer = same_site ? parameters(r) <= parameters(*library_reading)
+                                       : parameters(r) < parameters(*library_reading);
           const bool as_well = judged_rms(r.heldout) <= 1.005 * judged_rms(library_reading->heldout);
-          if (as_well && parameters(r) <= parameters(*library_reading) &&
+          if (as_well && fewer &&
               (winner == library_reading || judged_rms(r.heldout) < judged_rms(winner->heldout))) {
             winner = &r;
             label_tie = true;
