@@ -263,6 +263,19 @@ std::vector<DiscoveryCase> make_dev_cases() {
         return o;
       });
 
+  // Round 5 (local bases): new members of the local families, not SEALED recipes.
+  add("instrument_bump_z", CaseKind::out_of_library, "measurement / frame z, a 25 um bump in time, 8 min (time) [DEV, round 5]",
+      [](int seed) {
+        // The instrument sinks 25 µm in z for a while around t = 2500 s (someone leaning on its stand).
+        SynthesisOptions o = base_options(seed);
+        SignalFactor t = factor("t_s", SignalForm::gaussian);
+        t.centre = 2500.0;
+        t.scale = 500.0;
+        o.concealed = {concealed("instrument_stand_leaned_on", SynthesisSite::measurement, "frame_z_mm", {}, -0.025, "mm",
+                                 "time", {t})};
+        return o;
+      });
+
   // Two and three effects at once.
   add("combo_backlash_lead_5mm", CaseKind::combination, "backlash (leg) + lead_periodic 5 mm (leg)", [](int seed) {
     SynthesisOptions o = base_options(seed);

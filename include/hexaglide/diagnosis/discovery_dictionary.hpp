@@ -45,6 +45,8 @@ namespace hexaglide {
 //               beam re-acquired).
 // Rival readings of one residual share a PhysicsEffect::rival_group ("travel P2", "travel P3",
 // "direction", "time", "scale"), which decide_rival_readings weighs on the held-out stops.
+// Local bases (steps, ramps, bumps along the travel or in time) and usage responses (to the
+// accumulated travel) are added by add_local_families (local_bases.hpp).
 // Terms whose signals the recording lacks are not made.
 std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const EffectSignals& signals,
                                                                         const Geometry& nominal);
