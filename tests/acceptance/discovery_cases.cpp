@@ -264,14 +264,16 @@ std::vector<DiscoveryCase> make_dev_cases() {
       });
 
   // Round 5 (local bases): new members of the local families, not SEALED recipes.
-  add("instrument_bump_z", CaseKind::out_of_library, "measurement / frame z, a 25 um bump in time, 8 min (time) [DEV, round 5]",
+  add("instrument_bump_z", CaseKind::out_of_library, "measurement / frame z, a 40 um bump in time, 12 min (time) [DEV, round 5]",
       [](int seed) {
-        // The instrument sinks 25 µm in z for a while around t = 2500 s (someone leaning on its stand).
+        // The instrument sinks 40 µm in z for a while around t = 2400 s of a run of about 80 min (its
+        // stand's floor loaded by a pallet set down and taken away again):
+        // −0.040·exp(−((t − 2400 s)/700 s)²).
         SynthesisOptions o = base_options(seed);
         SignalFactor t = factor("t_s", SignalForm::gaussian);
-        t.centre = 2500.0;
-        t.scale = 500.0;
-        o.concealed = {concealed("instrument_stand_leaned_on", SynthesisSite::measurement, "frame_z_mm", {}, -0.025, "mm",
+        t.centre = 2400.0;
+        t.scale = 700.0;
+        o.concealed = {concealed("instrument_stand_floor_loaded", SynthesisSite::measurement, "frame_z_mm", {}, -0.040, "mm",
                                  "time", {t})};
         return o;
       });
