@@ -19,9 +19,12 @@ namespace hexaglide {
 //  - time (x = t_s, else the stop index): bump exp(−((x − c)/w)²), at the measurement;
 //  - usage (x = A_i, the leg's accumulated travel Σ|Δq_i| up to the stop; all legs: the mean of
 //    the six): level 1 − exp(−A/s0) and direction × (1 − exp(−A/s0)), s0 ∈ A_end × {0.05 .. 1.5}.
-// A candidate is returned (its best grid point) when T exceeds the gate (25 per leg or in time,
-// about a 3-component χ² at 1e-5; 45 for the six-leg sum, χ²₁₈ at 2e-4); the dictionary makes
-// its terms only then. Empty with fewer than 50 valid stops or no positive σ.
+// A candidate is returned (its best grid point) when T exceeds the score of the same signal's
+// global reading by the gate (25 per leg or in time, about a 3-component χ² at 1e-5; 45 for the
+// six-leg sum, χ²₁₈ at 2e-4); the global readings: travel, the leg's direction of travel; time,
+// linear and three saturating responses; usage level, the linear accumulated travel; usage
+// direction, the plain direction. The dictionary makes its terms only then. Empty with fewer
+// than 50 valid stops, no positive σ, or a residual RMS within 1.06 × σ.
 std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& signals,
                                                         const std::vector<Vector3>& residual_mm,
                                                         const std::vector<bool>& valid, double sigma_mm);
@@ -30,15 +33,16 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& sig
 // `out` (discovery_dictionary registers them with this one call):
 //  - leg:         travel_step_local / travel_ramp_local (one leg's travel error steps or bends
 //                 over part of the screw; centre_mm scanned as a discrete constant ±5 grid steps of
-//                 1/80 of the travel around the pre-scan's, its 1σ from the profile; width_mm the
-//                 pre-scan's), usage_response (c0 + c1·u_i)·(1 − exp(−A_i/s0)) and
+//                 1/80 of the travel around the pre-scan's, width_mm as the second constant on
+//                 0.5–2 × the pre-scan's, at most 0.2 of the range, each with its 1σ from the
+//                 profile), usage_response (c0 + c1·u_i)·(1 − exp(−A_i/s0)) and
 //                 direction_times_usage (−c/2·direction_i·(1 − exp(−A_i/s0))), s0 scanned;
 //  - all_legs:    common_travel_step_local / common_travel_ramp_local, common_usage_response and
 //                 common_direction_times_usage (A the mean accumulated travel of the six legs),
 //                 common_move_into_stop (dq_i = c·(q_i(k) − q_i(k − 1)) on every leg: the drives
 //                 short of their target by a fraction of the move, rival "move" of measurement_lag);
 //  - measurement: instrument_bump_in_time (d(x, y, z) = (a, b, c)·exp(−((t − c)/w)²): an event
-//                 that comes and goes, centre_s scanned).
+//                 that comes and goes, centre_s (±5 steps of 1/80 of the span) and width_s scanned).
 void add_local_families(const EffectSignals& signals, std::vector<std::shared_ptr<const PhysicsEffect>>& out);
 
 // Σ|Δq_i| from the first stop up to stop k, per leg (mm).

@@ -39,7 +39,6 @@ class SeriesCache {
 // First-order response: the low-pass of x with time constant tau_s over the stops' times.
 std::vector<double> first_order_lag(const std::vector<double>& x, const std::vector<double>& time_s, double tau_s);
 
-// The signals of one recording that effects read, computed once (index: stop, then leg).
 // A local basis or usage response found by the matched-filter pre-scan of the residual
 // (local_basis_candidates, local_bases.hpp).
 struct LocalBasisCandidate {
@@ -51,6 +50,7 @@ struct LocalBasisCandidate {
   double score = 0.0;   // the matched-filter statistic over the noise floor's variance (χ²-like)
 };
 
+// The signals of one recording that effects read, computed once (index: stop, then leg).
 struct EffectSignals {
   std::vector<JointVector> q_mm;  // commanded joint travel
   MotionHistory history;
