@@ -289,6 +289,20 @@ std::vector<DiscoveryCase> make_dev_cases() {
                                  "load", {factor("load_N"), factor("pose_y_mm")})};
         return o;
       });
+  // Round 5 (local bases): new members of the local families, not SEALED recipes.
+  add("instrument_bump_z", CaseKind::out_of_library, "measurement / frame z, a 40 um bump in time, 12 min (time) [DEV, round 5]",
+      [](int seed) {
+        // The instrument sinks 40 µm in z for a while around t = 2400 s of a run of about 80 min (its
+        // stand's floor loaded by a pallet set down and taken away again):
+        // −0.040·exp(−((t − 2400 s)/700 s)²).
+        SynthesisOptions o = base_options(seed);
+        SignalFactor t = factor("t_s", SignalForm::gaussian);
+        t.centre = 2400.0;
+        t.scale = 700.0;
+        o.concealed = {concealed("instrument_stand_floor_loaded", SynthesisSite::measurement, "frame_z_mm", {}, -0.040, "mm",
+                                 "time", {t})};
+        return o;
+      });
 
   // Two and three effects at once.
   add("combo_backlash_tracker_z", CaseKind::combination,

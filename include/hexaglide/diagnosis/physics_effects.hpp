@@ -39,6 +39,17 @@ class SeriesCache {
 // First-order response: the low-pass of x with time constant tau_s over the stops' times.
 std::vector<double> first_order_lag(const std::vector<double>& x, const std::vector<double>& time_s, double tau_s);
 
+// A local basis or usage response found by the matched-filter pre-scan of the residual
+// (local_basis_candidates, local_bases.hpp).
+struct LocalBasisCandidate {
+  std::string signal;  // "travel" (a leg's q_mm), "time" (t_s, else the stop index), "usage" (accumulated travel)
+  std::string shape;   // "step" (tanh), "ramp" (softplus), "bump" (Gaussian); usage: "level", "direction"
+  int leg = -1;        // the leg whose signal it is; −1: every leg alike (the all-legs reading)
+  double centre = 0.0;  // in the signal's unit (mm, s, stop); usage: the travel constant (mm)
+  double width = 0.0;   // in the signal's unit; 0 for usage
+  double score = 0.0;   // the matched-filter statistic over the noise floor's variance (χ²-like)
+};
+
 // The signals of one recording that effects read, computed once (index: stop, then leg).
 struct EffectSignals {
   std::vector<JointVector> q_mm;  // commanded joint travel
@@ -70,6 +81,11 @@ struct EffectSignals {
   // is held out: the pose-site scans of the discovery dictionary read it (residual_pose_periods,
   // residual_pose_products, discovery_dictionary.hpp). Empty: no pose-site scan.
   std::vector<Vector6> geometry_residual;
+  // Where a local basis (a smooth step, ramp or bump along a leg's travel or in time) and a usage
+  // response (to the accumulated travel) stand out of the geometry-calibrated position residual
+  // (local_basis_candidates, local_bases.hpp): the local and usage families of the dictionary are
+  // made only for these, and scan their constant around them.
+  std::vector<LocalBasisCandidate> candidate_local_bases;
   SeriesCache cache;
 
   int stop_count() const { return static_cast<int>(q_mm.size()); }
@@ -149,6 +165,10 @@ class PhysicsEffect {
   virtual std::string formula(const EffectSignals& signals) const;
   // Its nonlinear constant: name with unit (empty: none), value and 1σ (0 until fitted).
   virtual std::string constant_name() const { return ""; }
+  // How many nonlinear constants the form was chosen with (its scanned constant and any other
+  // picked on a grid, such as a local basis's width): counted with the coefficients when a
+  // library effect and a discovered reading are compared at equal parameters.
+  virtual int constant_count() const { return (constant_name().empty() ? 0 : 1) + (second_constant_name().empty() ? 0 : 1); }
   virtual double constant() const { return 0.0; }
   virtual double constant_uncertainty() const { return 0.0; }
   virtual bool constant_log_scale() const { return false; }
@@ -160,6 +180,14 @@ class PhysicsEffect {
   // value counts as one more fitted parameter in the information criterion.
   virtual double nominal_constant(const EffectSignals&) const;
   virtual std::shared_ptr<const PhysicsEffect> with_constant(double value, double uncertainty) const;
+  // A second nonlinear constant (a local basis's width; empty name: none), scanned on its grid
+  // at the best first constant, then the first scanned again at the best second (coordinate
+  // descent, screen_family); with_second_constant keeps the first constant and its grid.
+  virtual std::string second_constant_name() const { return ""; }
+  virtual double second_constant() const { return 0.0; }
+  virtual double second_constant_uncertainty() const { return 0.0; }
+  virtual std::vector<double> second_constant_grid(const EffectSignals&) const { return {}; }
+  virtual std::shared_ptr<const PhysicsEffect> with_second_constant(double, double) const { return nullptr; }
   // Physically implausible fitted coefficients (a negative dead band, a screw shrinking as it warms):
   // the reason, else empty. beta: this term's coefficients.
   virtual std::string implausibility(const EffectSignals& signals, const double* beta) const;

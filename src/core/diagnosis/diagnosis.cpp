@@ -8,6 +8,7 @@
 #include <set>
 
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
+#include "hexaglide/diagnosis/local_bases.hpp"
 #include "hexaglide/diagnosis/row_alignment.hpp"
 #include "hexaglide/number_text.hpp"
 #include "hexaglide/invalid_input.hpp"
@@ -439,6 +440,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
         if (e.ok[k] && recording.stops[k].measured[c]) signals.geometry_residual[k][c] = e.residual[k][c];
       }
     }
+    if (options.discover) signals.candidate_local_bases = local_basis_candidates(signals, r, valid, d.noise_floor.position_mm);
   }
   SelectionOptions selection_options = options.selection;
   if (options.discover) selection_options.discovered = discovery_dictionary(signals, nominal);
@@ -556,8 +558,12 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     f.signal_name = effect->signal_name(signals);
     f.signal_family = effect->signal_family(signals);
     f.physics = effect->physics(signals);
-    if (!effect->constant_name().empty() && effect->constant() > 0.0) {
+    // A discrete constant (a break stop, a local basis's centre) may be zero or negative.
+    if (!effect->constant_name().empty() && (effect->constant() > 0.0 || effect->constant_discrete())) {
       f.constants.push_back({effect->constant_name(), effect->constant(), effect->constant_uncertainty()});
+    }
+    if (!effect->second_constant_name().empty()) {
+      f.constants.push_back({effect->second_constant_name(), effect->second_constant(), effect->second_constant_uncertainty()});
     }
     f.heldout_rms_with_mm = selection.heldout.position_rms_mm;
     std::vector<EffectTerm> others;

@@ -1,4 +1,5 @@
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
+#include "hexaglide/diagnosis/local_bases.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -1618,10 +1619,13 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
       for (int c = 0; c < 6; ++c) a[c] = d[c];
     };
     f.signal = [](const EffectSignals&, int stop, int) { return static_cast<double>(stop); };
+    f.rival = "move";  // weighed against common_move_into_stop, the joint-space reading
     add(f);
   }
   // Issue 12, round 5: harmonics of the pose and products with the pose, where the scans see them.
   append_pose_site_terms(s, nominal, out);
+  // Local bases and usage responses (local_bases.hpp).
+  add_local_families(s, out);
   return out;
 }
 

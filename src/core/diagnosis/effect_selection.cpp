@@ -159,8 +159,8 @@ Screening screen_effect(const CalibrationProblem& problem, const CalibrationFit&
 // value refined by golden section on the screening BIC (±half the distance to its grid neighbours;
 // ±0.5 % for a linear-scale constant), and its 1σ from the curvature there (a BIC change of 1
 // corresponds to Δχ² = 1, so σ² = 2 / BIC'').
-Screening screen_family(const CalibrationProblem& problem, const CalibrationFit& fit, const Linearization& l,
-                        const PhysicsEffect* family, double min_bic_decrease) {
+Screening screen_first_constant(const CalibrationProblem& problem, const CalibrationFit& fit, const Linearization& l,
+                                const PhysicsEffect* family, double min_bic_decrease) {
   const std::vector<double> grid = family->constant_grid(*problem.signals);
   if (grid.empty()) return screen_effect(problem, fit, l, family, min_bic_decrease);
   auto at = [&](double v) {
@@ -252,6 +252,48 @@ Screening screen_family(const CalibrationProblem& problem, const CalibrationFit&
   refined.effect = refined.owned.get();
   refined.family = family;
   return refined;
+}
+
+// A form with a second constant (PhysicsEffect::second_constant_grid): the first scanned at the
+// second's value, the second then scanned on its grid at the best first (its 1σ from the profile
+// as for a discrete constant: the half-width of the contiguous grid values within 1 of the best
+// BIC, at least half a grid step), and the first scanned again at the best second.
+Screening screen_family(const CalibrationProblem& problem, const CalibrationFit& fit, const Linearization& l,
+                        const PhysicsEffect* family, double min_bic_decrease) {
+  std::vector<double> widths = family->second_constant_grid(*problem.signals);
+  Screening first = screen_first_constant(problem, fit, l, family, min_bic_decrease);
+  if (widths.empty() || !first.effect) return first;
+  // The second constant is one more fitted parameter: ln(n) more in the BIC, as for the first.
+  first.bic_change += std::log(std::max<double>(2.0, static_cast<double>(l.r.size())));
+  std::sort(widths.begin(), widths.end());
+  std::vector<double> profile(widths.size(), std::numeric_limits<double>::infinity());
+  size_t best_index = 0;
+  for (size_t i = 0; i < widths.size(); ++i) {
+    const std::shared_ptr<const PhysicsEffect> e = first.effect->with_second_constant(widths[i], 0.0);
+    if (!e) return first;
+    profile[i] = screen_effect(problem, fit, l, e.get(), min_bic_decrease).bic_change;
+    if (profile[i] < profile[best_index]) best_index = i;
+  }
+  const double w0 = widths[best_index];
+  double step = std::numeric_limits<double>::infinity();
+  if (best_index > 0) step = std::min(step, w0 - widths[best_index - 1]);
+  if (best_index + 1 < widths.size()) step = std::min(step, widths[best_index + 1] - w0);
+  double width = std::isfinite(step) ? 0.5 * step : 0.0;
+  for (size_t i = best_index; i-- > 0 && profile[i] - profile[best_index] <= 1.0;) width = std::max(width, w0 - widths[i]);
+  for (size_t i = best_index + 1; i < widths.size() && profile[i] - profile[best_index] <= 1.0; ++i) {
+    width = std::max(width, widths[i] - w0);
+  }
+  const std::shared_ptr<const PhysicsEffect> at_width = family->with_second_constant(w0, width);
+  if (!at_width) return first;
+  Screening again = screen_first_constant(problem, fit, l, at_width.get(), min_bic_decrease);
+  if (again.effect) again.bic_change += std::log(std::max<double>(2.0, static_cast<double>(l.r.size())));
+  if (!again.effect || !(again.bic_change <= first.bic_change)) return first;
+  again.family = family;
+  if (!again.owned) {
+    again.owned = at_width;
+    again.effect = at_width.get();
+  }
+  return again;
 }
 
 }  // namespace
@@ -375,6 +417,7 @@ SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit
         if (runner->owned) result.owned.push_back(runner->owned);
       }
       step.screening_bic_change = tried.bic_change;
+      if (best_discovered.effect) step.discovered_rival = best_discovered.family;
       step.heldout_rms_before_mm = result.heldout.position_rms_mm;
       if (!(tried.bic_change <= -options.min_bic_decrease)) {
         step.bic_change = std::numeric_limits<double>::quiet_NaN();  // not refitted
@@ -481,11 +524,20 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
     const CalibrationFit base_fit = fit_calibration(problem, base, training, selection.fit.model);
     const Linearization l = linearize(problem, base_fit);
     std::vector<Screening> rivals;
+    // A library effect is also weighed against the best discovered candidate of the round that
+    // kept it, whatever its group (the label rule).
+    const PhysicsEffect* round_rival = nullptr;
+    if (effect->library()) {
+      for (const SelectionStep& st : selection.steps) {
+        if (st.accepted && st.effect == effect) round_rival = st.discovered_rival;
+      }
+    }
     for (const PhysicsEffect* c : candidates) {
       // The same effect is screened again for its legs (chosen in its round, before the terms
       // kept after it explained their part: a leg can ride along with the true one).
       const bool same = same_family(c, effect);
-      if (same ? !per_leg : group.empty() || c->rival_group() != group) continue;
+      const bool in_group = !group.empty() && c->rival_group() == group;
+      if (same ? !per_leg : !(in_group || (round_rival && c == round_rival))) continue;
       bool in_model = false;
       for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
       if (in_model) continue;
@@ -518,6 +570,9 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
     }
     if (readings.empty()) continue;
     const Reading* winner = &own;
+    // Parameters of a reading: its coefficients and the constants its form was chosen with.
+    auto parameters = [](const Reading& r) { return r.coefficients + r.effect->constant_count(); };
+    bool label_tie = false;
     auto tie_break = [](const Reading& a, const Reading& b) {  // a preferred over b among tied ones
       if (a.coefficients != b.coefficients) return a.coefficients < b.coefficients;
       return a.departure < b.departure;
@@ -538,6 +593,27 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
         if (z >= options.rival_min_heldout_z && improvement >= options.min_heldout_improvement &&
             judged_rms(r.heldout) < judged_rms(winner->heldout)) {
           winner = &r;
+          label_tie = false;
+        }
+      }
+      if (winner == library_reading) {
+        // As well on the held-out stops, reading another signal, with no more parameters at the
+        // same site or fewer at another: the discovered reading. (One of the library effect's own
+        // signal family is the same physics in another form, a 10 mm screw's second harmonic for a
+        // 5 mm lead; at another site an equal count leaves the site question to significance, a
+        // lagged temperature and a time response alike: the library name stays.)
+        const std::string family = effect->signal_family(*problem.signals);
+        for (const Reading& r : readings) {
+          if (r.effect->library() || r.effect->signal_family(*problem.signals) == family) continue;
+          const bool same_site = r.effect->site() == effect->site();
+          const bool fewer = same_site ? parameters(r) <= parameters(*library_reading)
+                                       : parameters(r) < parameters(*library_reading);
+          const bool as_well = judged_rms(r.heldout) <= 1.005 * judged_rms(library_reading->heldout);
+          if (as_well && fewer &&
+              (winner == library_reading || judged_rms(r.heldout) < judged_rms(winner->heldout))) {
+            winner = &r;
+            label_tie = true;
+          }
         }
       }
     } else {
@@ -567,7 +643,12 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
         "), " + std::to_string(winner->coefficients) + " against " + std::to_string(runner->coefficients) +
         " coefficients; training BIC " + format_number("%.1f", winner->fit.information_criterion) + " against " +
         format_number("%.1f", runner->fit.information_criterion);
-    if (effect->library() && winner != &own && !winner->effect->library()) {
+    if (effect->library() && winner != &own && !winner->effect->library() && label_tie) {
+      evidence += "; the library effect is the runner-up: this discovered reading explains the held-out stops as "
+                  "well with no more parameters (" + std::to_string(parameters(*winner)) + " against " +
+                  std::to_string(parameters(*runner)) + ", coefficients and constants), so the library label is not "
+                  "claimed";
+    } else if (effect->library() && winner != &own && !winner->effect->library()) {
       evidence += "; the library effect is the runner-up: this discovered reading (a richer form of the same "
                   "physics, or another site) predicts the held-out stops significantly better";
     } else if (effect->library() && winner != &own) {
