@@ -514,6 +514,8 @@ TEST(Discovery, ARotationGrowingWithTheLoadAndTheReachIsAProductAtThePlatform) {
   EXPECT_EQ(d.findings[0].effect, "platform_rx_with_x_times_load_N");
   EXPECT_NEAR(d.findings[0].size, 4e-8, 0.8e-8);
   EXPECT_LT(d.heldout_rms_deg.final_model, 1.5 * kDegPerRad * 5e-5) << d.verdict.text;
+}
+
 namespace {
 
 const EffectFinding* finding_named(const Diagnosis& d, const std::string& name) {
