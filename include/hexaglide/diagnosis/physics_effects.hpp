@@ -1,6 +1,8 @@
 // The missing-physics library: effects at every site of the model the nominal kinematics leaves out.
 #pragma once
 
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <memory>
@@ -23,6 +25,16 @@ class SeriesCache {
     std::lock_guard<std::mutex> lock(mutex_);
     series_.clear();
     return *this;
+  }
+  // The key of a series that depends on one real constant: the name and the constant's exact bits
+  // in hexadecimal (built on every basis call, so no decimal formatting).
+  static std::string key(const char* name, double value) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    std::string text(name);
+    text.push_back(' ');
+    for (int shift = 60; shift >= 0; shift -= 4) text.push_back("0123456789abcdef"[(bits >> shift) & 0xFu]);
+    return text;
   }
   const std::vector<double>& get(const std::string& key, const std::function<std::vector<double>()>& make) const {
     std::lock_guard<std::mutex> lock(mutex_);

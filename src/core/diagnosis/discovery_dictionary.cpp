@@ -98,7 +98,7 @@ class DictionaryEffect final : public PhysicsEffect {
 // The per-stop time response a thermal or drift form follows: the temperature rise (lagged by
 // tau_s when tau_s > 0), else (t − t0)/h, or 1 − exp(−(t − t0)/τ) with a time constant.
 const std::vector<double>& time_response(const EffectSignals& s, double tau_s, bool time_only = false) {
-  return s.cache.get(std::string(time_only ? "dictionary time response " : "dictionary response ") + format_number("%.17g", tau_s), [&] {
+  return s.cache.get(SeriesCache::key(time_only ? "dictionary time response" : "dictionary response", tau_s), [&] {
     const size_t n = s.q_mm.size();
     std::vector<double> out(n, 0.0);
     if (!s.temperature_C.empty() && !time_only) {

@@ -242,7 +242,7 @@ class ThermalGrowth final : public PhysicsEffect {
 
  private:
   const std::vector<double>& response(const EffectSignals& s) const {
-    return s.cache.get("thermal_growth " + format_number("%.17g", tau_s_), [&] {
+    return s.cache.get(SeriesCache::key("thermal_growth", tau_s_), [&] {
       const size_t n = s.q_mm.size();
       std::vector<double> out(n, 0.0);
       if (!s.temperature_C.empty()) {

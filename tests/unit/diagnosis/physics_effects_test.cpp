@@ -136,3 +136,23 @@ TEST(PhysicsEffects, EveryEffectExplainsItself) {
     EXPECT_EQ(e->coefficient_names(f.signals).size(), static_cast<size_t>(e->parameters_per_leg()));
   }
 }
+
+TEST(PhysicsEffects, ASeriesKeyTellsEveryConstantApartAndRepeatsForTheSame) {
+  // Keys name a series by its constant's exact bits: neighbouring doubles, signed zeros and
+  // another name are different series; the same name and constant find the same one.
+  const double tau_s = 1800.0;
+  EXPECT_EQ(SeriesCache::key("response", tau_s), SeriesCache::key("response", 1800.0));
+  EXPECT_NE(SeriesCache::key("response", tau_s), SeriesCache::key("response", std::nextafter(tau_s, 2000.0)));
+  EXPECT_NE(SeriesCache::key("response", 0.0), SeriesCache::key("response", -0.0));
+  EXPECT_NE(SeriesCache::key("response", tau_s), SeriesCache::key("time response", tau_s));
+  SeriesCache cache;
+  int made = 0;
+  auto make = [&made] {
+    ++made;
+    return std::vector<double>{1.0};
+  };
+  cache.get(SeriesCache::key("response", tau_s), make);
+  cache.get(SeriesCache::key("response", 1800.0), make);
+  cache.get(SeriesCache::key("response", 900.0), make);
+  EXPECT_EQ(made, 2);
+}
