@@ -650,6 +650,8 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
 
   // Signals shared by every series.
   struct Signal {
+    Signal(std::string name_text, std::string family_text, std::vector<double> per_stop, int leg_index = -1)
+        : name(std::move(name_text)), family(std::move(family_text)), values(std::move(per_stop)), leg(leg_index) {}
     std::string name, family;
     std::vector<double> values;
     int leg = -1;  // a leg's own signal: tested against that leg's series (and every component)

@@ -118,7 +118,9 @@ TEST(CalibrationPlan, SmallestNumberOfStopsForATarget) {
   const int at = plan.smallest_stops_for_target - plan.first_curve_stops;
   ASSERT_GE(at, 0);
   EXPECT_LE(plan.accuracy_curve_mm[at], o.target_accuracy_mm);
-  if (at > 0) EXPECT_GT(plan.accuracy_curve_mm[at - 1], o.target_accuracy_mm);
+  if (at > 0) {
+    EXPECT_GT(plan.accuracy_curve_mm[at - 1], o.target_accuracy_mm);
+  }
   // An unreachable target is a value, not an error.
   o.target_accuracy_mm = 1e-6;
   o.max_stops = 40;

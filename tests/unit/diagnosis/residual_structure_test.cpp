@@ -326,7 +326,9 @@ TEST(ResidualStructure, FindsAFrictionThatGrowsWithTheLoadByDirectionOnTheRightL
   EXPECT_EQ(s.tests.front().series, "leg 4");
   EXPECT_EQ(s.tests.front().signal, "direction_x_load_N");
   for (const StructureTest& t : s.significant()) {
-    if (t.leg >= 0) EXPECT_EQ(t.leg, 3) << t.series << " ~ " << t.signal;
+    if (t.leg >= 0) {
+      EXPECT_EQ(t.leg, 3) << t.series << " ~ " << t.signal;
+    }
   }
 }
 

@@ -137,7 +137,9 @@ TEST(Jacobians, JqxMatchesFiniteDifferencesAtIdentityHomeAndNearTheReachLimit) {
     const Pose& X = poses[k];
     const IkResult ik = inverse_kinematics(g, X, false);
     ASSERT_TRUE(ik.ok()) << "pose " << k;
-    if (k >= 2) EXPECT_GT(conditioning(g, X, ik.q_mm).condition_number, 10.0 * home_kappa) << "pose " << k;
+    if (k >= 2) {
+      EXPECT_GT(conditioning(g, X, ik.q_mm).condition_number, 10.0 * home_kappa) << "pose " << k;
+    }
     auto q_of_twist = [&](const Eigen::VectorXd& twist) -> Eigen::VectorXd {
       Pose moved;
       moved.position_B_mm = X.position_B_mm + twist.head<3>();

@@ -219,13 +219,17 @@ TEST(QuantileConfidenceRanks, MatchTheBinomialTailsAndCoverage) {
       const QuantileRanks r = quantile_confidence_ranks(n, p, 0.95);
       if (r.low > 0) {
         EXPECT_LE(tail_below(n, p, r.low), 0.025 + 1e-12) << n << " " << p;
-        if (r.low < n) EXPECT_GT(tail_below(n, p, r.low + 1), 0.025) << n << " " << p;  // the largest such rank
+        if (r.low < n) {
+          EXPECT_GT(tail_below(n, p, r.low + 1), 0.025) << n << " " << p;  // the largest such rank
+        }
       } else {
         EXPECT_GT(tail_below(n, p, 1), 0.025);
       }
       if (r.high > 0) {
         EXPECT_LE(1.0 - tail_below(n, p, r.high), 0.025 + 1e-12) << n << " " << p;
-        if (r.high > 1) EXPECT_GT(1.0 - tail_below(n, p, r.high - 1), 0.025) << n << " " << p;  // the smallest
+        if (r.high > 1) {
+          EXPECT_GT(1.0 - tail_below(n, p, r.high - 1), 0.025) << n << " " << p;  // the smallest
+        }
         EXPECT_LE(r.low, r.high);
       } else {
         EXPECT_GT(std::pow(p, static_cast<double>(n)), 0.025) << n << " " << p;  // even X_(n) is not enough
