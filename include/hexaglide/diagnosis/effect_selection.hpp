@@ -139,6 +139,32 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
                                                 const std::vector<int>& training, const std::vector<int>& heldout,
                                                 const SelectionOptions& options);
 
+// A library per-leg effect kept on kSharedMinLegs (4) legs or more with alike coefficients (for
+// each of its parameters one sign on every leg, a spread over the legs of at most half the mean's
+// magnitude) is one signal read leg by leg: the model without it is refitted and the three best
+// screened candidates of a shared site (all legs in common, the geometry, the platform, the
+// measurement) are fitted in its place, each also with the library effect screened again for its
+// legs beside it (one leg's library effect plus a shared reading). The library reading stays
+// unless a rival predicts the held-out stops significantly better (rival_min_heldout_z and
+// min_heldout_improvement) or as well (held-out RMS within 0.5 %) with fewer coefficients; among
+// those the lowest held-out RMS wins, ties (0.5 %) going to fewer coefficients. The loser is the
+// runner-up. `selection` is updated in place as by decide_rival_readings.
+std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, SelectionResult& selection,
+                                                 const std::vector<const PhysicsEffect*>& candidates,
+                                                 const std::vector<int>& training, const std::vector<int>& heldout,
+                                                 const SelectionOptions& options);
+
+// A library per-leg effect on a leg where a discovered term of the model already acts is a label
+// on that term's residual unless it earns its place: it is refitted out of the model and removed
+// (a step saying why appended to selection.steps, and returned) when the model with it does not
+// predict the held-out stops significantly better (rival_min_heldout_z and
+// min_heldout_improvement) than the model without it.
+std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationProblem& problem, SelectionResult& selection,
+                                                                  const std::vector<const PhysicsEffect*>& candidates,
+                                                                  const std::vector<int>& training,
+                                                                  const std::vector<int>& heldout,
+                                                                  const SelectionOptions& options);
+
 // The paired z statistic of the per-stop squared error reduction from `before` to `after` (same
 // stops; the weighted position-and-rotation error where both evaluations have it, else the
 // position error): mean(d) / (sd(d)/sqrt(m)); 0 with fewer than two stops.

@@ -467,8 +467,14 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     }
     for (const auto& e : selection_options.discovered) candidates.push_back(e.get());
     prune_selection(problem, selection, training, heldout, selection_options);
+    drop_library_effects_behind_discovered(problem, selection, candidates, training, heldout, selection_options);
     for (const RivalReading& r :
          decide_rival_readings(problem, selection, candidates, training, heldout, selection_options)) {
+      rival_notes[r.kept] = {r.runner_up, r.evidence};
+    }
+    // A library effect on most legs with alike coefficients against shared readings.
+    for (const RivalReading& r :
+         decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = {r.runner_up, r.evidence};
     }
   }

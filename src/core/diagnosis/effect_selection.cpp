@@ -733,4 +733,315 @@ void prune_selection(CalibrationProblem& problem, SelectionResult& selection, co
   }
 }
 
+namespace {
+
+// The offset of each term's coefficients in CalibratedModel::coefficients.
+std::vector<int> coefficient_offsets(const std::vector<EffectTerm>& terms) {
+  std::vector<int> offsets;
+  int at = 0;
+  for (const EffectTerm& t : terms) {
+    offsets.push_back(at);
+    at += t.effect->parameters_per_leg();
+  }
+  return offsets;
+}
+
+// A per-leg effect's coefficients on its legs are alike: for each of its parameters one sign on
+// every leg and a spread (standard deviation over the legs) of at most kSharedMaxSpread of the
+// mean's magnitude.
+constexpr double kSharedMaxSpread = 0.5;
+constexpr int kSharedMinLegs = 4;
+
+bool alike_on_legs(const CalibrationFit& fit, const PhysicsEffect* effect) {
+  const std::vector<EffectTerm>& terms = fit.model.terms;
+  const std::vector<int> offsets = coefficient_offsets(terms);
+  const int k = effect->parameters_per_leg();
+  for (int q = 0; q < k; ++q) {
+    std::vector<double> values;
+    for (size_t i = 0; i < terms.size(); ++i) {
+      if (terms[i].effect == effect && offsets[i] + q < fit.model.coefficients.size()) {
+        values.push_back(fit.model.coefficients[offsets[i] + q]);
+      }
+    }
+    if (static_cast<int>(values.size()) < kSharedMinLegs) return false;
+    double mean = 0.0;
+    for (double v : values) mean += v;
+    mean /= static_cast<double>(values.size());
+    double var = 0.0;
+    for (double v : values) {
+      if (v * mean <= 0.0) return false;
+      var += (v - mean) * (v - mean);
+    }
+    var /= static_cast<double>(values.size() - 1);
+    if (!(std::sqrt(var) <= kSharedMaxSpread * std::abs(mean))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, SelectionResult& selection,
+                                                 const std::vector<const PhysicsEffect*>& candidates,
+                                                 const std::vector<int>& training, const std::vector<int>& heldout,
+                                                 const SelectionOptions& options) {
+  std::vector<RivalReading> out;
+  std::vector<const PhysicsEffect*> kept;
+  for (const EffectTerm& t : selection.terms) {
+    if (std::find(kept.begin(), kept.end(), t.effect) == kept.end()) kept.push_back(t.effect);
+  }
+  for (const PhysicsEffect* effect : kept) {
+    if (!effect->library() || effect->site() != ModelSite::leg) continue;
+    if (!alike_on_legs(selection.fit, effect)) continue;
+    Reading own;
+    own.effect = effect;
+    std::vector<EffectTerm> base;
+    for (const EffectTerm& t : selection.terms) {
+      if (t.effect != effect) base.push_back(t);
+      else {
+        own.legs.push_back(t.leg);
+        own.coefficients += effect->parameters_per_leg();
+      }
+    }
+    own.terms = selection.terms;
+    own.fit = selection.fit;
+    own.heldout = selection.heldout;
+    // The library form to put back on one leg: the candidate of the kept effect's family.
+    const PhysicsEffect* family = nullptr;
+    for (const PhysicsEffect* c : candidates) {
+      if (same_family(c, effect)) family = c;
+    }
+    const CalibrationFit base_fit = fit_calibration(problem, base, training, selection.fit.model);
+    const Linearization l = linearize(problem, base_fit);
+    // The shared readings (a common, geometric, platform or measurement site), screened in the
+    // kept effect's place.
+    std::vector<Screening> shared;
+    for (const PhysicsEffect* c : candidates) {
+      if (c->site() == ModelSite::leg) continue;
+      bool in_model = false;
+      for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
+      if (in_model) continue;
+      Screening s = screen_family(problem, base_fit, l, c, options.min_bic_decrease);
+      if (s.effect && s.bic_change <= -options.min_bic_decrease) shared.push_back(std::move(s));
+    }
+    constexpr size_t kMaxShared = 3;
+    std::sort(shared.begin(), shared.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });
+    if (shared.size() > kMaxShared) shared.resize(kMaxShared);
+    std::vector<Reading> readings;
+    readings.reserve(2 * shared.size());
+    for (const Screening& s : shared) {
+      Reading a;
+      a.effect = s.effect;
+      a.owned = s.owned;
+      a.terms = base;
+      a.terms.push_back({s.effect, -1});
+      a.coefficients = s.effect->parameters_per_leg();
+      a.fit = fit_calibration(problem, a.terms, training, base_fit.model);
+      a.heldout = evaluate_model(problem, a.fit.model, heldout);
+      // The library effect screened again with the shared reading in the model: one leg's
+      // library effect plus a shared reading.
+      if (family) {
+        const Linearization la = linearize(problem, a.fit);
+        Screening own_again = screen_family(problem, a.fit, la, family, options.min_bic_decrease);
+        if (own_again.effect && own_again.bic_change <= -options.min_bic_decrease && !own_again.legs.empty() &&
+            own_again.legs.size() < own.legs.size()) {
+          Reading b;
+          b.effect = own_again.effect;
+          b.owned = own_again.owned;
+          b.legs = own_again.legs;
+          b.terms = a.terms;
+          for (int leg : own_again.legs) b.terms.push_back({own_again.effect, leg});
+          b.coefficients = a.coefficients + own_again.effect->parameters_per_leg() * static_cast<int>(own_again.legs.size());
+          b.fit = fit_calibration(problem, b.terms, training, a.fit.model);
+          b.heldout = evaluate_model(problem, b.fit.model, heldout);
+          b.departure = b.fit.model.geometry_delta.squaredNorm();
+          // Kept as the shared reading's partner (owned effects appended below).
+          readings.push_back(std::move(a));
+          readings.back().departure = readings.back().fit.model.geometry_delta.squaredNorm();
+          readings.push_back(std::move(b));
+          // b shares the shared effect of the reading before it.
+          continue;
+        }
+      }
+      a.departure = a.fit.model.geometry_delta.squaredNorm();
+      readings.push_back(std::move(a));
+    }
+    if (readings.empty()) continue;
+    // The library reading on every leg stays unless a rival predicts the held-out stops
+    // significantly better, or as well (within 0.5 %) with fewer coefficients: alike coefficients
+    // on every leg are one shared effect unless the held-out stops say otherwise.
+    const Reading* winner = &own;
+    for (const Reading& r : readings) {
+      const double z = heldout_improvement_z(own.heldout, r.heldout);
+      const double rms = judged_rms(r.heldout), own_rms = judged_rms(own.heldout);
+      const bool better = z >= options.rival_min_heldout_z && 1.0 - rms / std::max(1e-300, own_rms) >= options.min_heldout_improvement;
+      const bool as_well_fewer = rms <= 1.005 * own_rms && r.coefficients < own.coefficients;
+      if (!(better || as_well_fewer)) continue;
+      const double w = judged_rms(winner->heldout);
+      if (winner == &own || rms < w / 1.005 || (rms <= 1.005 * w && r.coefficients < winner->coefficients)) winner = &r;
+    }
+    const Reading* runner = nullptr;
+    if (winner != &own) runner = &own;
+    else {
+      for (const Reading& r : readings) {
+        if (!runner || judged_rms(r.heldout) < judged_rms(runner->heldout)) runner = &r;
+      }
+    }
+    const double z = heldout_improvement_z(runner->heldout, winner->heldout);
+    std::string evidence =
+        "alike coefficients of " + candidate_text(effect, own.legs) +
+        " weighed against shared readings (common, geometric, platform, measurement) and one leg's library effect "
+        "with a shared reading, refitted on the training stops: held-out RMS " +
+        format_number("%.3f um", 1000.0 * judged_rms(winner->heldout)) + " with this reading against " +
+        format_number("%.3f um", 1000.0 * judged_rms(runner->heldout)) + " with the runner-up (paired z = " +
+        format_number("%.2f", z) + "), " + std::to_string(winner->coefficients) + " against " +
+        std::to_string(runner->coefficients) + " coefficients";
+    for (const Reading& r : readings) {
+      if (r.owned) selection.owned.push_back(r.owned);
+    }
+    const std::string runner_text = runner == &own ? candidate_text(effect, own.legs)
+                                                   : (runner->effect->site() == ModelSite::leg
+                                                          ? candidate_text(runner->effect, runner->legs)
+                                                          : candidate_text(runner->effect, {}));
+    if (winner != &own) {
+      selection.terms = winner->terms;
+      selection.fit = winner->fit;
+      selection.heldout = winner->heldout;
+      // Every effect of the winning reading not in the base gets the note.
+      for (const EffectTerm& t : winner->terms) {
+        bool in_base = false;
+        for (const EffectTerm& b : base) in_base = in_base || b.effect == t.effect;
+        bool noted = false;
+        for (const RivalReading& o : out) noted = noted || o.kept == t.effect;
+        if (!in_base && !noted) out.push_back({t.effect, runner_text, evidence});
+      }
+    } else {
+      out.push_back({effect, runner_text, evidence + "; the library effect is kept on these legs"});
+    }
+  }
+  return out;
+}
+
+std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationProblem& problem, SelectionResult& selection,
+                                                                  const std::vector<const PhysicsEffect*>& candidates,
+                                                                  const std::vector<int>& training,
+                                                                  const std::vector<int>& heldout,
+                                                                  const SelectionOptions& options) {
+  std::vector<SelectionStep> dropped;
+  std::vector<const PhysicsEffect*> kept;
+  for (const EffectTerm& t : selection.terms) {
+    if (std::find(kept.begin(), kept.end(), t.effect) == kept.end()) kept.push_back(t.effect);
+  }
+  for (const PhysicsEffect* effect : kept) {
+    if (!effect->library() || effect->site() != ModelSite::leg) continue;
+    std::vector<int> legs;
+    std::vector<EffectTerm> base;
+    for (const EffectTerm& t : selection.terms) {
+      if (t.effect == effect) legs.push_back(t.leg);
+      else base.push_back(t);
+    }
+    if (legs.empty()) continue;
+    // A discovered term already in the model on one of its legs.
+    bool behind = false;
+    for (const EffectTerm& t : base) {
+      if (t.effect->library()) continue;
+      const std::vector<int> acting = t.effect->acting_legs();
+      for (int leg : legs) {
+        behind = behind || t.leg == leg || std::find(acting.begin(), acting.end(), leg) != acting.end();
+      }
+    }
+    if (!behind) continue;
+    const CalibrationFit without_fit = fit_calibration(problem, base, training, selection.fit.model);
+    const ModelEvaluation without = evaluate_model(problem, without_fit.model, heldout);
+    const double z = heldout_improvement_z(without, selection.heldout);
+    const double improvement = 1.0 - judged_rms(selection.heldout) / std::max(1e-300, judged_rms(without));
+    if (z >= options.rival_min_heldout_z && improvement >= options.min_heldout_improvement) {
+      // It earns its place against the model without it; a discovered form on its legs, screened in
+      // its place, may still explain the held-out stops as well with no more parameters (or
+      // significantly better): then that form takes the place, the library effect its runner-up.
+      const Linearization l = linearize(problem, without_fit);
+      std::vector<Screening> rivals;
+      for (const PhysicsEffect* c : candidates) {
+        if (c->library() || c->site() != ModelSite::leg) continue;
+        bool in_model = false;
+        for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
+        if (in_model) continue;
+        Screening s = screen_family(problem, without_fit, l, c, options.min_bic_decrease);
+        if (s.effect && s.bic_change <= -options.min_bic_decrease && s.legs == legs) rivals.push_back(std::move(s));
+      }
+      constexpr size_t kMaxRivals = 4;
+      std::sort(rivals.begin(), rivals.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });
+      if (rivals.size() > kMaxRivals) rivals.resize(kMaxRivals);
+      const int own_parameters = effect->parameters_per_leg() * static_cast<int>(legs.size()) + effect->constant_count();
+      const double own_rms = judged_rms(selection.heldout);
+      double best_rms = std::numeric_limits<double>::infinity();
+      std::vector<EffectTerm> best_terms;
+      CalibrationFit best_fit;
+      ModelEvaluation best_heldout;
+      std::shared_ptr<const PhysicsEffect> best_owned;
+      const PhysicsEffect* best_effect = nullptr;
+      for (const Screening& s : rivals) {
+        std::vector<EffectTerm> terms = base;
+        for (int leg : s.legs) terms.push_back({s.effect, leg});
+        CalibrationFit fit = fit_calibration(problem, terms, training, without_fit.model);
+        ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
+        const int parameters = s.effect->parameters_per_leg() * static_cast<int>(s.legs.size()) + s.effect->constant_count();
+        const double rms = judged_rms(ev);
+        const double zr = heldout_improvement_z(selection.heldout, ev);
+        const bool as_well = rms <= 1.005 * own_rms && parameters <= own_parameters;
+        const bool better = zr >= options.rival_min_heldout_z && 1.0 - rms / std::max(1e-300, own_rms) >= options.min_heldout_improvement;
+        if ((as_well || better) && rms < best_rms) {
+          best_rms = rms;
+          best_terms = std::move(terms);
+          best_fit = std::move(fit);
+          best_heldout = std::move(ev);
+          best_owned = s.owned;
+          best_effect = s.effect;
+        }
+      }
+      if (!best_effect) continue;
+      if (best_owned) selection.owned.push_back(best_owned);
+      SelectionStep step;
+      step.effect = effect;
+      step.legs = legs;
+      step.screening_bic_change = std::numeric_limits<double>::quiet_NaN();
+      step.runner_up_bic_change = std::numeric_limits<double>::quiet_NaN();
+      step.bic_change = best_fit.information_criterion - selection.fit.information_criterion;
+      step.heldout_rms_before_mm = selection.heldout.position_rms_mm;
+      step.heldout_rms_after_mm = best_heldout.position_rms_mm;
+      step.heldout_z = heldout_improvement_z(selection.heldout, best_heldout);
+      step.reason = candidate_text(effect, legs) + ": replaced by " + candidate_text(best_effect, legs) +
+                    ", a discovered form on the same legs beside the discovered term already there, which predicts the "
+                    "held-out stops as well with no more parameters or significantly better (held-out RMS " +
+                    format_number("%.3f", 1000.0 * best_rms) + " against " + format_number("%.3f um", 1000.0 * own_rms) +
+                    ")";
+      selection.steps.push_back(step);
+      dropped.push_back(step);
+      selection.terms = std::move(best_terms);
+      selection.fit = std::move(best_fit);
+      selection.heldout = std::move(best_heldout);
+      continue;
+    }
+    SelectionStep step;
+    step.effect = effect;
+    step.legs = legs;
+    step.screening_bic_change = std::numeric_limits<double>::quiet_NaN();
+    step.runner_up_bic_change = std::numeric_limits<double>::quiet_NaN();
+    step.bic_change = without_fit.information_criterion - selection.fit.information_criterion;
+    step.heldout_rms_before_mm = selection.heldout.position_rms_mm;
+    step.heldout_rms_after_mm = without.position_rms_mm;
+    step.heldout_z = z;
+    step.reason = candidate_text(effect, legs) +
+                  ": removed, a discovered term in the model already acts on its leg and the library label does not "
+                  "predict the held-out stops significantly better than the model without it (held-out RMS " +
+                  format_number("%.3f", 1000.0 * judged_rms(selection.heldout)) + " against " +
+                  format_number("%.3f um", 1000.0 * judged_rms(without)) + ", paired z = " + format_number("%.2f", z) + ")";
+    selection.steps.push_back(step);
+    dropped.push_back(step);
+    selection.terms = base;
+    selection.fit = without_fit;
+    selection.heldout = without;
+  }
+  return dropped;
+}
+
 }  // namespace hexaglide
