@@ -263,3 +263,95 @@ TEST(EffectSelection, ALibraryLabelStaysAgainstATieOfItsOwnSignalFamily) {
   ASSERT_EQ(decided.size(), 1u);
   EXPECT_EQ(decided[0].kept, find_physics_effect("lead_scale"));
 }
+
+namespace {
+
+// A discovered reading of c·q on every leg with one common coefficient (site all_legs).
+class DiscoveredCommonTravel final : public PhysicsEffect {
+ public:
+  const char* name() const override { return "common_travel_in_proportion"; }
+  bool library() const override { return false; }
+  ModelSite site() const override { return ModelSite::all_legs; }
+  int parameters_per_leg() const override { return 1; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals& s, int stop, int leg, double* b) const override { b[0] = s.q_mm[stop][leg]; }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override { return {"scale_mm_per_mm"}; }
+  std::string signal_name(const EffectSignals&) const override { return "q_mm"; }
+  double signal(const EffectSignals& s, int stop, int leg) const override { return s.q_mm[stop][leg]; }
+  std::string physics(const EffectSignals&) const override { return "a common travel error"; }
+  std::string evidence_phrase(const EffectSignals&, int) const override { return "grows with every leg's travel"; }
+};
+
+SelectionResult kept_on_legs(SelectionCase& run, std::vector<EffectTerm> terms) {
+  SelectionResult r;
+  r.terms = std::move(terms);
+  r.fit = fit_calibration(run.problem, r.terms, run.training, run.geometry.model);
+  r.heldout = evaluate_model(run.problem, r.fit.model, run.heldout);
+  return r;
+}
+
+}  // namespace
+
+TEST(EffectSelection, ALibraryEffectWithAlikeCoefficientsOnEveryLegCollapsesIntoASharedReading) {
+  // The same c·q on all six legs, kept as lead_scale on legs 1-6: one common coefficient predicts
+  // the held-out stops as well with 1 coefficient instead of 6, so the shared reading takes the
+  // finding and the per-leg library reading is its runner-up.
+  SelectionCase run({{"lead_scale", {0, 1, 2, 3, 4, 5}, 4e-4}}, 44);
+  const PhysicsEffect* scale = find_physics_effect("lead_scale");
+  SelectionResult r = kept_on_legs(run, {{scale, 0}, {scale, 1}, {scale, 2}, {scale, 3}, {scale, 4}, {scale, 5}});
+  const DiscoveredCommonTravel common;
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&common);
+  const std::vector<RivalReading> decided =
+      decide_shared_readings(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(decided[0].kept, &common);
+  EXPECT_EQ(decided[0].runner_up, "lead_scale on legs 1,2,3,4,5,6");
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect, &common);
+}
+
+TEST(EffectSelection, ALibraryEffectWithUnlikeCoefficientsIsNotCollapsed) {
+  // lead_scale hidden on legs 1 and 2 only, kept on legs 1-4: the coefficients of legs 3 and 4
+  // are near zero, not alike the others: not one shared signal, nothing is decided.
+  SelectionCase run({{"lead_scale", {0, 1}, 4e-4}}, 45);
+  const PhysicsEffect* scale = find_physics_effect("lead_scale");
+  SelectionResult r = kept_on_legs(run, {{scale, 0}, {scale, 1}, {scale, 2}, {scale, 3}});
+  const DiscoveredCommonTravel common;
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&common);
+  const std::vector<RivalReading> decided =
+      decide_shared_readings(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  EXPECT_TRUE(decided.empty());
+  EXPECT_EQ(r.terms.size(), 4u);
+}
+
+TEST(EffectSelection, ALibraryEffectBesideADiscoveredTermOnItsLegMustEarnItsPlace) {
+  // c·q on leg 1, held by a discovered reading there; lead_scale on the same leg adds nothing on
+  // the held-out stops and is removed, with a step saying why.
+  SelectionCase run({{"lead_scale", {0}, 4e-4}}, 46);
+  const PhysicsEffect* scale = find_physics_effect("lead_scale");
+  const DiscoveredTravelReading discovered(0);
+  SelectionResult r = kept_on_legs(run, {{&discovered, 0}, {scale, 0}});
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&discovered);
+  const std::vector<SelectionStep> dropped =
+      drop_library_effects_behind_discovered(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(dropped.size(), 1u);
+  EXPECT_EQ(dropped[0].effect, scale);
+  EXPECT_NE(dropped[0].reason.find("removed"), std::string::npos) << dropped[0].reason;
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect, &discovered);
+}
+
+TEST(EffectSelection, ALibraryEffectOnAnotherLegThanTheDiscoveredTermsStays) {
+  // lead_scale hidden on leg 1, a discovered term on leg 4 only: the rule does not apply.
+  SelectionCase run({{"lead_scale", {0}, 4e-4}}, 47);
+  const PhysicsEffect* scale = find_physics_effect("lead_scale");
+  const DiscoveredTravelReading discovered(0);
+  SelectionResult r = kept_on_legs(run, {{&discovered, 3}, {scale, 0}});
+  const std::vector<SelectionStep> dropped = drop_library_effects_behind_discovered(
+      run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  EXPECT_TRUE(dropped.empty());
+  EXPECT_EQ(r.terms.size(), 2u);
+}
