@@ -158,7 +158,10 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
 // on that term's residual unless it earns its place: it is refitted out of the model and removed
 // (a step saying why appended to selection.steps, and returned) when the model with it does not
 // predict the held-out stops significantly better (rival_min_heldout_z and
-// min_heldout_improvement) than the model without it.
+// min_heldout_improvement) than the model without it. When it does, the discovered leg-site
+// candidates are screened in its place on the same legs (the four best refitted), and one that
+// predicts the held-out stops as well (RMS within 0.5 %) with no more parameters (coefficients and
+// constants), or significantly better, replaces it (a step naming both).
 std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationProblem& problem, SelectionResult& selection,
                                                                   const std::vector<const PhysicsEffect*>& candidates,
                                                                   const std::vector<int>& training,

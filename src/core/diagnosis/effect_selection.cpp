@@ -854,11 +854,10 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
           b.fit = fit_calibration(problem, b.terms, training, a.fit.model);
           b.heldout = evaluate_model(problem, b.fit.model, heldout);
           b.departure = b.fit.model.geometry_delta.squaredNorm();
-          // Kept as the shared reading's partner (owned effects appended below).
+          // Both readings compete (their owned effects go into selection.owned below).
           readings.push_back(std::move(a));
           readings.back().departure = readings.back().fit.model.geometry_delta.squaredNorm();
           readings.push_back(std::move(b));
-          // b shares the shared effect of the reading before it.
           continue;
         }
       }
