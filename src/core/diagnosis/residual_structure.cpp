@@ -268,6 +268,10 @@ std::vector<double> lowpass(const std::vector<double>& x, const std::vector<doub
 // is exact whatever the neighbours are; the signals of a pair are chosen on A alone (leave-one-out
 // within A), so that choice does not bias the test on B either.
 constexpr int kKnn = 10;
+// A pair is also judged on its closest neighbours (knn_2d lists them nearest first), at each of
+// kKnnClose: structure that changes within the span of ten neighbours (a waviness in x and y of a
+// few mm on random stops) averages out over ten and shows over three or one.
+constexpr std::array<int, 2> kKnnClose{3, 1};
 
 struct KnnSplit {
   std::vector<int> a, b;  // stop indices
@@ -311,7 +315,8 @@ std::vector<std::array<int, kKnn>> knn_1d(const std::vector<double>& x, const st
 
 // As knn_1d in two signals (Euclidean in the standardised pair), by a sweep along the first.
 std::vector<std::array<int, kKnn>> knn_2d(const std::vector<double>& x, const std::vector<double>& y,
-                                          const std::vector<int>& reference, const std::vector<int>& query) {
+                                          const std::vector<int>& reference, const std::vector<int>& query,
+                                          bool exclude_self = false) {
   std::vector<int> sorted = reference;
   std::sort(sorted.begin(), sorted.end(), [&](int p, int q) { return x[p] < x[q]; });
   std::vector<double> xs(sorted.size());
@@ -325,6 +330,7 @@ std::vector<std::array<int, kKnn>> knn_2d(const std::vector<double>& x, const st
     heap.clear();
     const int start = static_cast<int>(std::lower_bound(xs.begin(), xs.end(), vx) - xs.begin());
     auto consider = [&](int j) {
+      if (exclude_self && sorted[j] == stop) return;
       const double dx = xs[j] - vx, dy = y[sorted[j]] - vy, d = dx * dx + dy * dy;
       if (static_cast<int>(heap.size()) < kKnn) {
         heap.emplace_back(d, sorted[j]);
@@ -340,6 +346,7 @@ std::vector<std::array<int, kKnn>> knn_2d(const std::vector<double>& x, const st
     };
     for (int j = start; j < m && !full_and_beyond(xs[j] - vx); ++j) consider(j);
     for (int j = start - 1; j >= 0 && !full_and_beyond(vx - xs[j]); --j) consider(j);
+    std::sort_heap(heap.begin(), heap.end());  // nearest first: the first kKnnClose are the closest
     for (int g = 0; g < kKnn; ++g) out[qi][g] = heap[std::min<size_t>(g, heap.size() - 1)].second;
   }
   return out;
@@ -347,7 +354,7 @@ std::vector<std::array<int, kKnn>> knn_2d(const std::vector<double>& x, const st
 
 // The F test of y on the neighbours' mean at the query stops: score and |r|.
 StructureTest knn_score(const std::vector<double>& y, const std::vector<int>& query,
-                        const std::vector<std::array<int, kKnn>>& nn) {
+                        const std::vector<std::array<int, kKnn>>& nn, int neighbours = kKnn) {
   StructureTest t;
   const size_t m = query.size();
   if (m < 20) return t;
@@ -355,8 +362,8 @@ StructureTest knn_score(const std::vector<double>& y, const std::vector<int>& qu
   std::vector<double> pred(m);
   for (size_t j = 0; j < m; ++j) {
     double v = 0.0;
-    for (int g = 0; g < kKnn; ++g) v += y[nn[j][g]];
-    pred[j] = v / kKnn;
+    for (int g = 0; g < neighbours; ++g) v += y[nn[j][g]];
+    pred[j] = v / neighbours;
     sy += y[query[j]];
     sp += pred[j];
   }
@@ -381,8 +388,8 @@ StructureTest knn_score(const std::vector<double>& y, const std::vector<int>& qu
 
 // Leave-one-out r of y within the reference half, predicted from its kKnn nearest others.
 double knn_loo_r(const std::vector<double>& y, const std::vector<int>& reference,
-                 const std::vector<std::array<int, kKnn>>& nn) {
-  const StructureTest t = knn_score(y, reference, nn);
+                 const std::vector<std::array<int, kKnn>>& nn, int neighbours = kKnn) {
+  const StructureTest t = knn_score(y, reference, nn, neighbours);
   return t.effect_size;
 }
 
@@ -953,7 +960,7 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
         to_b[j] = knn_1d(continuous[j].values, split.a, split.b, false);
         within_a[j] = knn_1d(continuous[j].values, split.a, split.a, true);
       }
-      std::map<std::pair<size_t, size_t>, std::vector<std::array<int, kKnn>>> pairs;
+      std::map<std::pair<size_t, size_t>, std::vector<std::array<int, kKnn>>> pairs, pairs_within_a;
       for (size_t k : tested) {
         if (mask_of[k] != mask_of[first]) continue;
         done[k] = true;
@@ -967,7 +974,32 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
         }
         std::sort(loo.begin(), loo.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
         if (loo.size() >= 2) {
-          const size_t j1 = loo[0].second, j2 = loo[1].second;
+          // The pair: the two best single signals, or any two pose components, whichever predicts
+          // best within A (leave-one-out). A function of two pose components that averages out along
+          // each (a waviness in x and y) is predicted by neither alone.
+          std::vector<std::pair<size_t, size_t>> candidates{{loo[0].second, loo[1].second}};
+          for (size_t j1 = 0; j1 < signal_count; ++j1) {
+            for (size_t j2 = j1 + 1; j2 < signal_count; ++j2) {
+              if (continuous[j1].family == "pose" && continuous[j2].family == "pose") candidates.emplace_back(j1, j2);
+            }
+          }
+          size_t j1 = loo[0].second, j2 = loo[1].second;
+          double best_r = -std::numeric_limits<double>::infinity();
+          for (const auto& [c1, c2] : candidates) {
+            auto within = pairs_within_a.find({c1, c2});
+            if (within == pairs_within_a.end()) {
+              within = pairs_within_a.emplace(std::make_pair(c1, c2),
+                                              knn_2d(continuous[c1].values, continuous[c2].values, split.a, split.a, true))
+                           .first;
+            }
+            double r = knn_loo_r(sk.y, split.a, within->second);
+            for (int close : kKnnClose) r = std::max(r, knn_loo_r(sk.y, split.a, within->second, close));
+            if (r > best_r) {
+              best_r = r;
+              j1 = c1;
+              j2 = c2;
+            }
+          }
           auto it = pairs.find({j1, j2});
           if (it == pairs.end()) {
             it = pairs.emplace(std::make_pair(j1, j2),
@@ -976,6 +1008,13 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
           StructureTest t = knn_score(sk.y, split.b, it->second);
           t.family = continuous[j1].family;
           knn_tests[k].emplace_back("knn_" + continuous[j1].name + "_x_" + continuous[j2].name, t);
+          for (int close : kKnnClose) {
+            StructureTest t_close = knn_score(sk.y, split.b, it->second, close);
+            t_close.family = continuous[j1].family;
+            knn_tests[k].emplace_back("knn" + std::to_string(close) + "_" + continuous[j1].name + "_x_" +
+                                          continuous[j2].name,
+                                      t_close);
+          }
         }
       }
     }

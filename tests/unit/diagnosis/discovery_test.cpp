@@ -125,6 +125,31 @@ TEST(Discovery, AnEffectNoTermCanModelIsCalledUnexplainedWithItsSignal) {
   EXPECT_GT(declared.verdict.heldout_to_floor, 1.5);
 }
 
+TEST(Discovery, AProductOfTwoPoseHarmonicsIsNeverCalledExplainedAboveTheNoise) {
+  // An "egg-crate" in the height: z reads 30 um·sin(2πx/P)·sin(2πy/P) more (a guide plate's
+  // waviness in both directions). It changes faster than random stops' neighbours in the pose are
+  // apart, so it inflates the floor (to about 1.9 × the noise), and no term of the dictionary is a
+  // product of two harmonics, so about 2 × the noise remains. The verdict may say "explained" only
+  // within 1.5 × the true noise: the held-out nearest-neighbour test of the pose pairs at 3 and 1
+  // neighbours must see it. (Before it, all nine were called explained.)
+  const double x_home = paper_prototype().home.position_B_mm.x();
+  const double y_home = paper_prototype().home.position_B_mm.y();
+  for (std::uint64_t seed : {61u, 62u, 63u}) {
+    for (const double period_mm : {8.0, 12.0, 20.0}) {
+      SynthesizedRecording m = machine({}, seed);
+      for (RecordedStop& st : m.recording.stops) {
+        st.measured_pose[kZ] += 0.030 * std::sin(2.0 * kPi * (st.measured_pose[kX] - x_home) / period_mm) *
+                                std::sin(2.0 * kPi * (st.measured_pose[kY] - y_home) / period_mm);
+      }
+      const Diagnosis d = diagnose(m.recording, paper_prototype());
+      if (d.heldout_rms_mm.final_model > 1.5 * 0.005) {
+        EXPECT_FALSE(d.verdict.explained) << "seed " << seed << ", " << period_mm << " mm: " << d.verdict.text;
+        EXPECT_TRUE(names_family(d, "pose")) << "seed " << seed << ", " << period_mm << " mm: " << d.verdict.text;
+      }
+    }
+  }
+}
+
 TEST(Discovery, ARotationOnlyPlatformErrorIsJudgedByTheRotationAndDiscovered) {
   // The platform turns about y under the load (no position change): the rotation residual
   // carries it, so the verdict must read it and the selection must be able to keep a term for it.
