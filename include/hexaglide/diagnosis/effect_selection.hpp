@@ -73,6 +73,9 @@ struct SelectionResult {
   bool cancelled = false;
 };
 
+// The effects of a model's terms, each once, in the order of their first term.
+std::vector<const PhysicsEffect*> distinct_effects(const std::vector<EffectTerm>& terms);
+
 // Text of a candidate: "backlash on legs 1,3", "bar_growth_with_temp (geometry)".
 std::string candidate_text(const PhysicsEffect* effect, const std::vector<int>& legs);
 

@@ -545,10 +545,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
   if (!report(0.9, "findings")) return d;
 
   // 5. Findings, one per effect, its legs ascending.
-  std::vector<const PhysicsEffect*> kept;
-  for (const EffectTerm& t : final_fit.model.terms) {
-    if (std::find(kept.begin(), kept.end(), t.effect) == kept.end()) kept.push_back(t.effect);
-  }
+  const std::vector<const PhysicsEffect*> kept = distinct_effects(final_fit.model.terms);
   for (const PhysicsEffect* effect : kept) {
     std::vector<size_t> term_indices;
     for (size_t t = 0; t < final_fit.model.terms.size(); ++t) {

@@ -298,6 +298,14 @@ Screening screen_family(const CalibrationProblem& problem, const CalibrationFit&
 
 }  // namespace
 
+std::vector<const PhysicsEffect*> distinct_effects(const std::vector<EffectTerm>& terms) {
+  std::vector<const PhysicsEffect*> effects;
+  for (const EffectTerm& t : terms) {
+    if (std::find(effects.begin(), effects.end(), t.effect) == effects.end()) effects.push_back(t.effect);
+  }
+  return effects;
+}
+
 std::string candidate_text(const PhysicsEffect* effect, const std::vector<int>& legs) {
   std::string text = effect->name();
   if (!effect->constant_name().empty() && effect->constant() > 0.0) {
@@ -495,10 +503,7 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
                                                 const std::vector<int>& training, const std::vector<int>& heldout,
                                                 const SelectionOptions& options) {
   std::vector<RivalReading> out;
-  std::vector<const PhysicsEffect*> kept;
-  for (const EffectTerm& t : selection.terms) {
-    if (std::find(kept.begin(), kept.end(), t.effect) == kept.end()) kept.push_back(t.effect);
-  }
+  const std::vector<const PhysicsEffect*> kept = distinct_effects(selection.terms);
   for (const PhysicsEffect* effect : kept) {
     const std::string group = effect->rival_group();
     const bool per_leg = effect->site() == ModelSite::leg;
@@ -680,10 +685,7 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
 void prune_selection(CalibrationProblem& problem, SelectionResult& selection, const std::vector<int>& training,
                      const std::vector<int>& heldout, const SelectionOptions& options) {
   for (;;) {
-    std::vector<const PhysicsEffect*> kept;
-    for (const EffectTerm& t : selection.terms) {
-      if (std::find(kept.begin(), kept.end(), t.effect) == kept.end()) kept.push_back(t.effect);
-    }
+    const std::vector<const PhysicsEffect*> kept = distinct_effects(selection.terms);
     if (kept.size() < 2) return;
     // The kept effect whose removal costs least in the training BIC.
     const PhysicsEffect* weakest = nullptr;
@@ -785,10 +787,7 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
                                                  const std::vector<int>& training, const std::vector<int>& heldout,
                                                  const SelectionOptions& options) {
   std::vector<RivalReading> out;
-  std::vector<const PhysicsEffect*> kept;
-  for (const EffectTerm& t : selection.terms) {
-    if (std::find(kept.begin(), kept.end(), t.effect) == kept.end()) kept.push_back(t.effect);
-  }
+  const std::vector<const PhysicsEffect*> kept = distinct_effects(selection.terms);
   for (const PhysicsEffect* effect : kept) {
     if (!effect->library() || effect->site() != ModelSite::leg) continue;
     if (!alike_on_legs(selection.fit, effect)) continue;
@@ -926,10 +925,7 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
                                                                   const std::vector<int>& heldout,
                                                                   const SelectionOptions& options) {
   std::vector<SelectionStep> dropped;
-  std::vector<const PhysicsEffect*> kept;
-  for (const EffectTerm& t : selection.terms) {
-    if (std::find(kept.begin(), kept.end(), t.effect) == kept.end()) kept.push_back(t.effect);
-  }
+  const std::vector<const PhysicsEffect*> kept = distinct_effects(selection.terms);
   for (const PhysicsEffect* effect : kept) {
     if (!effect->library() || effect->site() != ModelSite::leg) continue;
     std::vector<int> legs;
