@@ -5203,6 +5203,13 @@ components:
           properties:
             explanation: {type: string}
             evidence: {type: string}
+        site_distinguishable:
+          type: boolean
+          description: False when the held-out stops cannot tell this reading's site from the runner-up's (another
+            site, neither predicting the held-out stops significantly better); the site is then not claimed.
+        tied_site:
+          type: [string, 'null']
+          description: The runner-up's site when site_distinguishable is false, else null.
         plausible:
           type: boolean
         implausibility:

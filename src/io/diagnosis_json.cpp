@@ -331,6 +331,8 @@ json diagnosis_to_json(const Diagnosis& d, const Geometry& nominal, const Diagno
                     {"constants", constants},
                     {"signal_family", f.signal_family},
                     {"runner_up", {{"explanation", f.runner_up}, {"evidence", f.runner_up_evidence}}},
+                    {"site_distinguishable", f.site_distinguishable},
+                    {"tied_site", f.site_distinguishable ? json(nullptr) : json(to_string(f.tied_site))},
                     {"plausible", f.implausibility.empty()},
                     {"implausibility", f.implausibility},
                     {"common_effect_note", f.common_effect_note},

@@ -2546,6 +2546,10 @@ export interface components {
                 explanation: string;
                 evidence: string;
             };
+            /** @description False when the held-out stops cannot tell this reading's site from the runner-up's (another site, neither predicting the held-out stops significantly better); the site is then not claimed. */
+            site_distinguishable?: boolean;
+            /** @description The runner-up's site when site_distinguishable is false, else null. */
+            tied_site?: string | null;
             plausible?: boolean;
             implausibility?: string;
             common_effect_note?: string;

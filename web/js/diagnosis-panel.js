@@ -118,6 +118,9 @@ export class DiagnosisPanel {
         `<p>${escape(params)}</p><p><strong>Evidence:</strong> ${escape(f.evidence)}</p>` +
         `<p><strong>Physics:</strong> ${escape(f.physics)}</p>` +
         (f.runner_up ? `<p><strong>Runner-up:</strong> ${escape(f.runner_up.explanation)} (${escape(f.runner_up.evidence)})</p>` : '') +
+        (f.site_distinguishable === false
+          ? `<p><strong>Site:</strong> not distinguishable in this recording (${escape(f.site)} or ${escape(f.tied_site)})</p>`
+          : '') +
         (f.plausible ? '' : `<p><strong>Implausible:</strong> ${escape(f.implausibility)}</p>`) +
         `<p>Held-out RMS ${um(f.heldout_rms_mm.without)} → ${um(f.heldout_rms_mm.with)} µm.</p></article>`;
     }).join('') : '<p>No effect kept; see the verdict above for what remains.</p>';

@@ -94,6 +94,10 @@ struct EffectFinding {
   std::string signal_family;
   std::string runner_up;           // the best other explanation of the same round
   std::string runner_up_evidence;  // what separates them
+  // False when the held-out stops cannot tell this reading's site from the runner-up's (another
+  // site, neither significantly better): the site is then not claimed; tied_site is the other.
+  bool site_distinguishable = true;
+  ModelSite tied_site = ModelSite::leg;
   // Physical plausibility: empty when plausible, else why not (a negative dead band, ...).
   std::string implausibility;
   // When the per-leg coefficients agree within their uncertainty on three or more legs: a note

@@ -136,7 +136,36 @@ struct RivalReading {
   const PhysicsEffect* kept = nullptr;
   std::string runner_up;
   std::string evidence;
+  // False when the kept reading and its runner-up act at different sites and the held-out stops
+  // cannot tell them apart (SiteDecision::tie): the finding then says the site is not known.
+  bool site_distinguishable = true;
+  ModelSite tied_site = ModelSite::leg;  // the runner-up's site when not distinguishable
 };
+
+// One reading of a residual in the site decision: its per-stop held-out error (the judged error
+// of ModelEvaluation: position and rotation weighted where both were measured), its parameter
+// count (coefficients and constants) and its site.
+struct ReadingScore {
+  std::vector<double> heldout_squared_error;  // one value per held-out stop, the same stops for every reading
+  int parameters = 0;
+  ModelSite site = ModelSite::leg;
+};
+
+// The decision between readings (decide_site): the lowest held-out RMS is best; a reading the best
+// is not significantly better than (paired z over the held-out stops below min_z, or an RMS within
+// min_relative of it) is tied with it; among tied readings the one with fewer parameters wins (then
+// the lower RMS). The runner-up is the best other reading. tie: the winner and its runner-up are
+// tied (neither is significantly better: |z| < min_z or the RMS within min_relative);
+// sites_distinguishable is false when they are tied and act at different sites.
+struct SiteDecision {
+  int winner = -1;     // index into the readings (-1: none)
+  int runner_up = -1;  // -1: a single reading
+  double z = 0.0;      // paired z of the runner-up's squared error over the winner's (positive: the winner predicts better)
+  bool tie = false;
+  bool sites_distinguishable = true;
+};
+double heldout_paired_z(const std::vector<double>& before, const std::vector<double>& after);
+SiteDecision decide_site(const std::vector<ReadingScore>& readings, double min_z, double min_relative);
 std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, SelectionResult& selection,
                                                 const std::vector<const PhysicsEffect*>& candidates,
                                                 const std::vector<int>& training, const std::vector<int>& heldout,

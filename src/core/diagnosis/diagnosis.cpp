@@ -459,7 +459,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
   // polynomial; a library effect against a richer form of the same physics; an instrument scale
   // against a screw scale), decided on the held-out stops (decide_rival_readings), after terms
   // made redundant by later ones are pruned (prune_selection).
-  std::map<const PhysicsEffect*, std::pair<std::string, std::string>> rival_notes;
+  std::map<const PhysicsEffect*, RivalReading> rival_notes;
   {
     std::vector<const PhysicsEffect*> candidates;
     for (const PhysicsEffect* e : selection_options.effects.empty() ? physics_effect_library() : selection_options.effects) {
@@ -470,12 +470,12 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     drop_library_effects_behind_discovered(problem, selection, candidates, training, heldout, selection_options);
     for (const RivalReading& r :
          decide_rival_readings(problem, selection, candidates, training, heldout, selection_options)) {
-      rival_notes[r.kept] = {r.runner_up, r.evidence};
+      rival_notes[r.kept] = r;
     }
     // A library effect on most legs with alike coefficients against shared readings.
     for (const RivalReading& r :
          decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {
-      rival_notes[r.kept] = {r.runner_up, r.evidence};
+      rival_notes[r.kept] = r;
     }
   }
   d.selection = selection.steps;
@@ -590,8 +590,10 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
       }
     }
     if (const auto it = rival_notes.find(effect); it != rival_notes.end()) {
-      f.runner_up = it->second.first;
-      f.runner_up_evidence = it->second.second;
+      f.runner_up = it->second.runner_up;
+      f.runner_up_evidence = it->second.evidence;
+      f.site_distinguishable = it->second.site_distinguishable;
+      f.tied_site = it->second.tied_site;
     }
     std::string evidence;
     std::vector<double> sizes, size_sigmas;

@@ -335,9 +335,7 @@ double judged_rms(const ModelEvaluation& e) { return e.weighted_rms_mm > 0.0 ? e
 
 }  // namespace
 
-double heldout_improvement_z(const ModelEvaluation& before, const ModelEvaluation& after) {
-  const std::vector<double>& b = judged_errors(before);
-  const std::vector<double>& a = judged_errors(after);
+double heldout_paired_z(const std::vector<double>& b, const std::vector<double>& a) {
   const size_t m = std::min(b.size(), a.size());
   if (m < 2) return 0.0;
   double mean = 0.0;
@@ -351,6 +349,54 @@ double heldout_improvement_z(const ModelEvaluation& before, const ModelEvaluatio
   var /= (m - 1);
   if (!(var > 0.0)) return mean > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
   return mean / std::sqrt(var / m);
+}
+
+double heldout_improvement_z(const ModelEvaluation& before, const ModelEvaluation& after) {
+  return heldout_paired_z(judged_errors(before), judged_errors(after));
+}
+
+namespace {
+
+double rms_of(const std::vector<double>& squared_error) {
+  if (squared_error.empty()) return std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  for (double e : squared_error) sum += e;
+  return std::sqrt(sum / static_cast<double>(squared_error.size()));
+}
+
+}  // namespace
+
+SiteDecision decide_site(const std::vector<ReadingScore>& readings, double min_z, double min_relative) {
+  SiteDecision d;
+  if (readings.empty()) return d;
+  std::vector<double> rms(readings.size());
+  int best = 0;
+  for (size_t i = 0; i < readings.size(); ++i) {
+    rms[i] = rms_of(readings[i].heldout_squared_error);
+    if (rms[i] < rms[best]) best = static_cast<int>(i);
+  }
+  // Tied with b: neither predicts the held-out stops significantly better than the other.
+  auto tied = [&](int a, int b) {
+    if (rms[a] <= (1.0 + min_relative) * rms[b] && rms[b] <= (1.0 + min_relative) * rms[a]) return true;
+    const double z = heldout_paired_z(readings[a].heldout_squared_error, readings[b].heldout_squared_error);
+    return std::abs(z) < min_z;
+  };
+  d.winner = best;
+  for (int i = 0; i < static_cast<int>(readings.size()); ++i) {
+    if (i == best || !tied(i, best)) continue;
+    const ReadingScore& r = readings[i];
+    const ReadingScore& w = readings[d.winner];
+    if (r.parameters < w.parameters || (r.parameters == w.parameters && rms[i] < rms[d.winner])) d.winner = i;
+  }
+  for (int i = 0; i < static_cast<int>(readings.size()); ++i) {
+    if (i == d.winner) continue;
+    if (d.runner_up < 0 || rms[i] < rms[d.runner_up]) d.runner_up = i;
+  }
+  if (d.runner_up < 0) return d;
+  d.z = heldout_paired_z(readings[d.runner_up].heldout_squared_error, readings[d.winner].heldout_squared_error);
+  d.tie = tied(d.winner, d.runner_up);
+  d.sites_distinguishable = !(d.tie && readings[d.winner].site != readings[d.runner_up].site);
+  return d;
 }
 
 SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit& start,
@@ -496,6 +542,25 @@ bool same_family(const PhysicsEffect* a, const PhysicsEffect* b) {
   return std::string(a->name()) == b->name() && a->acting_legs() == b->acting_legs();
 }
 
+// Readings whose held-out RMS is within this fraction of each other are tied whatever the paired z.
+constexpr double kTieRelative = 0.005;
+
+ReadingScore score_of(const Reading& r) {
+  return {judged_errors(r.heldout), r.coefficients, r.effect->site()};
+}
+
+// Neither reading predicts the held-out stops significantly better than the other.
+bool tied_readings(const Reading& a, const Reading& b, const SelectionOptions& options) {
+  const SiteDecision d = decide_site({score_of(a), score_of(b)}, options.rival_min_heldout_z, kTieRelative);
+  return d.tie;
+}
+
+std::string indistinguishable_sites_text(ModelSite kept, ModelSite other) {
+  return std::string("the sites are not distinguishable in this recording: the ") + to_string(kept) + " and the " +
+         to_string(other) + " readings predict the held-out stops alike (neither significantly better on the paired "
+         "held-out errors), so the site of this finding is not claimed";
+}
+
 }  // namespace
 
 std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, SelectionResult& selection,
@@ -542,7 +607,11 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       // kept after it explained their part: a leg can ride along with the true one).
       const bool same = same_family(c, effect);
       const bool in_group = !group.empty() && c->rival_group() == group;
-      if (same ? !per_leg : !(in_group || (round_rival && c == round_rival))) continue;
+      // A discovered term is weighed against every reading of its signal at another site (the
+      // same signal family: a temperature read at the legs, the platform or the instrument).
+      const bool other_site = !effect->library() && c->site() != effect->site() &&
+                              c->signal_family(*problem.signals) == effect->signal_family(*problem.signals);
+      if (same ? !per_leg : !(in_group || other_site || (round_rival && c == round_rival))) continue;
       bool in_model = false;
       for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
       if (in_model) continue;
@@ -622,13 +691,20 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
         }
       }
     } else {
-      double best = judged_rms(own.heldout);
-      for (const Reading& r : readings) best = std::min(best, judged_rms(r.heldout));
-      auto tied = [&](const Reading& r) { return judged_rms(r.heldout) <= 1.005 * best; };
-      winner = nullptr;
-      if (tied(own)) winner = &own;
-      for (const Reading& r : readings) {
-        if (tied(r) && (!winner || tie_break(r, *winner))) winner = &r;
+      // The general site decision (decide_site): the best held-out RMS, readings it does not beat
+      // significantly (paired z) tied with it, the fewest coefficients among the tied.
+      std::vector<const Reading*> all = {&own};
+      for (const Reading& r : readings) all.push_back(&r);
+      std::vector<ReadingScore> scores;
+      for (const Reading* r : all) scores.push_back(score_of(*r));
+      const SiteDecision sd = decide_site(scores, options.rival_min_heldout_z, kTieRelative);
+      winner = all[sd.winner];
+      // Equal coefficients among the tied: the smaller geometric correction, as before.
+      for (const Reading* r : all) {
+        if (r != winner && r->coefficients == winner->coefficients && tied_readings(*r, *winner, options) &&
+            r->departure < winner->departure && judged_rms(r->heldout) <= (1.0 + kTieRelative) * judged_rms(winner->heldout)) {
+          winner = r;
+        }
       }
     }
     // The runner-up: the kept one when it lost, else the rival that predicts best.
@@ -662,7 +738,7 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
                   std::string(winner->coefficients < own.coefficients ? "fewer coefficients" : "a better fit");
     } else if (effect->library()) {
       evidence += "; the library effect is kept: no rival predicts the held-out stops significantly better";
-    } else if (judged_rms(runner->heldout) <= 1.005 * judged_rms(winner->heldout)) {
+    } else if (tied_readings(*winner, *runner, options)) {
       evidence += "; the held-out stops cannot tell them apart, so the reading with " +
                   std::string(winner->coefficients != runner->coefficients ? "fewer coefficients"
                                                                            : "the smaller geometric correction") +
@@ -670,6 +746,8 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
                   format_number("%.4f", std::sqrt(winner->departure / param::count)) + " against " +
                   format_number("%.4f", std::sqrt(runner->departure / param::count)) + ", mm and rad)";
     }
+    const bool distinguishable = !(tied_readings(*winner, *runner, options) && winner->effect->site() != runner->effect->site());
+    if (!distinguishable) evidence += "; " + indistinguishable_sites_text(winner->effect->site(), runner->effect->site());
     if (runner->owned) selection.owned.push_back(runner->owned);
     if (winner != &own) {
       if (winner->owned) selection.owned.push_back(winner->owned);
@@ -677,7 +755,7 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       selection.fit = winner->fit;
       selection.heldout = winner->heldout;
     }
-    out.push_back({winner->effect, candidate_text(runner->effect, runner->legs), evidence});
+    out.push_back({winner->effect, candidate_text(runner->effect, runner->legs), evidence, distinguishable, runner->effect->site()});
   }
   return out;
 }
@@ -872,7 +950,8 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
       const double z = heldout_improvement_z(own.heldout, r.heldout);
       const double rms = judged_rms(r.heldout), own_rms = judged_rms(own.heldout);
       const bool better = z >= options.rival_min_heldout_z && 1.0 - rms / std::max(1e-300, own_rms) >= options.min_heldout_improvement;
-      const bool as_well_fewer = rms <= 1.005 * own_rms && r.coefficients < own.coefficients;
+      // As well: not significantly worse on the paired held-out errors (a tie is a tie).
+      const bool as_well_fewer = tied_readings(r, own, options) && r.coefficients < own.coefficients;
       if (!(better || as_well_fewer)) continue;
       const double w = judged_rms(winner->heldout);
       if (winner == &own || rms < w / 1.005 || (rms <= 1.005 * w && r.coefficients < winner->coefficients)) winner = &r;
@@ -893,6 +972,8 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
         format_number("%.3f um", 1000.0 * judged_rms(runner->heldout)) + " with the runner-up (paired z = " +
         format_number("%.2f", z) + "), " + std::to_string(winner->coefficients) + " against " +
         std::to_string(runner->coefficients) + " coefficients";
+    const bool distinguishable = !(tied_readings(*winner, *runner, options) && winner->effect->site() != runner->effect->site());
+    if (!distinguishable) evidence += "; " + indistinguishable_sites_text(winner->effect->site(), runner->effect->site());
     for (const Reading& r : readings) {
       if (r.owned) selection.owned.push_back(r.owned);
     }
@@ -910,10 +991,11 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
         for (const EffectTerm& b : base) in_base = in_base || b.effect == t.effect;
         bool noted = false;
         for (const RivalReading& o : out) noted = noted || o.kept == t.effect;
-        if (!in_base && !noted) out.push_back({t.effect, runner_text, evidence});
+        if (!in_base && !noted) out.push_back({t.effect, runner_text, evidence, distinguishable, runner->effect->site()});
       }
     } else {
-      out.push_back({effect, runner_text, evidence + "; the library effect is kept on these legs"});
+      out.push_back({effect, runner_text, evidence + "; the library effect is kept on these legs", distinguishable,
+                     runner->effect->site()});
     }
   }
   return out;

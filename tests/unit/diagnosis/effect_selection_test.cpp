@@ -355,3 +355,66 @@ TEST(EffectSelection, ALibraryEffectOnAnotherLegThanTheDiscoveredTermsStays) {
   EXPECT_TRUE(dropped.empty());
   EXPECT_EQ(r.terms.size(), 2u);
 }
+
+namespace {
+
+// Per-stop squared errors: a base level with a reproducible spread, scaled.
+std::vector<double> errors(double level, double spread, std::uint64_t seed, int stops = 200) {
+  std::vector<double> out(stops);
+  std::uint64_t x = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+  for (int j = 0; j < stops; ++j) {
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(x >> 11) / 9007199254740992.0;  // [0, 1)
+    out[j] = level * (1.0 + spread * (u - 0.5));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(SiteDecision, AClearWinnerWinsAndTheRunnerUpIsReported) {
+  // The all-legs reading predicts every held-out stop 20 % better than the measurement reading.
+  const std::vector<double> good = errors(1.0, 0.5, 1);
+  std::vector<double> worse = good;
+  for (double& e : worse) e *= 1.2;
+  const SiteDecision d = decide_site({{worse, 1, ModelSite::measurement}, {good, 3, ModelSite::all_legs}}, 2.0, 0.005);
+  EXPECT_EQ(d.winner, 1);  // significantly better although it has more coefficients
+  EXPECT_EQ(d.runner_up, 0);
+  EXPECT_FALSE(d.tie);
+  EXPECT_TRUE(d.sites_distinguishable);
+  EXPECT_GT(d.z, 2.0);
+}
+
+TEST(SiteDecision, ATieIsCalledATieAndFewerCoefficientsWin) {
+  // Two readings whose per-stop errors differ by noise only (independent spreads about one level):
+  // the lower RMS is not significantly lower, so the one with fewer coefficients is reported and
+  // the sites are said to be indistinguishable.
+  const std::vector<double> a = errors(1.0, 0.6, 2), b = errors(1.0, 0.6, 3);
+  const SiteDecision d = decide_site({{a, 3, ModelSite::platform}, {b, 1, ModelSite::all_legs}}, 2.0, 0.005);
+  EXPECT_EQ(d.winner, 1);
+  EXPECT_EQ(d.runner_up, 0);
+  EXPECT_TRUE(d.tie);
+  EXPECT_FALSE(d.sites_distinguishable);
+  EXPECT_LT(std::abs(d.z), 2.0);
+  // The same tie at one site is a tie but not a site question.
+  const SiteDecision same = decide_site({{a, 3, ModelSite::leg}, {b, 1, ModelSite::leg}}, 2.0, 0.005);
+  EXPECT_TRUE(same.tie);
+  EXPECT_TRUE(same.sites_distinguishable);
+}
+
+TEST(SiteDecision, TheRunnerUpIsTheBestOtherReading) {
+  const std::vector<double> best = errors(1.0, 0.2, 4);
+  std::vector<double> second = best, third = best;
+  for (double& e : second) e *= 1.3;
+  for (double& e : third) e *= 1.8;
+  const SiteDecision d = decide_site(
+      {{third, 1, ModelSite::geometry}, {best, 2, ModelSite::measurement}, {second, 1, ModelSite::platform}}, 2.0, 0.005);
+  EXPECT_EQ(d.winner, 1);
+  EXPECT_EQ(d.runner_up, 2);
+  EXPECT_FALSE(d.tie);
+  // A single reading has no runner-up.
+  const SiteDecision one = decide_site({{best, 2, ModelSite::measurement}}, 2.0, 0.005);
+  EXPECT_EQ(one.winner, 0);
+  EXPECT_EQ(one.runner_up, -1);
+  EXPECT_TRUE(one.sites_distinguishable);
+}
