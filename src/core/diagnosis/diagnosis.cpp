@@ -468,10 +468,13 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     for (const auto& e : selection_options.discovered) candidates.push_back(e.get());
     prune_selection(problem, selection, training, heldout, selection_options);
     drop_library_effects_behind_discovered(problem, selection, candidates, training, heldout, selection_options);
+    const std::vector<const PhysicsEffect*> before_sites = distinct_effects(selection.terms);
     for (const RivalReading& r :
          decide_rival_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
     }
+    // A term read at another site can leave the terms kept beside it redundant.
+    if (distinct_effects(selection.terms) != before_sites) prune_selection(problem, selection, training, heldout, selection_options);
     // A library effect on most legs with alike coefficients against shared readings.
     for (const RivalReading& r :
          decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {

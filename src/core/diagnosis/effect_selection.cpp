@@ -8,6 +8,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "hexaglide/diagnosis/site_readings.hpp"
 #include "hexaglide/number_text.hpp"
 
 namespace hexaglide {
@@ -572,7 +573,9 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
   for (const PhysicsEffect* effect : kept) {
     const std::string group = effect->rival_group();
     const bool per_leg = effect->site() == ModelSite::leg;
-    if (group.empty() && !per_leg) continue;
+    // A discovered term at a shared site is weighed against its signal's readings at the other
+    // sites whatever its group.
+    if (group.empty() && !per_leg && effect->library()) continue;
     bool present = false;
     for (const EffectTerm& t : selection.terms) present = present || t.effect == effect;
     if (!present) continue;
@@ -641,6 +644,51 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       r.heldout = evaluate_model(problem, r.fit.model, heldout);
       r.departure = r.fit.model.geometry_delta.squaredNorm();
       readings.push_back(std::move(r));
+    }
+    // A discovered term's fitted response read at the other sites (site_readings): the same
+    // series at the legs, the instrument and the bars. Its coefficient count includes the
+    // source's, which shaped the series: it wins only when significantly better.
+    if (!effect->library() && !per_leg) {
+      for (size_t t = 0; t < selection.fit.model.terms.size(); ++t) {
+        if (selection.fit.model.terms[t].effect != effect) continue;
+        const double* beta = selection.fit.model.coefficients.data() + selection.fit.model.first_coefficient(t);
+        for (const std::shared_ptr<const PhysicsEffect>& e : site_readings(*effect, beta, *problem.signals)) {
+          Reading r;
+          r.effect = e.get();
+          r.owned = e;
+          r.terms = base;
+          r.terms.push_back({e.get(), -1});
+          r.coefficients = e->parameters_per_leg() + e->constant_count();
+          r.fit = fit_calibration(problem, r.terms, training, base_fit.model);
+          r.heldout = evaluate_model(problem, r.fit.model, heldout);
+          r.departure = r.fit.model.geometry_delta.squaredNorm();
+          readings.push_back(std::move(r));
+        }
+        break;
+      }
+      // Its signal read at another site (signal_site_readings): the best screened one refitted.
+      std::vector<std::shared_ptr<const PhysicsEffect>> signal_readings = signal_site_readings(*effect, *problem.signals);
+      Screening best_signal;
+      std::shared_ptr<const PhysicsEffect> best_signal_owned;
+      for (const std::shared_ptr<const PhysicsEffect>& e : signal_readings) {
+        Screening sc = screen_effect(problem, base_fit, l, e.get(), options.min_bic_decrease);
+        if (sc.bic_change <= -options.min_bic_decrease && sc.bic_change < best_signal.bic_change) {
+          best_signal = sc;
+          best_signal_owned = e;
+        }
+      }
+      if (best_signal_owned) {
+        Reading r;
+        r.effect = best_signal_owned.get();
+        r.owned = best_signal_owned;
+        r.terms = base;
+        r.terms.push_back({r.effect, -1});
+        r.coefficients = r.effect->parameters_per_leg();
+        r.fit = fit_calibration(problem, r.terms, training, base_fit.model);
+        r.heldout = evaluate_model(problem, r.fit.model, heldout);
+        r.departure = r.fit.model.geometry_delta.squaredNorm();
+        readings.push_back(std::move(r));
+      }
     }
     if (readings.empty()) continue;
     const Reading* winner = &own;
@@ -717,7 +765,8 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
     }
     const double z = heldout_improvement_z(runner->heldout, winner->heldout);
     std::string evidence =
-        "refitted in each other's place (" + (group.empty() ? std::string("leg set") : group) + " readings): held-out RMS " +
+        "refitted in each other's place (" + (!group.empty() ? group : per_leg ? std::string("leg set") : std::string("site")) +
+        " readings): held-out RMS " +
         format_number("%.3f um", 1000.0 * judged_rms(winner->heldout)) + " with this reading against " +
         format_number("%.3f um", 1000.0 * judged_rms(runner->heldout)) +
         " with the runner-up (position and rotation weighted together; paired z = " + format_number("%.2f", z) +

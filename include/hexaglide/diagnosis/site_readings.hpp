@@ -1,0 +1,34 @@
+// The readings of one fitted response at the other sites of the chain (the site decision's rivals).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "hexaglide/diagnosis/physics_effects.hpp"
+
+namespace hexaglide {
+
+// A kept term's fitted response read at another site. The response is the term's correction at
+// every stop with its fitted coefficients beta, reduced to one series g(stop) (normalised to
+// max |g| = 1): for an all-legs term, its joint correction (the same on every leg, else there is
+// no single series and nothing is returned); for a platform or measurement term, its position
+// correction along the direction it moves most (the principal direction over the stops). The
+// readings, each one coefficient per direction it acts along:
+//  - all_legs:    dq_i = c * g on every leg (on vertical axes a z translation of the platform);
+//  - measurement: d(x, y, z)_measured = (a, b, c) * g (the instrument's frame moving);
+//  - geometry:    every bar's length changes by c * g (unlike a translation at tilted poses).
+// The source's own site is left out; a geometry source is not read elsewhere (its response
+// depends on the pose Jacobian). The series came from the source's coefficients, so a reading
+// counts them as its constants (PhysicsEffect::constant_count): it wins the site decision only
+// by predicting the held-out stops significantly better, and a tie with it is reported as one.
+std::vector<std::shared_ptr<const PhysicsEffect>> site_readings(const PhysicsEffect& source, const double* beta,
+                                                                const EffectSignals& signals);
+
+// The readings of a pose-family term's signal at the geometry: every bar's length changing with one
+// pose component (x, y, z, rx, ry, rz, each centred on its mean over the stops; one coefficient,
+// no constant). A dimension of every leg that follows the pose (a joint whose axes do not meet,
+// leaning the bars as the platform turns) against a platform or instrument reading of the pose.
+// Empty unless the source reads the pose (signal family "pose") at a site other than the geometry.
+std::vector<std::shared_ptr<const PhysicsEffect>> signal_site_readings(const PhysicsEffect& source, const EffectSignals& signals);
+
+}  // namespace hexaglide

@@ -1,0 +1,170 @@
+#include "hexaglide/diagnosis/site_readings.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "hexaglide/kinematics/geometric_parameters.hpp"
+
+namespace hexaglide {
+namespace {
+
+class SiteReading final : public PhysicsEffect {
+ public:
+  // from_signal: g is the signal itself (pose_name, centred on its mean), not the source's response.
+  SiteReading(const PhysicsEffect& source, ModelSite site, std::vector<double> g, const EffectSignals& signals,
+              const std::string& pose_name = "", int pose_index = -1)
+      : source_(&source), site_(site), g_(std::move(g)), pose_name_(pose_name), pose_index_(pose_index) {
+    name_ = pose_name.empty() ? std::string(source.name()) + "_at_" + to_string(site) : "bar_length_with_pose_" + pose_name;
+    source_parameters_ = pose_name.empty() ? source.parameters_per_leg() + source.constant_count() : 0;
+    source_formula_ = pose_name.empty() ? source.formula(signals) : "(" + pose_name + " - its mean over the stops)";
+    signal_name_ = pose_name.empty() ? source.signal_name(signals) : pose_name;
+    family_ = source.signal_family(signals);
+  }
+  const char* name() const override { return name_.c_str(); }
+  bool library() const override { return false; }
+  ModelSite site() const override { return site_; }
+  int parameters_per_leg() const override { return site_ == ModelSite::measurement ? 3 : 1; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals&, int stop, int, double* b) const override {
+    for (int k = 0; k < parameters_per_leg(); ++k) b[k] = site_ == ModelSite::all_legs ? g_[stop] : 0.0;
+  }
+  void pose_basis(const EffectSignals&, int stop, const ParameterJacobian& J, double* a) const override {
+    for (int k = 0; k < 6 * parameters_per_leg(); ++k) a[k] = 0.0;
+    if (site_ == ModelSite::measurement) {
+      for (int c = 0; c < 3; ++c) a[6 * c + c] = g_[stop];
+    } else if (site_ == ModelSite::geometry) {
+      Eigen::Map<Vector6> col(a);
+      for (int i = 0; i < kLegCount; ++i) col += J.col(param::bar_length + i) * g_[stop];
+    }
+  }
+  bool reads_leg_forces() const override { return source_->reads_leg_forces(); }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override {
+    if (site_ == ModelSite::measurement) return {"frame_x_mm", "frame_y_mm", "frame_z_mm"};
+    return {site_ == ModelSite::geometry ? "bar_length_change_mm" : "joint_offset_mm"};
+  }
+  std::string signal_name(const EffectSignals&) const override { return signal_name_; }
+  double signal(const EffectSignals& s, int stop, int leg) const override {
+    return pose_index_ >= 0 ? s.nominal_poses[stop].components()[pose_index_] : source_->signal(s, stop, leg);
+  }
+  std::string signal_family(const EffectSignals&) const override { return family_; }
+  std::string physics(const EffectSignals&) const override {
+    if (site_ == ModelSite::all_legs) {
+      return "Every leg's joint is off by the same amount, following the response of " + std::string(source_->name()) +
+             ": the actuators (or their screws) change together, which moves the platform although each joint was "
+             "commanded where it should be.";
+    }
+    if (site_ == ModelSite::measurement) {
+      return "The instrument's frame moves with the response of " + std::string(source_->name()) +
+             ": the measured position shifts although the platform does not.";
+    }
+    if (pose_index_ >= 0) {
+      return "Every bar's effective length changes with the platform's " + pose_name_ +
+             " (a joint whose axes do not meet leans the bars as the platform moves), which moves the platform "
+             "differently at every pose.";
+    }
+    return "Every bar's effective length changes by the same amount, following the response of " +
+           std::string(source_->name()) + ", which moves the platform differently at every pose.";
+  }
+  std::string evidence_phrase(const EffectSignals&, int leg) const override {
+    return (leg >= 0 ? "leg " + std::to_string(leg + 1) + "'s joint residual " : std::string("the residual ")) +
+           "follows the response of " + source_->name() + " read at the " + to_string(site_);
+  }
+  std::string formula(const EffectSignals&) const override {
+    const std::string g = source_parameters_ == 0 ? "g = " + source_formula_ + " normalised to max |g| = 1"
+                                                  : "g, the fitted response of [" + source_formula_ + "] normalised to max |g| = 1";
+    if (site_ == ModelSite::all_legs) return "dq_i = c * g for every leg i; " + g;
+    if (site_ == ModelSite::measurement) return "d(x, y, z)_measured = (a, b, c) * g; " + g;
+    return "bar_length_i += c * g for every bar i; " + g;
+  }
+  // The series g was shaped by the source's coefficients and constants.
+  int constant_count() const override { return source_parameters_; }
+
+ private:
+  const PhysicsEffect* source_;
+  ModelSite site_;
+  std::vector<double> g_;
+  std::string pose_name_;
+  int pose_index_ = -1;
+  std::string name_, source_formula_, signal_name_, family_;
+  int source_parameters_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::shared_ptr<const PhysicsEffect>> signal_site_readings(const PhysicsEffect& source, const EffectSignals& signals) {
+  const int n = signals.stop_count();
+  if (source.signal_family(signals) != "pose" || source.site() == ModelSite::geometry ||
+      static_cast<int>(signals.nominal_poses.size()) != n || n < 2) {
+    return {};
+  }
+  static const char* const kNames[6] = {"x_mm", "y_mm", "z_mm", "rx_rad", "ry_rad", "rz_rad"};
+  std::vector<std::shared_ptr<const PhysicsEffect>> out;
+  for (int c = 0; c < 6; ++c) {
+    std::vector<double> g(n);
+    double mean = 0.0;
+    for (int stop = 0; stop < n; ++stop) mean += (g[stop] = signals.nominal_poses[stop].components()[c]);
+    mean /= n;
+    double largest = 0.0;
+    for (double& v : g) largest = std::max(largest, std::abs(v -= mean));
+    if (!(largest > 0.0)) continue;
+    for (double& v : g) v /= largest;
+    out.push_back(std::make_shared<SiteReading>(source, ModelSite::geometry, std::move(g), signals, kNames[c], c));
+  }
+  return out;
+}
+
+std::vector<std::shared_ptr<const PhysicsEffect>> site_readings(const PhysicsEffect& source, const double* beta,
+                                                                const EffectSignals& signals) {
+  const ModelSite site = source.site();
+  if (site == ModelSite::leg || site == ModelSite::geometry) return {};
+  const int n = signals.stop_count();
+  const int k = source.parameters_per_leg();
+  if (n < 2 || k < 1) return {};
+  std::vector<double> g(n, 0.0);
+  std::vector<double> b(k);
+  if (site == ModelSite::all_legs) {
+    double largest = 0.0, spread = 0.0;
+    for (int stop = 0; stop < n; ++stop) {
+      double first = 0.0;
+      for (int leg = 0; leg < kLegCount; ++leg) {
+        source.basis(signals, stop, leg, b.data());
+        double v = 0.0;
+        for (int q = 0; q < k; ++q) v += beta[q] * b[q];
+        if (leg == 0) first = v;
+        spread = std::max(spread, std::abs(v - first));
+      }
+      g[stop] = first;
+      largest = std::max(largest, std::abs(first));
+    }
+    if (!(largest > 0.0) || spread > 1e-6 * largest) return {};  // not one series for every leg
+  } else {
+    const ParameterJacobian J = ParameterJacobian::Zero();
+    std::vector<Vector3> p(n);
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    std::vector<double> a(6 * k);
+    for (int stop = 0; stop < n; ++stop) {
+      source.pose_basis(signals, stop, J, a.data());
+      Vector6 d = Vector6::Zero();
+      for (int q = 0; q < k; ++q) d += Eigen::Map<const Vector6>(a.data() + 6 * q) * beta[q];
+      p[stop] = d.head<3>();
+      M += p[stop] * p[stop].transpose();
+    }
+    if (!(M.trace() > 0.0)) return {};
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
+    const Vector3 u = eig.eigenvectors().col(2);
+    for (int stop = 0; stop < n; ++stop) g[stop] = u.dot(p[stop]);
+  }
+  double largest = 0.0;
+  for (double v : g) largest = std::max(largest, std::abs(v));
+  if (!(largest > 0.0)) return {};
+  for (double& v : g) v /= largest;
+  std::vector<std::shared_ptr<const PhysicsEffect>> out;
+  for (ModelSite target : {ModelSite::all_legs, ModelSite::measurement, ModelSite::geometry}) {
+    if (target != site) out.push_back(std::make_shared<SiteReading>(source, target, g, signals));
+  }
+  return out;
+}
+
+}  // namespace hexaglide
