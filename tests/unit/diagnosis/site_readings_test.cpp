@@ -1,0 +1,116 @@
+#include "hexaglide/diagnosis/site_readings.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "hexaglide/kinematics/geometric_parameters.hpp"
+
+using namespace hexaglide;
+
+namespace {
+
+// A hand-made source term: at `site`, one coefficient; at a pose site a z shift of the reading
+// by c·t, at the legs c·t (+ c·leg when leg_dependent) on every leg.
+class Source final : public PhysicsEffect {
+ public:
+  Source(ModelSite site, std::string family, bool leg_dependent = false)
+      : site_(site), family_(std::move(family)), leg_dependent_(leg_dependent) {}
+  const char* name() const override { return "test_source"; }
+  bool library() const override { return false; }
+  ModelSite site() const override { return site_; }
+  int parameters_per_leg() const override { return 1; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals& s, int stop, int leg, double* b) const override {
+    b[0] = s.time_s[stop] + (leg_dependent_ ? leg : 0);
+  }
+  void pose_basis(const EffectSignals& s, int stop, const ParameterJacobian&, double* a) const override {
+    for (int k = 0; k < 6; ++k) a[k] = 0.0;
+    a[2] = s.time_s[stop];
+  }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override { return {"c"}; }
+  std::string signal_name(const EffectSignals&) const override { return "t_s"; }
+  double signal(const EffectSignals& s, int stop, int) const override { return s.time_s[stop]; }
+  std::string signal_family(const EffectSignals&) const override { return family_; }
+  std::string physics(const EffectSignals&) const override { return "test"; }
+  std::string evidence_phrase(const EffectSignals&, int) const override { return "test"; }
+
+ private:
+  ModelSite site_;
+  std::string family_;
+  bool leg_dependent_;
+};
+
+EffectSignals signals_of(int n) {
+  EffectSignals s;
+  for (int k = 0; k < n; ++k) {
+    s.q_mm.push_back(JointVector::Constant(k));
+    s.time_s.push_back(10.0 * k);
+    Pose p;
+    p.position_B_mm = Vector3(0.0, 0.0, 0.1 * k);
+    s.nominal_poses.push_back(p);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(SiteReadings, AMeasurementResponseIsReadAtTheLegsAndTheBarsNotAtItsOwnSite) {
+  const EffectSignals s = signals_of(11);
+  const Source source(ModelSite::measurement, "time");
+  const double beta = 0.002;
+  const auto readings = site_readings(source, &beta, s);
+  ASSERT_EQ(readings.size(), 2u);
+  EXPECT_EQ(readings[0]->site(), ModelSite::all_legs);
+  EXPECT_EQ(readings[1]->site(), ModelSite::geometry);
+  EXPECT_EQ(std::string(readings[0]->name()), "test_source_at_all_legs");
+  // The series is the source's response normalised to max |g| = 1 (its sign is the principal
+  // direction's), the same on every leg.
+  double b = 0.0;
+  for (int stop = 0; stop < 11; ++stop) {
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      readings[0]->basis(s, stop, leg, &b);
+      EXPECT_NEAR(std::abs(b), stop / 10.0, 1e-12);
+    }
+  }
+  // The bars' reading moves the pose through the bar-length columns of the Jacobian.
+  ParameterJacobian J = ParameterJacobian::Zero();
+  for (int i = 0; i < kLegCount; ++i) J(2, param::bar_length + i) = 1.0 + i;
+  Vector6 a;
+  readings[1]->pose_basis(s, 5, J, a.data());
+  EXPECT_NEAR(std::abs(a[2]), 21.0 * 0.5, 1e-12);
+  // The series was shaped by the source's coefficient: counted as its constant.
+  EXPECT_EQ(readings[0]->constant_count(), 1);
+  EXPECT_FALSE(readings[0]->library());
+}
+
+TEST(SiteReadings, AnAllLegsTermWhoseCorrectionDiffersByLegHasNoSingleSeries) {
+  const EffectSignals s = signals_of(11);
+  const double beta = 1.0;
+  EXPECT_TRUE(site_readings(Source(ModelSite::all_legs, "time", true), &beta, s).empty());
+  const auto alike = site_readings(Source(ModelSite::all_legs, "time"), &beta, s);
+  ASSERT_EQ(alike.size(), 2u);
+  EXPECT_EQ(alike[0]->site(), ModelSite::measurement);
+  EXPECT_EQ(alike[0]->parameters_per_leg(), 3);
+  // A leg-site term is not read elsewhere here (decide_rival_readings weighs its legs).
+  EXPECT_TRUE(site_readings(Source(ModelSite::leg, "time"), &beta, s).empty());
+}
+
+TEST(SiteReadings, APoseTermsSignalIsReadAtTheBarsComponentByComponent) {
+  const EffectSignals s = signals_of(11);
+  EXPECT_TRUE(signal_site_readings(Source(ModelSite::platform, "time"), s).empty());
+  const auto readings = signal_site_readings(Source(ModelSite::platform, "pose"), s);
+  // Only z varies over these stops: one reading, centred and normalised.
+  ASSERT_EQ(readings.size(), 1u);
+  EXPECT_EQ(std::string(readings[0]->name()), "bar_length_with_pose_z_mm");
+  EXPECT_EQ(readings[0]->site(), ModelSite::geometry);
+  EXPECT_EQ(readings[0]->constant_count(), 0);
+  ParameterJacobian J = ParameterJacobian::Zero();
+  J(2, param::bar_length) = 1.0;
+  Vector6 a;
+  readings[0]->pose_basis(s, 10, J, a.data());
+  EXPECT_NEAR(a[2], 1.0, 1e-12);
+  readings[0]->pose_basis(s, 5, J, a.data());
+  EXPECT_NEAR(a[2], 0.0, 1e-12);
+}
