@@ -125,10 +125,15 @@ void prune_selection(CalibrationProblem& problem, SelectionResult& selection, co
 //    phase). A discovered reading of the library effect's own family (the same physics in another
 //    form), or at another site with as many parameters (the site question), must be significantly
 //    better;
-//  - otherwise the reading with the lowest held-out RMS wins; readings within 0.5 % of it are
-//    tied, and among tied ones the one with fewer coefficients, then the one whose calibrated
-//    geometry departs less from the nominal, wins (a library rival is thus kept over a discovered
-//    term it ties with).
+//  - a kept discovered term is also weighed against every candidate of its signal family at
+//    another site, against its fitted response read at the other sites (site_readings) and, for
+//    a pose term, against its signal read at the bars (signal_site_readings); then the general
+//    site decision (decide_site) picks: the lowest held-out RMS, readings it does not beat
+//    significantly (paired z below rival_min_heldout_z, or within 0.5 %) tied with it, among the
+//    tied the one with fewer coefficients, then the one whose calibrated geometry departs less
+//    from the nominal (a library rival is thus kept over a discovered term it ties with).
+//  A winner tied with its runner-up at another site is reported with site_distinguishable false:
+//  the recording cannot tell the sites apart and the site is not claimed.
 // `selection` is updated in place (terms, fit, held-out evaluation; effects made at a fitted
 // constant go into owned). Returns, for each decided effect in the final model, the runner-up's
 // text and the evidence between them.
@@ -178,7 +183,7 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
 // measurement) are fitted in its place, each also with the library effect screened again for its
 // legs beside it (one leg's library effect plus a shared reading). The library reading stays
 // unless a rival predicts the held-out stops significantly better (rival_min_heldout_z and
-// min_heldout_improvement) or as well (held-out RMS within 0.5 %) with fewer coefficients; among
+// min_heldout_improvement) or as well (not significantly worse: decide_site's tie) with fewer coefficients; among
 // those the lowest held-out RMS wins, ties (0.5 %) going to fewer coefficients. The loser is the
 // runner-up. `selection` is updated in place as by decide_rival_readings.
 std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, SelectionResult& selection,

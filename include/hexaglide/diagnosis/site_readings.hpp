@@ -19,8 +19,9 @@ namespace hexaglide {
 //  - geometry:    every bar's length changes by c * g (unlike a translation at tilted poses).
 // The source's own site is left out; a geometry source is not read elsewhere (its response
 // depends on the pose Jacobian). The series came from the source's coefficients, so a reading
-// counts them as its constants (PhysicsEffect::constant_count): it wins the site decision only
-// by predicting the held-out stops significantly better, and a tie with it is reported as one.
+// counts them as its constants (PhysicsEffect::constant_count). The site decision uses these
+// readings as witnesses only: one the kept reading does not beat significantly shows that the
+// recording cannot tell the sites apart; it never takes the finding.
 std::vector<std::shared_ptr<const PhysicsEffect>> site_readings(const PhysicsEffect& source, const double* beta,
                                                                 const EffectSignals& signals);
 

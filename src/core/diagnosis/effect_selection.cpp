@@ -537,6 +537,10 @@ struct Reading {
   int coefficients = 0;
   double departure = 0.0;  // squared norm of the calibrated geometry's deviations
   std::shared_ptr<const PhysicsEffect> owned;
+  // A response read at another site (site_readings): it can show that the sites are not told
+  // apart, never take the finding (on vertical axes a translation read at the legs, the platform or
+  // the instrument is one field, and a series fitted to the source is no evidence of a site).
+  bool witness = false;
 };
 
 bool same_family(const PhysicsEffect* a, const PhysicsEffect* b) {
@@ -557,9 +561,9 @@ bool tied_readings(const Reading& a, const Reading& b, const SelectionOptions& o
 }
 
 std::string indistinguishable_sites_text(ModelSite kept, ModelSite other) {
-  return std::string("the sites are not distinguishable in this recording: the ") + to_string(kept) + " and the " +
-         to_string(other) + " readings predict the held-out stops alike (neither significantly better on the paired "
-         "held-out errors), so the site of this finding is not claimed";
+  return std::string("the sites are not distinguishable in this recording: the ") + to_string(other) +
+         " reading predicts the held-out stops at least as well as this " + to_string(kept) +
+         " reading (not significantly worse on the paired held-out errors), so the site of this finding is not claimed";
 }
 
 }  // namespace
@@ -659,6 +663,7 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
           r.terms = base;
           r.terms.push_back({e.get(), -1});
           r.coefficients = e->parameters_per_leg() + e->constant_count();
+          r.witness = true;
           r.fit = fit_calibration(problem, r.terms, training, base_fit.model);
           r.heldout = evaluate_model(problem, r.fit.model, heldout);
           r.departure = r.fit.model.geometry_delta.squaredNorm();
@@ -742,11 +747,17 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       // The general site decision (decide_site): the best held-out RMS, readings it does not beat
       // significantly (paired z) tied with it, the fewest coefficients among the tied.
       std::vector<const Reading*> all = {&own};
-      for (const Reading& r : readings) all.push_back(&r);
+      for (const Reading& r : readings) {
+        if (!r.witness) all.push_back(&r);
+      }
       std::vector<ReadingScore> scores;
       for (const Reading* r : all) scores.push_back(score_of(*r));
       const SiteDecision sd = decide_site(scores, options.rival_min_heldout_z, kTieRelative);
       winner = all[sd.winner];
+      // A library label is not claimed on the wider tie: a library rival takes a discovered
+      // term's place only within kTieRelative of the best (the label rule of round 6), the paired
+      // tie deciding between discovered readings (the site question).
+      if (winner->effect->library()) winner = all[decide_site(scores, 0.0, kTieRelative).winner];
       // Equal coefficients among the tied: the smaller geometric correction, as before.
       for (const Reading* r : all) {
         if (r != winner && r->coefficients == winner->coefficients && tied_readings(*r, *winner, options) &&
@@ -761,6 +772,19 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
     else {
       for (const Reading& r : readings) {
         if (!runner || judged_rms(r.heldout) < judged_rms(runner->heldout)) runner = &r;
+      }
+    }
+    // The winner not significantly better than the other reading.
+    auto not_worse = [&](const Reading& other) {
+      return judged_rms(other.heldout) <= (1.0 + kTieRelative) * judged_rms(winner->heldout) ||
+             heldout_improvement_z(other.heldout, winner->heldout) < options.rival_min_heldout_z;
+    };
+    // A witness at another site that the winner does not beat: the runner-up (the site is not told).
+    for (const Reading& r : readings) {
+      if (!r.witness || r.effect->site() == winner->effect->site() || !not_worse(r)) continue;
+      if (!(runner->witness && runner->effect->site() != winner->effect->site() && not_worse(*runner)) ||
+          judged_rms(r.heldout) < judged_rms(runner->heldout)) {
+        runner = &r;
       }
     }
     const double z = heldout_improvement_z(runner->heldout, winner->heldout);
@@ -795,7 +819,7 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
                   format_number("%.4f", std::sqrt(winner->departure / param::count)) + " against " +
                   format_number("%.4f", std::sqrt(runner->departure / param::count)) + ", mm and rad)";
     }
-    const bool distinguishable = !(tied_readings(*winner, *runner, options) && winner->effect->site() != runner->effect->site());
+    const bool distinguishable = !(not_worse(*runner) && winner->effect->site() != runner->effect->site());
     if (!distinguishable) evidence += "; " + indistinguishable_sites_text(winner->effect->site(), runner->effect->site());
     if (runner->owned) selection.owned.push_back(runner->owned);
     if (winner != &own) {
@@ -1010,6 +1034,19 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     else {
       for (const Reading& r : readings) {
         if (!runner || judged_rms(r.heldout) < judged_rms(runner->heldout)) runner = &r;
+      }
+    }
+    // The winner not significantly better than the other reading.
+    auto not_worse = [&](const Reading& other) {
+      return judged_rms(other.heldout) <= (1.0 + kTieRelative) * judged_rms(winner->heldout) ||
+             heldout_improvement_z(other.heldout, winner->heldout) < options.rival_min_heldout_z;
+    };
+    // A witness at another site that the winner does not beat: the runner-up (the site is not told).
+    for (const Reading& r : readings) {
+      if (!r.witness || r.effect->site() == winner->effect->site() || !not_worse(r)) continue;
+      if (!(runner->witness && runner->effect->site() != winner->effect->site() && not_worse(*runner)) ||
+          judged_rms(r.heldout) < judged_rms(runner->heldout)) {
+        runner = &r;
       }
     }
     const double z = heldout_improvement_z(runner->heldout, winner->heldout);
