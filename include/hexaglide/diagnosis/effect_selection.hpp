@@ -154,12 +154,14 @@ struct ReadingScore {
   std::vector<double> heldout_squared_error;  // one value per held-out stop, the same stops for every reading
   int parameters = 0;
   ModelSite site = ModelSite::leg;
+  double training_bic = 0.0;  // the refitted training information criterion (equal counts among tied readings)
 };
 
 // The decision between readings (decide_site): the lowest held-out RMS is best; a reading the best
 // is not significantly better than (paired z over the held-out stops below min_z, or an RMS within
-// min_relative of it) is tied with it; among tied readings the one with fewer parameters wins (then
-// the lower RMS). The runner-up is the best other reading. tie: the winner and its runner-up are
+// min_relative of it) is tied with it; among tied readings the one with fewer parameters wins, at
+// equal counts the one with the lower training information criterion (the training stops' evidence
+// where the held-out stops have none), then the lower held-out RMS. The runner-up is the best other reading. tie: the winner and its runner-up are
 // tied (neither is significantly better: |z| < min_z or the RMS within min_relative);
 // sites_distinguishable is false when they are tied and act at different sites.
 struct SiteDecision {

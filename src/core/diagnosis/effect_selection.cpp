@@ -387,7 +387,13 @@ SiteDecision decide_site(const std::vector<ReadingScore>& readings, double min_z
     if (i == best || !tied(i, best)) continue;
     const ReadingScore& r = readings[i];
     const ReadingScore& w = readings[d.winner];
-    if (r.parameters < w.parameters || (r.parameters == w.parameters && rms[i] < rms[d.winner])) d.winner = i;
+    if (r.parameters != w.parameters) {
+      if (r.parameters < w.parameters) d.winner = i;
+    } else if (r.training_bic != w.training_bic) {
+      if (r.training_bic < w.training_bic) d.winner = i;
+    } else if (rms[i] < rms[d.winner]) {
+      d.winner = i;
+    }
   }
   for (int i = 0; i < static_cast<int>(readings.size()); ++i) {
     if (i == d.winner) continue;
@@ -551,7 +557,7 @@ bool same_family(const PhysicsEffect* a, const PhysicsEffect* b) {
 constexpr double kTieRelative = 0.005;
 
 ReadingScore score_of(const Reading& r) {
-  return {judged_errors(r.heldout), r.coefficients, r.effect->site()};
+  return {judged_errors(r.heldout), r.coefficients, r.effect->site(), r.fit.information_criterion};
 }
 
 // Neither reading predicts the held-out stops significantly better than the other.
@@ -650,8 +656,8 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       readings.push_back(std::move(r));
     }
     // A discovered term's fitted response read at the other sites (site_readings): the same
-    // series at the legs, the instrument and the bars. Its coefficient count includes the
-    // source's, which shaped the series: it wins only when significantly better.
+    // series at the legs, the instrument and the bars, as witnesses (Reading::witness). Its
+    // coefficient count includes the source's, which shaped the series.
     if (!effect->library() && !per_leg) {
       for (size_t t = 0; t < selection.fit.model.terms.size(); ++t) {
         if (selection.fit.model.terms[t].effect != effect) continue;

@@ -418,3 +418,15 @@ TEST(SiteDecision, TheRunnerUpIsTheBestOtherReading) {
   EXPECT_EQ(one.runner_up, -1);
   EXPECT_TRUE(one.sites_distinguishable);
 }
+
+TEST(SiteDecision, AtEqualCountsATieGoesToTheLowerTrainingCriterion) {
+  const std::vector<double> a = errors(1.0, 0.6, 5), b = errors(1.0, 0.6, 6);
+  const SiteDecision d =
+      decide_site({{a, 1, ModelSite::all_legs, -100.0}, {b, 1, ModelSite::geometry, -130.0}}, 2.0, 0.005);
+  EXPECT_TRUE(d.tie);
+  EXPECT_EQ(d.winner, 1);
+  EXPECT_FALSE(d.sites_distinguishable);
+  const SiteDecision swapped =
+      decide_site({{a, 1, ModelSite::all_legs, -130.0}, {b, 1, ModelSite::geometry, -100.0}}, 2.0, 0.005);
+  EXPECT_EQ(swapped.winner, 0);
+}
