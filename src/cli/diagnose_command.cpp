@@ -158,8 +158,8 @@ void print_report(const std::string& path, const Geometry& nominal, const Record
     std::printf("     evidence: %s\n     physics: %s\n", f.evidence.c_str(), f.physics.c_str());
     std::printf("     runner-up: %s (%s)\n", f.runner_up.c_str(), f.runner_up_evidence.c_str());
     if (!f.site_distinguishable) {
-      std::printf("     site: not distinguishable in this recording (%s or %s; neither predicts the held-out stops "
-                  "significantly better)\n", to_string(f.site), to_string(f.tied_site));
+      std::printf("     site: not distinguishable in this recording (%s or %s: this reading does not predict the "
+                  "held-out stops significantly better than the other)\n", to_string(f.site), to_string(f.tied_site));
     }
     if (!f.implausibility.empty()) std::printf("     IMPLAUSIBLE: %s\n", f.implausibility.c_str());
     if (!f.common_effect_note.empty()) std::printf("     note: %s\n", f.common_effect_note.c_str());
