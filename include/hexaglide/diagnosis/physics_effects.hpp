@@ -54,12 +54,18 @@ std::vector<double> first_order_lag(const std::vector<double>& x, const std::vec
 // A local basis or usage response found by the matched-filter pre-scan of the residual
 // (local_basis_candidates, local_bases.hpp).
 struct LocalBasisCandidate {
-  std::string signal;  // "travel" (a leg's q_mm), "time" (t_s, else the stop index), "usage" (accumulated travel)
-  std::string shape;   // "step" (tanh), "ramp" (softplus), "bump" (Gaussian); usage: "level", "direction"
+  // Per leg: "travel" (a leg's q_mm), "travel_since_reversal", "accumulated_travel", "usage" (a
+  // response to the accumulated travel); one per stop: "time" (t_s, else the stop index),
+  // "mean_travel" (the six legs' mean q), "load_N", "temp_C", "pose_x" .. "pose_rz" (commanded).
+  std::string signal;
+  // "step" (tanh), "ramp" (softplus), "bump" (Gaussian), "saturating" (1 − exp(−x/centre)); usage:
+  // "level", "direction".
+  std::string shape;
   int leg = -1;        // the leg whose signal it is; −1: every leg alike (the all-legs reading)
   double centre = 0.0;  // in the signal's unit (mm, s, stop); usage: the travel constant (mm)
   double width = 0.0;   // in the signal's unit; 0 for usage
   double score = 0.0;   // the matched-filter statistic over the noise floor's variance (χ²-like)
+  double lag_s = 0.0;   // temp_C: the first-order lag (s) of the temperature it runs along; 0 none
 };
 
 // The signals of one recording that effects read, computed once (index: stop, then leg).

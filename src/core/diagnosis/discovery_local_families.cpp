@@ -13,13 +13,14 @@
 namespace hexaglide {
 namespace {
 
-enum class Shape { step, ramp, bump, level, direction };
+enum class Shape { step, ramp, bump, saturating, level, direction };
 
 const char* shape_name(Shape s) {
   switch (s) {
     case Shape::step: return "step";
     case Shape::ramp: return "ramp";
     case Shape::bump: return "bump";
+    case Shape::saturating: return "saturating";
     case Shape::level: return "level";
     case Shape::direction: return "direction";
   }
@@ -29,14 +30,19 @@ const char* shape_name(Shape s) {
 Shape shape_of(const std::string& name) {
   if (name == "ramp") return Shape::ramp;
   if (name == "bump") return Shape::bump;
+  if (name == "saturating") return Shape::saturating;
   if (name == "level") return Shape::level;
   if (name == "direction") return Shape::direction;
   return Shape::step;
 }
 
+double saturating(double a_mm, double s0_mm) { return 1.0 - std::exp(-a_mm / s0_mm); }
+
 // The local shapes of x about centre c with width w: step tanh(z), ramp w·ln(1 + e^z) (slope 0
-// before c, 1 after), bump exp(−z²); z = (x − c)/w.
+// before c, 1 after), bump exp(−z²); z = (x − c)/w. Saturating: 1 − exp(−x/c) (c the signal's
+// constant, w unused), for a signal that starts at a natural zero.
 double local_shape(Shape shape, double x, double c, double w) {
+  if (shape == Shape::saturating) return saturating(x, c);
   const double z = (x - c) / w;
   switch (shape) {
     case Shape::step: return std::tanh(z);
@@ -45,29 +51,124 @@ double local_shape(Shape shape, double x, double c, double w) {
   }
 }
 
-double saturating(double a_mm, double s0_mm) { return 1.0 - std::exp(-a_mm / s0_mm); }
-
-// The matched-filter statistic of one basis column b over the valid stops `index`.
-double matched_statistic(const std::vector<double>& b, const std::vector<Vector3>& r, const std::vector<int>& index,
-                         double variance) {
-  double mean = 0.0;
-  for (int k : index) mean += b[k];
-  mean /= static_cast<double>(index.size());
-  Vector3 p = Vector3::Zero();
-  double bb = 0.0;
-  for (int k : index) {
-    const double d = b[k] - mean;
-    p += d * r[k];
-    bb += d * d;
-  }
-  return bb > 1e-300 ? p.squaredNorm() / (bb * variance) : 0.0;
-}
-
 constexpr double kGate = 25.0;          // one leg, or time: about a 3-component χ² at 1e-5
 constexpr double kCommonGate = 45.0;    // the sum over six legs: χ²₁₈ at about 2e-4
 constexpr double kExcessGate = 1.06;   // residual RMS over the floor below which nothing is scanned
 constexpr int kCentreSteps = 5;         // the term's centre grid: ±5 steps around the pre-scan's
 constexpr double kTravelGridSteps = 80.0, kTimeGridSteps = 80.0;
+constexpr int kScalarCandidates = 3;    // the recording-wide signals: the best few pass to the fit
+constexpr int kScanCentres = 20;        // the pre-scan's centres along a signal (5 % .. 95 % of its range)
+const double kScanWidths[] = {0.025, 0.06, 0.15};        // its widths, fractions of the range
+const double kScanConstants[] = {0.05, 0.15, 0.5, 1.5};  // a saturating response's, of the signal's end
+
+// The per-leg signals the local shapes run along (besides the usage responses below).
+const char* const kLegSignals[] = {"travel", "travel_since_reversal", "accumulated_travel"};
+
+const std::vector<double>& accumulated_flat(const EffectSignals& s) {
+  return s.cache.get("local accumulated travel", [&s] {
+    const std::vector<JointVector> A = accumulated_travel_mm(s);
+    std::vector<double> v(A.size() * (kLegCount + 1));
+    for (size_t k = 0; k < A.size(); ++k) {
+      for (int i = 0; i < kLegCount; ++i) v[k * (kLegCount + 1) + i] = A[k][i];
+      v[k * (kLegCount + 1) + kLegCount] = A[k].mean();
+    }
+    return v;
+  });
+}
+
+// A per-leg signal's value at (stop, leg): the travel q_i, the travel since the leg's last
+// reversal, its accumulated travel Σ|Δq_i|.
+double leg_signal_value(const EffectSignals& s, const std::string& signal, int stop, int leg) {
+  if (signal == "travel_since_reversal") return s.history.travel_since_reversal_mm[stop][leg];
+  if (signal == "accumulated_travel") return accumulated_flat(s)[stop * (kLegCount + 1) + leg];
+  return s.q_mm[stop][leg];
+}
+
+bool leg_signal_available(const EffectSignals& s, const std::string& signal) {
+  if (signal == "travel_since_reversal") return static_cast<int>(s.history.travel_since_reversal_mm.size()) == s.stop_count();
+  return true;
+}
+
+// The recording-wide (one per stop) signals: the travel common to all legs (the mean of the six),
+// load_N, temp_C (lagged by lag_s > 0), each commanded pose coordinate.
+const char* const kScalarSignals[] = {"mean_travel", "load_N", "temp_C", "pose_x", "pose_y", "pose_z",
+                                      "pose_rx", "pose_ry", "pose_rz"};
+
+int pose_coordinate(const std::string& signal) {
+  const char* const names[] = {"pose_x", "pose_y", "pose_z", "pose_rx", "pose_ry", "pose_rz"};
+  for (int c = 0; c < 6; ++c) {
+    if (signal == names[c]) return c;
+  }
+  return -1;
+}
+
+// The series of a recording-wide signal (empty where the recording lacks it), cached.
+const std::vector<double>& scalar_series(const EffectSignals& s, const std::string& signal, double lag_s) {
+  return s.cache.get(SeriesCache::key(("local " + signal).c_str(), lag_s), [&] {
+    const int n = s.stop_count();
+    std::vector<double> x;
+    if (signal == "mean_travel") {
+      for (int k = 0; k < n; ++k) x.push_back(s.q_mm[k].mean());
+    } else if (signal == "load_N") {
+      if (static_cast<int>(s.load_N.size()) == n) x = s.load_N;
+    } else if (signal == "temp_C") {
+      if (static_cast<int>(s.temperature_C.size()) == n) {
+        x = lag_s > 0.0 && static_cast<int>(s.time_s.size()) == n ? first_order_lag(s.temperature_C, s.time_s, lag_s)
+                                                                  : s.temperature_C;
+      }
+    } else if (const int c = pose_coordinate(signal); c >= 0 && static_cast<int>(s.nominal_poses.size()) == n) {
+      for (int k = 0; k < n; ++k) x.push_back(s.nominal_poses[k].components()[c]);
+    }
+    return x;
+  });
+}
+
+// The matched-filter statistic of basis columns over the valid stops, in one pass: for a column
+// b, T = |Σ_k (b_k − b̄)·r_k|² / (Σ_k (b_k − b̄)²·σ²).
+struct MatchedFilter {
+  const std::vector<Vector3>& r;
+  const std::vector<int>& index;
+  double variance;
+  Vector3 r_sum = Vector3::Zero();
+  MatchedFilter(const std::vector<Vector3>& residual, const std::vector<int>& idx, double var)
+      : r(residual), index(idx), variance(var) {
+    for (int k : index) r_sum += r[k];
+  }
+  template <class Basis>
+  double operator()(Basis&& basis) const {
+    double sb = 0.0, sbb = 0.0;
+    Vector3 p = Vector3::Zero();
+    for (int k : index) {
+      const double v = basis(k);
+      sb += v;
+      sbb += v * v;
+      p += v * r[k];
+    }
+    const double mean = sb / static_cast<double>(index.size());
+    const double bb = sbb - sb * mean;
+    if (!(bb > 1e-12 * sbb) || !(bb > 1e-300)) return 0.0;
+    p -= mean * r_sum;
+    return p.squaredNorm() / (bb * variance);
+  }
+};
+
+// The scan grid of one shape along a signal whose values over the valid stops span lo..hi:
+// (centre, width) pairs; a saturating response's (constant, 0), only where the signal starts at a
+// natural zero (lo ≥ 0, hi > 0).
+std::vector<std::pair<double, double>> scan_grid(Shape shape, double lo, double hi) {
+  std::vector<std::pair<double, double>> grid;
+  const double range = hi - lo;
+  if (!(range > 1e-9)) return grid;
+  if (shape == Shape::saturating) {
+    if (lo < 0.0 || !(hi > 0.0)) return grid;
+    for (double f : kScanConstants) grid.emplace_back(f * hi, 0.0);
+    return grid;
+  }
+  for (double fraction : kScanWidths) {
+    for (int j = 0; j < kScanCentres; ++j) grid.emplace_back(lo + range * (0.05 + 0.9 * j / (kScanCentres - 1)), fraction * range);
+  }
+  return grid;
+}
 
 }  // namespace
 
@@ -93,12 +194,8 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
   double ss = 0.0;
   for (int k : index) ss += residual_mm[k].squaredNorm();
   if (ss / (3.0 * index.size()) <= kExcessGate * kExcessGate * variance) return out;
-  std::vector<double> b(n, 0.0);
-  auto score = [&](const std::function<double(int)>& basis) {
-    for (int k : index) b[k] = basis(k);
-    return matched_statistic(b, residual_mm, index, variance);
-  };
-  const bool has_direction = !s.history.direction.empty();
+  const MatchedFilter score(residual_mm, index, variance);
+  const bool has_direction = static_cast<int>(s.history.direction.size()) == n;
   const bool in_time = !s.time_s.empty();
   std::vector<double> x_time(n);
   for (int k = 0; k < n; ++k) x_time[k] = in_time ? s.time_s[k] : static_cast<double>(k);
@@ -123,40 +220,125 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
     direction_reference[leg] = score([&](int k) { return s.history.direction[k][leg]; });
     common_direction_reference += direction_reference[leg];
   }
-  const JointVector& travel_reference = direction_reference;
-  const double common_travel_reference = common_direction_reference;
 
-  // Along the travel: per leg, and summed over the six legs on one grid of absolute travel.
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (int k : index) {
-    lo = std::min(lo, s.q_mm[k].minCoeff());
-    hi = std::max(hi, s.q_mm[k].maxCoeff());
-  }
-  const double range = hi - lo;
-  if (range > 1e-6) {
-    constexpr int kCentres = 20;
-    for (Shape shape : {Shape::step, Shape::ramp}) {
-      LocalBasisCandidate best_leg, best_common;
-      double best_leg_excess = 0.0;
-      for (double fraction : {0.025, 0.06, 0.15}) {
-        const double w = fraction * range;
-        for (int j = 0; j < kCentres; ++j) {
-          const double c = lo + range * (0.05 + 0.9 * j / (kCentres - 1));
-          double sum = 0.0;
-          for (int leg = 0; leg < kLegCount; ++leg) {
-            const double t = score([&](int k) { return local_shape(shape, s.q_mm[k][leg], c, w); });
-            sum += t;
-            if (t - travel_reference[leg] > best_leg_excess) {
-              best_leg_excess = t - travel_reference[leg];
-              best_leg = {"travel", shape_name(shape), leg, c, w, t};
-            }
+  // Along each per-leg signal: per leg, and summed over the six legs on one grid of the signal's
+  // value (all legs as one). The references besides the direction: the travel since reversal, its
+  // linear form and the lost motion (direction × saturating in it, the dictionary's); the
+  // accumulated travel, its linear form and the time's global forms (it grows with time). Along
+  // the travel every shape (step, ramp, bump) passes on its own; along the others the best shape.
+  for (const char* signal_name : kLegSignals) {
+    const std::string signal = signal_name;
+    if (!leg_signal_available(s, signal)) continue;
+    const bool travel = signal == "travel";
+    std::vector<double> xs(static_cast<size_t>(n) * kLegCount);  // the signal at (stop, leg), once
+    for (int k = 0; k < n; ++k) {
+      for (int leg = 0; leg < kLegCount; ++leg) xs[k * kLegCount + leg] = leg_signal_value(s, signal, k, leg);
+    }
+    auto value = [&xs](int k, int leg) { return xs[k * kLegCount + leg]; };
+    JointVector reference = direction_reference;
+    if (!travel) {
+      for (int leg = 0; leg < kLegCount; ++leg) {
+        double& ref = reference[leg];
+        ref = std::max(ref, score([&](int k) { return value(k, leg); }));
+        if (signal == "accumulated_travel") ref = std::max(ref, time_reference);
+        if (signal == "travel_since_reversal" && has_direction) {
+          for (double s0 : {0.3, 1.0, 3.0, 10.0, 30.0}) {
+            ref = std::max(ref, score([&](int k) {
+              return s.history.direction[k][leg] * saturating(s.history.travel_since_reversal_mm[k][leg], s0);
+            }));
           }
-          if (sum > best_common.score) best_common = {"travel", shape_name(shape), -1, c, w, sum};
         }
       }
-      if (best_leg_excess > kGate) out.push_back(best_leg);
-      if (best_common.score - common_travel_reference > kCommonGate) out.push_back(best_common);
     }
+    const double common_reference = travel ? common_direction_reference : reference.sum();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int k : index) {
+      for (int leg = 0; leg < kLegCount; ++leg) {
+        const double v = value(k, leg);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+    LocalBasisCandidate best_leg_any, best_common_any;
+    double best_leg_any_excess = 0.0, best_common_any_excess = 0.0;
+    for (Shape shape : {Shape::step, Shape::ramp, Shape::bump, Shape::saturating}) {
+      if (travel && shape == Shape::saturating) continue;  // the travel has no natural zero
+      // (the accumulated travel's saturating response is the usage response, below)
+      if (signal == "accumulated_travel" && shape == Shape::saturating) continue;
+      LocalBasisCandidate best_leg, best_common;
+      double best_leg_excess = 0.0;
+      for (const auto& [c, w] : scan_grid(shape, lo, hi)) {
+        double sum = 0.0;
+        for (int leg = 0; leg < kLegCount; ++leg) {
+          const double t = score([&](int k) { return local_shape(shape, value(k, leg), c, w); });
+          sum += t;
+          if (t - reference[leg] > best_leg_excess) {
+            best_leg_excess = t - reference[leg];
+            best_leg = {signal, shape_name(shape), leg, c, w, t};
+          }
+        }
+        if (sum > best_common.score) best_common = {signal, shape_name(shape), -1, c, w, sum};
+      }
+      const double common_excess = best_common.score - common_reference;
+      if (travel) {
+        if (best_leg_excess > kGate) out.push_back(best_leg);
+        if (common_excess > kCommonGate) out.push_back(best_common);
+        continue;
+      }
+      if (best_leg_excess > best_leg_any_excess) {
+        best_leg_any_excess = best_leg_excess;
+        best_leg_any = best_leg;
+      }
+      if (common_excess > best_common_any_excess) {
+        best_common_any_excess = common_excess;
+        best_common_any = best_common;
+      }
+    }
+    if (best_leg_any_excess > kGate) out.push_back(best_leg_any);
+    if (best_common_any_excess > kCommonGate) out.push_back(best_common_any);
+  }
+
+  // Along each recording-wide signal (the mean travel, load_N, temp_C and its lags, each pose
+  // coordinate): its best shape, where it beats the signal's global forms (linear and quadratic,
+  // the polynomials the dictionary's load, temperature and pose terms have) by the gate; of these
+  // the kScalarCandidates strongest pass. One statistic serves every target (one leg, all legs,
+  // the platform's orientation, the instrument's frame): the fit at each tells them apart.
+  {
+    std::vector<std::pair<double, LocalBasisCandidate>> scalar;
+    std::vector<double> lags = {0.0};
+    if (span > 0.0 && in_time) {
+      for (double f : {0.06, 0.25}) lags.push_back(f * span);
+    }
+    for (const char* signal_name : kScalarSignals) {
+      const std::string signal = signal_name;
+      for (double lag : lags) {
+        if (lag > 0.0 && signal != "temp_C") continue;
+        const std::vector<double>& x = scalar_series(s, signal, lag);
+        if (static_cast<int>(x.size()) != n) continue;
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo, mean = 0.0;
+        for (int k : index) {
+          lo = std::min(lo, x[k]);
+          hi = std::max(hi, x[k]);
+          mean += x[k];
+        }
+        mean /= static_cast<double>(index.size());
+        if (!(hi - lo > 1e-9)) continue;
+        const double reference = std::max(score([&](int k) { return x[k]; }),
+                                          score([&](int k) { return (x[k] - mean) * (x[k] - mean); }));
+        LocalBasisCandidate best;
+        for (Shape shape : {Shape::step, Shape::ramp, Shape::bump, Shape::saturating}) {
+          if (shape == Shape::saturating && signal != "load_N") continue;  // the one with a natural zero
+          for (const auto& [c, w] : scan_grid(shape, lo, hi)) {
+            const double t = score([&](int k) { return local_shape(shape, x[k], c, w); });
+            if (t > best.score) best = {signal, shape_name(shape), -1, c, w, t};
+          }
+        }
+        best.lag_s = lag;
+        if (best.score - reference > kGate) scalar.emplace_back(best.score - reference, best);
+      }
+    }
+    std::sort(scalar.begin(), scalar.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (size_t j = 0; j < scalar.size() && j < static_cast<size_t>(kScalarCandidates); ++j) out.push_back(scalar[j].second);
   }
 
   // In time (else in stop order): a bump at the measurement.
@@ -179,13 +361,14 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
   // travel (s0 → 0; direction). (Not the time responses: a leg's own usage and a time response
   // look alike to this filter, and only the fit at the leg tells them apart.)
   {
-    const std::vector<JointVector> A = accumulated_travel_mm(s);
+    const std::vector<double>& A = accumulated_flat(s);
     for (Shape shape : {Shape::level, Shape::direction}) {
       if (shape == Shape::direction && !has_direction) continue;
       LocalBasisCandidate best_leg, best_common;
       double best_leg_excess = 0.0, best_common_excess = 0.0;
       for (int leg = -1; leg < kLegCount; ++leg) {
-        auto used = [&](int k) { return leg < 0 ? A[k].mean() : A[k][leg]; };
+        const int column = leg < 0 ? kLegCount : leg;
+        auto used = [&](int k) { return A[k * (kLegCount + 1) + column]; };
         const double a_end = used(n - 1);
         if (!(a_end > 0.0)) continue;
         const int first = leg < 0 ? 0 : leg, last = leg < 0 ? kLegCount : leg + 1;
@@ -195,7 +378,7 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
         } else {
           reference = leg < 0 ? common_direction_reference : direction_reference[leg];
         }
-        for (double fraction : {0.05, 0.15, 0.5, 1.5}) {
+        for (double fraction : kScanConstants) {
           const double s0 = fraction * a_end;
           double sum = 0.0;
           // All legs: the same response on every leg, summed over the legs' statistics (as above).
@@ -325,42 +508,199 @@ void set_width(LocalForm& f, double w, double w_std, const std::vector<double>& 
   f.second_grid = widths;
 }
 
-LocalForm travel_local(Shape shape, bool common, double c, double w, double step_mm, double w_std,
-                       const std::vector<double>& centres, const std::vector<double>& widths) {
+// The texts of a shape: its formula of x about c with width w, and what it means.
+std::string shape_formula(Shape shape, const std::string& x, const std::string& c, const std::string& w) {
+  switch (shape) {
+    case Shape::step: return "tanh((" + x + " - " + c + ")/" + w + ")";
+    case Shape::ramp: return w + "*ln(1 + exp((" + x + " - " + c + ")/" + w + "))";
+    case Shape::bump: return "exp(-((" + x + " - " + c + ")/" + w + ")^2)";
+    default: return "(1 - exp(-" + x + "/" + c + "))";
+  }
+}
+
+std::string shape_coefficient(Shape shape, const std::string& unit_per_signal) {
+  switch (shape) {
+    case Shape::step: return "half_step_mm";
+    case Shape::ramp: return "slope_mm_per_" + unit_per_signal;
+    case Shape::bump: return "bump_mm";
+    default: return "saturated_mm";
+  }
+}
+
+std::string shape_evidence(Shape shape, const std::string& along) {
+  switch (shape) {
+    case Shape::step: return "steps across one region of " + along;
+    case Shape::ramp: return "bends at one point of " + along;
+    case Shape::bump: return "rises and falls again over one region of " + along;
+    default: return "saturates along " + along;
+  }
+}
+
+// A step, ramp or bump (or, where the signal starts at a natural zero, a saturating response)
+// along a per-leg signal (the travel, the travel since reversal, the accumulated travel), on one
+// leg (common false) or alike on every leg, at centre c (mm) with width w; the centre (a
+// saturating response's constant) is the scanned constant, the width the second.
+LocalForm leg_signal_local(const std::string& signal, Shape shape, bool common, double c, double w, double w_std,
+                           const std::vector<double>& centres, const std::vector<double>& widths) {
   LocalForm f;
-  const bool ramp = shape == Shape::ramp;
-  f.name = std::string(common ? "common_" : "") + (ramp ? "travel_ramp_local" : "travel_step_local");
+  const bool travel = signal == "travel", since = signal == "travel_since_reversal";
+  const bool sat = shape == Shape::saturating;
+  const std::string stem = travel ? "travel" : since ? "reversal_travel" : "usage";
+  f.name = std::string(common ? "common_" : "") + stem + "_" + shape_name(shape) + (sat ? "" : "_local");
+  if (travel && shape == Shape::ramp) f.name = std::string(common ? "common_" : "") + "travel_ramp_local";
   f.site = common ? ModelSite::all_legs : ModelSite::leg;
-  f.coefficients = {ramp ? "lead_change_mm_per_mm" : "half_step_mm"};
-  f.signal_name = "q_mm";
-  f.family = "joint";
+  f.coefficients = {travel && shape == Shape::ramp ? "lead_change_mm_per_mm" : shape_coefficient(shape, "mm")};
+  const std::string x = travel ? "q_i" : since ? "s_i" : "A_i";
+  f.signal_name = travel ? "q_mm" : since ? "travel_since_reversal_mm" : "accumulated_travel_mm";
+  f.family = since ? "reversal_travel" : "joint";
   const std::string cw = format_number("%.4g", c) + " mm";
-  const std::string wt = format_number("%.3g", w) + " mm";
-  f.formula = "dq_i = c" + std::string(common ? "" : "_i") + " * " +
-              (ramp ? "w*ln(1 + exp((q_i - " + cw + ")/w))" : "tanh((q_i - " + cw + ")/w)") + ", w = " + wt +
-              (common ? " for every leg i" : "") + " (centre and width scanned)";
-  f.physics = std::string(common ? "Every screw's" : "The screw's") +
-              (ramp ? " lead changes over part of its length (a section reground or worn): the travel error bends "
-                      "there and grows in proportion beyond it"
-                    : " travel error steps over a short part of its length (a reground or worn section, a joint "
-                      "between two screw lengths): an offset that changes across one region of the travel") +
-              ", not a smooth function of the whole stroke.";
-  f.evidence = ramp ? "bends at one point of its travel" : "steps across one region of its travel";
-  f.joint = [shape, c, w](const EffectSignals& s, int stop, int leg, double* b) {
-    b[0] = local_shape(shape, s.q_mm[stop][leg], c, w);
+  f.formula = "dq_i = c" + std::string(common ? "" : "_i") + " * " + shape_formula(shape, x, cw, "w") +
+              (sat ? "" : ", w = " + format_number("%.3g", w) + " mm") + (common ? " for every leg i" : "") +
+              (since ? ", s_i the travel since the leg's last reversal" : "") +
+              (signal == "accumulated_travel" ? ", A_i the leg's accumulated travel (sum of |moves|)" : "") +
+              (sat ? " (constant scanned)" : " (centre and width scanned)");
+  const std::string who = common ? "Every screw's" : "The screw's";
+  if (travel) {
+    f.physics = who + std::string(shape == Shape::ramp ? " lead changes over part of its length (a section reground or "
+                                                         "worn): the travel error bends there and grows in proportion "
+                                                         "beyond it"
+                                  : shape == Shape::bump ? " travel error rises and falls again over one short part of "
+                                                           "its length (a damaged or worn zone, a local lead error "
+                                                           "copied from a grinder's master screw)"
+                                                         : " travel error steps over a short part of its length (a "
+                                                           "reground or worn section, a joint between two screw "
+                                                           "lengths): an offset that changes across one region of "
+                                                           "the travel") +
+                ", not a smooth function of the whole stroke.";
+  } else if (since) {
+    f.physics = who + std::string(" travel error depends on how far the carriage has run since it last turned round "
+                                  "(a preload, a belt or a coupling that winds up after each reversal), with a shape "
+                                  "along that travel no polynomial of the stroke gives.");
+  } else {
+    f.physics = who + std::string(" travel error changes with its use, not with time: at one stage of its accumulated "
+                                  "travel (a nut wearing in, a lubricant spreading, a preload settling).");
+  }
+  f.evidence = shape_evidence(shape, travel ? "its travel" : since ? "its travel since reversal" : "its accumulated travel");
+  f.joint = [signal, shape, c, w](const EffectSignals& s, int stop, int leg, double* b) {
+    b[0] = local_shape(shape, leg_signal_value(s, signal, stop, leg), c, w);
   };
-  f.signal = [](const EffectSignals& s, int stop, int leg) { return s.q_mm[stop][leg]; };
-  f.constant_name = "centre_mm";
+  f.signal = [signal](const EffectSignals& s, int stop, int leg) { return leg_signal_value(s, signal, stop, leg); };
+  f.constant_name = sat ? "constant_mm" : "centre_mm";
   f.constant = c;
-  f.constants = 2;  // the centre and the width
+  f.constants = sat ? 1 : 2;  // the centre and the width
   f.grid = centres;
-  set_width(f, w, w_std, widths, "width_mm");
-  f.make = [shape, common, w, step_mm, w_std, centres, widths](double v) {
-    return travel_local(shape, common, v, w, step_mm, w_std, centres, widths);
+  f.make = [signal, shape, common, w, w_std, centres, widths](double v) {
+    return leg_signal_local(signal, shape, common, v, w, w_std, centres, widths);
   };
-  f.make_second = [shape, common, c, step_mm, centres, widths](double v, double sd) {
-    return travel_local(shape, common, c, v, step_mm, sd, centres, widths);
+  if (!sat) {
+    set_width(f, w, w_std, widths, "width_mm");
+    f.make_second = [signal, shape, common, c, centres, widths](double v, double sd) {
+      return leg_signal_local(signal, shape, common, c, v, sd, centres, widths);
+    };
+  }
+  return f;
+}
+
+// Where a recording-wide signal's shape acts: one leg's joint, every leg's joint alike, the
+// platform's orientation (rx, ry, rz), the instrument's frame (x, y, z; the platform's and the
+// instrument's position offsets are the same columns of the model).
+enum class Target { leg, all_legs, platform, measurement };
+
+std::string scalar_unit(const std::string& signal) {
+  if (signal == "load_N") return "N";
+  if (signal == "temp_C") return "C";
+  if (signal == "pose_rx" || signal == "pose_ry" || signal == "pose_rz") return "rad";
+  return "mm";
+}
+
+std::string scalar_text(const std::string& signal, double lag_s) {
+  if (signal == "mean_travel") return "q_mean";
+  if (signal == "temp_C") return lag_s > 0.0 ? "lag(temp_C, " + format_number("%.4g", lag_s) + " s)" : "temp_C";
+  if (signal == "load_N") return "load_N";
+  return signal.substr(5);  // the pose coordinate: x .. rz
+}
+
+// A step, ramp, bump or saturating response along a recording-wide signal at one target; the
+// centre (a saturating response's constant) and the width scanned as along a leg's signal.
+LocalForm scalar_local(const std::string& signal, double lag_s, Shape shape, Target target, double c, double w,
+                       double w_std, const std::vector<double>& centres, const std::vector<double>& widths) {
+  LocalForm f;
+  const bool sat = shape == Shape::saturating;
+  const std::string unit = scalar_unit(signal), x = scalar_text(signal, lag_s);
+  const std::string stem = signal == "temp_C" ? "temperature" : signal == "load_N" ? "load" : signal;
+  const char* prefix = target == Target::leg        ? "leg_"
+                       : target == Target::all_legs ? "common_"
+                       : target == Target::platform ? "platform_rotation_"
+                                                    : "instrument_";
+  f.name = prefix + stem + "_" + shape_name(shape) + (sat ? "" : "_local");
+  const std::string cw = format_number("%.4g", c) + " " + unit;
+  const std::string shape_text = shape_formula(shape, x, cw, "w");
+  const std::string tail = (sat ? "" : ", w = " + format_number("%.3g", w) + " " + unit) +
+                           (signal == "mean_travel" ? ", q_mean the six legs' mean travel" : "") +
+                           (sat ? " (constant scanned)" : " (centre and width scanned)");
+  const std::string coefficient = shape_coefficient(shape, unit);
+  const std::string along = "the " + (signal == "mean_travel" ? std::string("legs' mean travel")
+                                      : signal == "load_N"    ? std::string("load")
+                                      : signal == "temp_C"    ? std::string("temperature")
+                                                              : "platform's commanded " + signal.substr(5));
+  switch (target) {
+    case Target::leg:
+    case Target::all_legs: {
+      const bool common = target == Target::all_legs;
+      f.site = common ? ModelSite::all_legs : ModelSite::leg;
+      f.coefficients = {coefficient};
+      f.formula = "dq_i = c" + std::string(common ? "" : "_i") + " * " + shape_text + (common ? " for every leg i" : "") + tail;
+      f.physics = std::string(common ? "Every drive's" : "The drive's") + " travel error follows " + along +
+                  " over one part of its range only (a belt, a coupling or a preload that takes up, slips or "
+                  "saturates), a shape no polynomial of it gives.";
+      f.joint = [signal, lag_s, shape, c, w](const EffectSignals& s, int stop, int, double* b) {
+        b[0] = local_shape(shape, scalar_series(s, signal, lag_s)[stop], c, w);
+      };
+      break;
+    }
+    case Target::platform:
+      f.site = ModelSite::platform;
+      for (const char* comp : {"rx", "ry", "rz"}) f.coefficients.push_back(std::string(comp) + "_" + (shape == Shape::ramp ? "rad_per_" + unit : std::string("rad")));
+      f.formula = "d(rx, ry, rz)_platform = (a, b, c) * " + shape_text + tail;
+      f.physics = "The platform's orientation changes with " + along +
+                  " over one part of its range only (a joint that takes up or slips there), a shape no polynomial of it "
+                  "gives, while the legs keep their lengths.";
+      f.pose = [signal, lag_s, shape, c, w](const EffectSignals& s, int stop, double* a) {
+        const double v = local_shape(shape, scalar_series(s, signal, lag_s)[stop], c, w);
+        for (int comp = 0; comp < 3; ++comp) a[6 * comp + 3 + comp] = v;
+      };
+      break;
+    case Target::measurement:
+      f.site = ModelSite::measurement;
+      for (const char* comp : {"x", "y", "z"}) f.coefficients.push_back(std::string(comp) + "_" + coefficient);
+      f.formula = "d(x, y, z)_measured = (a, b, c) * " + shape_text + tail;
+      f.physics = "The instrument's reading shifts with " + along +
+                  " over one part of its range only (its stand, its frame or its compensation responding there), by "
+                  "the same vector wherever the platform is.";
+      f.pose = [signal, lag_s, shape, c, w](const EffectSignals& s, int stop, double* a) {
+        const double v = local_shape(shape, scalar_series(s, signal, lag_s)[stop], c, w);
+        for (int comp = 0; comp < 3; ++comp) a[6 * comp + comp] = v;
+      };
+      break;
+  }
+  f.signal_name = signal == "mean_travel" ? "mean_q_mm" : signal == "temp_C" ? "temp_C" : signal == "load_N" ? "load_N"
+                                                                                       : signal.substr(5) + "_" + unit;
+  f.family = signal == "mean_travel" ? "joint" : signal == "load_N" ? "load" : signal == "temp_C" ? "temperature" : "pose";
+  f.evidence = shape_evidence(shape, along);
+  f.signal = [signal, lag_s](const EffectSignals& s, int stop, int) { return scalar_series(s, signal, lag_s)[stop]; };
+  f.constant_name = (sat ? "constant_" : "centre_") + unit;
+  f.constant = c;
+  f.constants = sat ? 1 : 2;
+  f.grid = centres;
+  f.make = [signal, lag_s, shape, target, w, w_std, centres, widths](double v) {
+    return scalar_local(signal, lag_s, shape, target, v, w, w_std, centres, widths);
   };
+  if (!sat) {
+    set_width(f, w, w_std, widths, "width_" + unit);
+    f.make_second = [signal, lag_s, shape, target, c, centres, widths](double v, double sd) {
+      return scalar_local(signal, lag_s, shape, target, c, v, sd, centres, widths);
+    };
+  }
   return f;
 }
 
@@ -508,21 +848,49 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
   }
   const double q_max = std::max({1e-6, std::abs(lo), std::abs(hi)});
   common_sc.half.setConstant(q_max);
+  // A rotation target only where the residual has rotations.
+  bool rotation_measured = false;
+  for (const Vector6& g : s.geometry_residual) rotation_measured = rotation_measured || std::isfinite(g[3]);
+  auto saturating_grid = [](double s0) {
+    std::vector<double> grid;
+    for (double f : {0.4, 0.55, 0.75, 1.0, 1.35, 1.8, 2.5}) grid.push_back(f * s0);
+    return grid;
+  };
   for (const LocalBasisCandidate& c : s.candidate_local_bases) {
     const Shape shape = shape_of(c.shape);
     const bool common = c.leg < 0;
-    if (c.signal == "travel") {
-      const double step = (hi - lo) / kTravelGridSteps;
-      add(travel_local(shape, common, c.centre, c.width, step, 0.0, centre_grid(c.centre, step), width_grid(c.width, hi - lo)));
+    const bool sat = shape == Shape::saturating;
+    if (c.signal == "travel" || c.signal == "travel_since_reversal" || c.signal == "accumulated_travel") {
+      if (!leg_signal_available(s, c.signal)) continue;
+      double l = std::numeric_limits<double>::infinity(), h = -l;
+      for (int k = 0; k < n; ++k) {
+        for (int i = 0; i < kLegCount; ++i) {
+          l = std::min(l, leg_signal_value(s, c.signal, k, i));
+          h = std::max(h, leg_signal_value(s, c.signal, k, i));
+        }
+      }
+      const double step = (h - l) / kTravelGridSteps;
+      add(leg_signal_local(c.signal, shape, common, c.centre, c.width, 0.0,
+                           sat ? saturating_grid(c.centre) : centre_grid(c.centre, step),
+                           sat ? std::vector<double>{} : width_grid(c.width, h - l)));
     } else if (c.signal == "time") {
       const bool in_time = !s.time_s.empty();
       const double span = in_time ? s.time_s.back() - s.time_s.front() : static_cast<double>(n - 1);
       add(instrument_bump(in_time, c.centre, c.width, 0.0, centre_grid(c.centre, span / kTimeGridSteps), width_grid(c.width, span)));
     } else if (c.signal == "usage") {
       if (shape == Shape::direction && s.history.direction.empty()) continue;
-      std::vector<double> grid;
-      for (double f : {0.4, 0.55, 0.75, 1.0, 1.35, 1.8, 2.5}) grid.push_back(f * c.centre);
-      add(usage_response(shape, common, c.centre, common ? common_sc : sc, grid));
+      add(usage_response(shape, common, c.centre, common ? common_sc : sc, saturating_grid(c.centre)));
+    } else {
+      const std::vector<double>& x = scalar_series(s, c.signal, c.lag_s);
+      if (static_cast<int>(x.size()) != n) continue;
+      const auto [l, h] = std::minmax_element(x.begin(), x.end());
+      const double range = *h - *l;
+      const std::vector<double> centres = sat ? saturating_grid(c.centre) : centre_grid(c.centre, range / kTravelGridSteps);
+      const std::vector<double> widths = sat ? std::vector<double>{} : width_grid(c.width, range);
+      for (Target target : {Target::leg, Target::all_legs, Target::platform, Target::measurement}) {
+        if (target == Target::platform && !rotation_measured) continue;
+        add(scalar_local(c.signal, c.lag_s, shape, target, c.centre, c.width, 0.0, centres, widths));
+      }
     }
   }
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 
 #include "hexaglide/diagnosis/diagnosis.hpp"
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
@@ -653,4 +654,175 @@ TEST(Discovery, ThePreScanFindsAStepAlongOneLegsTravelAndNothingInNoise) {
   EXPECT_NEAR(step->centre, -5.0, 5.0);
   EXPECT_GT(step->score, 25.0);
   EXPECT_TRUE(local_basis_candidates(s, pure, valid, 0.004).empty());
+}
+
+namespace {
+
+// Issue 12, round 7: every local shape along every signal. A 500-stop recording's signals with
+// a load, a temperature and commanded poses drawn at random (the pre-scan reads the signals
+// only, not their consistency), and a 4 µm noise.
+struct ScanFixture {
+  EffectSignals s;
+  std::vector<Vector3> noise;
+  std::vector<bool> valid;
+  ScanFixture() {
+    SynthesisOptions o;
+    o.stops = 500;
+    o.seed = 45;
+    const SynthesizedRecording m = synthesize_recording(paper_prototype(), o);
+    for (const RecordedStop& stop : m.recording.stops) s.q_mm.push_back(stop.q_mm);
+    s.history = motion_history(m.recording);
+    s.time_s = m.recording.time_s;
+    std::uint64_t z = 13;
+    auto uniform = [&z] {
+      z = z * 6364136223846793005ULL + 1442695040888963407ULL;
+      return static_cast<double>(z >> 11) / 9007199254740992.0;
+    };
+    const int n = s.stop_count();
+    for (int k = 0; k < n; ++k) {
+      s.load_N.push_back(200.0 * uniform());
+      s.temperature_C.push_back(20.0 + 4.0 * k / n + 0.02 * uniform());
+      s.nominal_poses.push_back(Pose::from_euler(Vector3(100.0 * uniform() - 50.0, 100.0 * uniform() - 50.0,
+                                                         60.0 * uniform() - 30.0),
+                                                 Vector3(0.1 * uniform() - 0.05, 0.1 * uniform() - 0.05, 0.0)));
+      const double a = 0.004 * std::sqrt(12.0);
+      noise.push_back(Vector3((uniform() - 0.5) * a, (uniform() - 0.5) * a, (uniform() - 0.5) * a));
+    }
+    valid.assign(n, true);
+  }
+};
+
+double shape_value(const std::string& shape, double x, double c, double w) {
+  const double u = (x - c) / w;
+  if (shape == "step") return std::tanh(u);
+  if (shape == "ramp") return w * std::log1p(std::exp(u));
+  if (shape == "bump") return std::exp(-u * u);
+  return 1.0 - std::exp(-x / c);
+}
+
+}  // namespace
+
+TEST(Discovery, ThePreScanFindsEveryShapeAlongEverySignalAtItsCentreAndWidth) {
+  const ScanFixture fx;
+  const EffectSignals& s = fx.s;
+  const int n = s.stop_count();
+  EXPECT_TRUE(local_basis_candidates(s, fx.noise, fx.valid, 0.004).empty());
+  // Each signal's value at (stop, leg): leg ≥ 0 a per-leg signal of that leg.
+  struct Signal {
+    std::string name;
+    int leg;
+    std::function<double(int)> x;
+  };
+  std::vector<JointVector> used = accumulated_travel_mm(s);
+  const std::vector<Signal> signals = {
+      {"travel", 2, [&](int k) { return s.q_mm[k][2]; }},
+      {"travel_since_reversal", 4, [&](int k) { return s.history.travel_since_reversal_mm[k][4]; }},
+      {"accumulated_travel", 1, [&](int k) { return used[k][1]; }},
+      {"mean_travel", -1, [&](int k) { return s.q_mm[k].mean(); }},
+      {"load_N", -1, [&](int k) { return s.load_N[k]; }},
+      {"temp_C", -1, [&](int k) { return s.temperature_C[k]; }},
+      {"pose_x", -1, [&](int k) { return s.nominal_poses[k].components()[0]; }},
+      {"pose_rx", -1, [&](int k) { return s.nominal_poses[k].components()[3]; }},
+  };
+  auto leg_value = [&](const std::string& name, int k, int leg) {
+    return name == "travel" ? s.q_mm[k][leg]
+           : name == "travel_since_reversal" ? s.history.travel_since_reversal_mm[k][leg] : used[k][leg];
+  };
+  for (const Signal& sig : signals) {
+    // The scan's range: over every leg for a per-leg signal (one grid of its value).
+    double lo = 1e300, hi = -1e300;
+    for (int k = 0; k < n; ++k) {
+      for (int leg = 0; leg < (sig.leg < 0 ? 1 : kLegCount); ++leg) {
+        const double v = sig.leg < 0 ? sig.x(k) : leg_value(sig.name, k, leg);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+    const double range = hi - lo;
+    std::vector<std::string> shapes = {"step", "ramp", "bump"};
+    if (sig.name == "travel_since_reversal" || sig.name == "load_N") shapes.push_back("saturating");
+    for (const std::string& shape : shapes) {
+      SCOPED_TRACE(sig.name + " " + shape);
+      // Off the scan's grid of centres (5 % .. 95 % of the range in 19 steps), on its width 0.06;
+      // a saturating response's constant 0.15 of the signal's end (its grid 0.05, 0.15, 0.5, 1.5).
+      const bool sat = shape == "saturating";
+      const double c = sat ? 0.15 * hi : lo + 0.43 * range, w = 0.06 * range;
+      const double size_mm = shape == "ramp" ? 0.012 / (0.3 * range) : 0.014;
+      std::vector<Vector3> r = fx.noise;
+      for (int k = 0; k < n; ++k) r[k] += size_mm * shape_value(shape, sig.x(k), c, w) * Vector3(0.8, -0.5, 0.33);
+      const std::vector<LocalBasisCandidate> found = local_basis_candidates(s, r, fx.valid, 0.004);
+      const LocalBasisCandidate* hit = nullptr;
+      for (const LocalBasisCandidate& f : found) {
+        // (Every leg's accumulated travel grows about alike with time: the fit, not this
+        // filter, tells which leg it is.)
+        const bool any_leg = sig.leg < 0 || sig.name == "accumulated_travel";
+        if (f.signal == sig.name && f.shape == shape && f.lag_s == 0.0 && (any_leg || f.leg == sig.leg)) hit = &f;
+      }
+      std::string listed;
+      for (const LocalBasisCandidate& f : found) listed += f.signal + " " + f.shape + " " + std::to_string(f.leg) + "; ";
+      ASSERT_NE(hit, nullptr) << listed;
+      if (sat) {
+        EXPECT_NEAR(hit->centre, c, 1e-6 * c);
+      } else if (shape == "ramp") {
+        // A ramp's knee spans its width, which trades with its centre: the centre within one
+        // step of the scan's grid and the width (the fit scans the width about the scan's).
+        EXPECT_LE(std::abs(hit->centre - c), 0.9 * range / 19.0 + w) << hit->centre << " vs " << c;
+      } else {
+        // Within one step of the scan's grid, at the width of the scan nearest the truth.
+        EXPECT_LE(std::abs(hit->centre - c), 0.9 * range / 19.0) << hit->centre << " vs " << c;
+        EXPECT_NEAR(hit->width, w, 1e-6 * w);
+      }
+      EXPECT_GT(hit->score, 25.0);
+    }
+  }
+}
+
+TEST(Discovery, ARecordingWideShapeIsOfferedAtEveryTargetTheSignalActsOn) {
+  ScanFixture fx;
+  EffectSignals& s = fx.s;
+  s.geometry_residual.assign(s.stop_count(), Vector6::Zero());  // rotations measured
+  LocalBasisCandidate c;
+  c.signal = "load_N";
+  c.shape = "saturating";
+  c.centre = 30.0;
+  s.candidate_local_bases = {c};
+  std::vector<std::shared_ptr<const PhysicsEffect>> terms;
+  add_local_families(s, terms);
+  std::map<std::string, ModelSite> made;
+  for (const auto& t : terms) made[t->name()] = t->site();
+  EXPECT_EQ(made.at("leg_load_saturating"), ModelSite::leg);
+  EXPECT_EQ(made.at("common_load_saturating"), ModelSite::all_legs);
+  EXPECT_EQ(made.at("platform_rotation_load_saturating"), ModelSite::platform);
+  EXPECT_EQ(made.at("instrument_load_saturating"), ModelSite::measurement);
+  // The basis is the shape of the signal at each stop, on every leg alike at the all-legs site.
+  for (const auto& t : terms) {
+    if (std::string(t->name()) != "common_load_saturating") continue;
+    double b = 0.0;
+    t->basis(s, 7, 3, &b);
+    EXPECT_NEAR(b, 1.0 - std::exp(-s.load_N[7] / 30.0), 1e-12);
+    ASSERT_EQ(t->constant_grid(s).size(), 7u);
+    EXPECT_NEAR(t->constant(), 30.0, 1e-12);
+  }
+}
+
+TEST(Discovery, ABumpAlongTheTravelOfEveryLegIsFoundAtAllLegsWithItsCentre) {
+  // Every screw carries the same local lead error: 14 µm over ±10 mm around q = −20 mm.
+  ConcealedEffect e;
+  e.effect = "batch_local_lead_error";
+  e.site = SynthesisSite::all_legs;
+  e.target = "joint_mm";
+  e.size = 0.014;
+  SignalFactor q = signal_factor("q_mm", SignalForm::gaussian);
+  q.scale = 10.0;
+  q.centre = -20.0;
+  e.factors = {q};
+  const Diagnosis d = diagnose(concealing(e, 46).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::all_legs);
+  const EffectFinding* f = finding_named(d, "common_travel_bump_local");
+  ASSERT_NE(f, nullptr) << d.verdict.text;
+  ASSERT_EQ(f->constants.size(), 2u);
+  EXPECT_LE(std::abs(f->constants[0].value - -20.0), f->constants[0].uncertainty)
+      << f->constants[0].value << " ± " << f->constants[0].uncertainty;
+  EXPECT_LE(std::abs(f->constants[1].value - 10.0), f->constants[1].uncertainty)
+      << f->constants[1].value << " ± " << f->constants[1].uncertainty;
 }
