@@ -58,7 +58,7 @@ constexpr int kCentreSteps = 5;         // the term's centre grid: ±5 steps aro
 constexpr double kTravelGridSteps = 80.0, kTimeGridSteps = 80.0;
 constexpr int kScalarCandidates = 3;    // the recording-wide signals: the best few pass to the fit
 constexpr int kScanCentres = 20;        // the pre-scan's centres along a signal (5 % .. 95 % of its range)
-const double kScanWidths[] = {0.025, 0.06, 0.15};        // its widths, fractions of the range
+const double kScanWidths[] = {0.01, 0.025, 0.06, 0.15};  // its widths, fractions of the range
 const double kScanConstants[] = {0.05, 0.15, 0.5, 1.5};  // a saturating response's, of the signal's end
 
 // The per-leg signals the local shapes run along (besides the usage responses below).
@@ -164,8 +164,11 @@ std::vector<std::pair<double, double>> scan_grid(Shape shape, double lo, double 
     for (double f : kScanConstants) grid.emplace_back(f * hi, 0.0);
     return grid;
   }
+  // Centres 5 % .. 95 % of the range, kScanCentres of them, or denser where the width is
+  // narrower than their spacing (a narrow bump between two centres would be missed).
   for (double fraction : kScanWidths) {
-    for (int j = 0; j < kScanCentres; ++j) grid.emplace_back(lo + range * (0.05 + 0.9 * j / (kScanCentres - 1)), fraction * range);
+    const int centres = std::max(kScanCentres, static_cast<int>(std::ceil(0.9 / fraction)) + 1);
+    for (int j = 0; j < centres; ++j) grid.emplace_back(lo + range * (0.05 + 0.9 * j / (centres - 1)), fraction * range);
   }
   return grid;
 }
@@ -869,7 +872,8 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
           h = std::max(h, leg_signal_value(s, c.signal, k, i));
         }
       }
-      const double step = (h - l) / kTravelGridSteps;
+      // The centre's steps: 1/80 of the range, finer for a narrow shape (a third of its width).
+      const double step = std::min((h - l) / kTravelGridSteps, c.width / 3.0);
       add(leg_signal_local(c.signal, shape, common, c.centre, c.width, 0.0,
                            sat ? saturating_grid(c.centre) : centre_grid(c.centre, step),
                            sat ? std::vector<double>{} : width_grid(c.width, h - l)));
@@ -885,7 +889,8 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
       if (static_cast<int>(x.size()) != n) continue;
       const auto [l, h] = std::minmax_element(x.begin(), x.end());
       const double range = *h - *l;
-      const std::vector<double> centres = sat ? saturating_grid(c.centre) : centre_grid(c.centre, range / kTravelGridSteps);
+      const std::vector<double> centres =
+          sat ? saturating_grid(c.centre) : centre_grid(c.centre, std::min(range / kTravelGridSteps, c.width / 3.0));
       const std::vector<double> widths = sat ? std::vector<double>{} : width_grid(c.width, range);
       for (Target target : {Target::leg, Target::all_legs, Target::platform, Target::measurement}) {
         if (target == Target::platform && !rotation_measured) continue;
