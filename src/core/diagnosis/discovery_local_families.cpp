@@ -493,11 +493,15 @@ std::vector<double> centre_grid(double centre, double step) {
 // (mm of q) with the pre-scan's width w; the centre is the scanned constant.
 // The widths a local basis scans: the pre-scan's × 0.5 .. 2, none above kMaxWidth of the
 // signal's range (broader, a step is a global S-curve, the travel polynomials' and time
-// responses' part).
+// responses' part). Along a signal other than time in quarter octaves (steps of 19 %, about two
+// standard deviations of a bump's width on a few hundred stops); in time in steps of about 25 %
+// (the time bump's grid of round 5).
 constexpr double kMaxWidth = 0.2;
-std::vector<double> width_grid(double w, double range) {
+std::vector<double> width_grid(double w, double range, bool in_time = false) {
   std::vector<double> grid;
-  for (double f : {0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0}) {
+  const std::vector<double> factors = in_time ? std::vector<double>{0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0}
+                                              : std::vector<double>{0.5, 0.595, 0.707, 0.841, 1.0, 1.189, 1.414, 1.682, 2.0};
+  for (double f : factors) {
     if (f * w <= kMaxWidth * range) grid.push_back(f * w);
   }
   return grid;
@@ -880,7 +884,7 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
     } else if (c.signal == "time") {
       const bool in_time = !s.time_s.empty();
       const double span = in_time ? s.time_s.back() - s.time_s.front() : static_cast<double>(n - 1);
-      add(instrument_bump(in_time, c.centre, c.width, 0.0, centre_grid(c.centre, span / kTimeGridSteps), width_grid(c.width, span)));
+      add(instrument_bump(in_time, c.centre, c.width, 0.0, centre_grid(c.centre, span / kTimeGridSteps), width_grid(c.width, span, true)));
     } else if (c.signal == "usage") {
       if (shape == Shape::direction && s.history.direction.empty()) continue;
       add(usage_response(shape, common, c.centre, common ? common_sc : sc, saturating_grid(c.centre)));
