@@ -45,7 +45,11 @@ double local_shape(Shape shape, double x, double c, double w) {
   if (shape == Shape::saturating) return saturating(x, c);
   const double z = (x - c) / w;
   switch (shape) {
-    case Shape::step: return std::tanh(z);
+    case Shape::step: {
+      // tanh z = sign(z)·(1 − 2/(e^{2|z|} + 1)), one exp (the library's tanh is several times slower)
+      const double t = 1.0 - 2.0 / (std::exp(2.0 * std::abs(z)) + 1.0);
+      return z < 0.0 ? -t : t;
+    }
     case Shape::ramp: return w * (z > 0.0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z)));
     default: return std::exp(-z * z);
   }
@@ -58,7 +62,7 @@ constexpr int kCentreSteps = 5;         // the term's centre grid: ±5 steps aro
 constexpr double kTravelGridSteps = 80.0, kTimeGridSteps = 80.0;
 constexpr int kScalarCandidates = 3;    // the recording-wide signals: the best few pass to the fit
 constexpr int kScanCentres = 20;        // the pre-scan's centres along a signal (5 % .. 95 % of its range)
-const double kScanWidths[] = {0.01, 0.025, 0.06, 0.15};  // its widths, fractions of the range
+const double kScanWidths[] = {0.01, 0.025, 0.06, 0.15};  // its widths, fractions of the range (1 %: bumps)
 const double kScanConstants[] = {0.05, 0.15, 0.5, 1.5};  // a saturating response's, of the signal's end
 
 // The per-leg signals the local shapes run along (besides the usage responses below).
@@ -167,10 +171,86 @@ std::vector<std::pair<double, double>> scan_grid(Shape shape, double lo, double 
   // Centres 5 % .. 95 % of the range, kScanCentres of them, or denser where the width is
   // narrower than their spacing (a narrow bump between two centres would be missed).
   for (double fraction : kScanWidths) {
+    if (fraction < kScanWidths[1] && shape != Shape::bump) continue;  // narrower, a step or ramp is the same
     const int centres = std::max(kScanCentres, static_cast<int>(std::ceil(0.9 / fraction)) + 1);
     for (int j = 0; j < centres; ++j) grid.emplace_back(lo + range * (0.05 + 0.9 * j / (centres - 1)), fraction * range);
   }
   return grid;
+}
+
+// One signal over the valid stops in ascending order with the residual and prefix sums, so that a
+// local shape's statistic costs only the stops where it is not flat: a bump is 0 beyond ±4 widths
+// (e^−16), a step ±1 beyond ±6 (1 − tanh 6 = 1e−5), a ramp 0 before and x − c after (the
+// softplus's tails, 2.5e−3 of a width): there the sums come from the prefix sums.
+struct SortedSignal {
+  std::vector<double> x, sx, sxx;  // values; prefix sums of x and x² (size m + 1)
+  std::vector<Vector3> r, sr, sxr;  // residuals; prefix sums of r and x·r
+  double lo = 0.0, hi = 0.0;
+};
+
+template <class Value>
+SortedSignal sorted_signal(Value&& value, const std::vector<Vector3>& residual, const std::vector<int>& index) {
+  SortedSignal g;
+  const size_t m = index.size();
+  std::vector<std::pair<double, int>> order(m);
+  for (size_t j = 0; j < m; ++j) order[j] = {value(index[j]), index[j]};
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  g.x.resize(m);
+  g.r.resize(m);
+  g.sx.assign(m + 1, 0.0);
+  g.sxx.assign(m + 1, 0.0);
+  g.sr.assign(m + 1, Vector3::Zero());
+  g.sxr.assign(m + 1, Vector3::Zero());
+  for (size_t j = 0; j < m; ++j) {
+    const double x = order[j].first;
+    g.x[j] = x;
+    g.r[j] = residual[order[j].second];
+    g.sx[j + 1] = g.sx[j] + x;
+    g.sxx[j + 1] = g.sxx[j] + x * x;
+    g.sr[j + 1] = g.sr[j] + g.r[j];
+    g.sxr[j + 1] = g.sxr[j] + x * g.r[j];
+  }
+  if (m > 0) {
+    g.lo = g.x.front();
+    g.hi = g.x.back();
+  }
+  return g;
+}
+
+// The matched-filter statistic (as MatchedFilter) of a shape along a sorted signal.
+double sorted_statistic(const SortedSignal& g, Shape shape, double c, double w, double variance) {
+  const size_t m = g.x.size();
+  if (m == 0) return 0.0;
+  double sb = 0.0, sbb = 0.0;
+  Vector3 p = Vector3::Zero();
+  size_t i0 = 0, i1 = m;
+  if (shape == Shape::step || shape == Shape::ramp || shape == Shape::bump) {
+    const double h = (shape == Shape::bump ? 4.0 : 6.0) * w;
+    i0 = static_cast<size_t>(std::lower_bound(g.x.begin(), g.x.end(), c - h) - g.x.begin());
+    i1 = static_cast<size_t>(std::upper_bound(g.x.begin(), g.x.end(), c + h) - g.x.begin());
+    const double left = static_cast<double>(i0), right = static_cast<double>(m - i1);
+    if (shape == Shape::step) {
+      sb = right - left;
+      sbb = right + left;
+      p = (g.sr[m] - g.sr[i1]) - g.sr[i0];
+    } else if (shape == Shape::ramp) {
+      const double sx = g.sx[m] - g.sx[i1], sxx = g.sxx[m] - g.sxx[i1];
+      sb = sx - c * right;
+      sbb = sxx - 2.0 * c * sx + c * c * right;
+      p = (g.sxr[m] - g.sxr[i1]) - c * (g.sr[m] - g.sr[i1]);
+    }
+  }
+  for (size_t j = i0; j < i1; ++j) {
+    const double v = local_shape(shape, g.x[j], c, w);
+    sb += v;
+    sbb += v * v;
+    p += v * g.r[j];
+  }
+  const double mean = sb / static_cast<double>(m);
+  const double bb = sbb - sb * mean;
+  if (!(bb > 1e-12 * sbb) || !(bb > 1e-300)) return 0.0;
+  p -= mean * g.sr[m];
+  return p.squaredNorm() / (bb * variance);
 }
 
 }  // namespace
@@ -238,6 +318,8 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
       for (int leg = 0; leg < kLegCount; ++leg) xs[k * kLegCount + leg] = leg_signal_value(s, signal, k, leg);
     }
     auto value = [&xs](int k, int leg) { return xs[k * kLegCount + leg]; };
+    std::vector<SortedSignal> sorted;
+    for (int leg = 0; leg < kLegCount; ++leg) sorted.push_back(sorted_signal([&](int k) { return value(k, leg); }, residual_mm, index));
     JointVector reference = direction_reference;
     if (!travel) {
       for (int leg = 0; leg < kLegCount; ++leg) {
@@ -255,12 +337,9 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
     }
     const double common_reference = travel ? common_direction_reference : reference.sum();
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int k : index) {
-      for (int leg = 0; leg < kLegCount; ++leg) {
-        const double v = value(k, leg);
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-      }
+    for (const SortedSignal& g : sorted) {
+      lo = std::min(lo, g.lo);
+      hi = std::max(hi, g.hi);
     }
     LocalBasisCandidate best_leg_any, best_common_any;
     double best_leg_any_excess = 0.0, best_common_any_excess = 0.0;
@@ -273,7 +352,7 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
       for (const auto& [c, w] : scan_grid(shape, lo, hi)) {
         double sum = 0.0;
         for (int leg = 0; leg < kLegCount; ++leg) {
-          const double t = score([&](int k) { return local_shape(shape, value(k, leg), c, w); });
+          const double t = sorted_statistic(sorted[leg], shape, c, w, variance);
           sum += t;
           if (t - reference[leg] > best_leg_excess) {
             best_leg_excess = t - reference[leg];
@@ -326,13 +405,19 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
         }
         mean /= static_cast<double>(index.size());
         if (!(hi - lo > 1e-9)) continue;
-        const double reference = std::max(score([&](int k) { return x[k]; }),
-                                          score([&](int k) { return (x[k] - mean) * (x[k] - mean); }));
+        // Besides its own polynomials: the strongest leg's direction of travel (on random stops
+        // the pose follows the legs' positions, so a dead band scores along it) and, for the
+        // temperature (which follows time), time's global forms.
+        double reference = std::max(score([&](int k) { return x[k]; }),
+                                    score([&](int k) { return (x[k] - mean) * (x[k] - mean); }));
+        reference = std::max(reference, direction_reference.maxCoeff());
+        if (signal == "temp_C") reference = std::max(reference, time_reference);
+        const SortedSignal sorted = sorted_signal([&x](int k) { return x[k]; }, residual_mm, index);
         LocalBasisCandidate best;
         for (Shape shape : {Shape::step, Shape::ramp, Shape::bump, Shape::saturating}) {
           if (shape == Shape::saturating && signal != "load_N") continue;  // the one with a natural zero
           for (const auto& [c, w] : scan_grid(shape, lo, hi)) {
-            const double t = score([&](int k) { return local_shape(shape, x[k], c, w); });
+            const double t = sorted_statistic(sorted, shape, c, w, variance);
             if (t > best.score) best = {signal, shape_name(shape), -1, c, w, t};
           }
         }
@@ -347,12 +432,13 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
   // In time (else in stop order): a bump at the measurement.
   if (span > 0.0) {
     constexpr int kCentres = 40;
+    const SortedSignal sorted = sorted_signal([&x_time](int k) { return x_time[k]; }, residual_mm, index);
     LocalBasisCandidate best;
     for (double fraction : {0.02, 0.05, 0.12}) {
       const double w = fraction * span;
       for (int j = 0; j < kCentres; ++j) {
         const double c = t0 + span * (0.05 + 0.9 * j / (kCentres - 1));
-        const double t = score([&](int k) { return local_shape(Shape::bump, x_time[k], c, w); });
+        const double t = sorted_statistic(sorted, Shape::bump, c, w, variance);
         if (t > best.score) best = {"time", "bump", -1, c, w, t};
       }
     }
