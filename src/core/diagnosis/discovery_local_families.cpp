@@ -1,5 +1,6 @@
-// Local bases (a smooth step, ramp or bump along a signal) and usage responses (to the accumulated
-// travel) of the discovery dictionary, and the matched-filter pre-scan that places them.
+// Local bases (a smooth step, ramp, bump or saturating response along a signal, at each target the
+// signal acts on) and usage responses (to the accumulated travel) of the discovery dictionary, and
+// the matched-filter pre-scan that places them.
 #include "hexaglide/diagnosis/local_bases.hpp"
 
 #include <algorithm>
@@ -7,6 +8,8 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "hexaglide/number_text.hpp"
 
@@ -63,6 +66,11 @@ constexpr double kTravelGridSteps = 80.0, kTimeGridSteps = 80.0;
 constexpr int kScalarCandidates = 3;    // the recording-wide signals: the best few pass to the fit
 constexpr int kScanCentres = 20;        // the pre-scan's centres along a signal (5 % .. 95 % of its range)
 const double kScanWidths[] = {0.01, 0.025, 0.06, 0.15};  // its widths, fractions of the range (1 %: bumps)
+// A bump's widest: 12 % of the range (its term's widths up to 2 × the pre-scan's 6 %). Broader, a
+// bump spans half the stroke and more, which the polynomials of the signal describe: round 7, a
+// bump of 0.19 of the travel took a V-shaped kink (sealed5_leg_lead_turn) and a cube of the travel
+// on every leg (sealed2_all_legs) with library terms riding along.
+constexpr double kMaxBumpWidth = 0.12;
 const double kScanConstants[] = {0.05, 0.15, 0.5, 1.5};  // a saturating response's, of the signal's end
 
 // The per-leg signals the local shapes run along (besides the usage responses below).
@@ -172,6 +180,7 @@ std::vector<std::pair<double, double>> scan_grid(Shape shape, double lo, double 
   // narrower than their spacing (a narrow bump between two centres would be missed).
   for (double fraction : kScanWidths) {
     if (fraction < kScanWidths[1] && shape != Shape::bump) continue;  // narrower, a step or ramp is the same
+    if (fraction > kMaxBumpWidth && shape == Shape::bump) continue;    // broader, a bump is a travel polynomial
     const int centres = std::max(kScanCentres, static_cast<int>(std::ceil(0.9 / fraction)) + 1);
     for (int j = 0; j < centres; ++j) grid.emplace_back(lo + range * (0.05 + 0.9 * j / (centres - 1)), fraction * range);
   }
@@ -583,12 +592,13 @@ std::vector<double> centre_grid(double centre, double step) {
 // standard deviations of a bump's width on a few hundred stops); in time in steps of about 25 %
 // (the time bump's grid of round 5).
 constexpr double kMaxWidth = 0.2;
-std::vector<double> width_grid(double w, double range, bool in_time = false) {
+std::vector<double> width_grid(double w, double range, bool in_time = false, bool bump = false) {
   std::vector<double> grid;
+  const double widest = (bump && !in_time ? kMaxBumpWidth : kMaxWidth) * range * (1.0 + 1e-9);
   const std::vector<double> factors = in_time ? std::vector<double>{0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0}
                                               : std::vector<double>{0.5, 0.595, 0.707, 0.841, 1.0, 1.189, 1.414, 1.682, 2.0};
   for (double f : factors) {
-    if (f * w <= kMaxWidth * range) grid.push_back(f * w);
+    if (f * w <= widest) grid.push_back(f * w);
   }
   return grid;
 }
@@ -966,7 +976,7 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
       const double step = std::min((h - l) / kTravelGridSteps, c.width / 3.0);
       add(leg_signal_local(c.signal, shape, common, c.centre, c.width, 0.0,
                            sat ? saturating_grid(c.centre) : centre_grid(c.centre, step),
-                           sat ? std::vector<double>{} : width_grid(c.width, h - l)));
+                           sat ? std::vector<double>{} : width_grid(c.width, h - l, false, shape == Shape::bump)));
     } else if (c.signal == "time") {
       const bool in_time = !s.time_s.empty();
       const double span = in_time ? s.time_s.back() - s.time_s.front() : static_cast<double>(n - 1);
@@ -981,7 +991,7 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
       const double range = *h - *l;
       const std::vector<double> centres =
           sat ? saturating_grid(c.centre) : centre_grid(c.centre, std::min(range / kTravelGridSteps, c.width / 3.0));
-      const std::vector<double> widths = sat ? std::vector<double>{} : width_grid(c.width, range);
+      const std::vector<double> widths = sat ? std::vector<double>{} : width_grid(c.width, range, false, shape == Shape::bump);
       for (Target target : {Target::leg, Target::all_legs, Target::platform, Target::measurement}) {
         if (target == Target::platform && !rotation_measured) continue;
         add(scalar_local(c.signal, c.lag_s, shape, target, c.centre, c.width, 0.0, centres, widths));
