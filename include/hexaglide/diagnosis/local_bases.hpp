@@ -14,7 +14,8 @@ namespace hexaglide {
 
 // The matched-filter pre-scan (cheap: no fit). For each shape s(x; c, w) on a grid of centres c
 // (from 5 % to 95 % of the signal's range: 20, or as dense as the width where it is narrower than
-// their spacing; 40 in time) and widths w (1, 2.5, 6 and 15 % of the range; in time 2, 5, 12 %),
+// their spacing; 40 in time) and widths w (2.5, 6 and 15 % of the range; a bump 1, 2.5 and 6 %;
+// in time 2, 5, 12 %),
 // the statistic T = Σ_comp (Σ_k b̃_k·r_k,comp)² / (Σ_k b̃_k²·σ²), b̃ the shape de-meaned over the
 // valid stops, r the geometry-calibrated position residual, σ the noise floor (per component, mm).
 // Shapes: step tanh((x − c)/w), ramp w·ln(1 + exp((x − c)/w)), bump exp(−((x − c)/w)²), and where
@@ -49,7 +50,8 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& sig
 // saturating response's constant) is its scanned discrete constant, ±5 grid steps around the
 // pre-scan's (a step 1/80 of the signal's range, at most a third of the width; a constant × 0.4 ..
 // 2.5), its width the second constant on 0.5–2 × the pre-scan's (quarter octaves; in time about
-// 25 % steps), at most 0.2 of the range, each with its 1σ from the profile:
+// 25 % steps), at most 0.2 of the range (a bump along a signal other than time 0.12), each with
+// its 1σ from the profile:
 //  - leg:         travel_{step,ramp,bump}_local (one leg's travel error steps, bends or rises and
 //                 falls over part of the screw), reversal_travel_{step,ramp,bump}_local and
 //                 reversal_travel_saturating (along the travel since reversal),

@@ -62,8 +62,8 @@ struct LocalBasisCandidate {
   // "level", "direction".
   std::string shape;
   int leg = -1;        // the leg whose signal it is; −1: every leg alike (the all-legs reading)
-  double centre = 0.0;  // in the signal's unit (mm, s, stop); usage: the travel constant (mm)
-  double width = 0.0;   // in the signal's unit; 0 for usage
+  double centre = 0.0;  // in the signal's unit (mm, N, °C, rad, s, stop); usage, saturating: the constant
+  double width = 0.0;   // in the signal's unit; 0 for usage and saturating
   double score = 0.0;   // the matched-filter statistic over the noise floor's variance (χ²-like)
   double lag_s = 0.0;   // temp_C: the first-order lag (s) of the temperature it runs along; 0 none
 };
