@@ -101,14 +101,17 @@ TEST(Discovery, DiscoversAnInstrumentThatSettlesInTime) {
 }
 
 TEST(Discovery, AnEffectNoTermCanModelIsCalledUnexplainedWithItsSignal) {
-  // A narrow dent in the height along the platform's x position (a guide dented 8 mm from home),
-  // 80 um deep, 3 mm wide: no library effect and no dictionary term has this form (harmonics of
-  // the pose and pose quadratics follow it only in part). Until round 5 this test used a 24 mm
-  // ripple of x, which the pose harmonics now model (ASineOfThePositionInTheInstrumentFrame...).
+  // A round dent in the height at one place of the platform's x and y (a guide plate dented 8 mm
+  // from home in x, 5 mm in y), 80 um deep, 12 mm wide: no library effect and no dictionary term
+  // has this form (a bump along x or along y, harmonics of the pose and pose quadratics follow it
+  // only in part). Until round 5 this test used a 24 mm ripple of x, which the pose harmonics now
+  // model (ASineOfThePositionInTheInstrumentFrame...); until round 7 a dent along x alone, which
+  // the bump along the pose now models (ADentAlongThePlatformsXIsABumpAlongThePoseX).
   SynthesizedRecording m = machine({}, 25);
-  const double x_home = paper_prototype().home.position_B_mm.x();
+  const Vector3 home = paper_prototype().home.position_B_mm;
   for (RecordedStop& s : m.recording.stops) {
-    s.measured_pose[kZ] += 0.080 * std::exp(-std::pow((s.measured_pose[kX] - x_home - 8.0) / 3.0, 2));
+    const double dx = (s.measured_pose[kX] - home.x() - 8.0) / 12.0, dy = (s.measured_pose[kY] - home.y() - 5.0) / 12.0;
+    s.measured_pose[kZ] += 0.080 * std::exp(-(dx * dx + dy * dy));
   }
   const Diagnosis d = diagnose(m.recording, paper_prototype());
   EXPECT_FALSE(any_library_finding(d));
@@ -825,4 +828,32 @@ TEST(Discovery, ABumpAlongTheTravelOfEveryLegIsFoundAtAllLegsWithItsCentre) {
       << f->constants[0].value << " ± " << f->constants[0].uncertainty;
   EXPECT_LE(std::abs(f->constants[1].value - 10.0), f->constants[1].uncertainty)
       << f->constants[1].value << " ± " << f->constants[1].uncertainty;
+}
+
+TEST(Discovery, ADentAlongThePlatformsXIsABumpAlongThePoseX) {
+  // A narrow dent in the height along the platform's x position (a guide dented 8 mm from home),
+  // 80 um deep, 3 mm wide: until round 7 nothing modelled it; now a bump along the pose x.
+  SynthesizedRecording m = machine({}, 25);
+  const double x_home = paper_prototype().home.position_B_mm.x();
+  for (RecordedStop& s : m.recording.stops) {
+    s.measured_pose[kZ] += 0.080 * std::exp(-std::pow((s.measured_pose[kX] - x_home - 8.0) / 3.0, 2));
+  }
+  const Diagnosis d = diagnose(m.recording, paper_prototype());
+  EXPECT_FALSE(any_library_finding(d));
+  EXPECT_LT(d.heldout_rms_mm.final_model, 1.5 * 0.005) << d.verdict.text;
+  // A shift of z alone: at the instrument's frame (x, y, z) or all legs alike (one coefficient; on
+  // this machine every joint raised alike lifts the platform in z), the same columns of the model.
+  std::string names;
+  const EffectFinding* f = nullptr;
+  for (const EffectFinding& g : d.findings) {
+    names += g.effect + " at " + to_string(g.site) + "; ";
+    if (g.effect == "instrument_pose_x_bump_local" || g.effect == "common_pose_x_bump_local") f = &g;
+  }
+  ASSERT_NE(f, nullptr) << names;
+  EXPECT_EQ(d.findings.size(), 1u) << names;
+  ASSERT_EQ(f->constants.size(), 2u);
+  // The commanded x (the pose coordinate) of the dent's centre.
+  const double x_centre = x_home + 8.0;
+  EXPECT_LE(std::abs(f->constants[0].value - x_centre), std::max(f->constants[0].uncertainty, 0.5))
+      << f->constants[0].value << " ± " << f->constants[0].uncertainty;
 }
