@@ -56,6 +56,7 @@ add_library(hexaglide_core
   src/core/diagnosis/row_alignment.cpp
   src/core/diagnosis/discovery_dictionary.cpp
   src/core/diagnosis/discovery_local_families.cpp
+  src/core/diagnosis/discovery_time_families.cpp
   src/core/diagnosis/synthesis_effects.cpp
   src/core/diagnosis/recording_synthesis.cpp
   # commissioning (issue 13)

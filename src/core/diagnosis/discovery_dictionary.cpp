@@ -1,5 +1,6 @@
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
 #include "hexaglide/diagnosis/local_bases.hpp"
+#include "hexaglide/diagnosis/time_onset_families.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -1626,6 +1627,8 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
   append_pose_site_terms(s, nominal, out);
   // Local bases and usage responses (local_bases.hpp).
   add_local_families(s, out);
+  // Responses in time that start at an onset inside the recording (time_onset_families.hpp).
+  add_time_onset_families(s, out);
   return out;
 }
 
