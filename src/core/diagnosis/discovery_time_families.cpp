@@ -52,14 +52,14 @@ double ramp_unit(const EffectSignals& s) { return has_time(s) ? 3600.0 : 100.0; 
 // The explained sum of squares of one column b over the stops (x, y, z summed), b de-meaned.
 struct Scan {
   std::vector<int> index;
-  std::vector<Vector3> r;  // de-meaned per component
+  std::vector<Vector6> r;  // de-meaned per component; the rotations in units of the position noise
   double variance = 0.0;
   std::vector<double> b;
   double explained() {
     double mean = 0.0;
     for (double v : b) mean += v;
     mean /= static_cast<double>(b.size());
-    Vector3 p = Vector3::Zero();
+    Vector6 p = Vector6::Zero();
     double bb = 0.0;
     for (size_t j = 0; j < b.size(); ++j) {
       const double d = b[j] - mean;
@@ -69,6 +69,47 @@ struct Scan {
     return bb > 1e-300 ? p.squaredNorm() / bb : 0.0;
   }
 };
+
+// The variance of components [first, first + 3) of the stops' residual: the smaller of the
+// variance about the mean and half the mean squared difference of successive stops (both only grow
+// with structure); the components' mean is removed. NaN components are skipped (and set to 0).
+double group_variance(std::vector<Vector6>& r, int first) {
+  double ss = 0.0, dd = 0.0;
+  int count = 0, pairs = 0;
+  for (int c = first; c < first + 3; ++c) {
+    double mean = 0.0;
+    int k = 0;
+    for (const Vector6& v : r) {
+      if (std::isfinite(v[c])) {
+        mean += v[c];
+        ++k;
+      }
+    }
+    if (k < 2) {
+      for (Vector6& v : r) v[c] = 0.0;
+      continue;
+    }
+    mean /= k;
+    double previous = std::numeric_limits<double>::quiet_NaN();
+    for (Vector6& v : r) {
+      if (!std::isfinite(v[c])) {
+        v[c] = 0.0;
+        previous = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
+      v[c] -= mean;
+      ss += v[c] * v[c];
+      ++count;
+      if (std::isfinite(previous)) {
+        dd += (v[c] - previous) * (v[c] - previous);
+        ++pairs;
+      }
+      previous = v[c];
+    }
+  }
+  if (count < 2 || pairs < 1) return 0.0;
+  return std::min(ss / (count - 1), dd / (2.0 * pairs));
+}
 
 }  // namespace
 
@@ -80,22 +121,17 @@ std::vector<OnsetCandidate> onset_candidates(const EffectSignals& s) {
     const Vector6& g = s.geometry_residual[k];
     if (std::isfinite(g[0]) && std::isfinite(g[1]) && std::isfinite(g[2]) && std::isfinite(x_of(s, k))) {
       scan.index.push_back(k);
-      scan.r.push_back(g.head<3>());
+      scan.r.push_back(g);
     }
   }
   const int m = static_cast<int>(scan.index.size());
   if (m < 50) return {};
-  Vector3 mean = Vector3::Zero();
-  for (const Vector3& v : scan.r) mean += v;
-  mean /= m;
-  double ss = 0.0, dd = 0.0;
-  for (int j = 0; j < m; ++j) {
-    scan.r[j] -= mean;
-    ss += scan.r[j].squaredNorm();
-    if (j > 0) dd += (scan.r[j] - scan.r[j - 1]).squaredNorm();
-  }
-  scan.variance = std::min(ss / (3.0 * (m - 1)), dd / (6.0 * (m - 1)));
+  scan.variance = group_variance(scan.r, 0);
   if (!(scan.variance > 0.0)) return {};
+  // The rotations, where measured, scaled to the position's noise (so each group weighs by its own).
+  const double rotation_variance = group_variance(scan.r, 3);
+  const double rotation_scale = rotation_variance > 0.0 ? std::sqrt(scan.variance / rotation_variance) : 0.0;
+  for (Vector6& v : scan.r) v.tail<3>() *= rotation_scale;
   std::vector<double> x(m);
   for (int j = 0; j < m; ++j) x[j] = x_of(s, scan.index[j]);
   const double x_first = *std::min_element(x.begin(), x.end());
@@ -204,7 +240,7 @@ enum class Target { leg, all_legs, bars, platform, instrument };
 struct OnsetForm {
   OnsetShape shape = OnsetShape::rise;
   Target target = Target::leg;
-  int component = 0;  // platform: x, y, z, rx, ry, rz
+  int component = 0;  // platform: x, y, z, rx, ry, rz; instrument: x, y, z, or −1 for all three
   bool in_time = true;
   double t0 = 0.0, t0_std = 0.0, tau = 0.0, tau_std = 0.0;
   // The pre-scan's 1σ with the other constant free (onset_candidates): the least 1σ reported (the
@@ -263,7 +299,10 @@ class OnsetTerm final : public PhysicsEffect {
       case Target::all_legs: name_ = "common_" + shape + "_after_onset"; break;
       case Target::bars: name_ = "bar_" + shape + "_after_onset"; break;
       case Target::platform: name_ = std::string("platform_") + kComponent[f_.component] + "_" + shape + "_after_onset"; break;
-      case Target::instrument: name_ = "instrument_" + shape + "_after_onset"; break;
+      case Target::instrument:
+        name_ = "instrument_" + (f_.component >= 0 ? std::string(kComponent[f_.component]) + "_" : std::string()) + shape +
+                "_after_onset";
+        break;
     }
   }
   const char* name() const override { return name_.c_str(); }
@@ -278,7 +317,7 @@ class OnsetTerm final : public PhysicsEffect {
     }
     return ModelSite::leg;
   }
-  int parameters_per_leg() const override { return f_.target == Target::instrument ? 3 : 1; }
+  int parameters_per_leg() const override { return f_.target == Target::instrument && f_.component < 0 ? 3 : 1; }
   bool applicable(const EffectSignals& s, std::string* why) const override {
     if (f_.in_time && !has_time(s)) {
       if (why) *why = "the recording has no t_s column";
@@ -305,7 +344,8 @@ class OnsetTerm final : public PhysicsEffect {
     const double r = response(s, stop);
     if (r == 0.0) return;
     if (f_.target == Target::instrument) {
-      for (int c = 0; c < 3; ++c) a[6 * c + c] = r;
+      if (f_.component >= 0) a[f_.component] = r;
+      else for (int c = 0; c < 3; ++c) a[6 * c + c] = r;
     } else if (f_.target == Target::platform) {
       if (f_.component < 3) {
         // Along the platform's own axis at the commanded pose.
@@ -322,7 +362,9 @@ class OnsetTerm final : public PhysicsEffect {
   std::vector<std::string> coefficient_names(const EffectSignals&) const override {
     const std::string u = unit_suffix(f_);
     switch (f_.target) {
-      case Target::instrument: return {"onset_x_mm" + u, "onset_y_mm" + u, "onset_z_mm" + u};
+      case Target::instrument:
+        if (f_.component >= 0) return {std::string("onset_") + kComponent[f_.component] + "_mm" + u};
+        return {"onset_x_mm" + u, "onset_y_mm" + u, "onset_z_mm" + u};
       case Target::platform:
         return {std::string("onset_") + kComponent[f_.component] + (f_.component < 3 ? "_mm" : "_rad") + u};
       case Target::bars: return {"bar_growth_mm" + u};
@@ -341,7 +383,9 @@ class OnsetTerm final : public PhysicsEffect {
       case Target::platform:
         return std::string("d") + kComponent[f_.component] + "_platform = c * r" +
                (f_.component < 3 ? " (along the platform's own axis)" : "") + ", r = " + r;
-      case Target::instrument: return "d(x, y, z)_measured = (a, b, c) * r, r = " + r;
+      case Target::instrument:
+        if (f_.component >= 0) return std::string("d") + kComponent[f_.component] + "_measured = c * r (in the instrument's frame), r = " + r;
+        return "d(x, y, z)_measured = (a, b, c) * r, r = " + r;
     }
     return "";
   }
@@ -355,7 +399,11 @@ class OnsetTerm final : public PhysicsEffect {
         where = std::string("the platform's own ") + kComponent[f_.component] +
                 (f_.component < 3 ? " (where its measured point sits) moves" : " orientation turns");
         break;
-      case Target::instrument: where = "the instrument's frame shifts (x, y, z), wherever the platform is"; break;
+      case Target::instrument:
+        where = std::string("the instrument's frame shifts") +
+                (f_.component >= 0 ? " along its " + std::string(kComponent[f_.component]) : std::string(" (x, y, z)")) +
+                ", wherever the platform is";
+        break;
     }
     std::string text = shape_reading(f_) + ": " + where + " from then on, not from the start of the recording.";
     text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
@@ -482,7 +530,8 @@ void add_time_onset_families(const EffectSignals& s, std::vector<std::shared_ptr
     add(Target::bars);
     if (poses) {
       for (int comp = 0; comp < (rotations ? 6 : 3); ++comp) add(Target::platform, comp);
-      if (!step) add(Target::instrument);
+      if (!step) add(Target::instrument, -1);
+      for (int comp = 0; comp < 3; ++comp) add(Target::instrument, comp);
     }
   }
 }
