@@ -43,7 +43,9 @@ constexpr int kOnsetSteps = 60;           // the pre-scan's onsets, 3 % .. 90 % 
 constexpr double kFirstOnset = 0.03, kLastOnset = 0.90;
 constexpr double kTimeConstants[] = {0.02, 0.04, 0.08, 0.15, 0.3, 0.6};  // × the run
 constexpr double kOnsetGridFraction = 1.0 / 200.0;  // the selection's t0 grid step, of the run
-constexpr int kOnsetGridSteps = 6;                  // ± steps around the pre-scan's t0
+// The t0 grid's offsets in steps: fine about the pre-scan's onset, coarser further out (the
+// pre-scan locates the onset beside the from-start reading; the selection beside the other terms).
+constexpr int kOnsetOffsets[] = {-12, -8, -5, -3, -2, -1, 0, 1, 2, 3, 5, 8, 12};
 
 bool has_time(const EffectSignals& s) { return s.time_s.size() == s.q_mm.size() && !s.time_s.empty(); }
 double x_of(const EffectSignals& s, int stop) { return has_time(s) ? s.time_s[stop] : static_cast<double>(stop); }
@@ -55,16 +57,22 @@ struct Scan {
   std::vector<Vector6> r;  // de-meaned per component; the rotations in units of the position noise
   double variance = 0.0;
   std::vector<double> b;
+  std::vector<double> u;  // a de-meaned unit column b is made orthogonal to first (empty: none)
   double explained() {
     double mean = 0.0;
     for (double v : b) mean += v;
     mean /= static_cast<double>(b.size());
+    for (double& v : b) v -= mean;
+    if (!u.empty()) {
+      double bu = 0.0;
+      for (size_t j = 0; j < b.size(); ++j) bu += b[j] * u[j];
+      for (size_t j = 0; j < b.size(); ++j) b[j] -= bu * u[j];
+    }
     Vector6 p = Vector6::Zero();
     double bb = 0.0;
     for (size_t j = 0; j < b.size(); ++j) {
-      const double d = b[j] - mean;
-      p += d * r[j];
-      bb += d * d;
+      p += b[j] * r[j];
+      bb += b[j] * b[j];
     }
     return bb > 1e-300 ? p.squaredNorm() / bb : 0.0;
   }
@@ -145,15 +153,41 @@ std::vector<OnsetCandidate> onset_candidates(const EffectSignals& s) {
 
   // The from-start readings an onset must beat: linear in time, a first-order response from the
   // first stop at the dictionary's time constants, the temperature rise.
-  double reference = score([&](int j) { return x[j]; });
-  for (double f : {0.03, 0.06, 0.12, 0.25, 0.5, 1.0, 2.0}) {
-    reference = std::max(reference, score([&](int j) { return -std::expm1(-(x[j] - x_first) / (f * span)); }));
+  // An onset is located and judged by what it adds to the best of them: every onset column is
+  // made orthogonal to that reading's (T is then the rise of the statistic when the onset joins it,
+  // so a residual that follows the temperature and an onset together still shows the onset).
+  double reference = 0.0;
+  std::vector<double> reference_column;
+  auto take_reference = [&](const std::function<double(int)>& column) {
+    const double t = score(column);
+    if (t > reference) {
+      reference = t;
+      reference_column = scan.b;  // de-meaned by explained()
+    }
+  };
+  take_reference([&](int j) { return x[j]; });
+  for (int i = 0; i <= 16; ++i) {  // τ from 0.02 to 2 × the run, 16 steps a decade apart by 8
+    const double tau = 0.02 * span * std::pow(10.0, i / 8.0);
+    take_reference([&](int j) { return -std::expm1(-(x[j] - x_first) / tau); });
   }
   if (s.temperature_C.size() == static_cast<size_t>(n)) {
-    reference = std::max(reference, score([&](int j) { return s.temperature_C[scan.index[j]]; }));
+    take_reference([&](int j) { return s.temperature_C[scan.index[j]]; });
   }
+  std::vector<double> reference_unit;
+  if (!reference_column.empty()) {
+    double norm = 0.0;
+    for (double v : reference_column) norm += v * v;
+    if (norm > 1e-300) {
+      reference_unit = reference_column;
+      for (double& v : reference_unit) v /= std::sqrt(norm);
+    }
+  }
+  auto added = [&](const OnsetCandidate& c) {
+    return score([&](int j) { return onset_response(c.shape, x[j], c.onset, c.time_constant, 1.0); });
+  };
   const double per_constant = std::log(3.0 * m);
 
+  scan.u = reference_unit;
   std::vector<OnsetCandidate> best_of(4);
   for (int sh = 0; sh < 4; ++sh) best_of[sh].shape = static_cast<OnsetShape>(sh);
   // exp(−(x − x_first)/τ) once per τ: the rise and the decay at t0 are then products.
@@ -187,7 +221,7 @@ std::vector<OnsetCandidate> onset_candidates(const EffectSignals& s) {
     // Each constant of the shape (the onset; the time constant of a rise or a decay) costs ln(3m):
     // a step is preferred to a fast rise it cannot be told from.
     const int constants = c.shape == OnsetShape::rise || c.shape == OnsetShape::decay ? 2 : 1;
-    c.excess = c.score - reference - constants * per_constant;
+    c.excess = added(c) - constants * per_constant;
     if (c.excess > best.excess) best = c;
   }
   if (!(best.excess > kGate)) return {};
@@ -212,7 +246,6 @@ std::vector<OnsetCandidate> onset_candidates(const EffectSignals& s) {
       over_tau[a] = std::max(over_tau[a], t);
       over_t0[i] = std::max(over_t0[i], t);
       if (t > best.score) {
-        best.excess += t - best.score;
         best.score = t;
         best.onset = t0;
         best.time_constant = tau;
@@ -230,6 +263,7 @@ std::vector<OnsetCandidate> onset_candidates(const EffectSignals& s) {
   if (timed) {
     best.time_constant_std = half_width(taus, over_t0, best.time_constant, best.time_constant * (std::pow(2.0, 0.125) - 1.0));
   }
+  best.excess = added(best) - (timed ? 2 : 1) * per_constant;
   return {best};
 }
 
@@ -503,14 +537,18 @@ void add_time_onset_families(const EffectSignals& s, std::vector<std::shared_ptr
     f.tau_least_std = c.time_constant_std;
     const double grid_step = span * kOnsetGridFraction;
     if (has_time_constant(c.shape)) {
-      for (int j = -kOnsetGridSteps; j <= kOnsetGridSteps; ++j) f.t0_grid.push_back(c.onset + j * grid_step);
+      for (int j : kOnsetOffsets) f.t0_grid.push_back(c.onset + j * grid_step);
     } else {
-      // A step or a ramp is sharp at its onset: the midpoints between successive stops within
-      // kOnsetGridSteps grid steps of the pre-scan's onset (no finer value changes the fit).
+      // A step or a ramp is sharp at its onset: the midpoints between successive stops within 3
+      // grid steps of the pre-scan's onset (no finer value changes the fit), the outer offsets beyond.
       for (int k = 1; k < n; ++k) {
         const double mid = 0.5 * (x_of(s, k - 1) + x_of(s, k));
-        if (std::abs(mid - c.onset) <= kOnsetGridSteps * grid_step && mid > x_of(s, k - 1)) f.t0_grid.push_back(mid);
+        if (std::abs(mid - c.onset) <= 3.0 * grid_step && mid > x_of(s, k - 1)) f.t0_grid.push_back(mid);
       }
+      for (int j : kOnsetOffsets) {
+        if (std::abs(j) > 3) f.t0_grid.push_back(c.onset + j * grid_step);
+      }
+      std::sort(f.t0_grid.begin(), f.t0_grid.end());
       if (f.t0_grid.empty()) f.t0_grid.push_back(c.onset);
     }
     if (has_time_constant(c.shape)) {

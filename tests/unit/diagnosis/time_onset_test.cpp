@@ -37,8 +37,9 @@ void expect_scan_finds(OnsetShape shape, double t0_s, double tau_s, double size_
   const std::vector<OnsetCandidate> found = onset_candidates(residual_with(shape, t0_s, tau_s, size_mm, 7));
   ASSERT_EQ(found.size(), 1u) << to_string(shape);
   EXPECT_EQ(found[0].shape, shape) << to_string(found[0].shape);
-  // The pre-scan's grid: t0 every 1/68 of the 6990 s run, τ at factors of about 2.
-  EXPECT_NEAR(found[0].onset, t0_s, 2.0 * 6990.0 / 68.0);
+  // Within the reach of the selection's t0 grid (±12 steps of 1/200 of the 6990 s run), which
+  // places the onset: the pre-scan locates it beside the from-start reading it is made orthogonal to.
+  EXPECT_NEAR(found[0].onset, t0_s, 12.0 * 6990.0 / 200.0);
   if (tau_s > 0.0) {
     EXPECT_GT(found[0].time_constant, tau_s / 2.1);
     EXPECT_LT(found[0].time_constant, tau_s * 2.1);
