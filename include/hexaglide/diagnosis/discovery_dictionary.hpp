@@ -57,6 +57,8 @@ namespace hexaglide {
 // "direction", "time", "scale"), which decide_rival_readings weighs on the held-out stops.
 // Local bases (steps, ramps, bumps along the travel or in time) and usage responses (to the
 // accumulated travel) are added by add_local_families (local_bases.hpp).
+// Responses in time that start at an onset inside the recording (a rise, a decay, a step or a ramp
+// from t0, at every site) are added by add_time_onset_families (time_onset_families.hpp).
 // Terms whose signals the recording lacks are not made.
 std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const EffectSignals& signals,
                                                                         const Geometry& nominal);

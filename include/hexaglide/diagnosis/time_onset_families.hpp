@@ -32,29 +32,37 @@ struct OnsetCandidate {
 };
 
 // The matched-filter pre-scan (no fit) of the geometry-calibrated training residual
-// (EffectSignals::geometry_residual, x, y, z): T = Σ_comp (Σ_k b̃_k·r_k,comp)² / (Σ_k b̃_k²·σ̂²), b̃ the
-// shape de-meaned over the stops whose x, y, z are all finite, σ̂² the smaller of the residual's
-// variance per component and half the mean squared difference of successive stops (both only
-// grow with structure the scan does not model). Grid: t0 at 60 points from 3 % to 90 % of the run,
-// τ at {0.02, 0.04, 0.08, 0.15, 0.3, 0.6} of the run. A shape's best grid point is a candidate when
-// T exceeds the best from-start reading (linear in time, 1 − exp(−(x − x_first)/τ) at the
-// dictionary's τ grid, the temperature rise where the recording has temp_C) by 25 plus ln(3m) for
-// each constant it has more than the from-start reading (m stops); the step also beats the
-// change point's step (EffectSignals::candidate_break_stops) by that gate. At most the best shape
-// is returned (the best by excess). Empty with fewer than 50 usable stops.
+// (EffectSignals::geometry_residual; x, y, z, and rx, ry, rz where measured, scaled to the
+// position's noise): T = Σ_comp (Σ_k b̃_k·r_k,comp)² / (Σ_k b̃_k²·σ̂²), b̃ the shape de-meaned over the
+// stops whose x, y, z are finite and made orthogonal to the best from-start reading (linear in
+// time; 1 − exp(−(x − x_first)/τ) at 17 τ from 0.02 to 2 × the run; the temperature where the
+// recording has temp_C), so T is what the onset adds to that reading; σ̂² the smaller of the
+// residual's variance and half the mean squared difference of successive stops (both only grow
+// with structure the scan does not model). Grid: t0 at 60 points from 3 % to 90 % of the run, τ at
+// {0.02, 0.04, 0.08, 0.15, 0.3, 0.6} of the run; the best shape (by T less ln(3m) per constant:
+// 2 for rise and decay, 1 for step and ramp) must clear 25, and is then refined on a finer grid of
+// (t0, τ) together (t0 ± 2 steps in sixths, τ × 2^(±6/4) in quarters), each constant's 1σ the
+// half-width where T, maximised over the other, stays within 1 of its best (Δχ² = 1). At most
+// one candidate. Empty with fewer than 50 usable stops.
 std::vector<OnsetCandidate> onset_candidates(const EffectSignals& signals);
 
 // The onset families of the best candidate, appended to `out` (discovery_dictionary registers
-// them with this one call), each with t0 and τ scanned by the selection (τ the first constant,
-// golden-section refined on a log scale with its 1σ from the curvature; t0 the second, on ±6
-// steps of 1/200 of the run around the pre-scan's, 1σ from the profile; step and ramp scan t0 only):
+// them with this one call), t0 and τ scanned again by the selection: τ the first constant (its
+// grid 0.4–2.5 × the pre-scan's, golden-section refined on a log scale, 1σ from the curvature);
+// t0 the second, on offsets {0, ±1, ±2, ±3, ±5, ±8, ±12} × 1/200 of the run around the pre-scan's
+// (step and ramp: t0 only, the midpoints between successive stops within ±3 of those steps and the
+// outer offsets), 1σ from the profile; each 1σ at least the pre-scan's (the selection's profile of
+// one constant holds the other fixed). Sites:
 //  - leg:         <shape>_after_onset: dq_i = c_i·r(x) (one leg's joint, e.g. a drive re-enabled);
 //  - all_legs:    common_<shape>_after_onset: dq_i = c·r(x) for every leg i;
 //  - geometry:    bar_<shape>_after_onset: every bar lengthens by c·r(x);
-//  - platform:    platform_<c>_<shape>_after_onset for each pose component c, along the platform's
-//                 own axis for x, y, z (R_BP of the commanded pose), about it for rx, ry, rz;
-//  - measurement: instrument_<shape>_after_onset: d(x, y, z)_measured = (a, b, c)·r(x).
-// Nothing is added without a candidate (onset_candidates).
+//  - platform:    platform_<c>_<shape>_after_onset for each pose component c (rx, ry, rz only where
+//                 the residual has rotations), along the platform's own axis for x, y, z (R_BP of the
+//                 commanded pose), about it for rx, ry, rz;
+//  - measurement: instrument_<shape>_after_onset, d(x, y, z)_measured = (a, b, c)·r(x), and
+//                 instrument_<c>_<shape>_after_onset for c = x, y, z alone.
+// No step is made at the leg and for the instrument's x, y, z together: the change points'
+// leg_step_in_order and instrument_frame_step are those. Nothing is added without a candidate.
 void add_time_onset_families(const EffectSignals& signals, std::vector<std::shared_ptr<const PhysicsEffect>>& out);
 
 }  // namespace hexaglide
