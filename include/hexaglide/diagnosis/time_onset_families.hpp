@@ -38,8 +38,8 @@ struct OnsetCandidate {
 // time; 1 − exp(−(x − x_first)/τ) at 17 τ from 0.02 to 2 × the run; the temperature where the
 // recording has temp_C), so T is what the onset adds to that reading; σ̂² the smaller of the
 // residual's variance and half the mean squared difference of successive stops (both only grow
-// with structure the scan does not model). Grid: t0 at 60 points from 3 % to 90 % of the run, τ at
-// {0.02, 0.04, 0.08, 0.15, 0.3, 0.6} of the run; the best shape (by T less ln(3m) per constant:
+// with structure the scan does not model). Grid ("the run": the training stops' span): t0 at 60
+// points from 3 % to 90 % of the run, τ at {0.02, 0.04, 0.08, 0.15, 0.3, 0.6} of the run; the best shape (by T less ln(3m) per constant:
 // 2 for rise and decay, 1 for step and ramp) must clear 25, and is then refined on a finer grid of
 // (t0, τ) together (t0 ± 2 steps in sixths, τ × 2^(±6/4) in quarters), each constant's 1σ the
 // half-width where T, maximised over the other, stays within 1 of its best (Δχ² = 1). At most

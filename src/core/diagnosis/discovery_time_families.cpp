@@ -38,7 +38,7 @@ double onset_response(OnsetShape shape, double x, double t0, double tau, double 
 
 namespace {
 
-constexpr double kGate = 25.0;            // about a 3-component χ² at 1e-5 (as the local pre-scan's)
+constexpr double kGate = 25.0;            // a χ² of 3 components at 1e-5, of 6 (with rotations) at 3e-4
 constexpr int kOnsetSteps = 60;           // the pre-scan's onsets, 3 % .. 90 % of the run
 constexpr double kFirstOnset = 0.03, kLastOnset = 0.90;
 constexpr double kTimeConstants[] = {0.02, 0.04, 0.08, 0.15, 0.3, 0.6};  // × the run
@@ -51,7 +51,8 @@ bool has_time(const EffectSignals& s) { return s.time_s.size() == s.q_mm.size() 
 double x_of(const EffectSignals& s, int stop) { return has_time(s) ? s.time_s[stop] : static_cast<double>(stop); }
 double ramp_unit(const EffectSignals& s) { return has_time(s) ? 3600.0 : 100.0; }
 
-// The explained sum of squares of one column b over the stops (x, y, z summed), b de-meaned.
+// The explained sum of squares of one column b over the stops (every component summed), b
+// de-meaned (and made orthogonal to u).
 struct Scan {
   std::vector<int> index;
   std::vector<Vector6> r;  // de-meaned per component; the rotations in units of the position noise
