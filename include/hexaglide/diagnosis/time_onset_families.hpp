@@ -29,6 +29,10 @@ struct OnsetCandidate {
   double score = 0.0;          // the matched-filter statistic (χ²-like, over the residual's own noise)
   double excess = 0.0;         // score minus the best from-start reading's, less the extra constant's penalty
   double onset_std = 0.0, time_constant_std = 0.0;  // 1σ from the profile of T, the other constant free
+  // The pose translations the terms are made at: the platform's own axis that reads it best
+  // (0–2: x, y, z), and the instrument frame's best reading (0–2: one axis alone; 3: x, y, z
+  // together); −1: none (no commanded poses).
+  int platform_axis = -1, instrument_axis = -1;
 };
 
 // The matched-filter pre-scan (no fit) of the geometry-calibrated training residual

@@ -174,6 +174,16 @@ std::vector<OnsetCandidate> onset_candidates(const EffectSignals& s) {
   if (s.temperature_C.size() == static_cast<size_t>(n)) {
     take_reference([&](int j) { return s.temperature_C[scan.index[j]]; });
   }
+  // An event that comes and goes, where the local pre-scan placed one (a bump exp(−((x − c)/w)²) in
+  // time, local_bases.hpp): over the training stops the rise of a bump reads as an onset that the
+  // held-out stops then contradict.
+  for (const LocalBasisCandidate& c : s.candidate_local_bases) {
+    if (c.signal != "time" || c.shape != "bump" || !(c.width > 0.0)) continue;
+    take_reference([&](int j) {
+      const double z = (x[j] - c.centre) / c.width;
+      return std::exp(-z * z);
+    });
+  }
   std::vector<double> reference_unit;
   if (!reference_column.empty()) {
     double norm = 0.0;
@@ -265,6 +275,31 @@ std::vector<OnsetCandidate> onset_candidates(const EffectSignals& s) {
     best.time_constant_std = half_width(taus, over_t0, best.time_constant, best.time_constant * (std::pow(2.0, 0.125) - 1.0));
   }
   best.excess = added(best) - (timed ? 2 : 1) * per_constant;
+  // Which pose translations read it best (made orthogonal to the from-start reading as above), by
+  // T less ln(3m) per coefficient beyond one: of the platform's own axes at the commanded pose, and
+  // of the instrument frame's axes alone or together. Only those two are made: seven
+  // near-duplicate readings of one residual would take every attempt of a selection round.
+  if (static_cast<int>(s.nominal_poses.size()) == n) {
+    for (int j = 0; j < m; ++j) scan.b[j] = onset_response(best.shape, x[j], best.onset, best.time_constant, 1.0);
+    scan.explained();  // leaves scan.b de-meaned and orthogonal to the reference
+    double bb = 0.0;
+    Vector3 world = Vector3::Zero(), own = Vector3::Zero();
+    for (int j = 0; j < m; ++j) {
+      const Matrix3& R = s.nominal_poses[scan.index[j]].R_BP;
+      const Vector3 r = scan.r[j].head<3>();
+      bb += scan.b[j] * scan.b[j];
+      world += scan.b[j] * r;
+      own += scan.b[j] * (R.transpose() * r);
+    }
+    if (bb > 1e-300) {
+      Eigen::Index axis = 0;
+      own.cwiseAbs().maxCoeff(&axis);
+      best.platform_axis = static_cast<int>(axis);
+      world.cwiseAbs().maxCoeff(&axis);
+      const double alone = world[axis] * world[axis];
+      best.instrument_axis = world.squaredNorm() - 2.0 * per_constant * scan.variance * bb > alone ? 3 : static_cast<int>(axis);
+    }
+  }
   return {best};
 }
 
@@ -561,16 +596,23 @@ void add_time_onset_families(const EffectSignals& s, std::vector<std::shared_ptr
       g.component = component;
       out.push_back(std::make_shared<OnsetTerm>(std::move(g)));
     };
-    // A step at the leg and the instrument frame is the change points' (leg_step_in_order,
-    // instrument_frame_step, discovery_dictionary.hpp): not made twice.
-    const bool step = c.shape == OnsetShape::step;
-    if (!step) add(Target::leg);
+    // A step is made only where it has a signature of its own: the bars and the platform's
+    // rotations. At the leg and at the instrument frame it is the change points' (leg_step_in_order,
+    // instrument_frame_step, discovery_dictionary.hpp); a step of every joint or of the platform's
+    // x, y, z moves the measured point as the instrument frame's step does (on vertical axes a
+    // common joint step is the platform's z), and their fits tie.
+    if (c.shape == OnsetShape::step) {
+      add(Target::bars);
+      for (int comp = 3; comp < 6 && poses && rotations; ++comp) add(Target::platform, comp);
+      continue;
+    }
+    add(Target::leg);
     add(Target::all_legs);
     add(Target::bars);
     if (poses) {
-      for (int comp = 0; comp < (rotations ? 6 : 3); ++comp) add(Target::platform, comp);
-      if (!step) add(Target::instrument, -1);
-      for (int comp = 0; comp < 3; ++comp) add(Target::instrument, comp);
+      if (c.platform_axis >= 0) add(Target::platform, c.platform_axis);
+      if (c.instrument_axis >= 0) add(Target::instrument, c.instrument_axis < 3 ? c.instrument_axis : -1);
+      for (int comp = 3; comp < 6 && rotations; ++comp) add(Target::platform, comp);
     }
   }
 }
