@@ -40,7 +40,8 @@ struct OnsetCandidate {
 // position's noise): T = Σ_comp (Σ_k b̃_k·r_k,comp)² / (Σ_k b̃_k²·σ̂²), b̃ the shape de-meaned over the
 // stops whose x, y, z are finite and made orthogonal to the best from-start reading (linear in
 // time; 1 − exp(−(x − x_first)/τ) at 17 τ from 0.02 to 2 × the run; the temperature where the
-// recording has temp_C), so T is what the onset adds to that reading; σ̂² the smaller of the
+// recording has temp_C; a bump in time where the local pre-scan placed one), so T is what the onset
+// adds to that reading; σ̂² the smaller of the
 // residual's variance and half the mean squared difference of successive stops (both only grow
 // with structure the scan does not model). Grid ("the run": the training stops' span): t0 at 60
 // points from 3 % to 90 % of the run, τ at {0.02, 0.04, 0.08, 0.15, 0.3, 0.6} of the run; the best shape (by T less ln(3m) per constant:
@@ -60,13 +61,17 @@ std::vector<OnsetCandidate> onset_candidates(const EffectSignals& signals);
 //  - leg:         <shape>_after_onset: dq_i = c_i·r(x) (one leg's joint, e.g. a drive re-enabled);
 //  - all_legs:    common_<shape>_after_onset: dq_i = c·r(x) for every leg i;
 //  - geometry:    bar_<shape>_after_onset: every bar lengthens by c·r(x);
-//  - platform:    platform_<c>_<shape>_after_onset for each pose component c (rx, ry, rz only where
-//                 the residual has rotations), along the platform's own axis for x, y, z (R_BP of the
-//                 commanded pose), about it for rx, ry, rz;
-//  - measurement: instrument_<shape>_after_onset, d(x, y, z)_measured = (a, b, c)·r(x), and
-//                 instrument_<c>_<shape>_after_onset for c = x, y, z alone.
-// No step is made at the leg and for the instrument's x, y, z together: the change points'
-// leg_step_in_order and instrument_frame_step are those. Nothing is added without a candidate.
+//  - platform:    platform_<c>_<shape>_after_onset, along the platform's own axis c (R_BP of the
+//                 commanded pose) for the one of x, y, z the pre-scan reads it best at
+//                 (OnsetCandidate::platform_axis), and about rx, ry, rz where the residual has rotations;
+//  - measurement: instrument_<c>_<shape>_after_onset (one axis of the instrument frame alone) or
+//                 instrument_<shape>_after_onset (d(x, y, z)_measured = (a, b, c)·r(x)), whichever the
+//                 pre-scan reads it best at (OnsetCandidate::instrument_axis).
+// A step is made only where it has a signature of its own, the bars and the platform's rotations: at
+// the leg and of the instrument frame it is the change points' (leg_step_in_order,
+// instrument_frame_step, discovery_dictionary.hpp), and a step of every joint or of the platform's
+// x, y, z moves the measured point as the instrument frame's does. Nothing is added without a
+// candidate.
 void add_time_onset_families(const EffectSignals& signals, std::vector<std::shared_ptr<const PhysicsEffect>>& out);
 
 }  // namespace hexaglide
