@@ -152,8 +152,8 @@ std::vector<OnsetCandidate> onset_candidates(const EffectSignals& s) {
     return scan.explained() / scan.variance;
   };
 
-  // The from-start readings an onset must beat: linear in time, a first-order response from the
-  // first stop at the dictionary's time constants, the temperature rise.
+  // The readings an onset must add to: linear in time, a first-order response from the first stop
+  // (17 time constants, 8 a decade, from 0.02 to 2 × the run), the temperature, a bump in time.
   // An onset is located and judged by what it adds to the best of them: every onset column is
   // made orthogonal to that reading's (T is then the rise of the statistic when the onset joins it,
   // so a residual that follows the temperature and an onset together still shows the onset).
@@ -167,7 +167,7 @@ std::vector<OnsetCandidate> onset_candidates(const EffectSignals& s) {
     }
   };
   take_reference([&](int j) { return x[j]; });
-  for (int i = 0; i <= 16; ++i) {  // τ from 0.02 to 2 × the run, 16 steps a decade apart by 8
+  for (int i = 0; i <= 16; ++i) {
     const double tau = 0.02 * span * std::pow(10.0, i / 8.0);
     take_reference([&](int j) { return -std::expm1(-(x[j] - x_first) / tau); });
   }
