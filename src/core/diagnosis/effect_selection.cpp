@@ -310,7 +310,7 @@ std::vector<const PhysicsEffect*> distinct_effects(const std::vector<EffectTerm>
 std::string candidate_text(const PhysicsEffect* effect, const std::vector<int>& legs) {
   std::string text = effect->name();
   if (!effect->constant_name().empty() && effect->constant() > 0.0) {
-    text += " (" + effect->constant_name() + " " + format_number("%.4g", effect->constant()) + ")";
+    text += " (" + quantity_text(effect->constant_name(), effect->constant()) + ")";
   }
   if (effect->site() != ModelSite::leg) {
     const std::vector<int> acting = effect->acting_legs();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "hexaglide/number_text.hpp"
 #include "hexaglide/study/paper_reference.hpp"
 #include "hexaglide/diagnosis/recording_synthesis.hpp"
 
@@ -429,4 +430,18 @@ TEST(SiteDecision, AtEqualCountsATieGoesToTheLowerTrainingCriterion) {
   const SiteDecision swapped =
       decide_site({{a, 1, ModelSite::all_legs, -130.0}, {b, 1, ModelSite::geometry, -100.0}}, 2.0, 0.005);
   EXPECT_EQ(swapped.winner, 0);
+}
+
+// A candidate's constant reads as a quantity ("lead 25 mm"), never as a raw key ("lead_mm 25"):
+// the text reaches the report, the JSON and the page as it is.
+TEST(EffectSelection, ACandidatesConstantReadsAsAQuantityWithItsUnit) {
+  const auto lead = library_effect_with_constant("lead_periodic", 25.0, 0.1);
+  ASSERT_NE(lead, nullptr);
+  const std::string text = candidate_text(lead.get(), {1, 4});
+  EXPECT_NE(text.find("(lead 25 mm)"), std::string::npos) << text;
+  EXPECT_EQ(text.find("lead_mm"), std::string::npos) << text;
+  EXPECT_EQ(quantity_text("time_constant_s", 1800.0), "time constant 1800 s");
+  EXPECT_EQ(quantity_text("centre_mm", 26.4812), "centre 26.48 mm");
+  EXPECT_EQ(quantity_text("phase_deg", 43.3), "phase 43.3°");
+  EXPECT_EQ(quantity_text("order", 3.0), "order 3");
 }
