@@ -467,7 +467,18 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     }
     for (const auto& e : selection_options.discovered) candidates.push_back(e.get());
     prune_selection(problem, selection, training, heldout, selection_options);
-    drop_library_effects_behind_discovered(problem, selection, candidates, training, heldout, selection_options);
+    // A library effect beside a discovered term on its leg: kept only where it earns its place
+    // (decided again once the site decisions have settled the terms beside it).
+    auto drop_labels = [&]() {
+      for (const SelectionStep& s :
+           drop_library_effects_behind_discovered(problem, selection, candidates, training, heldout, selection_options)) {
+        if (s.discovered_rival) {
+          rival_notes[s.discovered_rival] = {s.discovered_rival, candidate_text(s.effect, s.legs), s.reason, true,
+                                             ModelSite::leg};
+        }
+      }
+    };
+    drop_labels();
     const std::vector<const PhysicsEffect*> before_sites = distinct_effects(selection.terms);
     for (const RivalReading& r :
          decide_rival_readings(problem, selection, candidates, training, heldout, selection_options)) {
@@ -480,6 +491,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
          decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
     }
+    if (distinct_effects(selection.terms) != before_sites) drop_labels();
   }
   d.selection = selection.steps;
   d.skipped_effects = selection.skipped;

@@ -1093,49 +1093,129 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
   return out;
 }
 
+namespace {
+
+// The legs of `legs` on which a discovered term of `terms` acts (its own leg or its acting legs).
+std::vector<int> legs_behind_discovered(const std::vector<EffectTerm>& terms, const PhysicsEffect* effect,
+                                        const std::vector<int>& legs) {
+  std::vector<int> behind;
+  for (int leg : legs) {
+    bool acted = false;
+    for (const EffectTerm& t : terms) {
+      if (t.effect == effect || t.effect->library()) continue;
+      const std::vector<int> acting = t.effect->acting_legs();
+      acted = acted || t.leg == leg || std::find(acting.begin(), acting.end(), leg) != acting.end();
+    }
+    if (acted) behind.push_back(leg);
+  }
+  return behind;
+}
+
+SelectionStep label_step(const PhysicsEffect* effect, const std::vector<int>& legs, const CalibrationFit& fit_before,
+                         const ModelEvaluation& before, const CalibrationFit& fit_after, const ModelEvaluation& after) {
+  SelectionStep step;
+  step.effect = effect;
+  step.legs = legs;
+  step.screening_bic_change = std::numeric_limits<double>::quiet_NaN();
+  step.runner_up_bic_change = std::numeric_limits<double>::quiet_NaN();
+  step.bic_change = fit_after.information_criterion - fit_before.information_criterion;
+  step.heldout_rms_before_mm = before.position_rms_mm;
+  step.heldout_rms_after_mm = after.position_rms_mm;
+  step.heldout_z = heldout_improvement_z(before, after);
+  return step;
+}
+
+}  // namespace
+
 std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationProblem& problem, SelectionResult& selection,
                                                                   const std::vector<const PhysicsEffect*>& candidates,
                                                                   const std::vector<int>& training,
                                                                   const std::vector<int>& heldout,
                                                                   const SelectionOptions& options) {
   std::vector<SelectionStep> dropped;
+  // The model with the library term earns it against the model without it: significantly better
+  // on the paired held-out errors (rival_min_heldout_z) and by min_heldout_improvement of the RMS.
+  auto earns = [&](const ModelEvaluation& without, const ModelEvaluation& with) {
+    return heldout_improvement_z(without, with) >= options.rival_min_heldout_z &&
+           1.0 - judged_rms(with) / std::max(1e-300, judged_rms(without)) >= options.min_heldout_improvement;
+  };
   const std::vector<const PhysicsEffect*> kept = distinct_effects(selection.terms);
   for (const PhysicsEffect* effect : kept) {
     if (!effect->library() || effect->site() != ModelSite::leg) continue;
-    std::vector<int> legs;
+    auto legs_of = [&]() {
+      std::vector<int> legs;
+      for (const EffectTerm& t : selection.terms) {
+        if (t.effect == effect) legs.push_back(t.leg);
+      }
+      return legs;
+    };
+    std::vector<int> legs = legs_of();
+    if (legs.empty()) continue;
+    // 1. A library effect on several legs: each leg a discovered term already acts on is weighed
+    // on its own. The effect on the legs without that leg's coefficient is refitted; the leg's
+    // coefficient stays only if the model with it predicts the held-out stops significantly
+    // better (the selection's set of legs is a choice like any other: a leg's coefficient can be
+    // the label on a discovered term's form error rather than the library physics).
+    if (legs.size() > 1) {
+      for (int leg : legs_behind_discovered(selection.terms, effect, legs)) {
+        if (legs_of().size() <= 1) break;
+        std::vector<EffectTerm> terms;
+        for (const EffectTerm& t : selection.terms) {
+          if (!(t.effect == effect && t.leg == leg)) terms.push_back(t);
+        }
+        const CalibrationFit fit = fit_calibration(problem, terms, training, selection.fit.model);
+        const ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
+        if (earns(ev, selection.heldout)) continue;
+        SelectionStep step = label_step(effect, {leg}, selection.fit, selection.heldout, fit, ev);
+        step.reason = candidate_text(effect, legs_of()) + ": leg " + std::to_string(leg + 1) +
+                      " removed, a discovered term in the model already acts on it and the model with that leg's "
+                      "library coefficient does not predict the held-out stops significantly better than the model "
+                      "without it (held-out RMS " +
+                      format_number("%.3f", 1000.0 * judged_rms(selection.heldout)) + " against " +
+                      format_number("%.3f um", 1000.0 * judged_rms(ev)) + ", paired z = " +
+                      format_number("%.2f", heldout_improvement_z(ev, selection.heldout)) + ")";
+        selection.steps.push_back(step);
+        dropped.push_back(step);
+        selection.terms = terms;
+        selection.fit = fit;
+        selection.heldout = ev;
+      }
+      legs = legs_of();
+    }
+    // 2. The effect on its remaining legs, when a discovered term acts on one of them.
     std::vector<EffectTerm> base;
     for (const EffectTerm& t : selection.terms) {
-      if (t.effect == effect) legs.push_back(t.leg);
-      else base.push_back(t);
+      if (t.effect != effect) base.push_back(t);
     }
-    if (legs.empty()) continue;
-    // A discovered term already in the model on one of its legs.
-    bool behind = false;
-    for (const EffectTerm& t : base) {
-      if (t.effect->library()) continue;
-      const std::vector<int> acting = t.effect->acting_legs();
-      for (int leg : legs) {
-        behind = behind || t.leg == leg || std::find(acting.begin(), acting.end(), leg) != acting.end();
-      }
-    }
-    if (!behind) continue;
+    if (legs_behind_discovered(selection.terms, effect, legs).empty()) continue;
     const CalibrationFit without_fit = fit_calibration(problem, base, training, selection.fit.model);
     const ModelEvaluation without = evaluate_model(problem, without_fit.model, heldout);
     const double z = heldout_improvement_z(without, selection.heldout);
-    const double improvement = 1.0 - judged_rms(selection.heldout) / std::max(1e-300, judged_rms(without));
-    if (z >= options.rival_min_heldout_z && improvement >= options.min_heldout_improvement) {
-      // It earns its place against the model without it; a discovered form on its legs, screened in
-      // its place, may still explain the held-out stops as well with no more parameters (or
-      // significantly better): then that form takes the place, the library effect its runner-up.
+    if (earns(without, selection.heldout)) {
+      // It earns its place against the model without it; a discovered reading of its legs (a
+      // per-leg form on the same legs, or a form at another site acting on those legs only),
+      // screened in its place, takes the place unless the library effect predicts the held-out
+      // stops significantly better than it (or the rival needs more parameters): beside a term
+      // already outside the library, a tie is not evidence for the library label. The library
+      // effect becomes the runner-up.
       const Linearization l = linearize(problem, without_fit);
       std::vector<Screening> rivals;
       for (const PhysicsEffect* c : candidates) {
-        if (c->library() || c->site() != ModelSite::leg) continue;
+        if (c->library()) continue;
         bool in_model = false;
         for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
         if (in_model) continue;
+        bool on_its_legs = false;
+        if (c->site() != ModelSite::leg) {
+          const std::vector<int> acting = c->acting_legs();
+          on_its_legs = !acting.empty();
+          for (int a : acting) on_its_legs = on_its_legs && std::find(legs.begin(), legs.end(), a) != legs.end();
+          if (!on_its_legs) continue;
+        }
         Screening s = screen_family(problem, without_fit, l, c, options.min_bic_decrease);
-        if (s.effect && s.bic_change <= -options.min_bic_decrease && s.legs == legs) rivals.push_back(std::move(s));
+        if (!s.effect || s.bic_change > -options.min_bic_decrease) continue;
+        if (c->site() == ModelSite::leg && s.legs != legs) continue;
+        rivals.push_back(std::move(s));
       }
       constexpr size_t kMaxRivals = 4;
       std::sort(rivals.begin(), rivals.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });
@@ -1150,15 +1230,21 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
       const PhysicsEffect* best_effect = nullptr;
       for (const Screening& s : rivals) {
         std::vector<EffectTerm> terms = base;
-        for (int leg : s.legs) terms.push_back({s.effect, leg});
+        if (s.effect->site() == ModelSite::leg) {
+          for (int leg : s.legs) terms.push_back({s.effect, leg});
+        } else {
+          terms.push_back({s.effect, -1});
+        }
+        const int rival_legs = s.effect->site() == ModelSite::leg ? static_cast<int>(s.legs.size()) : 1;
         CalibrationFit fit = fit_calibration(problem, terms, training, without_fit.model);
         ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
-        const int parameters = s.effect->parameters_per_leg() * static_cast<int>(s.legs.size()) + s.effect->constant_count();
+        const int parameters = s.effect->parameters_per_leg() * rival_legs + s.effect->constant_count();
         const double rms = judged_rms(ev);
-        const double zr = heldout_improvement_z(selection.heldout, ev);
-        const bool as_well = rms <= 1.005 * own_rms && parameters <= own_parameters;
-        const bool better = zr >= options.rival_min_heldout_z && 1.0 - rms / std::max(1e-300, own_rms) >= options.min_heldout_improvement;
-        if ((as_well || better) && rms < best_rms) {
+        // The rival needs to be no worse than significantly: the library effect keeps the place
+        // only by predicting the held-out stops significantly better (or the rival needs more).
+        const bool library_better = earns(ev, selection.heldout) && rms > (1.0 + kTieRelative) * own_rms;
+        const bool takes = (!library_better && parameters <= own_parameters) || earns(selection.heldout, ev);
+        if (takes && rms < best_rms) {
           best_rms = rms;
           best_terms = std::move(terms);
           best_fit = std::move(fit);
@@ -1169,20 +1255,15 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
       }
       if (!best_effect) continue;
       if (best_owned) selection.owned.push_back(best_owned);
-      SelectionStep step;
-      step.effect = effect;
-      step.legs = legs;
-      step.screening_bic_change = std::numeric_limits<double>::quiet_NaN();
-      step.runner_up_bic_change = std::numeric_limits<double>::quiet_NaN();
-      step.bic_change = best_fit.information_criterion - selection.fit.information_criterion;
-      step.heldout_rms_before_mm = selection.heldout.position_rms_mm;
-      step.heldout_rms_after_mm = best_heldout.position_rms_mm;
-      step.heldout_z = heldout_improvement_z(selection.heldout, best_heldout);
-      step.reason = candidate_text(effect, legs) + ": replaced by " + candidate_text(best_effect, legs) +
-                    ", a discovered form on the same legs beside the discovered term already there, which predicts the "
-                    "held-out stops as well with no more parameters or significantly better (held-out RMS " +
+      SelectionStep step = label_step(effect, legs, selection.fit, selection.heldout, best_fit, best_heldout);
+      step.discovered_rival = best_effect;
+      step.reason = candidate_text(effect, legs) + ": replaced by " +
+                    candidate_text(best_effect, best_effect->site() == ModelSite::leg ? legs : std::vector<int>{}) +
+                    ", a discovered reading of the same legs beside the discovered term already there, which the "
+                    "library effect does not predict the held-out stops significantly better than (held-out RMS " +
                     format_number("%.3f", 1000.0 * best_rms) + " against " + format_number("%.3f um", 1000.0 * own_rms) +
-                    ")";
+                    ", paired z = " + format_number("%.2f", heldout_improvement_z(best_heldout, selection.heldout)) +
+                    "); the library effect is its runner-up";
       selection.steps.push_back(step);
       dropped.push_back(step);
       selection.terms = std::move(best_terms);
@@ -1190,14 +1271,7 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
       selection.heldout = std::move(best_heldout);
       continue;
     }
-    SelectionStep step;
-    step.effect = effect;
-    step.legs = legs;
-    step.screening_bic_change = std::numeric_limits<double>::quiet_NaN();
-    step.runner_up_bic_change = std::numeric_limits<double>::quiet_NaN();
-    step.bic_change = without_fit.information_criterion - selection.fit.information_criterion;
-    step.heldout_rms_before_mm = selection.heldout.position_rms_mm;
-    step.heldout_rms_after_mm = without.position_rms_mm;
+    SelectionStep step = label_step(effect, legs, selection.fit, selection.heldout, without_fit, without);
     step.heldout_z = z;
     step.reason = candidate_text(effect, legs) +
                   ": removed, a discovered term in the model already acts on its leg and the library label does not "
