@@ -472,14 +472,22 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     auto drop_labels = [&]() {
       for (const SelectionStep& s :
            drop_library_effects_behind_discovered(problem, selection, candidates, training, heldout, selection_options)) {
-        if (s.discovered_rival) {
-          rival_notes[s.discovered_rival] = {s.discovered_rival, candidate_text(s.effect, s.legs), s.reason, true,
-                                             ModelSite::leg};
+        // The reading that stays (the discovered replacement, or the library effect on its other
+        // legs) names the former reading as its runner-up.
+        const PhysicsEffect* stays = s.discovered_rival ? s.discovered_rival : s.runner_up;
+        if (stays && s.runner_up) {
+          rival_notes[stays] = {stays, candidate_text(s.runner_up, s.runner_up_legs), s.reason, true, ModelSite::leg};
         }
       }
     };
+    auto terms_of = [&]() {
+      std::vector<std::pair<const PhysicsEffect*, int>> t;
+      for (const EffectTerm& e : selection.terms) t.emplace_back(e.effect, e.leg);
+      return t;
+    };
     drop_labels();
     const std::vector<const PhysicsEffect*> before_sites = distinct_effects(selection.terms);
+    const auto before_terms = terms_of();
     for (const RivalReading& r :
          decide_rival_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
@@ -491,7 +499,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
          decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
     }
-    if (distinct_effects(selection.terms) != before_sites) drop_labels();
+    if (terms_of() != before_terms) drop_labels();
   }
   d.selection = selection.steps;
   d.skipped_effects = selection.skipped;

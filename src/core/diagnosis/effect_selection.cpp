@@ -1167,6 +1167,8 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
         const ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
         if (earns(ev, selection.heldout)) continue;
         SelectionStep step = label_step(effect, {leg}, selection.fit, selection.heldout, fit, ev);
+        step.runner_up = effect;  // the effect on its former legs
+        step.runner_up_legs = legs_of();
         step.reason = candidate_text(effect, legs_of()) + ": leg " + std::to_string(leg + 1) +
                       " removed, a discovered term in the model already acts on it and the model with that leg's "
                       "library coefficient does not predict the held-out stops significantly better than the model "
@@ -1257,6 +1259,8 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
       if (best_owned) selection.owned.push_back(best_owned);
       SelectionStep step = label_step(effect, legs, selection.fit, selection.heldout, best_fit, best_heldout);
       step.discovered_rival = best_effect;
+      step.runner_up = effect;
+      step.runner_up_legs = legs;
       step.reason = candidate_text(effect, legs) + ": replaced by " +
                     candidate_text(best_effect, best_effect->site() == ModelSite::leg ? legs : std::vector<int>{}) +
                     ", a discovered reading of the same legs beside the discovered term already there, which the "

@@ -358,6 +358,91 @@ TEST(EffectSelection, ALibraryEffectOnAnotherLegThanTheDiscoveredTermsStays) {
 
 namespace {
 
+// A discovered form with the basis of a library effect (the same physics found by the dictionary).
+class DiscoveredCopy final : public PhysicsEffect {
+ public:
+  explicit DiscoveredCopy(const PhysicsEffect* of) : of_(of) {}
+  const char* name() const override { return "discovered_copy"; }
+  bool library() const override { return false; }
+  int parameters_per_leg() const override { return of_->parameters_per_leg(); }
+  bool applicable(const EffectSignals& s, std::string* why) const override { return of_->applicable(s, why); }
+  void basis(const EffectSignals& s, int stop, int leg, double* b) const override { of_->basis(s, stop, leg, b); }
+  std::vector<std::string> coefficient_names(const EffectSignals& s) const override { return of_->coefficient_names(s); }
+  std::string signal_name(const EffectSignals& s) const override { return of_->signal_name(s); }
+  double signal(const EffectSignals& s, int stop, int leg) const override { return of_->signal(s, stop, leg); }
+  std::string physics(const EffectSignals& s) const override { return of_->physics(s); }
+  std::string evidence_phrase(const EffectSignals& s, int leg) const override { return of_->evidence_phrase(s, leg); }
+
+ private:
+  const PhysicsEffect* of_;
+};
+
+}  // namespace
+
+TEST(EffectSelection, ALegOfALibraryEffectThatADiscoveredTermExplainsIsDroppedTheOtherLegStays) {
+  // c·q hidden on legs 1 and 2; the discovered reading holds leg 2 and lead_scale is kept on legs
+  // 1 and 2: leg 2's library coefficient adds nothing on the held-out stops and is removed (one
+  // step naming leg 2), leg 1's stays (no discovered term acts there).
+  SelectionCase run({{"lead_scale", {0, 1}, 4e-4}}, 48);
+  const PhysicsEffect* scale = find_physics_effect("lead_scale");
+  const DiscoveredTravelReading discovered(0);
+  SelectionResult r = kept_on_legs(run, {{&discovered, 1}, {scale, 0}, {scale, 1}});
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&discovered);
+  const std::vector<SelectionStep> dropped =
+      drop_library_effects_behind_discovered(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(dropped.size(), 1u);
+  EXPECT_EQ(dropped[0].effect, scale);
+  EXPECT_EQ(dropped[0].legs, std::vector<int>({1}));
+  EXPECT_NE(dropped[0].reason.find("leg 2 removed"), std::string::npos) << dropped[0].reason;
+  ASSERT_EQ(r.terms.size(), 2u);
+  std::set<std::pair<const PhysicsEffect*, int>> terms;
+  for (const EffectTerm& t : r.terms) terms.insert({t.effect, t.leg});
+  EXPECT_EQ(terms.count({scale, 0}), 1u);
+  EXPECT_EQ(terms.count({&discovered, 1}), 1u);
+}
+
+TEST(EffectSelection, ALibraryEffectThatEarnsItsPlaceBesideADiscoveredTermStays) {
+  // c·q read by a discovered term on leg 1 and a real backlash on the same leg: the library
+  // backlash predicts the held-out stops significantly better than the model without it and no
+  // discovered reading of its leg ties it: it stays.
+  SelectionCase run({{"lead_scale", {0}, 4e-4}, {"backlash", {0}, 0.02}}, 49);
+  const PhysicsEffect* backlash = find_physics_effect("backlash");
+  const DiscoveredTravelReading discovered(0);
+  SelectionResult r = kept_on_legs(run, {{&discovered, 0}, {backlash, 0}});
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&discovered);
+  const std::vector<SelectionStep> dropped =
+      drop_library_effects_behind_discovered(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  EXPECT_TRUE(dropped.empty());
+  ASSERT_EQ(r.terms.size(), 2u);
+  EXPECT_EQ(r.terms[1].effect, backlash);
+}
+
+TEST(EffectSelection, ALibraryEffectTiedWithADiscoveredReadingBesideADiscoveredTermIsItsRunnerUp) {
+  // As above, with a discovered form of the same basis among the candidates: it predicts the
+  // held-out stops as well (a tie), so beside a discovered term the library label is not claimed:
+  // the discovered form takes the place and the step names the library effect as the runner-up.
+  SelectionCase run({{"lead_scale", {0}, 4e-4}, {"backlash", {0}, 0.02}}, 49);
+  const PhysicsEffect* backlash = find_physics_effect("backlash");
+  const DiscoveredTravelReading discovered(0);
+  const DiscoveredCopy copy(backlash);
+  SelectionResult r = kept_on_legs(run, {{&discovered, 0}, {backlash, 0}});
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&discovered);
+  candidates.push_back(&copy);
+  const std::vector<SelectionStep> dropped =
+      drop_library_effects_behind_discovered(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(dropped.size(), 1u);
+  EXPECT_EQ(dropped[0].effect, backlash);
+  EXPECT_EQ(dropped[0].discovered_rival, &copy);
+  EXPECT_NE(dropped[0].reason.find("runner-up"), std::string::npos) << dropped[0].reason;
+  ASSERT_EQ(r.terms.size(), 2u);
+  EXPECT_EQ(r.terms[1].effect, &copy);
+}
+
+namespace {
+
 // Per-stop squared errors: a base level with a reproducible spread, scaled.
 std::vector<double> errors(double level, double spread, std::uint64_t seed, int stops = 200) {
   std::vector<double> out(stops);
