@@ -1125,6 +1125,83 @@ SelectionStep label_step(const PhysicsEffect* effect, const std::vector<int>& le
   return step;
 }
 
+// A discovered reading of `legs` (a per-leg form on exactly those legs, or a form at another site
+// acting on some of them only) screened in the model `base` (fitted: base_fit), taking the place of
+// a library reading (held-out evaluation own, own_parameters coefficients and constants) unless the
+// library reading predicts the held-out stops significantly better than it (rival_min_heldout_z
+// and min_heldout_improvement, beyond kTieRelative) or it needs more parameters; or it predicts
+// them significantly better. The best such (lowest held-out RMS) of the four best screened; none:
+// effect is nullptr.
+struct LabelRival {
+  const PhysicsEffect* effect = nullptr;
+  std::shared_ptr<const PhysicsEffect> owned;
+  std::vector<EffectTerm> terms;
+  CalibrationFit fit;
+  ModelEvaluation heldout;
+};
+
+LabelRival discovered_rival_in_place(CalibrationProblem& problem, const std::vector<const PhysicsEffect*>& candidates,
+                                     const std::vector<EffectTerm>& base, const CalibrationFit& without_fit,
+                                     const std::vector<int>& legs, const ModelEvaluation& own, int own_parameters,
+                                     const std::vector<int>& training, const std::vector<int>& heldout,
+                                     const SelectionOptions& options) {
+  auto earns = [&](const ModelEvaluation& without, const ModelEvaluation& with) {
+    return heldout_improvement_z(without, with) >= options.rival_min_heldout_z &&
+           1.0 - judged_rms(with) / std::max(1e-300, judged_rms(without)) >= options.min_heldout_improvement;
+  };
+  const ModelEvaluation& selection_heldout = own;
+  const Linearization l = linearize(problem, without_fit);
+  std::vector<Screening> rivals;
+  for (const PhysicsEffect* c : candidates) {
+    if (c->library()) continue;
+    bool in_model = false;
+    for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
+    if (in_model) continue;
+    if (c->site() != ModelSite::leg) {
+      const std::vector<int> acting = c->acting_legs();
+      bool on_its_legs = !acting.empty();
+      for (int a : acting) on_its_legs = on_its_legs && std::find(legs.begin(), legs.end(), a) != legs.end();
+      if (!on_its_legs) continue;
+    }
+    Screening s = screen_family(problem, without_fit, l, c, options.min_bic_decrease);
+    if (!s.effect || s.bic_change > -options.min_bic_decrease) continue;
+    if (c->site() == ModelSite::leg && s.legs != legs) continue;
+    rivals.push_back(std::move(s));
+  }
+  constexpr size_t kMaxRivals = 4;
+  std::sort(rivals.begin(), rivals.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });
+  if (rivals.size() > kMaxRivals) rivals.resize(kMaxRivals);
+  const double own_rms = judged_rms(selection_heldout);
+  LabelRival best;
+  double best_rms = std::numeric_limits<double>::infinity();
+  for (const Screening& s : rivals) {
+    std::vector<EffectTerm> terms = base;
+    if (s.effect->site() == ModelSite::leg) {
+      for (int leg : s.legs) terms.push_back({s.effect, leg});
+    } else {
+      terms.push_back({s.effect, -1});
+    }
+    const int rival_legs = s.effect->site() == ModelSite::leg ? static_cast<int>(s.legs.size()) : 1;
+    CalibrationFit fit = fit_calibration(problem, terms, training, without_fit.model);
+    ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
+    const int parameters = s.effect->parameters_per_leg() * rival_legs + s.effect->constant_count();
+    const double rms = judged_rms(ev);
+    // Beside a discovered term a tie is no evidence for the library label: it keeps the place only
+    // by predicting the held-out stops significantly better (or where the rival needs more).
+    const bool library_better = earns(ev, selection_heldout) && rms > (1.0 + kTieRelative) * own_rms;
+    const bool takes = (!library_better && parameters <= own_parameters) || earns(selection_heldout, ev);
+    if (takes && rms < best_rms) {
+      best_rms = rms;
+      best.effect = s.effect;
+      best.owned = s.owned;
+      best.terms = std::move(terms);
+      best.fit = std::move(fit);
+      best.heldout = std::move(ev);
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationProblem& problem, SelectionResult& selection,
@@ -1165,7 +1242,33 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
         }
         const CalibrationFit fit = fit_calibration(problem, terms, training, selection.fit.model);
         const ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
-        if (earns(ev, selection.heldout)) continue;
+        if (earns(ev, selection.heldout)) {
+          // It earns its place against the model without it: a discovered reading of that leg alone,
+          // with no more parameters than the leg's coefficients, is weighed in its place as in 2.
+          LabelRival rival = discovered_rival_in_place(problem, candidates, terms, fit, {leg}, selection.heldout,
+                                                       effect->parameters_per_leg(), training, heldout, options);
+          if (!rival.effect) continue;
+          if (rival.owned) selection.owned.push_back(rival.owned);
+          SelectionStep step = label_step(effect, {leg}, selection.fit, selection.heldout, rival.fit, rival.heldout);
+          step.discovered_rival = rival.effect;
+          step.runner_up = effect;
+          step.runner_up_legs = legs_of();
+          step.reason = candidate_text(effect, legs_of()) + ": leg " + std::to_string(leg + 1) + " replaced by " +
+                        candidate_text(rival.effect, rival.effect->site() == ModelSite::leg ? std::vector<int>{leg}
+                                                                                            : std::vector<int>{}) +
+                        ", a discovered reading of that leg beside the discovered term already there, which the "
+                        "library coefficient does not predict the held-out stops significantly better than (held-out RMS " +
+                        format_number("%.3f", 1000.0 * judged_rms(rival.heldout)) + " against " +
+                        format_number("%.3f um", 1000.0 * judged_rms(selection.heldout)) + ", paired z = " +
+                        format_number("%.2f", heldout_improvement_z(rival.heldout, selection.heldout)) +
+                        "); the library effect on its former legs is its runner-up";
+          selection.steps.push_back(step);
+          dropped.push_back(step);
+          selection.terms = std::move(rival.terms);
+          selection.fit = std::move(rival.fit);
+          selection.heldout = std::move(rival.heldout);
+          continue;
+        }
         SelectionStep step = label_step(effect, {leg}, selection.fit, selection.heldout, fit, ev);
         step.runner_up = effect;  // the effect on its former legs
         step.runner_up_legs = legs_of();
@@ -1200,63 +1303,16 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
       // stops significantly better than it (or the rival needs more parameters): beside a term
       // already outside the library, a tie is not evidence for the library label. The library
       // effect becomes the runner-up.
-      const Linearization l = linearize(problem, without_fit);
-      std::vector<Screening> rivals;
-      for (const PhysicsEffect* c : candidates) {
-        if (c->library()) continue;
-        bool in_model = false;
-        for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
-        if (in_model) continue;
-        bool on_its_legs = false;
-        if (c->site() != ModelSite::leg) {
-          const std::vector<int> acting = c->acting_legs();
-          on_its_legs = !acting.empty();
-          for (int a : acting) on_its_legs = on_its_legs && std::find(legs.begin(), legs.end(), a) != legs.end();
-          if (!on_its_legs) continue;
-        }
-        Screening s = screen_family(problem, without_fit, l, c, options.min_bic_decrease);
-        if (!s.effect || s.bic_change > -options.min_bic_decrease) continue;
-        if (c->site() == ModelSite::leg && s.legs != legs) continue;
-        rivals.push_back(std::move(s));
-      }
-      constexpr size_t kMaxRivals = 4;
-      std::sort(rivals.begin(), rivals.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });
-      if (rivals.size() > kMaxRivals) rivals.resize(kMaxRivals);
-      const int own_parameters = effect->parameters_per_leg() * static_cast<int>(legs.size()) + effect->constant_count();
-      const double own_rms = judged_rms(selection.heldout);
-      double best_rms = std::numeric_limits<double>::infinity();
-      std::vector<EffectTerm> best_terms;
-      CalibrationFit best_fit;
-      ModelEvaluation best_heldout;
-      std::shared_ptr<const PhysicsEffect> best_owned;
-      const PhysicsEffect* best_effect = nullptr;
-      for (const Screening& s : rivals) {
-        std::vector<EffectTerm> terms = base;
-        if (s.effect->site() == ModelSite::leg) {
-          for (int leg : s.legs) terms.push_back({s.effect, leg});
-        } else {
-          terms.push_back({s.effect, -1});
-        }
-        const int rival_legs = s.effect->site() == ModelSite::leg ? static_cast<int>(s.legs.size()) : 1;
-        CalibrationFit fit = fit_calibration(problem, terms, training, without_fit.model);
-        ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
-        const int parameters = s.effect->parameters_per_leg() * rival_legs + s.effect->constant_count();
-        const double rms = judged_rms(ev);
-        // The rival needs to be no worse than significantly: the library effect keeps the place
-        // only by predicting the held-out stops significantly better (or the rival needs more).
-        const bool library_better = earns(ev, selection.heldout) && rms > (1.0 + kTieRelative) * own_rms;
-        const bool takes = (!library_better && parameters <= own_parameters) || earns(selection.heldout, ev);
-        if (takes && rms < best_rms) {
-          best_rms = rms;
-          best_terms = std::move(terms);
-          best_fit = std::move(fit);
-          best_heldout = std::move(ev);
-          best_owned = s.owned;
-          best_effect = s.effect;
-        }
-      }
-      if (!best_effect) continue;
-      if (best_owned) selection.owned.push_back(best_owned);
+      LabelRival rival = discovered_rival_in_place(problem, candidates, base, without_fit, legs, selection.heldout,
+                                                   effect->parameters_per_leg() * static_cast<int>(legs.size()) +
+                                                       effect->constant_count(),
+                                                   training, heldout, options);
+      if (!rival.effect) continue;
+      if (rival.owned) selection.owned.push_back(rival.owned);
+      const double best_rms = judged_rms(rival.heldout), own_rms = judged_rms(selection.heldout);
+      const PhysicsEffect* best_effect = rival.effect;
+      const CalibrationFit& best_fit = rival.fit;
+      const ModelEvaluation& best_heldout = rival.heldout;
       SelectionStep step = label_step(effect, legs, selection.fit, selection.heldout, best_fit, best_heldout);
       step.discovered_rival = best_effect;
       step.runner_up = effect;
@@ -1270,9 +1326,9 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
                     "); the library effect is its runner-up";
       selection.steps.push_back(step);
       dropped.push_back(step);
-      selection.terms = std::move(best_terms);
-      selection.fit = std::move(best_fit);
-      selection.heldout = std::move(best_heldout);
+      selection.terms = std::move(rival.terms);
+      selection.fit = std::move(rival.fit);
+      selection.heldout = std::move(rival.heldout);
       continue;
     }
     SelectionStep step = label_step(effect, legs, selection.fit, selection.heldout, without_fit, without);
