@@ -194,13 +194,24 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
                                                  const SelectionOptions& options);
 
 // A library per-leg effect on a leg where a discovered term of the model already acts is a label
-// on that term's residual unless it earns its place: it is refitted out of the model and removed
-// (a step saying why appended to selection.steps, and returned) when the model with it does not
-// predict the held-out stops significantly better (rival_min_heldout_z and
-// min_heldout_improvement) than the model without it. When it does, the discovered leg-site
-// candidates are screened in its place on the same legs (the four best refitted), and one that
-// predicts the held-out stops as well (RMS within 0.5 %) with no more parameters (coefficients and
-// constants), or significantly better, replaces it (a step naming both).
+// on that term's residual unless it earns its place ("earns": the model with it predicts the
+// held-out stops significantly better, rival_min_heldout_z and min_heldout_improvement, than the
+// model without it). Run after the pruning and again once the site decisions have moved terms.
+//  1. On several legs, each leg a discovered term acts on is weighed on its own (the selection's
+//     set of legs is a choice like any other): that leg's library coefficient is removed when it
+//     does not earn its place against the same effect on the other legs, or replaced when a
+//     discovered reading of that leg alone (a per-leg form on that leg, a form at another site
+//     acting on it only), with no more parameters than the leg's coefficients, is not predicted
+//     significantly worse (step.discovered_rival).
+//  2. The effect on its remaining legs, when a discovered term acts on one of them: removed when it
+//     does not earn its place; else the discovered readings of its legs are screened in its place
+//     (the four best refitted) and one that the library effect does not predict the held-out
+//     stops significantly better than (beyond a 0.5 % RMS tie), with no more parameters
+//     (coefficients and constants), or one that predicts them significantly better, replaces it:
+//     beside a term already outside the library a tie is no evidence for the library label.
+// Each removal or replacement appends a step saying why to selection.steps and is returned; the
+// step's runner_up/runner_up_legs hold the library effect as it was (the runner-up of the reading
+// that stays: the replacement, or the effect on its other legs).
 std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationProblem& problem, SelectionResult& selection,
                                                                   const std::vector<const PhysicsEffect*>& candidates,
                                                                   const std::vector<int>& training,
