@@ -467,8 +467,27 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     }
     for (const auto& e : selection_options.discovered) candidates.push_back(e.get());
     prune_selection(problem, selection, training, heldout, selection_options);
-    drop_library_effects_behind_discovered(problem, selection, candidates, training, heldout, selection_options);
+    // A library effect beside a discovered term on its leg: kept only where it earns its place
+    // (decided again once the site decisions have settled the terms beside it).
+    auto drop_labels = [&]() {
+      for (const SelectionStep& s :
+           drop_library_effects_behind_discovered(problem, selection, candidates, training, heldout, selection_options)) {
+        // The reading that stays (the discovered replacement, or the library effect on its other
+        // legs) names the former reading as its runner-up.
+        const PhysicsEffect* stays = s.discovered_rival ? s.discovered_rival : s.runner_up;
+        if (stays && s.runner_up) {
+          rival_notes[stays] = {stays, candidate_text(s.runner_up, s.runner_up_legs), s.reason, true, ModelSite::leg};
+        }
+      }
+    };
+    auto terms_of = [&]() {
+      std::vector<std::pair<const PhysicsEffect*, int>> t;
+      for (const EffectTerm& e : selection.terms) t.emplace_back(e.effect, e.leg);
+      return t;
+    };
+    drop_labels();
     const std::vector<const PhysicsEffect*> before_sites = distinct_effects(selection.terms);
+    const auto before_terms = terms_of();
     for (const RivalReading& r :
          decide_rival_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
@@ -480,6 +499,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
          decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
     }
+    if (terms_of() != before_terms) drop_labels();
   }
   d.selection = selection.steps;
   d.skipped_effects = selection.skipped;
