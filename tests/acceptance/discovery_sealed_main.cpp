@@ -1,6 +1,7 @@
 #include "acceptance/discovery_sealed_main.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -9,13 +10,20 @@
 
 namespace hexaglide::discovery {
 
-int sealed_scores_main(int argc, char** argv, const std::vector<DiscoveryCase>& cases, const char* program,
+int sealed_scores_main(int argc, char** argv, const std::vector<DiscoveryCase>& all_cases, const char* program,
                        const char* title, const char* cli_path) {
-  if (argc > 1 && std::strcmp(argv[1], "--check-synthesis") == 0) return check_synthesis(cases);
+  if (argc > 1 && std::strcmp(argv[1], "--check-synthesis") == 0) return check_synthesis(all_cases);
   if (argc > 1) {
     std::fprintf(stderr, "usage: %s [--check-synthesis]\n", program);
     return 2;
   }
+  // HEXAGLIDE_DISCOVERY_CASES=substr: only the cases whose name contains it (as for DEV).
+  const char* filter = std::getenv("HEXAGLIDE_DISCOVERY_CASES");
+  std::vector<DiscoveryCase> selected;
+  for (const DiscoveryCase& c : all_cases) {
+    if (!filter || c.name.find(filter) != std::string::npos) selected.push_back(c);
+  }
+  const std::vector<DiscoveryCase>& cases = selected;
   const std::vector<RunScore> scores = run_cases(cases, cli_path);
   std::printf("\n%s blind scores\n\n%s\n", title, score_table(cases, scores).c_str());
   const std::vector<std::string> unmet = unmet_criteria(cases, scores);

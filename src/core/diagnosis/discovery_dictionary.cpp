@@ -1,5 +1,6 @@
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
 #include "hexaglide/diagnosis/local_bases.hpp"
+#include "hexaglide/diagnosis/measurement_lag_families.hpp"
 #include "hexaglide/diagnosis/time_onset_families.hpp"
 
 #include <Eigen/Cholesky>
@@ -1629,6 +1630,8 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
   add_local_families(s, out);
   // Responses in time that start at an onset inside the recording (time_onset_families.hpp).
   add_time_onset_families(s, out);
+  // The measurement lag whose part changes with a signal (measurement_lag_families.hpp).
+  add_measurement_lag_families(s, out);
   return out;
 }
 

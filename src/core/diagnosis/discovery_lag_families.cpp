@@ -1,0 +1,265 @@
+#include "hexaglide/diagnosis/measurement_lag_families.hpp"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "hexaglide/diagnosis/discovery_dictionary.hpp"
+#include "hexaglide/diagnosis/residual_structure.hpp"
+#include "hexaglide/number_text.hpp"
+
+namespace hexaglide {
+namespace {
+
+enum class Modulation { temperature, load, time, order, covariate, step };
+
+struct LagForm {
+  Modulation kind = Modulation::time;
+  std::string signal_name, family, unit, shape_text, grows_with;
+  int covariate = -1;   // index into EffectSignals::covariates
+  double constant = 0.0, constant_std = 0.0;  // τ (s) for temperature, b (stop) for a step
+  std::vector<double> grid;
+  std::string cache_name;  // the series cache's name of m(k) (with the constant, its key)
+};
+
+// m(k) of the form at every stop (cached per form and constant).
+const std::vector<double>& modulation(const EffectSignals& s, const LagForm& f) {
+  return s.cache.get(SeriesCache::key(f.cache_name.c_str(), f.constant), [&] {
+    const size_t n = s.q_mm.size();
+    std::vector<double> m(n, 0.0);
+    switch (f.kind) {
+      case Modulation::temperature: {
+        const std::vector<double> T = f.constant > 0.0 && !s.time_s.empty()
+                                          ? first_order_lag(s.temperature_C, s.time_s, f.constant)
+                                          : s.temperature_C;
+        for (size_t k = 0; k < n; ++k) m[k] = T[k] - T[0];
+        break;
+      }
+      case Modulation::load:
+        for (size_t k = 0; k < n; ++k) m[k] = s.load_N[k];
+        break;
+      case Modulation::time:
+        for (size_t k = 0; k < n; ++k) m[k] = (s.time_s[k] - s.time_s[0]) / 3600.0;
+        break;
+      case Modulation::order:
+        for (size_t k = 0; k < n; ++k) m[k] = static_cast<double>(k) / 100.0;
+        break;
+      case Modulation::covariate: {
+        const std::vector<double>& v = s.covariates[f.covariate].values;
+        for (size_t k = 0; k < n; ++k) m[k] = v[k] - v[0];
+        break;
+      }
+      case Modulation::step:
+        for (size_t k = 0; k < n; ++k) m[k] = static_cast<double>(k) >= f.constant ? 1.0 : 0.0;
+        break;
+    }
+    return m;
+  });
+}
+
+class ModulatedLag final : public PhysicsEffect {
+ public:
+  explicit ModulatedLag(LagForm form) : f_(std::move(form)), name_("measurement_lag_" + suffix()) {}
+  const char* name() const override { return name_.c_str(); }
+  bool library() const override { return false; }
+  ModelSite site() const override { return ModelSite::measurement; }
+  int parameters_per_leg() const override { return 1; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals&, int, int, double* b) const override { b[0] = 0.0; }
+  void pose_basis(const EffectSignals& s, int stop, const ParameterJacobian&, double* a) const override {
+    for (int c = 0; c < 6; ++c) a[c] = 0.0;
+    if (stop == 0) return;
+    const double m = modulation(s, f_)[stop];
+    const Vector6 d = s.nominal_poses[stop - 1].components() - s.nominal_poses[stop].components();
+    for (int c = 0; c < 6; ++c) a[c] = m * d[c];
+  }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override {
+    return {f_.kind == Modulation::step ? std::string("fraction_of_previous_stop_after_change")
+                                        : "fraction_of_previous_stop" + f_.unit};
+  }
+  std::string signal_name(const EffectSignals&) const override { return f_.signal_name; }
+  double signal(const EffectSignals& s, int stop, int) const override {
+    switch (f_.kind) {
+      case Modulation::temperature: return s.temperature_C[stop];
+      case Modulation::load: return s.load_N[stop];
+      case Modulation::time: return s.time_s[stop];
+      case Modulation::covariate: return s.covariates[f_.covariate].values[stop];
+      default: return static_cast<double>(stop);
+    }
+  }
+  std::string signal_family(const EffectSignals&) const override { return f_.family; }
+  std::string physics(const EffectSignals&) const override {
+    return "The measurement is taken before the machine has settled: each reading still holds a part of the last "
+           "move (the platform short of its stop, or the reading averaged over the end of the move), and the "
+           "unsettled part " + f_.grows_with + ".";
+  }
+  std::string evidence_phrase(const EffectSignals&, int) const override {
+    return "the residual points back towards the previous stop, by a part that " + f_.grows_with;
+  }
+  std::string formula(const EffectSignals&) const override {
+    return "pose_measured(k) = pose(k) + c * " + f_.shape_text + " * (pose(k-1) - pose(k))";
+  }
+  std::string constant_name() const override {
+    if (f_.kind == Modulation::temperature) return "time_constant_s";
+    if (f_.kind == Modulation::step) return "changed_at_stop";
+    return "";
+  }
+  double constant() const override { return f_.constant; }
+  double constant_uncertainty() const override { return f_.constant_std; }
+  bool constant_log_scale() const override { return f_.kind == Modulation::temperature; }
+  bool constant_discrete() const override { return f_.kind == Modulation::step; }
+  std::vector<double> constant_grid(const EffectSignals&) const override { return f_.grid; }
+  double nominal_constant(const EffectSignals&) const override {
+    return f_.kind == Modulation::temperature ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+  }
+  std::string rival_group() const override { return "move"; }
+  std::shared_ptr<const PhysicsEffect> with_constant(double value, double uncertainty) const override {
+    if (f_.grid.empty()) return nullptr;
+    LagForm g = f_;
+    g.constant = value;
+    g.constant_std = uncertainty;
+    describe(g);
+    return std::make_shared<ModulatedLag>(std::move(g));
+  }
+
+  // The texts that depend on the constant.
+  static void describe(LagForm& f) {
+    switch (f.kind) {
+      case Modulation::temperature:
+        f.shape_text = f.constant > 0.0 ? "(lag(temp_C, " + format_number("%.4g", f.constant) + " s) - its first value)"
+                                        : "(temp_C - temp_C_0)";
+        f.grows_with = f.constant > 0.0 ? "grows with the temperature, lagged by the time constant" : "grows with the temperature";
+        break;
+      case Modulation::step:
+        f.shape_text = "[k >= " + format_number("%.0f", f.constant) + "]";
+        f.grows_with = "appears (or changes) from stop " + format_number("%.0f", f.constant + 1.0) +
+                       " on (a shorter dwell, another trigger or filter setting)";
+        break;
+      default: break;
+    }
+  }
+
+ private:
+  std::string suffix() const {
+    switch (f_.kind) {
+      case Modulation::temperature: return "with_temp_C";
+      case Modulation::load: return "with_load_N";
+      case Modulation::time: return "with_t_s";
+      case Modulation::order: return "with_stop_index";
+      case Modulation::covariate: return "with_" + f_.signal_name;
+      default: return "step_in_order";
+    }
+  }
+  LagForm f_;
+  std::string name_;
+};
+
+std::vector<double> time_constant_grid_of(const EffectSignals& s) {
+  if (s.time_s.size() < 2) return {};
+  const double span = s.time_s.back() - s.time_s.front();
+  if (!(span > 0.0)) return {};
+  std::vector<double> grid = {0.0};
+  for (double f : {0.03, 0.06, 0.12, 0.25, 0.5, 1.0, 2.0}) grid.push_back(f * span);
+  return grid;
+}
+
+bool all_finite(const std::vector<double>& v, size_t n) {
+  if (v.size() != n) return false;
+  for (double x : v) if (!std::isfinite(x)) return false;
+  return true;
+}
+
+}  // namespace
+
+std::vector<int> lag_change_points(const EffectSignals& s, int count) {
+  const int n = s.stop_count();
+  if (static_cast<int>(s.nominal_poses.size()) != n || static_cast<int>(s.geometry_residual.size()) != n) return {};
+  std::vector<Vector3> z(n, Vector3::Zero());
+  std::vector<bool> valid(n, false);
+  for (int k = 1; k < n; ++k) {
+    const Vector3 d = s.nominal_poses[k - 1].position_B_mm - s.nominal_poses[k].position_B_mm;
+    const Vector3 r = s.geometry_residual[k].head<3>();
+    if (!(d.norm() > 1e-9) || !r.allFinite()) continue;
+    z[k].x() = d.dot(r) / d.norm();
+    valid[k] = true;
+  }
+  return residual_change_points(z, valid, count);
+}
+
+void add_measurement_lag_families(const EffectSignals& s, std::vector<std::shared_ptr<const PhysicsEffect>>& out) {
+  const int n = s.stop_count();
+  if (n < 2 || static_cast<int>(s.nominal_poses.size()) != n) return;
+  const size_t un = static_cast<size_t>(n);
+  auto add = [&out](LagForm f) {
+    f.cache_name = "measurement lag modulation " + f.signal_name + " " + std::to_string(static_cast<int>(f.kind));
+    ModulatedLag::describe(f);
+    out.push_back(std::make_shared<ModulatedLag>(std::move(f)));
+  };
+  if (all_finite(s.temperature_C, un)) {
+    LagForm f;
+    f.kind = Modulation::temperature;
+    f.signal_name = "temp_C";
+    f.family = "temperature";
+    f.unit = "_per_K";
+    f.grid = time_constant_grid_of(s);
+    add(f);
+  }
+  if (all_finite(s.load_N, un)) {
+    LagForm f;
+    f.kind = Modulation::load;
+    f.signal_name = "load_N";
+    f.family = "load";
+    f.unit = "_per_N";
+    f.shape_text = "load_N";
+    f.grows_with = "grows with the load";
+    add(f);
+  }
+  if (all_finite(s.time_s, un)) {
+    LagForm f;
+    f.kind = Modulation::time;
+    f.signal_name = "t_s";
+    f.family = "time";
+    f.unit = "_per_h";
+    f.shape_text = "(t - t0)/h";
+    f.grows_with = "grows with the running time";
+    add(f);
+  } else {
+    LagForm f;
+    f.kind = Modulation::order;
+    f.signal_name = "stop_index";
+    f.family = "order";
+    f.unit = "_per_100_stops";
+    f.shape_text = "k/100";
+    f.grows_with = "grows from stop to stop";
+    add(f);
+  }
+  for (size_t c = 0; c < s.covariates.size(); ++c) {
+    const Covariate& cov = s.covariates[c];
+    if (cov.name == "temp_C" || cov.name == "load_N" || !all_finite(cov.values, un)) continue;
+    LagForm f;
+    f.kind = Modulation::covariate;
+    f.covariate = static_cast<int>(c);
+    f.signal_name = cov.name;
+    f.family = covariate_family(cov.name);
+    f.unit = "_per_unit_of_" + cov.name;
+    f.shape_text = "(" + cov.name + " - its first value)";
+    f.grows_with = "grows with " + cov.name;
+    add(f);
+  }
+  const std::vector<int> breaks = lag_change_points(s, 1);
+  if (!breaks.empty()) {
+    LagForm f;
+    f.kind = Modulation::step;
+    f.signal_name = "stop_index";
+    f.family = "order";
+    f.constant = breaks.front();
+    for (int o : {-12, -8, -5, -3, -2, -1, 0, 1, 2, 3, 5, 8, 12}) {
+      const int b = breaks.front() + o;
+      if (b >= 1 && b < n) f.grid.push_back(b);
+    }
+    add(f);
+  }
+}
+
+}  // namespace hexaglide
