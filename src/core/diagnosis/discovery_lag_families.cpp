@@ -133,7 +133,7 @@ class ModulatedLag final : public PhysicsEffect {
         break;
       case Modulation::step:
         f.shape_text = "[k >= " + format_number("%.0f", f.constant) + "]";
-        f.grows_with = "appears (or changes) from stop " + format_number("%.0f", f.constant + 1.0) +
+        f.grows_with = "appears (or changes) from stop index " + format_number("%.0f", f.constant) +
                        " on (a shorter dwell, another trigger or filter setting)";
         break;
       default: break;

@@ -799,6 +799,51 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
         common.push_back(std::move(g));
       }
     }
+    // The last commanded move × each covariate, time and the stop index (4 × 4 cells, beyond
+    // both main effects): a reading that holds a part of the last move which changes with a signal
+    // (taken before the machine has settled, the unsettled part growing with the temperature, the
+    // load, or from one stop on). Its family is the other signal's, so that the verdict names what
+    // the part follows rather than only the move's direction (the pose-move signs' interactions).
+    if (static_cast<int>(signals.nominal_poses.size()) == n) {
+      std::vector<std::pair<std::string, std::vector<int>>> partners;  // name, bins
+      std::vector<std::string> partner_family;
+      std::vector<int> partner_bins;
+      for (size_t j = 0; j < axes.size(); ++j) {
+        if (axes[j].kind != 2 || bin_count[j] < 2) continue;
+        partners.emplace_back(axes[j].name, bin_of[j]);
+        partner_family.push_back(axes[j].family);
+        partner_bins.push_back(bin_count[j]);
+      }
+      {
+        std::vector<double> order(n);
+        for (int k = 0; k < n; ++k) order[k] = k;
+        int count = 0;
+        std::vector<int> b = quantile_groups(order, bins, &count);
+        if (count >= 2) {
+          partners.emplace_back("stop_index", std::move(b));
+          partner_family.push_back("order");
+          partner_bins.push_back(count);
+        }
+      }
+      for (int c = 0; c < 6; ++c) {
+        std::vector<double> move(n, 0.0);
+        for (int k = 1; k < n; ++k) move[k] = signals.nominal_poses[k].components()[c] - signals.nominal_poses[k - 1].components()[c];
+        int move_bins = 0;
+        const std::vector<int> mb = quantile_groups(move, bins, &move_bins);
+        if (move_bins < 2) continue;
+        for (size_t p = 0; p < partners.size(); ++p) {
+          Signal g{std::string("last_move_") + kPoseAxisNames[c] + "_x_" + partners[p].first, partner_family[p], {}, -1};
+          g.groups.assign(n, -1);
+          for (int k = 1; k < n; ++k) {
+            if (mb[k] >= 0 && partners[p].second[k] >= 0) g.groups[k] = mb[k] * partner_bins[p] + partners[p].second[k];
+          }
+          g.group_count = move_bins * partner_bins[p];
+          g.cols = partner_bins[p];
+          g.interaction = true;
+          common.push_back(std::move(g));
+        }
+      }
+    }
   }
   std::vector<Signal> per_leg;
   for (int i = 0; i < kLegCount; ++i) {

@@ -430,3 +430,52 @@ TEST(ResidualStructure, NearestNeighbourAndContinuousInteractionTestsAreQuietOnN
   // The largest of ~2,000 exact p-values: about −log10(1/2000) = 3.3, rarely above 5.
   EXPECT_LT(knn_max, 5.5);
 }
+
+// A reading that holds a part of the last move which grows with the temperature (or appears
+// from one stop on): the best test of the residual's family of that signal is the last move ×
+// that signal, and the verdict's families (one per family, best first) name it, not only the
+// pose-move signs' "direction".
+TEST(ResidualStructure, APartOfTheLastMoveThatChangesWithASignalIsNamedByThatSignal) {
+  struct Made {
+    std::string family, partner;
+    std::function<double(const Case&, int k)> part;
+  };
+  const std::vector<Made> made = {
+      {"temperature", "temp_C", [](const Case& c, int k) { return 5e-4 * (c.signals.temperature_C[k] - c.signals.temperature_C[0]); }},
+      {"order", "stop_index", [](const Case&, int k) { return k >= 250 ? 1.2e-3 : 0.0; }}};
+  for (const Made& m : made) {
+    for (unsigned seed : {91u, 92u, 93u}) {
+      Case c = case_with_poses(600, seed);
+      for (int k = 1; k < 600; ++k) {
+        const Vector3 d = c.signals.nominal_poses[k - 1].position_B_mm - c.signals.nominal_poses[k].position_B_mm;
+        c.position[k] += m.part(c, k) * d;
+      }
+      const ResidualStructure r = run(c);
+      ASSERT_TRUE(r.structure_found()) << m.family << " " << seed;
+      bool named = false;
+      for (const StructureTest& t : r.significant()) {
+        if (t.family != m.family) continue;
+        named = true;
+        EXPECT_EQ(t.signal.rfind("last_move_", 0), 0u) << m.family << " " << seed << ": " << t.series << " ~ " << t.signal;
+        EXPECT_NE(t.signal.find("_x_" + m.partner), std::string::npos) << t.signal;
+        break;
+      }
+      EXPECT_TRUE(named) << m.family << " " << seed << ": best " << r.tests.front().signal << " (" << r.tests.front().family << ")";
+    }
+  }
+}
+
+// Pure noise with poses, time and covariates: no last-move interaction is significant.
+TEST(ResidualStructure, LastMoveInteractionsAreQuietOnNoise) {
+  int tests = 0, false_alarms = 0;
+  for (unsigned seed = 94; seed < 100; ++seed) {
+    const ResidualStructure r = run(case_with_poses(500, seed));
+    for (const StructureTest& t : r.tests) {
+      if (t.signal.rfind("last_move_", 0) != 0) continue;
+      ++tests;
+      false_alarms += t.score > r.threshold_score ? 1 : 0;
+    }
+  }
+  EXPECT_GT(tests, 100);
+  EXPECT_EQ(false_alarms, 0);
+}
