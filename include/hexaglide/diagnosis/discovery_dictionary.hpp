@@ -59,6 +59,9 @@ namespace hexaglide {
 // accumulated travel) are added by add_local_families (local_bases.hpp).
 // Responses in time that start at an onset inside the recording (a rise, a decay, a step or a ramp
 // from t0, at every site) are added by add_time_onset_families (time_onset_families.hpp).
+// The measurement lag whose part changes with a signal (the temperature and its lags, the load,
+// time, each covariate, a step from one stop on) is added by add_measurement_lag_families
+// (measurement_lag_families.hpp).
 // Terms whose signals the recording lacks are not made.
 std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const EffectSignals& signals,
                                                                         const Geometry& nominal);

@@ -24,7 +24,9 @@ namespace hexaglide {
 // alone is still found and named by the pair. Continuous interactions (the covariate's or
 // time's family, else "pose"): 4 × 4 quantile cells of pose × pose, pose × each covariate and
 // time, each leg's q × each covariate and time, covariate × covariate and × time
-// ("x_mm_x_load_N"), beyond both main effects. Nearest neighbours ("knn_<signal>", the signal's
+// ("x_mm_x_load_N"), beyond both main effects; the last commanded move of each pose component ×
+// each covariate, time and the stop index ("last_move_x_x_temp_C", the other signal's family: a
+// reading that holds a part of the last move which changes with that signal). Nearest neighbours ("knn_<signal>", the signal's
 // family): the odd-ranked valid stops predicted by their 10 nearest even-ranked ones in one
 // continuous signal (q, pose, time, covariates), and in the pair of signals that predicts best
 // within the even half ("knn_x_mm_x_load_N"); the F test of y on that prediction on the odd half
