@@ -66,6 +66,10 @@ namespace hexaglide {
 std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const EffectSignals& signals,
                                                                         const Geometry& nominal);
 
+// The time constants (s) the dictionary's thermal and warm-up forms scan: 0 (no lag, the
+// nominal form) and 3, 6, 12, 25, 50, 100 and 200 % of the recording's time span; empty without t_s.
+std::vector<double> dictionary_time_constant_grid(const EffectSignals& signals);
+
 // The `count` strongest periods (s) of a position residual in time: a periodogram (the squared
 // sine and cosine sums of x, y, z, after each component's mean and linear trend are removed) from
 // one cycle per run to the Nyquist frequency of the median stop spacing, in steps of a quarter of

@@ -1635,6 +1635,8 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
   return out;
 }
 
+std::vector<double> dictionary_time_constant_grid(const EffectSignals& signals) { return time_constant_grid(signals); }
+
 std::vector<double> residual_time_periods(const std::vector<double>& time_s, const std::vector<Vector3>& residual_mm,
                                           const std::vector<bool>& valid, int count) {
   std::vector<double> t;

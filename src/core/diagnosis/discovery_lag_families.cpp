@@ -155,15 +155,6 @@ class ModulatedLag final : public PhysicsEffect {
   std::string name_;
 };
 
-std::vector<double> time_constant_grid_of(const EffectSignals& s) {
-  if (s.time_s.size() < 2) return {};
-  const double span = s.time_s.back() - s.time_s.front();
-  if (!(span > 0.0)) return {};
-  std::vector<double> grid = {0.0};
-  for (double f : {0.03, 0.06, 0.12, 0.25, 0.5, 1.0, 2.0}) grid.push_back(f * span);
-  return grid;
-}
-
 bool all_finite(const std::vector<double>& v, size_t n) {
   if (v.size() != n) return false;
   for (double x : v) if (!std::isfinite(x)) return false;
@@ -202,7 +193,7 @@ void add_measurement_lag_families(const EffectSignals& s, std::vector<std::share
     f.signal_name = "temp_C";
     f.family = "temperature";
     f.unit = "_per_K";
-    f.grid = time_constant_grid_of(s);
+    f.grid = dictionary_time_constant_grid(s);
     add(f);
   }
   if (all_finite(s.load_N, un)) {
