@@ -59,9 +59,16 @@ namespace hexaglide {
 // accumulated travel) are added by add_local_families (local_bases.hpp).
 // Responses in time that start at an onset inside the recording (a rise, a decay, a step or a ramp
 // from t0, at every site) are added by add_time_onset_families (time_onset_families.hpp).
+// The measurement lag whose part changes with a signal (the temperature and its lags, the load,
+// time, each covariate, a step from one stop on) is added by add_measurement_lag_families
+// (measurement_lag_families.hpp).
 // Terms whose signals the recording lacks are not made.
 std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const EffectSignals& signals,
                                                                         const Geometry& nominal);
+
+// The time constants (s) the dictionary's thermal and warm-up forms scan: 0 (no lag, the
+// nominal form) and 3, 6, 12, 25, 50, 100 and 200 % of the recording's time span; empty without t_s.
+std::vector<double> dictionary_time_constant_grid(const EffectSignals& signals);
 
 // The `count` strongest periods (s) of a position residual in time: a periodogram (the squared
 // sine and cosine sums of x, y, z, after each component's mean and linear trend are removed) from
