@@ -358,6 +358,13 @@ double heldout_improvement_z(const ModelEvaluation& before, const ModelEvaluatio
 
 namespace {
 
+// `with` earns its place against `without`: significantly better on the paired held-out errors
+// (rival_min_heldout_z) and by min_heldout_improvement of the RMS.
+bool earns_its_place(const ModelEvaluation& without, const ModelEvaluation& with, const SelectionOptions& options) {
+  return heldout_improvement_z(without, with) >= options.rival_min_heldout_z &&
+         1.0 - judged_rms(with) / std::max(1e-300, judged_rms(without)) >= options.min_heldout_improvement;
+}
+
 double rms_of(const std::vector<double>& squared_error) {
   if (squared_error.empty()) return std::numeric_limits<double>::infinity();
   double sum = 0.0;
@@ -564,6 +571,36 @@ ReadingScore score_of(const Reading& r) {
 bool tied_readings(const Reading& a, const Reading& b, const SelectionOptions& options) {
   const SiteDecision d = decide_site({score_of(a), score_of(b)}, options.rival_min_heldout_z, kTieRelative);
   return d.tie;
+}
+
+// The winner is not significantly better than the other reading (within kTieRelative of its RMS,
+// or below rival_min_heldout_z on the paired held-out errors).
+bool winner_not_better(const Reading& winner, const Reading& other, const SelectionOptions& options) {
+  return judged_rms(other.heldout) <= (1.0 + kTieRelative) * judged_rms(winner.heldout) ||
+         heldout_improvement_z(other.heldout, winner.heldout) < options.rival_min_heldout_z;
+}
+
+// The runner-up of a decision among `own` and its rival `readings`: the kept one when it lost, else
+// the rival that predicts best; a witness at another site that the winner does not beat
+// significantly takes that place (the site is not told).
+const Reading* runner_up_of(const std::vector<Reading>& readings, const Reading& own, const Reading* winner,
+                            const SelectionOptions& options) {
+  const Reading* runner = nullptr;
+  if (winner != &own) runner = &own;
+  else {
+    for (const Reading& r : readings) {
+      if (!runner || judged_rms(r.heldout) < judged_rms(runner->heldout)) runner = &r;
+    }
+  }
+  auto not_worse = [&](const Reading& other) { return winner_not_better(*winner, other, options); };
+  for (const Reading& r : readings) {
+    if (!r.witness || r.effect->site() == winner->effect->site() || !not_worse(r)) continue;
+    if (!(runner->witness && runner->effect->site() != winner->effect->site() && not_worse(*runner)) ||
+        judged_rms(r.heldout) < judged_rms(runner->heldout)) {
+      runner = &r;
+    }
+  }
+  return runner;
 }
 
 std::string indistinguishable_sites_text(ModelSite kept, ModelSite other) {
@@ -773,26 +810,7 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       }
     }
     // The runner-up: the kept one when it lost, else the rival that predicts best.
-    const Reading* runner = nullptr;
-    if (winner != &own) runner = &own;
-    else {
-      for (const Reading& r : readings) {
-        if (!runner || judged_rms(r.heldout) < judged_rms(runner->heldout)) runner = &r;
-      }
-    }
-    // The winner not significantly better than the other reading.
-    auto not_worse = [&](const Reading& other) {
-      return judged_rms(other.heldout) <= (1.0 + kTieRelative) * judged_rms(winner->heldout) ||
-             heldout_improvement_z(other.heldout, winner->heldout) < options.rival_min_heldout_z;
-    };
-    // A witness at another site that the winner does not beat: the runner-up (the site is not told).
-    for (const Reading& r : readings) {
-      if (!r.witness || r.effect->site() == winner->effect->site() || !not_worse(r)) continue;
-      if (!(runner->witness && runner->effect->site() != winner->effect->site() && not_worse(*runner)) ||
-          judged_rms(r.heldout) < judged_rms(runner->heldout)) {
-        runner = &r;
-      }
-    }
+    const Reading* runner = runner_up_of(readings, own, winner, options);
     const double z = heldout_improvement_z(runner->heldout, winner->heldout);
     std::string evidence =
         "refitted in each other's place (" + (!group.empty() ? group : per_leg ? std::string("leg set") : std::string("site")) +
@@ -825,7 +843,8 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
                   format_number("%.4f", std::sqrt(winner->departure / param::count)) + " against " +
                   format_number("%.4f", std::sqrt(runner->departure / param::count)) + ", mm and rad)";
     }
-    const bool distinguishable = !(not_worse(*runner) && winner->effect->site() != runner->effect->site());
+    const bool distinguishable =
+        !(winner_not_better(*winner, *runner, options) && winner->effect->site() != runner->effect->site());
     if (!distinguishable) evidence += "; " + indistinguishable_sites_text(winner->effect->site(), runner->effect->site());
     if (runner->owned) selection.owned.push_back(runner->owned);
     if (winner != &own) {
@@ -1026,35 +1045,15 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     // on every leg are one shared effect unless the held-out stops say otherwise.
     const Reading* winner = &own;
     for (const Reading& r : readings) {
-      const double z = heldout_improvement_z(own.heldout, r.heldout);
-      const double rms = judged_rms(r.heldout), own_rms = judged_rms(own.heldout);
-      const bool better = z >= options.rival_min_heldout_z && 1.0 - rms / std::max(1e-300, own_rms) >= options.min_heldout_improvement;
+      const double rms = judged_rms(r.heldout);
+      const bool better = earns_its_place(own.heldout, r.heldout, options);
       // As well: not significantly worse on the paired held-out errors (a tie is a tie).
       const bool as_well_fewer = tied_readings(r, own, options) && r.coefficients < own.coefficients;
       if (!(better || as_well_fewer)) continue;
       const double w = judged_rms(winner->heldout);
       if (winner == &own || rms < w / 1.005 || (rms <= 1.005 * w && r.coefficients < winner->coefficients)) winner = &r;
     }
-    const Reading* runner = nullptr;
-    if (winner != &own) runner = &own;
-    else {
-      for (const Reading& r : readings) {
-        if (!runner || judged_rms(r.heldout) < judged_rms(runner->heldout)) runner = &r;
-      }
-    }
-    // The winner not significantly better than the other reading.
-    auto not_worse = [&](const Reading& other) {
-      return judged_rms(other.heldout) <= (1.0 + kTieRelative) * judged_rms(winner->heldout) ||
-             heldout_improvement_z(other.heldout, winner->heldout) < options.rival_min_heldout_z;
-    };
-    // A witness at another site that the winner does not beat: the runner-up (the site is not told).
-    for (const Reading& r : readings) {
-      if (!r.witness || r.effect->site() == winner->effect->site() || !not_worse(r)) continue;
-      if (!(runner->witness && runner->effect->site() != winner->effect->site() && not_worse(*runner)) ||
-          judged_rms(r.heldout) < judged_rms(runner->heldout)) {
-        runner = &r;
-      }
-    }
+    const Reading* runner = runner_up_of(readings, own, winner, options);
     const double z = heldout_improvement_z(runner->heldout, winner->heldout);
     std::string evidence =
         "alike coefficients of " + candidate_text(effect, own.legs) +
@@ -1145,10 +1144,6 @@ LabelRival discovered_rival_in_place(CalibrationProblem& problem, const std::vec
                                      const std::vector<int>& legs, const ModelEvaluation& own, int own_parameters,
                                      const std::vector<int>& training, const std::vector<int>& heldout,
                                      const SelectionOptions& options) {
-  auto earns = [&](const ModelEvaluation& without, const ModelEvaluation& with) {
-    return heldout_improvement_z(without, with) >= options.rival_min_heldout_z &&
-           1.0 - judged_rms(with) / std::max(1e-300, judged_rms(without)) >= options.min_heldout_improvement;
-  };
   const ModelEvaluation& selection_heldout = own;
   const Linearization l = linearize(problem, without_fit);
   std::vector<Screening> rivals;
@@ -1188,8 +1183,8 @@ LabelRival discovered_rival_in_place(CalibrationProblem& problem, const std::vec
     const double rms = judged_rms(ev);
     // Beside a discovered term a tie is no evidence for the library label: it keeps the place only
     // by predicting the held-out stops significantly better (or where the rival needs more).
-    const bool library_better = earns(ev, selection_heldout) && rms > (1.0 + kTieRelative) * own_rms;
-    const bool takes = (!library_better && parameters <= own_parameters) || earns(selection_heldout, ev);
+    const bool library_better = earns_its_place(ev, selection_heldout, options) && rms > (1.0 + kTieRelative) * own_rms;
+    const bool takes = (!library_better && parameters <= own_parameters) || earns_its_place(selection_heldout, ev, options);
     if (takes && rms < best_rms) {
       best_rms = rms;
       best.effect = s.effect;
@@ -1210,12 +1205,6 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
                                                                   const std::vector<int>& heldout,
                                                                   const SelectionOptions& options) {
   std::vector<SelectionStep> dropped;
-  // The model with the library term earns it against the model without it: significantly better
-  // on the paired held-out errors (rival_min_heldout_z) and by min_heldout_improvement of the RMS.
-  auto earns = [&](const ModelEvaluation& without, const ModelEvaluation& with) {
-    return heldout_improvement_z(without, with) >= options.rival_min_heldout_z &&
-           1.0 - judged_rms(with) / std::max(1e-300, judged_rms(without)) >= options.min_heldout_improvement;
-  };
   const std::vector<const PhysicsEffect*> kept = distinct_effects(selection.terms);
   for (const PhysicsEffect* effect : kept) {
     if (!effect->library() || effect->site() != ModelSite::leg) continue;
@@ -1242,7 +1231,7 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
         }
         const CalibrationFit fit = fit_calibration(problem, terms, training, selection.fit.model);
         const ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
-        if (earns(ev, selection.heldout)) {
+        if (earns_its_place(ev, selection.heldout, options)) {
           // It earns its place against the model without it: a discovered reading of that leg alone,
           // with no more parameters than the leg's coefficients, is weighed in its place as in 2.
           LabelRival rival = discovered_rival_in_place(problem, candidates, terms, fit, {leg}, selection.heldout,
@@ -1296,7 +1285,7 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
     const CalibrationFit without_fit = fit_calibration(problem, base, training, selection.fit.model);
     const ModelEvaluation without = evaluate_model(problem, without_fit.model, heldout);
     const double z = heldout_improvement_z(without, selection.heldout);
-    if (earns(without, selection.heldout)) {
+    if (earns_its_place(without, selection.heldout, options)) {
       // It earns its place against the model without it; a discovered reading of its legs (a
       // per-leg form on the same legs, or a form at another site acting on those legs only),
       // screened in its place, takes the place unless the library effect predicts the held-out
