@@ -4977,7 +4977,7 @@ components:
             $ref: '#/components/schemas/DiagnosisStructureTest'
     DiagnosisNoiseFloor:
       type: object
-      required: [position_mm, method, estimates, repeated_groups, repeated_dof, difference_stops, text]
+      required: [position_mm, method, estimates, repeated_groups, repeated_dof, difference_stops, difference_may_be_inflated, text]
       properties:
         position_mm:
           type: [number, 'null']
@@ -5010,6 +5010,9 @@ components:
           type: [number, 'null']
           minimum: 0
           description: How much structure the all-signal pairing's remaining disagreement on the signals may have added to its estimate (null without that pairing).
+        difference_may_be_inflated:
+          type: boolean
+          description: True when the floor is the difference estimate and its pairing's neighbours lie unusually far apart on the signals (the spacing's z above the threshold), so structure may have inflated it; the verdict is then never "explained" (the text says why).
         difference_pairings:
           type: array
           description: Every pairing's estimate on the geometry-only residual.

@@ -240,6 +240,7 @@ json diagnosis_to_json(const Diagnosis& d, const Geometry& nominal, const Diagno
                           {"difference_pairing", f.difference_pairing},
                           {"difference_standard_error_mm", number(f.difference_standard_error_mm)},
                           {"difference_bias_bound_mm", number(f.difference_bias_bound_mm)},
+                          {"difference_may_be_inflated", f.difference_may_be_inflated},
                           {"text", f.text}};
     json pairings = json::array();
     for (const DifferenceCandidate& c : f.difference_candidates) {

@@ -2441,6 +2441,8 @@ export interface components {
             difference_standard_error_mm?: number | null;
             /** @description How much structure the all-signal pairing's remaining disagreement on the signals may have added to its estimate (null without that pairing). */
             difference_bias_bound_mm?: number | null;
+            /** @description True when the floor is the difference estimate and its pairing's neighbours lie unusually far apart on the signals (the spacing's z above the threshold), so structure may have inflated it; the verdict is then never "explained" (the text says why). */
+            difference_may_be_inflated: boolean;
             /** @description Every pairing's estimate on the geometry-only residual. */
             difference_pairings?: {
                 pairing: string;

@@ -147,6 +147,8 @@ TEST(DiagnosisJson, VerdictNoiseFloorAndFindingKinds) {
   EXPECT_EQ(text.find("explains the recording") != std::string::npos, state == "explained");
   EXPECT_GT(j["noise_floor"]["position_mm"].get<double>(), 0.0);
   EXPECT_TRUE(j["noise_floor"]["estimates"].contains("difference"));
+  EXPECT_EQ(j["noise_floor"]["difference_may_be_inflated"].get<bool>(),
+            diagnosed().diagnosis.noise_floor.difference_may_be_inflated);
   EXPECT_EQ(j["final_heldout_rms_mm"], j["heldout_rms_mm"]["final"]);
   ASSERT_FALSE(j["findings"].empty());
   for (const json& f : j["findings"]) {
@@ -154,6 +156,16 @@ TEST(DiagnosisJson, VerdictNoiseFloorAndFindingKinds) {
     EXPECT_TRUE(f.contains("site") && f.contains("formula") && f.contains("size") && f.contains("runner_up"));
   }
   EXPECT_TRUE(j["final"]["structure"].contains("structure_found"));
+}
+
+TEST(DiagnosisJson, SaysWhenTheDifferenceFloorMayBeInflated) {
+  for (bool inflated : {false, true}) {
+    Diagnosis d = diagnosed().diagnosis;
+    d.noise_floor.method = "difference";
+    d.noise_floor.difference_may_be_inflated = inflated;
+    const json j = io::diagnosis_to_json(d, paper_prototype(), {false});
+    EXPECT_EQ(j["noise_floor"]["difference_may_be_inflated"].get<bool>(), inflated);
+  }
 }
 
 TEST(DiagnosisJson, RequestIsReadAndCheckedByTheOneRule) {
