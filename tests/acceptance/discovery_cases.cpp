@@ -57,7 +57,7 @@ SignalFactor periodic(const std::string& signal, double period) {
 SignalFactor shaped(const std::string& signal, SignalForm form, double constant) {
   SignalFactor f = factor(signal, form);
   if (form == SignalForm::step) f.threshold = constant;
-  else if (form == SignalForm::tanh) f.scale = constant;
+  else if (form == SignalForm::tanh || form == SignalForm::gaussian) f.scale = constant;
   else f.time_constant = constant;
   return f;
 }

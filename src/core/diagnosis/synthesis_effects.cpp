@@ -234,6 +234,26 @@ void validate_concealed_effect(const ConcealedEffect& e, const std::string& poin
     if ((f.form == SignalForm::tanh || f.form == SignalForm::gaussian) && !(f.scale > 0.0 && std::isfinite(f.scale))) {
       throw InvalidInput(p + "/scale", text(f.scale), std::string(to_string(f.form)) + " needs a positive scale");
     }
+    // A constant the form does not use would be ignored: say so rather than conceal something else.
+    const bool periodic = f.form == SignalForm::sine || f.form == SignalForm::cosine;
+    const bool timed = f.form == SignalForm::saturating || f.form == SignalForm::decay || f.form == SignalForm::lag;
+    if (!periodic && f.period != 0.0) {
+      throw InvalidInput(p + "/period", text(f.period), std::string("not used by the ") + to_string(f.form) + " form");
+    }
+    if (!periodic && (f.phase_rad != 0.0 || f.draw_phase)) {
+      throw InvalidInput(p + "/phase_deg", f.draw_phase ? "random" : text(f.phase_rad),
+                         std::string("not used by the ") + to_string(f.form) + " form");
+    }
+    if (!timed && f.time_constant != 0.0) {
+      throw InvalidInput(p + "/time_constant", text(f.time_constant),
+                         std::string("not used by the ") + to_string(f.form) + " form");
+    }
+    if (f.form != SignalForm::step && f.threshold != 0.0) {
+      throw InvalidInput(p + "/threshold", text(f.threshold), std::string("not used by the ") + to_string(f.form) + " form");
+    }
+    if (f.form != SignalForm::tanh && f.form != SignalForm::gaussian && f.scale != 1.0) {
+      throw InvalidInput(p + "/scale", text(f.scale), std::string("not used by the ") + to_string(f.form) + " form");
+    }
     if (!std::isfinite(f.centre)) throw InvalidInput(p + "/centre", text(f.centre), "must be a finite number");
     if (!std::isfinite(f.phase_rad) || !std::isfinite(f.threshold)) {
       throw InvalidInput(p + "/phase_deg", text(f.phase_rad), "must be a finite number");

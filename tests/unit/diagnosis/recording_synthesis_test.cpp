@@ -195,9 +195,10 @@ SignalFactor signal_factor(const std::string& signal, SignalForm form = SignalFo
   SignalFactor f;
   f.signal = signal;
   f.form = form;
-  f.time_constant = constant;
-  f.period = constant;
-  f.threshold = constant;
+  // The constant goes where the form reads it (a constant the form does not use is an error).
+  if (form == SignalForm::sine || form == SignalForm::cosine) f.period = constant;
+  else if (form == SignalForm::saturating || form == SignalForm::decay || form == SignalForm::lag) f.time_constant = constant;
+  else if (form == SignalForm::step) f.threshold = constant;
   return f;
 }
 
@@ -507,6 +508,21 @@ TEST(RecordingSynthesis, BadConcealedEffectsNameTheirField) {
   o.concealed[0].factors[0].scale = 5.0;
   o.concealed[0].factors[0].centre = INFINITY;
   EXPECT_EQ(pointer_of(o), "/concealed/0/factors/0/centre");
+  o.concealed[0].factors[0].centre = 0.0;
+  o.concealed[0].factors[0].time_constant = 12.0;  // a gaussian's width is its scale
+  EXPECT_EQ(pointer_of(o), "/concealed/0/factors/0/time_constant");
+  o.concealed = {concealed_effect("s", SynthesisSite::leg, "joint_mm", {0}, 0.01, {signal_factor("q_mm", SignalForm::step, 3.0)})};
+  o.concealed[0].factors[0].period = 10.0;
+  EXPECT_EQ(pointer_of(o), "/concealed/0/factors/0/period");
+  o.concealed = {concealed_effect("s", SynthesisSite::leg, "joint_mm", {0}, 0.01, {signal_factor("q_mm", SignalForm::linear)})};
+  o.concealed[0].factors[0].threshold = 3.0;
+  EXPECT_EQ(pointer_of(o), "/concealed/0/factors/0/threshold");
+  o.concealed[0].factors[0].threshold = 0.0;
+  o.concealed[0].factors[0].scale = 2.0;
+  EXPECT_EQ(pointer_of(o), "/concealed/0/factors/0/scale");
+  o.concealed[0].factors[0].scale = 1.0;
+  o.concealed[0].factors[0].draw_phase = true;
+  EXPECT_EQ(pointer_of(o), "/concealed/0/factors/0/phase_deg");
   o.concealed = {concealed_effect("p", SynthesisSite::measurement, "frame_x_mm", {}, 0.01, {signal_factor("pose_move_x_mm")})};
   EXPECT_EQ(pointer_of(o), "(no error)");  // a pose signal of no particular leg
   EXPECT_EQ(signal_family_of("pose_move_rz_rad"), "velocity");

@@ -60,10 +60,10 @@ SignalFactor factor(SignalForm form, double centre, double time_constant = 0.0) 
   SignalFactor f;
   f.signal = "t_s";
   f.form = form;
-  f.centre = centre;
-  f.threshold = centre;
+  // A step's onset is its threshold; the other forms start at their centre.
+  if (form == SignalForm::step) f.threshold = centre;
+  else f.centre = centre;
   f.time_constant = time_constant;
-  if (form == SignalForm::step) f.centre = 0.0;
   return f;
 }
 
