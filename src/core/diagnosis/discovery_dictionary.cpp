@@ -1,6 +1,7 @@
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
 #include "hexaglide/diagnosis/local_bases.hpp"
 #include "hexaglide/diagnosis/measurement_lag_families.hpp"
+#include "hexaglide/diagnosis/rotation_families.hpp"
 #include "hexaglide/diagnosis/time_onset_families.hpp"
 
 #include <Eigen/Cholesky>
@@ -1632,6 +1633,8 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
   add_time_onset_families(s, out);
   // The measurement lag whose part changes with a signal (measurement_lag_families.hpp).
   add_measurement_lag_families(s, out);
+  // The rotation, of the platform or the instrument's frame, along every signal (rotation_families.hpp).
+  add_rotation_families(s, nominal.home.components(), out);
   return out;
 }
 

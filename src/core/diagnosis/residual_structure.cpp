@@ -9,6 +9,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include "hexaglide/diagnosis/signal_families.hpp"
 #include "hexaglide/number_text.hpp"
 #include "hexaglide/units.hpp"
 
@@ -688,15 +689,21 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     }
   }
   if (static_cast<int>(signals.nominal_poses.size()) == n) {
-    // The sign of each commanded pose move component (a play or a hysteresis of the platform
-    // that follows the direction the pose was last moved in).
+    // The last move of each commanded pose component, its sign and its size (a play or a
+    // hysteresis of the platform that follows the direction the pose was last moved in, a drag
+    // that grows with the move): one family, the last move's (signal_family).
     for (int c = 0; c < 6; ++c) {
-      Signal p{std::string("pose_move_sign_") + kPoseAxisNames[c], "direction", std::vector<double>(n, 0.0), -1};
+      const std::string sign_name = std::string("pose_move_sign_") + kPoseAxisNames[c];
+      const std::string size_name = std::string("pose_move_") + kPoseAxisNames[c];
+      Signal p{sign_name, signal_family(sign_name), std::vector<double>(n, 0.0), -1};
+      Signal m{size_name, signal_family(size_name), std::vector<double>(n, 0.0), -1};
       for (int k = 1; k < n; ++k) {
         const double d = signals.nominal_poses[k].components()[c] - signals.nominal_poses[k - 1].components()[c];
         p.values[k] = d > 1e-9 ? 1.0 : (d < -1e-9 ? -1.0 : 0.0);
+        m.values[k] = d;
       }
       common.push_back(std::move(p));
+      common.push_back(std::move(m));
     }
   }
   double time_span = 0.0;
@@ -742,10 +749,10 @@ ResidualStructure test_residual_structure(const EffectSignals& signals, const st
     for (int c = 0; c < 6; ++c) {
       const std::string sign_name = std::string("pose_move_sign_") + kPoseAxisNames[c];
       for (const auto& [name, values] : others) {
-        common.push_back(by_sign(sign_name + "_x_" + name, "direction", move_sign[c], *values, -1));
+        common.push_back(by_sign(sign_name + "_x_" + name, signal_family(sign_name), move_sign[c], *values, -1));
       }
       for (int c2 = c + 1; c2 < 6; ++c2) {
-        common.push_back(by_sign(sign_name + "_x_pose_move_sign_" + kPoseAxisNames[c2], "direction", move_sign[c],
+        common.push_back(by_sign(sign_name + "_x_pose_move_sign_" + kPoseAxisNames[c2], signal_family(sign_name), move_sign[c],
                                  move_sign[c2], -1));
       }
     }

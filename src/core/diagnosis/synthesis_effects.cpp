@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "hexaglide/diagnosis/signal_families.hpp"
 #include "hexaglide/invalid_input.hpp"
 #include "hexaglide/units.hpp"
 
@@ -108,16 +109,8 @@ const std::vector<std::string>& synthesis_signal_names() {
 }
 
 std::string signal_family_of(const std::string& signal) {
-  if (signal == "t_s" || signal == "t_h") return "time";
-  if (signal == "stop_index") return "order";
-  if (signal == "temperature_rise_K") return "temperature";
-  if (signal == "load_N") return "load";
-  if (signal == "q_mm" || signal == "accumulated_travel_mm") return "joint";
-  if (signal == "direction") return "direction";
-  if (signal == "reversal_travel_mm") return "reversal_travel";
-  if (signal == "move_mm" || signal == "velocity_mm_per_s" || signal.rfind("pose_move_", 0) == 0) return "velocity";
-  if (signal.rfind("pose_", 0) == 0) return "pose";
-  return "";
+  // The one rule of signal families (signal_families.hpp); "one" (a constant) has none.
+  return signal == "one" ? std::string() : signal_family(signal);
 }
 
 std::string signal_family_of(const ConcealedEffect& e) {
