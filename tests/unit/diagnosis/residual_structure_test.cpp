@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include "hexaglide/diagnosis/synthesis_effects.hpp"
 #include "hexaglide/units.hpp"
 
 using namespace hexaglide;
@@ -224,8 +225,8 @@ TEST(ResidualStructure, EachFamilyIsNamedFirstByTheSignalThatMadeTheResidual) {
          const double q = c.signals.q_mm[k][2];
          c.joint[k][2] += 0.012 * c.signals.history.direction[k][2] * (std::exp(-std::pow(q / 20.0, 2)) - 0.44);
        }},
-      // A play following the sign of the commanded rz move.
-      {"direction", [](Case& c, int k) { c.position[k].y() += 0.008 * pose_move_sign(c, k, 5); }},
+      // A play following the sign of the commanded rz move: the last move's family (signal_family).
+      {"velocity", [](Case& c, int k) { c.position[k].y() += 0.008 * pose_move_sign(c, k, 5); }},
       {"reversal_travel",
        [](Case& c, int k) {
          c.joint[k][4] += 0.012 * (std::exp(-c.signals.history.travel_since_reversal_mm[k][4] / 8.0) - 0.3);
@@ -478,4 +479,32 @@ TEST(ResidualStructure, LastMoveInteractionsAreQuietOnNoise) {
   }
   EXPECT_GT(tests, 100);
   EXPECT_EQ(false_alarms, 0);
+}
+
+// A rotation residual following the last move of the pose (its sign or its size through a tanh)
+// is named by the rotation series' tests with the last move's signal and family, the family
+// the synthesizer gives pose_move_* (one rule: signal_family).
+TEST(ResidualStructure, ARotationFollowingTheLastPoseMoveIsNamedByTheMove) {
+  for (int shape = 0; shape < 2; ++shape) {
+    Case c = case_with_poses(800, 70 + shape);
+    std::mt19937_64 rng(90 + shape);
+    std::normal_distribution<double> noise(0.0, 1e-4);
+    std::vector<Vector3> rotation(800);
+    for (int k = 0; k < 800; ++k) {
+      const double dx = k > 0 ? c.signals.nominal_poses[k].position_B_mm.x() - c.signals.nominal_poses[k - 1].position_B_mm.x()
+                              : 0.0;
+      const double f = shape == 0 ? std::tanh(dx / 10.0) : pose_move_sign(c, k, 0);
+      rotation[k] = Vector3(noise(rng), 2e-4 * f + noise(rng), noise(rng));
+    }
+    const std::vector<bool> valid(800, true);
+    const ResidualStructure s = test_residual_structure(c.signals, c.position, c.position_valid, c.joint,
+                                                        c.joint_valid, {}, &rotation, &valid);
+    ASSERT_TRUE(s.structure_found());
+    const std::vector<StructureTest> sig = s.significant();
+    ASSERT_FALSE(sig.empty());
+    EXPECT_EQ(sig.front().series, "ry");
+    EXPECT_EQ(sig.front().family, "velocity") << sig.front().signal;
+    EXPECT_EQ(sig.front().family, signal_family_of("pose_move_x_mm"));
+    EXPECT_EQ(sig.front().signal.rfind("pose_move_", 0), 0u) << sig.front().signal;
+  }
 }
