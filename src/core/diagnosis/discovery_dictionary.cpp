@@ -2,6 +2,7 @@
 #include "hexaglide/diagnosis/local_bases.hpp"
 #include "hexaglide/diagnosis/measurement_lag_families.hpp"
 #include "hexaglide/diagnosis/rotation_families.hpp"
+#include "hexaglide/diagnosis/signal_families.hpp"
 #include "hexaglide/diagnosis/time_onset_families.hpp"
 
 #include <Eigen/Cholesky>
@@ -485,7 +486,7 @@ TermForm platform_play(const Vector6& home) {
   f.site = ModelSite::platform;
   for (int c = 0; c < 6; ++c) f.coefficients.push_back(std::string(kPoseComponent[c]) + "_play_" + kPoseUnit[c]);
   f.signal_name = "pose_move_sign";
-  f.family = "direction";
+  f.family = signal_family(f.signal_name);  // the last move's family (signal_families.hpp)
   f.formula = "d(pose_c)_platform = a_c * sign(commanded pose_c(k) - pose_c(k-1)) for c = x, y, z, rx, ry, rz";
   f.physics = "The platform sits off by a fixed amount against the direction of its own last move, component by "
               "component: play (clearance) in its joints that the platform takes up as it moves, which no leg's "
