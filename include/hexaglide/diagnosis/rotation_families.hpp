@@ -34,10 +34,10 @@ struct RotationCandidate {
 // The pre-scan (no fit). The signals: the last move of each commanded pose axis
 // (pose_move_<axis>, the change from the previous stop, from home before the first) in the
 // shapes linear, sign and tanh (c = 0.05 .. 1.6 × the move's RMS); time t_s (else the stop
-// index) in sine (periods from 2 cycles per run to 400, the periodogram's grid of a quarter of
+// index) in sine (from 2 to min(100, stops/4) cycles per run, the periodogram's grid of a quarter of
 // 1/span) and in step and ramp (onsets 5 % .. 95 % of the run, widths 1 % and 5 %); temp_C
 // linear and lagged (the dictionary's time-constant grid); load_N and each commanded pose
-// coordinate in step (centres 10 % .. 90 % of the range, widths 5 % and 15 %). For each candidate
+// coordinate linear and in step (centres 10 % .. 90 % of the range, widths 5 % and 15 %). For each candidate
 // basis B (de-meaned over the stops whose three rotation components are finite),
 // T = Σ_c r_cᵀ B (BᵀB)⁻¹ Bᵀ r_c / var(r_c), c = rx, ry, rz of the geometry-calibrated training
 // residual (var its own variance: no noise floor is needed, and a strong reading is only
