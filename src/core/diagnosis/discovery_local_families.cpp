@@ -121,6 +121,10 @@ const std::vector<double>& scalar_series(const EffectSignals& s, const std::stri
     std::vector<double> x;
     if (signal == "mean_travel") {
       for (int k = 0; k < n; ++k) x.push_back(s.q_mm[k].mean());
+    } else if (signal == "time") {
+      // t_s, else the stop index (as the time bump's pre-scan)
+      const bool in_time = static_cast<int>(s.time_s.size()) == n;
+      for (int k = 0; k < n; ++k) x.push_back(in_time ? s.time_s[k] : static_cast<double>(k));
     } else if (signal == "load_N") {
       if (static_cast<int>(s.load_N.size()) == n) x = s.load_N;
     } else if (signal == "temp_C") {
@@ -395,7 +399,13 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
   // the kScalarCandidates strongest pass. One statistic serves every target (one leg, all legs,
   // the platform's orientation, the instrument's frame): the fit at each tells them apart.
   {
-    std::vector<std::pair<double, LocalBasisCandidate>> scalar;
+    // (excess, the signal's best shape, its other shapes that pass the gate on their own)
+    struct ScalarReading {
+      double excess = 0.0;
+      LocalBasisCandidate best;
+      std::vector<LocalBasisCandidate> others;
+    };
+    std::vector<ScalarReading> scalar;
     std::vector<double> lags = {0.0};
     if (span > 0.0 && in_time) {
       for (double f : {0.06, 0.25}) lags.push_back(f * span);
@@ -422,20 +432,32 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
         reference = std::max(reference, direction_reference.maxCoeff());
         if (signal == "temp_C") reference = std::max(reference, time_reference);
         const SortedSignal sorted = sorted_signal([&x](int k) { return x[k]; }, residual_mm, index);
-        LocalBasisCandidate best;
+        std::vector<LocalBasisCandidate> by_shape;
         for (Shape shape : {Shape::step, Shape::ramp, Shape::bump, Shape::saturating}) {
           if (shape == Shape::saturating && signal != "load_N") continue;  // the one with a natural zero
+          LocalBasisCandidate best;
           for (const auto& [c, w] : scan_grid(shape, lo, hi)) {
             const double t = sorted_statistic(sorted, shape, c, w, variance);
             if (t > best.score) best = {signal, shape_name(shape), -1, c, w, t};
           }
+          best.lag_s = lag;
+          if (best.score - reference > kGate) by_shape.push_back(best);
         }
-        best.lag_s = lag;
-        if (best.score - reference > kGate) scalar.emplace_back(best.score - reference, best);
+        if (by_shape.empty()) continue;
+        std::sort(by_shape.begin(), by_shape.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
+        scalar.push_back({by_shape.front().score - reference, by_shape.front(),
+                          std::vector<LocalBasisCandidate>(by_shape.begin() + 1, by_shape.end())});
       }
     }
-    std::sort(scalar.begin(), scalar.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    for (size_t j = 0; j < scalar.size() && j < static_cast<size_t>(kScalarCandidates); ++j) out.push_back(scalar[j].second);
+    std::sort(scalar.begin(), scalar.end(), [](const auto& a, const auto& b) { return a.excess > b.excess; });
+    for (size_t j = 0; j < scalar.size() && j < static_cast<size_t>(kScalarCandidates); ++j) out.push_back(scalar[j].best);
+    // The strongest signal's other shapes too, each that passes the gate on its own: the filter
+    // runs on the geometry-calibrated residual, which has already taken the part of a step that is
+    // linear in its signal, so that a bump can score above the step that made it (a sign of the
+    // platform's rx read as a bump beside zero); the fit, with the geometry free, tells them apart.
+    if (!scalar.empty()) {
+      for (const LocalBasisCandidate& c : scalar.front().others) out.push_back(c);
+    }
   }
 
   // In time (else in stop order): a bump at the measurement.
@@ -443,7 +465,7 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
     constexpr int kCentres = 40;
     const SortedSignal sorted = sorted_signal([&x_time](int k) { return x_time[k]; }, residual_mm, index);
     LocalBasisCandidate best;
-    for (double fraction : {0.02, 0.05, 0.12}) {
+    for (double fraction : {0.02, 0.05, 0.12, 0.2}) {
       const double w = fraction * span;
       for (int j = 0; j < kCentres; ++j) {
         const double c = t0 + span * (0.05 + 0.9 * j / (kCentres - 1));
@@ -710,6 +732,7 @@ LocalForm leg_signal_local(const std::string& signal, Shape shape, bool common, 
 enum class Target { leg, all_legs, platform, measurement };
 
 std::string scalar_unit(const std::string& signal) {
+  if (signal == "time") return "s";
   if (signal == "load_N") return "N";
   if (signal == "temp_C") return "C";
   if (signal == "pose_rx" || signal == "pose_ry" || signal == "pose_rz") return "rad";
@@ -718,6 +741,7 @@ std::string scalar_unit(const std::string& signal) {
 
 std::string scalar_text(const std::string& signal, double lag_s) {
   if (signal == "mean_travel") return "q_mean";
+  if (signal == "time") return "t";
   if (signal == "temp_C") return lag_s > 0.0 ? "lag(temp_C, " + format_number("%.4g", lag_s) + " s)" : "temp_C";
   if (signal == "load_N") return "load_N";
   return signal.substr(5);  // the pose coordinate: x .. rz
@@ -745,6 +769,7 @@ LocalForm scalar_local(const std::string& signal, double lag_s, Shape shape, Tar
   const std::string along = "the " + (signal == "mean_travel" ? std::string("legs' mean travel")
                                       : signal == "load_N"    ? std::string("load")
                                       : signal == "temp_C"    ? std::string("temperature")
+                                      : signal == "time"      ? std::string("time")
                                                               : "platform's commanded " + signal.substr(5));
   switch (target) {
     case Target::leg:
@@ -787,8 +812,9 @@ LocalForm scalar_local(const std::string& signal, double lag_s, Shape shape, Tar
       break;
   }
   f.signal_name = signal == "mean_travel" ? "mean_q_mm" : signal == "temp_C" ? "temp_C" : signal == "load_N" ? "load_N"
-                                                                                       : signal.substr(5) + "_" + unit;
-  f.family = signal == "mean_travel" ? "joint" : signal == "load_N" ? "load" : signal == "temp_C" ? "temperature" : "pose";
+                   : signal == "time" ? "t_s" : signal.substr(5) + "_" + unit;
+  f.family = signal == "mean_travel" ? "joint" : signal == "load_N" ? "load" : signal == "temp_C" ? "temperature"
+             : signal == "time" ? "time" : "pose";
   f.evidence = shape_evidence(shape, along);
   f.signal = [signal, lag_s](const EffectSignals& s, int stop, int) { return scalar_series(s, signal, lag_s)[stop]; };
   f.constant_name = (sat ? "constant_" : "centre_") + unit;
@@ -980,7 +1006,14 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
     } else if (c.signal == "time") {
       const bool in_time = !s.time_s.empty();
       const double span = in_time ? s.time_s.back() - s.time_s.front() : static_cast<double>(n - 1);
-      add(instrument_bump(in_time, c.centre, c.width, 0.0, centre_grid(c.centre, span / kTimeGridSteps), width_grid(c.width, span, true)));
+      const std::vector<double> centres = centre_grid(c.centre, span / kTimeGridSteps), widths = width_grid(c.width, span, true);
+      add(instrument_bump(in_time, c.centre, c.width, 0.0, centres, widths));
+      // The same event at every other target the time acts on: one leg's joint (a patch of sun or a
+      // draught on one drive), every leg alike, the platform's orientation.
+      for (Target target : {Target::leg, Target::all_legs, Target::platform}) {
+        if (target == Target::platform && !rotation_measured) continue;
+        add(scalar_local("time", 0.0, Shape::bump, target, c.centre, c.width, 0.0, centres, widths));
+      }
     } else if (c.signal == "usage") {
       if (shape == Shape::direction && s.history.direction.empty()) continue;
       add(usage_response(shape, common, c.centre, common ? common_sc : sc, saturating_grid(c.centre)));
