@@ -71,6 +71,10 @@ const double kScanWidths[] = {0.01, 0.025, 0.06, 0.15};  // its widths, fraction
 // bump of 0.19 of the travel took a V-shaped kink (sealed5_leg_lead_turn) and a cube of the travel
 // on every leg (sealed2_all_legs) with library terms riding along.
 constexpr double kMaxBumpWidth = 0.12;
+// A local shape's widest (a step's, a ramp's, a bump's in time): 0.2 of the signal's range (see
+// width_grid below); in time the pre-scan reaches it too.
+constexpr double kMaxWidth = 0.2;
+constexpr double kMaxTimeBumpWidth = kMaxWidth;
 const double kScanConstants[] = {0.05, 0.15, 0.5, 1.5};  // a saturating response's, of the signal's end
 
 // The per-leg signals the local shapes run along (besides the usage responses below).
@@ -189,6 +193,37 @@ std::vector<std::pair<double, double>> scan_grid(Shape shape, double lo, double 
     for (int j = 0; j < centres; ++j) grid.emplace_back(lo + range * (0.05 + 0.9 * j / (centres - 1)), fraction * range);
   }
   return grid;
+}
+
+// The centres' spacing of scan_grid at a width (a fraction of the range).
+double scan_centre_spacing(double fraction, double range) {
+  const int centres = std::max(kScanCentres, static_cast<int>(std::ceil(0.9 / fraction)) + 1);
+  return range * 0.9 / (centres - 1);
+}
+
+// A pre-scan's best grid point refined on a finer grid about it: centres a quarter of the coarse
+// spacing apart (±4 of them), widths in eighth octaves (±4), none wider than `widest`; a
+// saturating response (no width) is left as it is. statistic(c, w): the matched filter there. The
+// term's grids are spaced about this point (a coarse point between two of the truth's leaves a
+// misfit the structure tests then see), and every signal's candidate is refined alike, so that
+// two readings of one residual along correlated signals (time and the accumulated travel) meet
+// in the fit on equal terms.
+template <class Statistic>
+void refine_candidate(LocalBasisCandidate& c, double centre_spacing, double widest, Statistic&& statistic) {
+  if (c.shape == "saturating" || !(c.width > 0.0) || !(c.score > 0.0)) return;
+  const double c0 = c.centre, w0 = c.width;
+  for (int j = -4; j <= 4; ++j) {
+    for (int i = -4; i <= 4; ++i) {
+      const double centre = c0 + j * 0.25 * centre_spacing, w = w0 * std::pow(2.0, i / 8.0);
+      if (w > widest * (1.0 + 1e-9)) continue;
+      const double t = statistic(centre, w);
+      if (t > c.score) {
+        c.centre = centre;
+        c.width = w;
+        c.score = t;
+      }
+    }
+  }
 }
 
 // One signal over the valid stops in ascending order with the residual and prefix sums, so that a
@@ -354,6 +389,7 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
       lo = std::min(lo, g.lo);
       hi = std::max(hi, g.hi);
     }
+    const size_t first_of_signal = out.size();
     LocalBasisCandidate best_leg_any, best_common_any;
     double best_leg_any_excess = 0.0, best_common_any_excess = 0.0;
     for (Shape shape : {Shape::step, Shape::ramp, Shape::bump, Shape::saturating}) {
@@ -391,6 +427,22 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
     }
     if (best_leg_any_excess > kGate) out.push_back(best_leg_any);
     if (best_common_any_excess > kCommonGate) out.push_back(best_common_any);
+    for (size_t j = first_of_signal; j < out.size(); ++j) {
+      LocalBasisCandidate& c = out[j];
+      const Shape shape = shape_of(c.shape);
+      const double range = hi - lo, widest = (shape == Shape::bump ? kMaxBumpWidth : kMaxWidth) * range;
+      const double spacing = scan_centre_spacing(c.width / range, range);
+      if (c.leg >= 0) {
+        refine_candidate(c, spacing, widest,
+                         [&](double centre, double w) { return sorted_statistic(sorted[c.leg], shape, centre, w, variance); });
+      } else {
+        refine_candidate(c, spacing, widest, [&](double centre, double w) {
+          double sum = 0.0;
+          for (int leg = 0; leg < kLegCount; ++leg) sum += sorted_statistic(sorted[leg], shape, centre, w, variance);
+          return sum;
+        });
+      }
+    }
   }
 
   // Along each recording-wide signal (the mean travel, load_N, temp_C and its lags, each pose
@@ -441,7 +493,11 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
             if (t > best.score) best = {signal, shape_name(shape), -1, c, w, t};
           }
           best.lag_s = lag;
-          if (best.score - reference > kGate) by_shape.push_back(best);
+          if (!(best.score - reference > kGate)) continue;
+          refine_candidate(best, scan_centre_spacing(best.width / (hi - lo), hi - lo),
+                           (shape == Shape::bump ? kMaxBumpWidth : kMaxWidth) * (hi - lo),
+                           [&](double centre, double w) { return sorted_statistic(sorted, shape, centre, w, variance); });
+          by_shape.push_back(best);
         }
         if (by_shape.empty()) continue;
         std::sort(by_shape.begin(), by_shape.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
@@ -465,7 +521,7 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
     constexpr int kCentres = 40;
     const SortedSignal sorted = sorted_signal([&x_time](int k) { return x_time[k]; }, residual_mm, index);
     LocalBasisCandidate best;
-    for (double fraction : {0.02, 0.05, 0.12, 0.2}) {
+    for (double fraction : {0.02, 0.05, 0.12, kMaxTimeBumpWidth}) {
       const double w = fraction * span;
       for (int j = 0; j < kCentres; ++j) {
         const double c = t0 + span * (0.05 + 0.9 * j / (kCentres - 1));
@@ -473,6 +529,8 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
         if (t > best.score) best = {"time", "bump", -1, c, w, t};
       }
     }
+    refine_candidate(best, 0.9 * span / (kCentres - 1), kMaxTimeBumpWidth * span,
+                     [&](double centre, double w) { return sorted_statistic(sorted, Shape::bump, centre, w, variance); });
     if (best.score - time_reference > kGate) out.push_back(best);
   }
 
@@ -613,7 +671,6 @@ std::vector<double> centre_grid(double centre, double step) {
 // responses' part). Along a signal other than time in quarter octaves (steps of 19 %, about two
 // standard deviations of a bump's width on a few hundred stops); in time in steps of about 25 %
 // (the time bump's grid of round 5).
-constexpr double kMaxWidth = 0.2;
 std::vector<double> width_grid(double w, double range, bool in_time = false, bool bump = false) {
   std::vector<double> grid;
   const double widest = (bump && !in_time ? kMaxBumpWidth : kMaxWidth) * range * (1.0 + 1e-9);
@@ -835,26 +892,38 @@ LocalForm scalar_local(const std::string& signal, double lag_s, Shape shape, Tar
 
 // A bump in time (else in stop order) of the instrument's x, y, z zero: an event that comes and
 // goes (a load set down beside the instrument, a door open for a while).
-LocalForm instrument_bump(bool in_time, double c, double w, double w_std, const std::vector<double>& centres,
+// axis: 0..2, along that axis of the instrument's frame alone (one coefficient); 3, along any
+// direction (x, y, z).
+LocalForm instrument_bump(bool in_time, int axis, double c, double w, double w_std, const std::vector<double>& centres,
                           const std::vector<double>& widths) {
   LocalForm f;
-  f.name = "instrument_bump_in_time";
+  const char* const axes[] = {"x", "y", "z"};
+  const bool one_axis = axis >= 0 && axis < 3;
+  f.name = one_axis ? std::string("instrument_") + axes[axis] + "_bump_in_time" : std::string("instrument_bump_in_time");
   f.site = ModelSite::measurement;
-  f.coefficients = {"bump_x_mm", "bump_y_mm", "bump_z_mm"};
+  f.coefficients = one_axis ? std::vector<std::string>{std::string("bump_") + axes[axis] + "_mm"}
+                            : std::vector<std::string>{"bump_x_mm", "bump_y_mm", "bump_z_mm"};
   f.signal_name = in_time ? "t_s" : "stop_index";
   f.family = in_time ? "time" : "order";
   const std::string unit = in_time ? " s" : " stops";
-  f.formula = "d(x, y, z)_measured = (a, b, c) * exp(-((" + std::string(in_time ? "t" : "k") + " - " +
+  f.formula = std::string(one_axis ? std::string("d") + axes[axis] + "_measured = a" : "d(x, y, z)_measured = (a, b, c)") +
+              " * exp(-((" + std::string(in_time ? "t" : "k") + " - " +
               format_number("%.5g", c) + unit + ")/" + format_number("%.3g", w) + unit +
               ")^2) (centre and width scanned)";
   f.physics = "The instrument's reading shifts for a while and comes back (its stand or the floor under it moved by "
               "an event that came and went: a load set down nearby, a door, a crane): a bump in time, wherever the "
               "platform is, not a drift and not a step.";
-  f.evidence = "rises and falls again once during the run, by the same vector everywhere in the workspace";
-  f.pose = [in_time, c, w](const EffectSignals& s, int stop, double* a) {
+  f.evidence = one_axis ? std::string("rises and falls again once during the run, along the instrument's ") + axes[axis] +
+                             " everywhere in the workspace"
+                       : "rises and falls again once during the run, by the same vector everywhere in the workspace";
+  f.pose = [in_time, axis, one_axis, c, w](const EffectSignals& s, int stop, double* a) {
     const double x = in_time ? s.time_s[stop] : static_cast<double>(stop);
     const double v = local_shape(Shape::bump, x, c, w);
-    for (int comp = 0; comp < 3; ++comp) a[6 * comp + comp] = v;
+    if (one_axis) {
+      a[axis] = v;
+    } else {
+      for (int comp = 0; comp < 3; ++comp) a[6 * comp + comp] = v;
+    }
   };
   f.signal = [in_time](const EffectSignals& s, int stop, int) { return in_time ? s.time_s[stop] : static_cast<double>(stop); };
   f.constant_name = in_time ? "centre_s" : "centre_stop";
@@ -862,12 +931,50 @@ LocalForm instrument_bump(bool in_time, double c, double w, double w_std, const 
   f.constants = 2;
   f.grid = centres;
   set_width(f, w, w_std, widths, in_time ? "width_s" : "width_stops");
-  f.make = [in_time, w, w_std, centres, widths](double v) { return instrument_bump(in_time, v, w, w_std, centres, widths); };
-  f.make_second = [in_time, c, centres, widths](double v, double sd) {
-    return instrument_bump(in_time, c, v, sd, centres, widths);
+  f.make = [in_time, axis, w, w_std, centres, widths](double v) {
+    return instrument_bump(in_time, axis, v, w, w_std, centres, widths);
+  };
+  f.make_second = [in_time, axis, c, centres, widths](double v, double sd) {
+    return instrument_bump(in_time, axis, c, v, sd, centres, widths);
   };
   return f;
 }
+
+// Which of the instrument's axes a bump in time at (c, w) reads in the geometry-calibrated position
+// residual (EffectSignals::geometry_residual, its training stops): the axis whose projection on the
+// de-meaned bump is largest, or 3 (every axis) where the other two add more than ln(3m) each to
+// the statistic (m the stops; the variance that of the residual about the bump's fit), as the
+// onsets in time decide (time_onset_families.hpp); −1 without that residual.
+int bump_axis_in_time(const EffectSignals& s, bool in_time, double c, double w) {
+  const int n = s.stop_count();
+  if (static_cast<int>(s.geometry_residual.size()) != n) return -1;
+  std::vector<int> index;
+  for (int k = 0; k < n; ++k) {
+    if (s.geometry_residual[k].head<3>().allFinite()) index.push_back(k);
+  }
+  if (index.size() < 20) return -1;
+  double sb = 0.0, sbb = 0.0, rr = 0.0;
+  Vector3 p = Vector3::Zero(), r_sum = Vector3::Zero();
+  for (int k : index) {
+    const double v = local_shape(Shape::bump, in_time ? s.time_s[k] : static_cast<double>(k), c, w);
+    const Vector3 r = s.geometry_residual[k].head<3>();
+    sb += v;
+    sbb += v * v;
+    p += v * r;
+    r_sum += r;
+    rr += r.squaredNorm();
+  }
+  const double m = static_cast<double>(index.size()), mean = sb / m, bb = sbb - sb * mean;
+  if (!(bb > 1e-300)) return -1;
+  p -= mean * r_sum;
+  const double variance = (rr - r_sum.squaredNorm() / m - p.squaredNorm() / bb) / (3.0 * m - 6.0);
+  if (!(variance > 0.0)) return -1;
+  Eigen::Index axis = 0;
+  p.cwiseAbs().maxCoeff(&axis);
+  const double alone = p[axis] * p[axis], per_constant = std::log(3.0 * m);
+  return p.squaredNorm() - 2.0 * per_constant * variance * bb > alone ? 3 : static_cast<int>(axis);
+}
+
 
 struct TravelScale {
   JointVector mid = JointVector::Zero(), half = JointVector::Ones();
@@ -1007,7 +1114,12 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
       const bool in_time = !s.time_s.empty();
       const double span = in_time ? s.time_s.back() - s.time_s.front() : static_cast<double>(n - 1);
       const std::vector<double> centres = centre_grid(c.centre, span / kTimeGridSteps), widths = width_grid(c.width, span, true);
-      add(instrument_bump(in_time, c.centre, c.width, 0.0, centres, widths));
+      add(instrument_bump(in_time, 3, c.centre, c.width, 0.0, centres, widths));
+      // Along one axis of the instrument alone where the residual reads it so (one coefficient, not
+      // three: a two-leg reading of the same bump must not win on the count of its coefficients).
+      if (const int axis = bump_axis_in_time(s, in_time, c.centre, c.width); axis >= 0 && axis < 3) {
+        add(instrument_bump(in_time, axis, c.centre, c.width, 0.0, centres, widths));
+      }
       // The same event at every other target the time acts on: one leg's joint (a patch of sun or a
       // draught on one drive), every leg alike, the platform's orientation.
       for (Target target : {Target::leg, Target::all_legs, Target::platform}) {

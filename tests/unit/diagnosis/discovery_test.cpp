@@ -608,7 +608,8 @@ TEST(Discovery, AResponseToTheAccumulatedTravelIsFoundAsAUsageResponse) {
 }
 
 TEST(Discovery, ABumpInTimeOfTheInstrumentIsFoundWithItsCentre) {
-  // The instrument leans 30 µm along y for about half an hour around t = 4000 s.
+  // The instrument leans 30 µm along y for about half an hour around t = 4000 s: read along its y
+  // alone (round 9: one coefficient, where a two-leg bump in time had two).
   ConcealedEffect e;
   e.effect = "instrument_leans_for_a_while";
   e.site = SynthesisSite::measurement;
@@ -620,7 +621,7 @@ TEST(Discovery, ABumpInTimeOfTheInstrumentIsFoundWithItsCentre) {
   e.factors = {t};
   const Diagnosis d = diagnose(concealing(e, 43).recording, paper_prototype());
   expect_discovered_at(d, ModelSite::measurement);
-  const EffectFinding* f = finding_named(d, "instrument_bump_in_time");
+  const EffectFinding* f = finding_named(d, "instrument_y_bump_in_time");
   ASSERT_NE(f, nullptr) << d.verdict.text;
   ASSERT_EQ(f->constants.size(), 2u);
   EXPECT_EQ(f->constants[1].name, "width_s");
@@ -856,4 +857,99 @@ TEST(Discovery, ADentAlongThePlatformsXIsABumpAlongThePoseX) {
   const double x_centre = x_home + 8.0;
   EXPECT_LE(std::abs(f->constants[0].value - x_centre), std::max(f->constants[0].uncertainty, 0.5))
       << f->constants[0].value << " ± " << f->constants[0].uncertainty;
+}
+
+// Round 9: a local shape along the signal that acts, at the target it acts on, is preferred to a
+// half-right reading of it (the same shape along a signal that follows it, or another shape along
+// the same signal), and the right reading is not displaced by the new ones.
+namespace {
+
+SynthesizedRecording concealing_over(const ConcealedEffect& e, std::uint64_t seed, int stops) {
+  SynthesisOptions o;
+  o.stops = stops;
+  o.seed = seed;
+  o.geometric_errors = paper_tolerances(StudySource::combined);
+  if (!e.effect.empty()) o.concealed = {e};  // none: the same run without it (its time span, its travel)
+  return synthesize_recording(paper_prototype(), o);
+}
+
+double run_span_s(const Recording& r) { return r.time_s.back() - r.time_s.front(); }
+
+std::string found_names(const Diagnosis& d) {
+  std::string text;
+  for (const EffectFinding& f : d.findings) text += " " + f.effect;
+  return text;
+}
+
+}  // namespace
+
+TEST(Discovery, ABumpInTimeOnOneLegIsReadInTimeNotAlongItsAccumulatedTravel) {
+  // Sun falls on leg 4's drive for a while: 14 µm·exp(−((t − c)/w)²), c at 45 % of the run, w 17 %
+  // of it. Its accumulated travel grows with time, so a bump along it fits most of this (the
+  // half-right reading of round 8); the bump in time at the leg fits all of it.
+  const double span = run_span_s(concealing_over(ConcealedEffect{}, 45, 800).recording);
+  ConcealedEffect e;
+  e.effect = "sunlight_on_one_drive";
+  e.site = SynthesisSite::leg;
+  e.legs = {3};
+  e.size = 0.014;
+  SignalFactor t = signal_factor("t_s", SignalForm::gaussian);
+  t.centre = 0.45 * span;
+  t.scale = 0.17 * span;
+  e.factors = {t};
+  const Diagnosis d = diagnose(concealing_over(e, 45, 800).recording, paper_prototype());
+  expect_discovered_at(d, ModelSite::leg);
+  const EffectFinding* f = finding_named(d, "leg_time_bump_local");
+  ASSERT_NE(f, nullptr) << d.verdict.text;
+  EXPECT_EQ(f->legs, std::vector<int>{3});
+  EXPECT_EQ(finding_named(d, "usage_bump_local"), nullptr) << d.verdict.text;
+  ASSERT_EQ(f->constants.size(), 2u);
+  EXPECT_EQ(f->constants[0].name, "centre_s");
+  EXPECT_LE(std::abs(f->constants[0].value - t.centre), 2.0 * f->constants[0].uncertainty)
+      << f->constants[0].value << " ± " << f->constants[0].uncertainty;
+  EXPECT_NEAR(f->constants[1].value, t.scale, 0.25 * t.scale);
+}
+
+TEST(Discovery, AStepAlongAPoseComponentIsReadAsAStepNotTheBumpBesideIt) {
+  // A chip in the reflector's nest: y moves by ±16 µm with the sign of the platform's rx. The
+  // geometry calibration takes the part of the step that is linear in rx, and on what is left a
+  // bump beside zero outscores the step in the pre-scan; the step is passed to the fit as well.
+  ConcealedEffect e;
+  e.effect = "chip_in_reflector_nest";
+  e.site = SynthesisSite::platform;
+  e.target = "y_mm";
+  e.size = 0.016;
+  e.factors = {signal_factor("pose_rx_rad", SignalForm::sign)};
+  const Diagnosis d = diagnose(concealing_over(e, 47, 900).recording, paper_prototype());
+  ASSERT_FALSE(d.findings.empty()) << d.verdict.text;
+  bool step = false;
+  for (const EffectFinding& f : d.findings) {
+    EXPECT_FALSE(f.library) << f.effect;
+    EXPECT_EQ(f.effect.find("pose_rx_bump_local"), std::string::npos) << f.effect;
+    step = step || f.effect.find("pose_rx_step_local") != std::string::npos;
+  }
+  EXPECT_TRUE(step) << d.verdict.text;
+  EXPECT_LT(d.heldout_rms_mm.final_model, 1.1 * 0.005) << d.verdict.text;
+}
+
+TEST(Discovery, ABumpAlongAPoseComponentStaysABump) {
+  // The reverse: the instrument reads 20 µm more in y where the platform's rx is near 0.01 rad
+  // (a bump of width 0.006 rad); the step along rx passed beside it must not take its place.
+  ConcealedEffect e;
+  e.effect = "reflector_glint_at_one_tilt";
+  e.site = SynthesisSite::measurement;
+  e.target = "frame_y_mm";
+  e.size = 0.020;
+  SignalFactor rx = signal_factor("pose_rx_rad", SignalForm::gaussian);
+  rx.centre = 0.01;
+  rx.scale = 0.006;
+  e.factors = {rx};
+  const Diagnosis d = diagnose(concealing_over(e, 48, 900).recording, paper_prototype());
+  ASSERT_FALSE(d.findings.empty()) << d.verdict.text;
+  bool bump = false;
+  for (const EffectFinding& f : d.findings) {
+    EXPECT_EQ(f.effect.find("pose_rx_step_local"), std::string::npos) << f.effect;
+    bump = bump || f.effect.find("pose_rx_bump_local") != std::string::npos;
+  }
+  EXPECT_TRUE(bump) << d.verdict.text;
 }
