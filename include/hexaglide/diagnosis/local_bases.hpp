@@ -29,12 +29,21 @@ namespace hexaglide {
 //    coordinate (x, y, z, rx, ry, rz): the best shape of each, the three strongest over all;
 //    one statistic for every target (one leg, all legs, the platform's rotation, the instrument's
 //    frame): the dictionary makes the term at each and the fit tells them apart;
-//  - time (x = t_s, else the stop index): bump, at the measurement;
+//  - time (x = t_s, else the stop index): bump (widths 2, 5, 12 and 20 % of the run), one
+//    statistic for every target as for a recording-wide signal;
 //  - usage (x = A_i; all legs: the mean of the six): level 1 − exp(−A/s0) and direction ×
 //    (1 − exp(−A/s0)), s0 ∈ A_end × {0.05 .. 1.5}.
 // A candidate is returned (its best grid point) when T exceeds the score of the same signal's
 // global reading by the gate (25 per leg, per recording-wide signal or in time, about a
-// 3-component χ² at 1e-5; 45 for the six-leg sum, χ²₁₈ at 2e-4). The global readings: travel, the
+// 3-component χ² at 1e-5; 45 for the six-leg sum, χ²₁₈ at 2e-4). A bump's grid point (along every
+// signal alike, so that two readings of one residual along correlated signals, time and the
+// accumulated travel, meet in the fit on equal terms), and a step's or a ramp's along a pose
+// coordinate (a signal no library effect reads), is then refined on a finer grid about it
+// (centres a quarter of the grid's spacing apart, ±4 of them; widths in eighth octaves, ±4).
+// Of the recording-wide signals, the strongest one's other shapes pass too,
+// each that beats the gate on its own (the geometry-calibrated residual has lost the part of a
+// step that is linear in its signal, and a bump beside the step can then outscore it here; the
+// fit, with the geometry free, tells them apart). The global readings: travel, the
 // leg's direction of travel; travel since reversal, the direction, its linear form and the lost
 // motion (direction × saturating in it); accumulated travel, the direction, its linear form and
 // time's; a recording-wide signal, its linear and quadratic forms; time, linear and three
@@ -68,7 +77,13 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& sig
 //                 the recording has rotations;
 //  - measurement: instrument_<signal>_<shape>_local (d(x, y, z) = (a, b, c)·shape);
 //                 instrument_bump_in_time (d(x, y, z) = (a, b, c)·exp(−((t − c)/w)²): an event
-//                 that comes and goes, centre_s (±5 steps of 1/80 of the span) and width_s scanned).
+//                 that comes and goes, centre_s (±5 steps of 1/80 of the span) and width_s scanned),
+//                 and instrument_<x|y|z>_bump_in_time (one coefficient) where the geometry-calibrated
+//                 residual reads the bump along that axis alone (the other two adding less than
+//                 ln(3m) each to its statistic, as the onsets in time decide);
+//  - the bump in time at the other targets (round 9): leg_time_bump_local (one leg's drive warmed
+//                 for a while: sun, a draught), common_time_bump_local, platform_rotation_time_bump_local
+//                 (where the recording has rotations), with the same centre and width grids.
 // (A saturating response's name ends in _saturating, not _local.)
 void add_local_families(const EffectSignals& signals, std::vector<std::shared_ptr<const PhysicsEffect>>& out);
 

@@ -201,16 +201,20 @@ double scan_centre_spacing(double fraction, double range) {
   return range * 0.9 / (centres - 1);
 }
 
-// A pre-scan's best grid point refined on a finer grid about it: centres a quarter of the coarse
-// spacing apart (±4 of them), widths in eighth octaves (±4), none wider than `widest`; a
-// saturating response (no width) is left as it is. statistic(c, w): the matched filter there. The
-// term's grids are spaced about this point (a coarse point between two of the truth's leaves a
-// misfit the structure tests then see), and every signal's candidate is refined alike, so that
-// two readings of one residual along correlated signals (time and the accumulated travel) meet
-// in the fit on equal terms.
+// A bump's pre-scan point refined on a finer grid about it: centres a quarter of the coarse
+// spacing apart (±4 of them), widths in eighth octaves (±4), none wider than `widest`.
+// statistic(c, w): the matched filter there. The term's grids are spaced about this point (a
+// coarse point between two of the truth's leaves a misfit the structure tests then see), and
+// every signal's bump is refined alike, so that two readings of one residual along correlated
+// signals (time and the accumulated travel) meet in the fit on equal terms. A step or a ramp only
+// along a signal no library effect reads (a pose component, time), `steps` true: refined along
+// the temperature too, a step took the place of the library's thermal growth on tuned-on runs
+// (sealed7_library_thermal seed 2, sealed7_combination_two seeds 2 and 3), a library reading
+// having no such refinement to match. Saturating responses are left at their grid point.
 template <class Statistic>
-void refine_candidate(LocalBasisCandidate& c, double centre_spacing, double widest, Statistic&& statistic) {
-  if (c.shape == "saturating" || !(c.width > 0.0) || !(c.score > 0.0)) return;
+void refine_candidate(LocalBasisCandidate& c, double centre_spacing, double widest, bool steps, Statistic&& statistic) {
+  const bool shaped = c.shape == "bump" || (steps && (c.shape == "step" || c.shape == "ramp"));
+  if (!shaped || !(c.width > 0.0) || !(c.score > 0.0)) return;
   const double c0 = c.centre, w0 = c.width;
   for (int j = -4; j <= 4; ++j) {
     for (int i = -4; i <= 4; ++i) {
@@ -433,10 +437,10 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
       const double range = hi - lo, widest = (shape == Shape::bump ? kMaxBumpWidth : kMaxWidth) * range;
       const double spacing = scan_centre_spacing(c.width / range, range);
       if (c.leg >= 0) {
-        refine_candidate(c, spacing, widest,
+        refine_candidate(c, spacing, widest, false,
                          [&](double centre, double w) { return sorted_statistic(sorted[c.leg], shape, centre, w, variance); });
       } else {
-        refine_candidate(c, spacing, widest, [&](double centre, double w) {
+        refine_candidate(c, spacing, widest, false, [&](double centre, double w) {
           double sum = 0.0;
           for (int leg = 0; leg < kLegCount; ++leg) sum += sorted_statistic(sorted[leg], shape, centre, w, variance);
           return sum;
@@ -495,7 +499,7 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
           best.lag_s = lag;
           if (!(best.score - reference > kGate)) continue;
           refine_candidate(best, scan_centre_spacing(best.width / (hi - lo), hi - lo),
-                           (shape == Shape::bump ? kMaxBumpWidth : kMaxWidth) * (hi - lo),
+                           (shape == Shape::bump ? kMaxBumpWidth : kMaxWidth) * (hi - lo), pose_coordinate(signal) >= 0,
                            [&](double centre, double w) { return sorted_statistic(sorted, shape, centre, w, variance); });
           by_shape.push_back(best);
         }
@@ -529,7 +533,7 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
         if (t > best.score) best = {"time", "bump", -1, c, w, t};
       }
     }
-    refine_candidate(best, 0.9 * span / (kCentres - 1), kMaxTimeBumpWidth * span,
+    refine_candidate(best, 0.9 * span / (kCentres - 1), kMaxTimeBumpWidth * span, true,
                      [&](double centre, double w) { return sorted_statistic(sorted, Shape::bump, centre, w, variance); });
     if (best.score - time_reference > kGate) out.push_back(best);
   }
