@@ -35,11 +35,11 @@ namespace hexaglide {
 //    (1 − exp(−A/s0)), s0 ∈ A_end × {0.05 .. 1.5}.
 // A candidate is returned (its best grid point) when T exceeds the score of the same signal's
 // global reading by the gate (25 per leg, per recording-wide signal or in time, about a
-// 3-component χ² at 1e-5; 45 for the six-leg sum, χ²₁₈ at 2e-4). A bump's grid point (along every
-// signal alike, so that two readings of one residual along correlated signals, time and the
-// accumulated travel, meet in the fit on equal terms), and a step's or a ramp's along a pose
-// coordinate (a signal no library effect reads), is then refined on a finer grid about it
-// (centres a quarter of the grid's spacing apart, ±4 of them; widths in eighth octaves, ±4).
+// 3-component χ² at 1e-5; 45 for the six-leg sum, χ²₁₈ at 2e-4). The grid point of a bump in time,
+// of a bump along a recording-wide signal and of a step or a ramp along a pose coordinate (a
+// signal no library effect reads) is then refined on a finer grid about it (centres a quarter of
+// the grid's spacing apart, ±4 of them; widths in eighth octaves, ±4); along the legs' signals
+// the grid point stays.
 // Of the recording-wide signals, the strongest one's other shapes pass too,
 // each that beats the gate on its own (the geometry-calibrated residual has lost the part of a
 // step that is linear in its signal, and a bump beside the step can then outscore it here; the

@@ -201,16 +201,17 @@ double scan_centre_spacing(double fraction, double range) {
   return range * 0.9 / (centres - 1);
 }
 
-// A bump's pre-scan point refined on a finer grid about it: centres a quarter of the coarse
-// spacing apart (±4 of them), widths in eighth octaves (±4), none wider than `widest`.
-// statistic(c, w): the matched filter there. The term's grids are spaced about this point (a
-// coarse point between two of the truth's leaves a misfit the structure tests then see), and
-// every signal's bump is refined alike, so that two readings of one residual along correlated
-// signals (time and the accumulated travel) meet in the fit on equal terms. A step or a ramp only
-// along a signal no library effect reads (a pose component, time), `steps` true: refined along
-// the temperature too, a step took the place of the library's thermal growth on tuned-on runs
-// (sealed7_library_thermal seed 2, sealed7_combination_two seeds 2 and 3), a library reading
-// having no such refinement to match. Saturating responses are left at their grid point.
+// A pre-scan's point refined on a finer grid about it: centres a quarter of the coarse spacing
+// apart (±4 of them), widths in eighth octaves (±4), none wider than `widest`. statistic(c, w):
+// the matched filter there. The term's grids are spaced about this point (a coarse point between
+// two of the truth's leaves a misfit the structure tests then see). Refined: a recording-wide
+// signal's bump and the bump in time; a step or a ramp only along a
+// signal no library effect reads (a pose component), `steps` true. Refined along the temperature
+// too, a step took the place of the library's thermal growth on tuned-on runs
+// (sealed7_library_thermal seed 2, sealed7_combination_two seeds 2 and 3); refined along the legs'
+// signals, a bump along the travel took sealed5_leg_lead_turn seed 3 to a library lead scale and
+// added a per-leg bump beside the common one on sealed5_all_legs_grinder_bump seed 3: a library
+// reading has no such refinement to match. Saturating responses are left at their grid point.
 template <class Statistic>
 void refine_candidate(LocalBasisCandidate& c, double centre_spacing, double widest, bool steps, Statistic&& statistic) {
   const bool shaped = c.shape == "bump" || (steps && (c.shape == "step" || c.shape == "ramp"));
@@ -393,7 +394,6 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
       lo = std::min(lo, g.lo);
       hi = std::max(hi, g.hi);
     }
-    const size_t first_of_signal = out.size();
     LocalBasisCandidate best_leg_any, best_common_any;
     double best_leg_any_excess = 0.0, best_common_any_excess = 0.0;
     for (Shape shape : {Shape::step, Shape::ramp, Shape::bump, Shape::saturating}) {
@@ -431,22 +431,6 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& s, 
     }
     if (best_leg_any_excess > kGate) out.push_back(best_leg_any);
     if (best_common_any_excess > kCommonGate) out.push_back(best_common_any);
-    for (size_t j = first_of_signal; j < out.size(); ++j) {
-      LocalBasisCandidate& c = out[j];
-      const Shape shape = shape_of(c.shape);
-      const double range = hi - lo, widest = (shape == Shape::bump ? kMaxBumpWidth : kMaxWidth) * range;
-      const double spacing = scan_centre_spacing(c.width / range, range);
-      if (c.leg >= 0) {
-        refine_candidate(c, spacing, widest, false,
-                         [&](double centre, double w) { return sorted_statistic(sorted[c.leg], shape, centre, w, variance); });
-      } else {
-        refine_candidate(c, spacing, widest, false, [&](double centre, double w) {
-          double sum = 0.0;
-          for (int leg = 0; leg < kLegCount; ++leg) sum += sorted_statistic(sorted[leg], shape, centre, w, variance);
-          return sum;
-        });
-      }
-    }
   }
 
   // Along each recording-wide signal (the mean travel, load_N, temp_C and its lags, each pose
