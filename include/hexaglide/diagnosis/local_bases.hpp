@@ -82,8 +82,9 @@ std::vector<LocalBasisCandidate> local_basis_candidates(const EffectSignals& sig
 //                 residual reads the bump along that axis alone (the other two adding less than
 //                 ln(3m) each to its statistic, as the onsets in time decide);
 //  - the bump in time at the other targets (round 9): leg_time_bump_local (one leg's drive warmed
-//                 for a while: sun, a draught), common_time_bump_local, platform_rotation_time_bump_local
-//                 (where the recording has rotations), with the same centre and width grids.
+//                 for a while: sun, a draught), platform_rotation_time_bump_local (where the
+//                 recording has rotations), with the same centre and width grids (not all legs
+//                 alike: on the fixed vertical axes that is the instrument's z bump).
 // (A saturating response's name ends in _saturating, not _local.)
 void add_local_families(const EffectSignals& signals, std::vector<std::shared_ptr<const PhysicsEffect>>& out);
 

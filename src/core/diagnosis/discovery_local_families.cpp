@@ -1108,9 +1108,11 @@ void add_local_families(const EffectSignals& s, std::vector<std::shared_ptr<cons
       if (const int axis = bump_axis_in_time(s, in_time, c.centre, c.width); axis >= 0 && axis < 3) {
         add(instrument_bump(in_time, axis, c.centre, c.width, 0.0, centres, widths));
       }
-      // The same event at every other target the time acts on: one leg's joint (a patch of sun or a
-      // draught on one drive), every leg alike, the platform's orientation.
-      for (Target target : {Target::leg, Target::all_legs, Target::platform}) {
+      // The same event at the other targets the time acts on: one leg's joint (a patch of sun or a
+      // draught on one drive), the platform's orientation. Not every leg alike: on the fixed
+      // vertical axes one travel on every leg moves the platform along z only, the instrument's z
+      // bump's column (DEV instrument_bump_z seed 2 was read so, its site lost).
+      for (Target target : {Target::leg, Target::platform}) {
         if (target == Target::platform && !rotation_measured) continue;
         add(scalar_local("time", 0.0, Shape::bump, target, c.centre, c.width, 0.0, centres, widths));
       }
