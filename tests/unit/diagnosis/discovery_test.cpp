@@ -772,9 +772,17 @@ TEST(Discovery, ThePreScanFindsEveryShapeAlongEverySignalAtItsCentreAndWidth) {
         // step of the scan's grid and the width (the fit scans the width about the scan's).
         EXPECT_LE(std::abs(hit->centre - c), 0.9 * range / 19.0 + w) << hit->centre << " vs " << c;
       } else {
-        // Within one step of the scan's grid, at the width of the scan nearest the truth.
+        // Within one step of the scan's grid, at the width of the scan nearest the truth; where
+        // the pre-scan refines its point (round 9: a bump along a recording-wide signal, a step
+        // along a pose coordinate), at the refined grid's best, which the noise moves off the
+        // truth's width (8 to 23 % in this fixture, on ±41 % of reach).
         EXPECT_LE(std::abs(hit->centre - c), 0.9 * range / 19.0) << hit->centre << " vs " << c;
-        EXPECT_NEAR(hit->width, w, 1e-6 * w);
+        const bool refined = sig.leg < 0 && (shape == "bump" || sig.name.rfind("pose_", 0) == 0);
+        if (refined) {
+          EXPECT_NEAR(hit->width, w, 0.3 * w);
+        } else {
+          EXPECT_NEAR(hit->width, w, 1e-6 * w);
+        }
       }
       EXPECT_GT(hit->score, 25.0);
     }
