@@ -205,9 +205,8 @@ double scan_centre_spacing(double fraction, double range) {
 // apart (±4 of them), widths in eighth octaves (±4), none wider than `widest`. statistic(c, w):
 // the matched filter there. The term's grids are spaced about this point (a coarse point between
 // two of the truth's leaves a misfit the structure tests then see). Refined: a recording-wide
-// signal's bump and the bump in time; a step or a ramp only along a
-// signal no library effect reads (a pose component), `steps` true. Refined along the temperature
-// too, a step took the place of the library's thermal growth on tuned-on runs
+// signal's bump and the bump in time; a step or a ramp only along a signal no library effect
+// reads (a pose component), `steps` true. Refined along the temperature too, a step took the place of the library's thermal growth on tuned-on runs
 // (sealed7_library_thermal seed 2, sealed7_combination_two seeds 2 and 3); refined along the legs'
 // signals, a bump along the travel took sealed5_leg_lead_turn seed 3 to a library lead scale and
 // added a per-leg bump beside the common one on sealed5_all_legs_grinder_bump seed 3: a library
@@ -962,7 +961,6 @@ int bump_axis_in_time(const EffectSignals& s, bool in_time, double c, double w) 
   const double alone = p[axis] * p[axis], per_constant = std::log(3.0 * m);
   return p.squaredNorm() - 2.0 * per_constant * variance * bb > alone ? 3 : static_cast<int>(axis);
 }
-
 
 struct TravelScale {
   JointVector mid = JointVector::Zero(), half = JointVector::Ones();
