@@ -32,4 +32,16 @@ std::vector<std::shared_ptr<const PhysicsEffect>> site_readings(const PhysicsEff
 // Empty unless the source reads the pose (signal family "pose") at a site other than the geometry.
 std::vector<std::shared_ptr<const PhysicsEffect>> signal_site_readings(const PhysicsEffect& source, const EffectSignals& signals);
 
+// The readings of a per-leg effect's response on one leg along the other signals of that leg: the
+// joint of leg `leg` (0-based) drifting in proportion to one signal from its value at the first
+// stop, dq = c * (x(stop) - x(first stop)), one coefficient, no constant. The signals: the leg's
+// accumulated travel (sum of |moves|, mm), the running time (t_s), the temperature (temp_C) and the
+// load (load_N), where recorded; each is kept only when its series is correlated with the source's
+// response on that leg (|Pearson r| >= min_abs_correlation over the stops) and is not the source's
+// own signal (PhysicsEffect::signal_name). A library effect along time and a leg's usage both grow with the stops: these are the
+// readings the held-out stops must tell apart. Empty for a source not at the leg site.
+std::vector<std::shared_ptr<const PhysicsEffect>> leg_signal_readings(const PhysicsEffect& source, int leg,
+                                                                      const EffectSignals& signals,
+                                                                      double min_abs_correlation = 0.5);
+
 }  // namespace hexaglide

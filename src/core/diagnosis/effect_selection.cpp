@@ -365,6 +365,20 @@ bool earns_its_place(const ModelEvaluation& without, const ModelEvaluation& with
          1.0 - judged_rms(with) / std::max(1e-300, judged_rms(without)) >= options.min_heldout_improvement;
 }
 
+}  // namespace
+
+int signal_told(const ModelEvaluation& library, const ModelEvaluation& other, const SelectionOptions& options) {
+  // The site decision's rule between two readings of equal counts: a tie unless one is better by
+  // rival_min_heldout_z on the paired errors and by more than kSignalTieRelative of the RMS.
+  constexpr double kSignalTieRelative = 0.005;
+  const SiteDecision d = decide_site({{judged_errors(library), 1, ModelSite::leg, 0.0}, {judged_errors(other), 1, ModelSite::leg, 0.0}},
+                                     options.rival_min_heldout_z, kSignalTieRelative);
+  if (d.tie || d.winner < 0) return 0;
+  return d.winner == 1 ? 1 : -1;
+}
+
+namespace {
+
 double rms_of(const std::vector<double>& squared_error) {
   if (squared_error.empty()) return std::numeric_limits<double>::infinity();
   double sum = 0.0;
@@ -554,6 +568,10 @@ struct Reading {
   // apart, never take the finding (on vertical axes a translation read at the legs, the platform or
   // the instrument is one field, and a series fitted to the source is no evidence of a site).
   bool witness = false;
+  // A lone library effect's response read along another signal of its leg (leg_signal_readings):
+  // it takes the finding only by predicting the held-out stops significantly better; a tie is
+  // reported as a tie, never decided by the parameter count.
+  bool signal_reading = false;
 };
 
 bool same_family(const PhysicsEffect* a, const PhysicsEffect* b) {
@@ -692,6 +710,24 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       r.departure = r.fit.model.geometry_delta.squaredNorm();
       readings.push_back(std::move(r));
     }
+    // A library effect on one leg: its response read along every other signal of that leg that
+    // is correlated with it (the leg's usage against running time), refitted in its place.
+    if (effect->library() && per_leg && own.legs.size() == 1) {
+      for (const std::shared_ptr<const PhysicsEffect>& e : leg_signal_readings(*effect, own.legs[0], *problem.signals)) {
+        Reading r;
+        r.effect = e.get();
+        r.owned = e;
+        r.terms = base;
+        r.terms.push_back({e.get(), own.legs[0]});
+        r.legs = own.legs;
+        r.coefficients = e->parameters_per_leg();
+        r.signal_reading = true;
+        r.fit = fit_calibration(problem, r.terms, training, base_fit.model);
+        r.heldout = evaluate_model(problem, r.fit.model, heldout);
+        r.departure = r.fit.model.geometry_delta.squaredNorm();
+        readings.push_back(std::move(r));
+      }
+    }
     // A discovered term's fitted response read at the other sites (site_readings): the same
     // series at the legs, the instrument and the bars, as witnesses (Reading::witness). Its
     // coefficient count includes the source's, which shaped the series.
@@ -757,13 +793,23 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       }
       const Reading* library_reading = winner;
       for (const Reading& r : readings) {
-        if (r.effect->library()) continue;
+        if (r.effect->library() || r.signal_reading) continue;
         const double z = heldout_improvement_z(library_reading->heldout, r.heldout);
         const double improvement = 1.0 - judged_rms(r.heldout) / std::max(1e-300, judged_rms(library_reading->heldout));
         if (z >= options.rival_min_heldout_z && improvement >= options.min_heldout_improvement &&
             judged_rms(r.heldout) < judged_rms(winner->heldout)) {
           winner = &r;
           label_tie = false;
+        }
+      }
+      // Along another signal of the leg (leg_signal_readings): the better by more than the paired
+      // uncertainty (signal_told) takes the finding, whichever it is.
+      if (winner == library_reading) {
+        for (const Reading& r : readings) {
+          if (r.signal_reading && signal_told(library_reading->heldout, r.heldout, options) > 0 &&
+              judged_rms(r.heldout) < judged_rms(winner->heldout)) {
+            winner = &r;
+          }
         }
       }
       if (winner == library_reading) {
@@ -774,7 +820,7 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
         // lagged temperature and a time response alike: the library name stays.)
         const std::string family = effect->signal_family(*problem.signals);
         for (const Reading& r : readings) {
-          if (r.effect->library() || r.effect->signal_family(*problem.signals) == family) continue;
+          if (r.effect->library() || r.signal_reading || r.effect->signal_family(*problem.signals) == family) continue;
           const bool same_site = r.effect->site() == effect->site();
           const bool fewer = same_site ? parameters(r) <= parameters(*library_reading)
                                        : parameters(r) < parameters(*library_reading);
@@ -811,6 +857,18 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
     }
     // The runner-up: the kept one when it lost, else the rival that predicts best.
     const Reading* runner = runner_up_of(readings, own, winner, options);
+    // The library label kept while a reading along another signal of its leg is not predicted
+    // significantly worse: the signal is not told, and that reading is the runner-up.
+    const Reading* signal_tie = nullptr;
+    if (winner->effect->library()) {
+      for (const Reading& r : readings) {
+        if (r.signal_reading && signal_told(winner->heldout, r.heldout, options) == 0 &&
+            (!signal_tie || judged_rms(r.heldout) < judged_rms(signal_tie->heldout))) {
+          signal_tie = &r;
+        }
+      }
+      if (signal_tie) runner = signal_tie;
+    }
     const double z = heldout_improvement_z(runner->heldout, winner->heldout);
     std::string evidence =
         "refitted in each other's place (" + (!group.empty() ? group : per_leg ? std::string("leg set") : std::string("site")) +
@@ -842,6 +900,15 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
                   " is kept (RMS of the calibrated geometry's deviations " +
                   format_number("%.4f", std::sqrt(winner->departure / param::count)) + " against " +
                   format_number("%.4f", std::sqrt(runner->departure / param::count)) + ", mm and rad)";
+    }
+    if (signal_tie) {
+      evidence += "; a tie between signals: " + candidate_text(signal_tie->effect, signal_tie->legs) + " (" +
+                  signal_tie->effect->signal_name(*problem.signals) + ") predicts the held-out stops as well (paired z = " +
+                  format_number("%.2f", z) + "; neither better by " + format_number("%.1f", options.rival_min_heldout_z) +
+                  " paired standard errors and 0.5 % of the RMS), so this recording cannot tell " +
+                  winner->effect->signal_name(*problem.signals) + " from " +
+                  signal_tie->effect->signal_name(*problem.signals) + " on this leg; the library reading is named, "
+                  "not proven";
     }
     const bool distinguishable =
         !(winner_not_better(*winner, *runner, options) && winner->effect->site() != runner->effect->site());

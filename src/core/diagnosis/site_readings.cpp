@@ -5,7 +5,9 @@
 #include <cmath>
 #include <string>
 
+#include "hexaglide/diagnosis/local_bases.hpp"
 #include "hexaglide/kinematics/geometric_parameters.hpp"
+#include "hexaglide/number_text.hpp"
 
 namespace hexaglide {
 namespace {
@@ -91,7 +93,107 @@ class SiteReading final : public PhysicsEffect {
   int source_parameters_ = 0;
 };
 
+// One leg's joint drifting in proportion to one signal: dq_leg = c * x(stop), x the signal from its
+// value at the first stop (scaled by `unit` to the coefficient's unit).
+class LegSignalReading final : public PhysicsEffect {
+ public:
+  LegSignalReading(std::string signal, std::string family, std::string coefficient, std::string unit_text,
+                   std::vector<double> x, int leg)
+      : signal_(std::move(signal)), family_(std::move(family)), coefficient_(std::move(coefficient)),
+        unit_text_(std::move(unit_text)), x_(std::move(x)), leg_(leg) {
+    name_ = "leg_drift_with_" + signal_;
+  }
+  const char* name() const override { return name_.c_str(); }
+  bool library() const override { return false; }
+  int parameters_per_leg() const override { return 1; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals&, int stop, int leg, double* b) const override { b[0] = leg == leg_ ? x_[stop] : 0.0; }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override { return {coefficient_}; }
+  std::string signal_name(const EffectSignals&) const override { return signal_; }
+  double signal(const EffectSignals&, int stop, int) const override { return x_[stop]; }
+  std::string signal_family(const EffectSignals&) const override { return family_; }
+  std::string physics(const EffectSignals&) const override {
+    return "The leg's joint drifts steadily with " + unit_text_ +
+           ", not with anything the library models: its error grows in proportion to that signal since the first stop.";
+  }
+  std::string evidence_phrase(const EffectSignals&, int leg) const override {
+    return "leg " + std::to_string(leg + 1) + "'s joint residual grows in proportion to " + unit_text_;
+  }
+  std::string formula(const EffectSignals&) const override {
+    return "dq_i = c * (" + signal_ + " - " + signal_ + "_0) on leg " + std::to_string(leg_ + 1) + " (" + coefficient_ + ")";
+  }
+  std::vector<int> acting_legs() const override { return {leg_}; }
+
+ private:
+  std::string signal_, family_, coefficient_, unit_text_;
+  std::vector<double> x_;
+  int leg_;
+  std::string name_;
+};
+
+double pearson(const std::vector<double>& a, const std::vector<double>& b) {
+  const size_t n = std::min(a.size(), b.size());
+  if (n < 2) return 0.0;
+  double ma = 0.0, mb = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    ma += a[k];
+    mb += b[k];
+  }
+  ma /= n;
+  mb /= n;
+  double sab = 0.0, saa = 0.0, sbb = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    sab += (a[k] - ma) * (b[k] - mb);
+    saa += (a[k] - ma) * (a[k] - ma);
+    sbb += (b[k] - mb) * (b[k] - mb);
+  }
+  return saa > 0.0 && sbb > 0.0 ? sab / std::sqrt(saa * sbb) : 0.0;
+}
+
 }  // namespace
+
+std::vector<std::shared_ptr<const PhysicsEffect>> leg_signal_readings(const PhysicsEffect& source, int leg,
+                                                                      const EffectSignals& signals,
+                                                                      double min_abs_correlation) {
+  const int n = signals.stop_count();
+  const int k = source.parameters_per_leg();
+  if (source.site() != ModelSite::leg || leg < 0 || leg >= kLegCount || n < 3 || k < 1) return {};
+  // The source's response on the leg: its first basis column (the one a one-coefficient effect has).
+  std::vector<double> response(n), b(k);
+  for (int stop = 0; stop < n; ++stop) {
+    source.basis(signals, stop, leg, b.data());
+    response[stop] = b[0];
+  }
+  const std::string own_signal = source.signal_name(signals);
+  std::vector<std::shared_ptr<const PhysicsEffect>> out;
+  auto consider = [&](const std::string& signal, const std::string& family, const std::string& coefficient,
+                      const std::string& unit_text, std::vector<double> x) {
+    if (signal == own_signal || static_cast<int>(x.size()) != n) return;
+    const double x0 = x.front();
+    for (double& v : x) v -= x0;
+    if (!(std::abs(pearson(response, x)) >= min_abs_correlation)) return;
+    out.push_back(std::make_shared<LegSignalReading>(signal, family, coefficient, unit_text, std::move(x), leg));
+  };
+  {
+    const std::vector<JointVector> A = accumulated_travel_mm(signals);
+    std::vector<double> x(n);
+    for (int stop = 0; stop < n; ++stop) x[stop] = A[stop][leg] / 1000.0;
+    consider("accumulated_travel_mm", "joint", "drift_mm_per_m_travelled", "the leg's accumulated travel (per metre run)",
+             std::move(x));
+  }
+  if (static_cast<int>(signals.time_s.size()) == n) {
+    std::vector<double> x(signals.time_s);
+    for (double& v : x) v /= 3600.0;
+    consider("t_s", "time", "drift_mm_per_h", "running time (per hour)", std::move(x));
+  }
+  if (static_cast<int>(signals.temperature_C.size()) == n) {
+    consider("temp_C", "temperature", "drift_mm_per_K", "the temperature (per kelvin)", signals.temperature_C);
+  }
+  if (static_cast<int>(signals.load_N.size()) == n) {
+    consider("load_N", "load", "drift_mm_per_N", "the load (per newton)", signals.load_N);
+  }
+  return out;
+}
 
 std::vector<std::shared_ptr<const PhysicsEffect>> signal_site_readings(const PhysicsEffect& source, const EffectSignals& signals) {
   const int n = signals.stop_count();

@@ -23,12 +23,15 @@ struct SelectionCase {
   CalibrationFit geometry;
   ModelEvaluation geometry_heldout;
 
-  SelectionCase(std::vector<HiddenEffect> effects, std::uint64_t seed, int stops = 600) {
+  SelectionCase(std::vector<HiddenEffect> effects, std::uint64_t seed, int stops = 600,
+                std::vector<ConcealedEffect> concealed = {}, bool record_temperature = true) {
     SynthesisOptions o;
     o.stops = stops;
     o.seed = seed;
     o.geometric_errors = paper_tolerances(StudySource::combined);
     o.effects = std::move(effects);
+    o.concealed = std::move(concealed);
+    o.record_temperature = record_temperature;
     synthesized = synthesize_recording(nominal, o);
     for (const RecordedStop& s : synthesized.recording.stops) poses.push_back(*forward_kinematics(nominal, s.q_mm).pose);
     signals = effect_signals(synthesized.recording, nominal, poses, 10.0);
@@ -530,3 +533,106 @@ TEST(EffectSelection, ACandidatesConstantReadsAsAQuantityWithItsUnit) {
   EXPECT_EQ(quantity_text("phase_deg", 43.3), "phase 43.3°");
   EXPECT_EQ(quantity_text("order", 3.0), "order 3");
 }
+
+namespace {
+
+// One leg's joint drifting in proportion to `signal` (a synthesis signal: "accumulated_travel_mm",
+// "t_h"), `size` per unit of it, on a recording without temp_C.
+SelectionCase drifting_leg(const std::string& signal, double size, int leg, std::uint64_t seed) {
+  ConcealedEffect c;
+  c.effect = "joint_drift";
+  c.site = SynthesisSite::leg;
+  c.target = "joint_mm";
+  c.legs = {leg};
+  c.size = size;
+  c.size_unit = "mm_per_unit";
+  SignalFactor f;
+  f.signal = signal;
+  c.factors = {f};
+  return SelectionCase({}, seed, 600, {c}, false);
+}
+
+// The kept model: the library's linear thermal growth in time on one leg.
+SelectionResult kept_time_drift(SelectionCase& run, int leg) {
+  const PhysicsEffect* growth = find_physics_effect("thermal_growth");
+  SelectionResult r;
+  r.terms = {{growth, leg}};
+  r.fit = fit_calibration(run.problem, r.terms, run.training, run.geometry.model);
+  r.heldout = evaluate_model(run.problem, r.fit.model, run.heldout);
+  SelectionStep step;
+  step.effect = growth;
+  step.legs = {leg};
+  step.accepted = true;
+  r.steps.push_back(step);
+  return r;
+}
+
+}  // namespace
+
+TEST(EffectSelection, SignalToldIsThePairedDecisionBetweenTwoSignals) {
+  // Readings along two signals of one leg: the better by rival_min_heldout_z paired standard
+  // errors and 0.5 % of the RMS wins either way, anything less is a tie.
+  std::vector<double> library(100), better(100), tied(100);
+  for (int k = 0; k < 100; ++k) {
+    library[k] = 1.0 + 0.1 * (k % 7);
+    better[k] = library[k] - 0.2 - 0.01 * (k % 3);     // better at every stop
+    tied[k] = library[k] + (k % 2 ? 0.05 : -0.05);  // better at half the stops, worse at the others
+  }
+  const SelectionOptions o;
+  EXPECT_EQ(signal_told(errors(library), errors(better), o), 1);
+  EXPECT_EQ(signal_told(errors(better), errors(library), o), -1);
+  EXPECT_EQ(signal_told(errors(library), errors(tied), o), 0);
+  // Better at every stop, by 0.2 % of the RMS only: a tie however large its paired z.
+  std::vector<double> slightly(100);
+  for (int k = 0; k < 100; ++k) slightly[k] = library[k] * 0.996;
+  EXPECT_GT(heldout_paired_z(library, slightly), 10.0);
+  EXPECT_EQ(signal_told(errors(library), errors(slightly), o), 0);
+}
+
+TEST(EffectSelection, AReadingAlongTheLegsUsageTakesTheFindingFromALibraryTimeDrift) {
+  // The joint of leg 3 drifts with its accumulated travel (20 um per metre run), read by the
+  // library's linear thermal growth in time: the reading along the accumulated travel predicts the
+  // held-out stops better by more than the paired uncertainty and takes the finding.
+  SelectionCase run = drifting_leg("accumulated_travel_mm", -2e-5, 2, 71);
+  SelectionResult r = kept_time_drift(run, 2);
+  const std::vector<RivalReading> decided =
+      decide_rival_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(std::string(decided[0].kept->name()), "leg_drift_with_accumulated_travel_mm") << decided[0].evidence;
+  EXPECT_FALSE(decided[0].kept->library());
+  EXPECT_EQ(decided[0].runner_up, "thermal_growth on leg 3");
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect, decided[0].kept);
+  EXPECT_EQ(r.terms[0].leg, 2);
+}
+
+TEST(EffectSelection, ALibraryTimeDriftThatEarnsItsPlaceAgainstTheLegsUsageStays) {
+  // The joint of leg 3 drifts with time (the library's thermal growth without temp_C): time
+  // predicts the held-out stops better than the leg's accumulated travel, the label stays and no
+  // tie is reported.
+  SelectionCase run = drifting_leg("t_h", 0.02, 2, 72);
+  SelectionResult r = kept_time_drift(run, 2);
+  const std::vector<RivalReading> decided =
+      decide_rival_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(decided[0].kept, find_physics_effect("thermal_growth")) << decided[0].evidence;
+  EXPECT_EQ(decided[0].evidence.find("tie between signals"), std::string::npos) << decided[0].evidence;
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect, find_physics_effect("thermal_growth"));
+}
+
+TEST(EffectSelection, ALibraryTimeDriftTheLegsUsageReadsAsWellIsCalledATie) {
+  // A small drift of leg 3 in time: the reading along the accumulated travel predicts the held-out
+  // stops better by 3.2 paired standard errors but by 0.1 % of the RMS (at this seed), which the
+  // stops of a drift too small to tell do by chance. The library name stays, and the evidence says
+  // that the signals are not told apart, the reading along the accumulated travel its runner-up.
+  SelectionCase run = drifting_leg("t_h", 0.002, 2, 71);
+  SelectionResult r = kept_time_drift(run, 2);
+  const std::vector<RivalReading> decided =
+      decide_rival_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(decided[0].kept, find_physics_effect("thermal_growth"));
+  EXPECT_NE(decided[0].evidence.find("tie between signals"), std::string::npos) << decided[0].evidence;
+  EXPECT_EQ(decided[0].runner_up, "leg_drift_with_accumulated_travel_mm on leg 3");
+}
+

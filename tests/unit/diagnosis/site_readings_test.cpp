@@ -114,3 +114,71 @@ TEST(SiteReadings, APoseTermsSignalIsReadAtTheBarsComponentByComponent) {
   readings[0]->pose_basis(s, 5, J, a.data());
   EXPECT_NEAR(a[2], 0.0, 1e-12);
 }
+
+namespace {
+
+// A per-leg source whose response is `pattern` at every stop (its signal t_s).
+class LegSource final : public PhysicsEffect {
+ public:
+  explicit LegSource(std::vector<double> pattern) : pattern_(std::move(pattern)) {}
+  const char* name() const override { return "leg_source"; }
+  bool library() const override { return true; }
+  int parameters_per_leg() const override { return 1; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals&, int stop, int, double* b) const override { b[0] = pattern_[stop]; }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override { return {"c"}; }
+  std::string signal_name(const EffectSignals&) const override { return "t_s"; }
+  double signal(const EffectSignals& s, int stop, int) const override { return s.time_s[stop]; }
+  std::string signal_family(const EffectSignals&) const override { return "time"; }
+  std::string physics(const EffectSignals&) const override { return "test"; }
+  std::string evidence_phrase(const EffectSignals&, int) const override { return "test"; }
+
+ private:
+  std::vector<double> pattern_;
+};
+
+}  // namespace
+
+TEST(SiteReadings, ALegsResponseInTimeIsReadAlongItsAccumulatedTravelNotAlongTimeAgain) {
+  // Every leg moves 1 mm per stop, so its accumulated travel grows with time: the one correlated
+  // signal besides the source's own. The reading acts on its leg only, from 0 at the first stop,
+  // in metres run.
+  const EffectSignals s = signals_of(11);
+  std::vector<double> response;
+  for (double t : s.time_s) response.push_back(t / 3600.0);
+  const LegSource source(response);
+  const auto readings = leg_signal_readings(source, 2, s);
+  ASSERT_EQ(readings.size(), 1u);
+  const PhysicsEffect& r = *readings[0];
+  EXPECT_EQ(std::string(r.name()), "leg_drift_with_accumulated_travel_mm");
+  EXPECT_FALSE(r.library());
+  EXPECT_EQ(r.site(), ModelSite::leg);
+  EXPECT_EQ(r.parameters_per_leg(), 1);
+  EXPECT_EQ(r.constant_count(), 0);
+  double b = 1.0;
+  r.basis(s, 0, 2, &b);
+  EXPECT_EQ(b, 0.0);
+  r.basis(s, 10, 2, &b);
+  EXPECT_NEAR(b, 10.0 / 1000.0, 1e-12);
+  r.basis(s, 10, 1, &b);
+  EXPECT_EQ(b, 0.0);
+}
+
+TEST(SiteReadings, OnlySignalsCorrelatedWithTheResponseAreRead) {
+  // A response that alternates from stop to stop: the accumulated travel (a ramp) is not correlated
+  // with it, a load that alternates alike is.
+  EffectSignals s = signals_of(12);
+  std::vector<double> response;
+  for (int k = 0; k < 12; ++k) {
+    response.push_back(k % 2 ? 1.0 : -1.0);
+    s.load_N.push_back(k % 2 ? 200.0 : 50.0);
+  }
+  const LegSource source(response);
+  const auto readings = leg_signal_readings(source, 0, s);
+  ASSERT_EQ(readings.size(), 1u);
+  EXPECT_EQ(std::string(readings[0]->name()), "leg_drift_with_load_N");
+  EXPECT_EQ(readings[0]->signal_family(s), "load");
+  // Not for a source at another site.
+  const Source shared(ModelSite::all_legs, "time");
+  EXPECT_TRUE(leg_signal_readings(shared, 0, s).empty());
+}
