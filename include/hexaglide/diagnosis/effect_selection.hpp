@@ -210,6 +210,23 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
                                                  const std::vector<int>& training, const std::vector<int>& heldout,
                                                  const SelectionOptions& options);
 
+// The discovered per-leg terms of the model, when they act on two legs or more, are one reading
+// leg by leg of what may be a single shared effect (a step of the instrument's frame reaches every
+// leg at once through the geometry, and per-leg steps at its onset on several legs mimic it; a
+// library effect on one of those legs is then read inside them). The model without all of them is
+// refitted, the three best screened candidates of a shared site (all legs in common, the geometry,
+// the platform, the measurement) are fitted in their place, each also with the best library
+// per-leg effect screened beside it (its legs as the screening picks them). The per-leg terms stay
+// unless such a reading predicts the held-out stops significantly better (rival_min_heldout_z and
+// min_heldout_improvement) or as well (decide_site's tie) with fewer parameters (coefficients,
+// and each effect's constants once); among those the lowest held-out RMS wins, ties (0.5 %) going
+// to fewer parameters. The per-leg terms are the runner-up of every effect the winner brings in.
+std::vector<RivalReading> decide_leg_terms_as_one_reading(CalibrationProblem& problem, SelectionResult& selection,
+                                                           const std::vector<const PhysicsEffect*>& candidates,
+                                                           const std::vector<int>& training,
+                                                           const std::vector<int>& heldout,
+                                                           const SelectionOptions& options);
+
 // A library per-leg effect on a leg where a discovered term of the model already acts is a label
 // on that term's residual unless it earns its place ("earns": the model with it predicts the
 // held-out stops significantly better, rival_min_heldout_z and min_heldout_improvement, than the

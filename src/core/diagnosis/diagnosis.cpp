@@ -499,6 +499,11 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
          decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
     }
+    // Discovered per-leg terms on several legs against one shared reading and a library effect.
+    for (const RivalReading& r :
+         decide_leg_terms_as_one_reading(problem, selection, candidates, training, heldout, selection_options)) {
+      rival_notes[r.kept] = r;
+    }
     if (terms_of() != before_terms) drop_labels();
   }
   d.selection = selection.steps;

@@ -1161,6 +1161,172 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
 
 namespace {
 
+// The library per-leg effect (not in `base`) that screens best at `fit`, lowering the BIC by
+// min_bic_decrease; none: an empty Screening.
+Screening best_library_leg_effect(const CalibrationProblem& problem, const CalibrationFit& fit, const Linearization& l,
+                                  const std::vector<const PhysicsEffect*>& candidates, const std::vector<EffectTerm>& base,
+                                  const SelectionOptions& options) {
+  Screening best;
+  for (const PhysicsEffect* c : candidates) {
+    if (!c->library() || c->site() != ModelSite::leg) continue;
+    bool in_model = false;
+    for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
+    if (in_model) continue;
+    Screening lib = screen_family(problem, fit, l, c, options.min_bic_decrease);
+    if (lib.effect && !lib.legs.empty() && lib.bic_change <= -options.min_bic_decrease && lib.bic_change < best.bic_change) {
+      best = std::move(lib);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<RivalReading> decide_leg_terms_as_one_reading(CalibrationProblem& problem, SelectionResult& selection,
+                                                           const std::vector<const PhysicsEffect*>& candidates,
+                                                           const std::vector<int>& training, const std::vector<int>& heldout,
+                                                           const SelectionOptions& options) {
+  std::vector<RivalReading> out;
+  // The discovered per-leg terms of the model and the legs they act on.
+  std::vector<const PhysicsEffect*> leg_terms;
+  std::vector<int> legs;
+  std::vector<EffectTerm> base;
+  for (const EffectTerm& t : selection.terms) {
+    if (t.effect->library() || t.effect->site() != ModelSite::leg || t.leg < 0) {
+      base.push_back(t);
+      continue;
+    }
+    if (std::find(leg_terms.begin(), leg_terms.end(), t.effect) == leg_terms.end()) leg_terms.push_back(t.effect);
+    if (std::find(legs.begin(), legs.end(), t.leg) == legs.end()) legs.push_back(t.leg);
+  }
+  if (leg_terms.empty() || legs.size() < 2) return out;
+  std::sort(legs.begin(), legs.end());
+  // Parameters of a set of terms: each term's coefficients, each effect's constants once.
+  auto parameters_of = [](const std::vector<EffectTerm>& terms, const std::vector<EffectTerm>& without) {
+    int n = 0;
+    std::vector<const PhysicsEffect*> seen;
+    for (const EffectTerm& t : terms) {
+      bool in_without = false;
+      for (const EffectTerm& w : without) in_without = in_without || (w.effect == t.effect && w.leg == t.leg);
+      if (in_without) continue;
+      n += t.effect->parameters_per_leg();
+      if (std::find(seen.begin(), seen.end(), t.effect) == seen.end()) {
+        seen.push_back(t.effect);
+        n += t.effect->constant_count();
+      }
+    }
+    return n;
+  };
+  Reading own;
+  own.effect = leg_terms.front();
+  own.legs = legs;
+  own.terms = selection.terms;
+  own.fit = selection.fit;
+  own.heldout = selection.heldout;
+  own.coefficients = parameters_of(own.terms, base);
+  const CalibrationFit base_fit = fit_calibration(problem, base, training, selection.fit.model);
+  const Linearization l = linearize(problem, base_fit);
+  std::vector<Screening> shared;
+  for (const PhysicsEffect* c : candidates) {
+    if (c->site() == ModelSite::leg) continue;
+    bool in_model = false;
+    for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
+    if (in_model) continue;
+    Screening sc = screen_family(problem, base_fit, l, c, options.min_bic_decrease);
+    if (sc.effect && sc.bic_change <= -options.min_bic_decrease) shared.push_back(std::move(sc));
+  }
+  // The three best of distinct forms (one per name: a family's centres and widths are one form).
+  constexpr size_t kMaxShared = 3;
+  std::sort(shared.begin(), shared.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });
+  {
+    std::vector<Screening> distinct;
+    for (Screening& sc : shared) {
+      bool named = false;
+      for (const Screening& d : distinct) named = named || std::string(d.effect->name()) == sc.effect->name();
+      if (!named && distinct.size() < kMaxShared) distinct.push_back(std::move(sc));
+    }
+    shared = std::move(distinct);
+  }
+  std::vector<Reading> readings;
+  readings.reserve(2 * shared.size());
+  for (const Screening& sc : shared) {
+    Reading a;
+    a.effect = sc.effect;
+    a.owned = sc.owned;
+    a.terms = base;
+    a.terms.push_back({sc.effect, -1});
+    a.fit = fit_calibration(problem, a.terms, training, base_fit.model);
+    a.heldout = evaluate_model(problem, a.fit.model, heldout);
+    a.coefficients = parameters_of(a.terms, base);
+    // A library per-leg effect screened beside the shared reading (the leg terms may have read a
+    // library effect on their legs together with the shared one).
+    const Linearization la = linearize(problem, a.fit);
+    Screening best_library = best_library_leg_effect(problem, a.fit, la, candidates, base, options);
+    if (best_library.effect) {
+      Reading b;
+      b.effect = best_library.effect;
+      b.owned = best_library.owned;
+      b.legs = best_library.legs;
+      b.terms = a.terms;
+      for (int leg : best_library.legs) b.terms.push_back({best_library.effect, leg});
+      b.fit = fit_calibration(problem, b.terms, training, a.fit.model);
+      b.heldout = evaluate_model(problem, b.fit.model, heldout);
+      b.coefficients = parameters_of(b.terms, base);
+      readings.push_back(std::move(a));
+      readings.push_back(std::move(b));
+      continue;
+    }
+    readings.push_back(std::move(a));
+  }
+  if (readings.empty()) return out;
+  // The leg terms stay unless a shared reading (with or without a library effect beside it)
+  // predicts the held-out stops significantly better, or as well (decide_site's tie) with fewer
+  // parameters.
+  const Reading* winner = &own;
+  for (const Reading& r : readings) {
+    const bool better = earns_its_place(own.heldout, r.heldout, options);
+    const bool as_well_fewer = tied_readings(r, own, options) && r.coefficients < own.coefficients;
+    if (!(better || as_well_fewer)) continue;
+    const double rms = judged_rms(r.heldout), w = judged_rms(winner->heldout);
+    if (winner == &own || rms < w / (1.0 + kTieRelative) || (rms <= (1.0 + kTieRelative) * w && r.coefficients < winner->coefficients)) {
+      winner = &r;
+    }
+  }
+  for (const Reading& r : readings) {
+    if (r.owned) selection.owned.push_back(r.owned);
+  }
+  if (winner == &own) return out;
+  std::string own_text;
+  for (const PhysicsEffect* e : leg_terms) {
+    std::vector<int> on;
+    for (const EffectTerm& t : selection.terms) {
+      if (t.effect == e) on.push_back(t.leg);
+    }
+    own_text += (own_text.empty() ? "" : " + ") + candidate_text(e, on);
+  }
+  const double z = heldout_improvement_z(own.heldout, winner->heldout);
+  const std::string evidence =
+      "the discovered per-leg terms " + own_text + " (on " + std::to_string(legs.size()) +
+      " legs) weighed against one shared reading with a library effect screened beside it, refitted on the training "
+      "stops: held-out RMS " + format_number("%.3f um", 1000.0 * judged_rms(winner->heldout)) + " with this reading against " +
+      format_number("%.3f um", 1000.0 * judged_rms(own.heldout)) + " with the per-leg terms (paired z = " +
+      format_number("%.2f", z) + "), " + std::to_string(winner->coefficients) + " against " +
+      std::to_string(own.coefficients) + " parameters (coefficients and constants)";
+  selection.terms = winner->terms;
+  selection.fit = winner->fit;
+  selection.heldout = winner->heldout;
+  for (const EffectTerm& t : winner->terms) {
+    bool in_base = false;
+    for (const EffectTerm& b : base) in_base = in_base || b.effect == t.effect;
+    bool noted = false;
+    for (const RivalReading& o : out) noted = noted || o.kept == t.effect;
+    if (!in_base && !noted) out.push_back({t.effect, own_text, evidence, true, ModelSite::leg});
+  }
+  return out;
+}
+
+namespace {
+
 // The legs of `legs` on which a discovered term of `terms` acts (its own leg or its acting legs).
 std::vector<int> legs_behind_discovered(const std::vector<EffectTerm>& terms, const PhysicsEffect* effect,
                                         const std::vector<int>& legs) {
