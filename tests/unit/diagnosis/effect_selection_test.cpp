@@ -636,3 +636,102 @@ TEST(EffectSelection, ALibraryTimeDriftTheLegsUsageReadsAsWellIsCalledATie) {
   EXPECT_EQ(decided[0].runner_up, "leg_drift_with_accumulated_travel_mm on leg 3");
 }
 
+
+namespace {
+
+// A discovered per-leg reading of a drift in time: dq_i = c_i * t (h).
+class DiscoveredLegDrift final : public PhysicsEffect {
+ public:
+  const char* name() const override { return "leg_drift_in_time"; }
+  bool library() const override { return false; }
+  int parameters_per_leg() const override { return 1; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals& s, int stop, int, double* b) const override { b[0] = (s.time_s[stop] - s.time_s[0]) / 3600.0; }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override { return {"drift_mm_per_h"}; }
+  std::string signal_name(const EffectSignals&) const override { return "t_s"; }
+  double signal(const EffectSignals& s, int stop, int) const override { return s.time_s[stop]; }
+  std::string signal_family(const EffectSignals&) const override { return "time"; }
+  std::string physics(const EffectSignals&) const override { return "a leg drifting in time"; }
+  std::string evidence_phrase(const EffectSignals&, int) const override { return "drifts in time"; }
+};
+
+// A discovered reading of the instrument's frame drifting in time: d(x, y, z) = (a, b, c) * t (h).
+class DiscoveredFrameDrift final : public PhysicsEffect {
+ public:
+  const char* name() const override { return "frame_drift_in_time"; }
+  bool library() const override { return false; }
+  ModelSite site() const override { return ModelSite::measurement; }
+  int parameters_per_leg() const override { return 3; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals&, int, int, double* b) const override { b[0] = b[1] = b[2] = 0.0; }
+  void pose_basis(const EffectSignals& s, int stop, const ParameterJacobian&, double* a) const override {
+    for (int k = 0; k < 18; ++k) a[k] = 0.0;
+    for (int c = 0; c < 3; ++c) a[6 * c + c] = (s.time_s[stop] - s.time_s[0]) / 3600.0;
+  }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override {
+    return {"frame_x_mm_per_h", "frame_y_mm_per_h", "frame_z_mm_per_h"};
+  }
+  std::string signal_name(const EffectSignals&) const override { return "t_s"; }
+  double signal(const EffectSignals& s, int stop, int) const override { return s.time_s[stop]; }
+  std::string signal_family(const EffectSignals&) const override { return "time"; }
+  std::string physics(const EffectSignals&) const override { return "the instrument's frame drifting in time"; }
+  std::string evidence_phrase(const EffectSignals&, int) const override { return "the frame drifts in time"; }
+};
+
+ConcealedEffect drift_in_time(SynthesisSite site, const std::string& target, std::vector<int> legs, double size) {
+  ConcealedEffect c;
+  c.effect = "drift";
+  c.site = site;
+  c.target = target;
+  c.legs = std::move(legs);
+  c.size = size;
+  c.size_unit = "mm_per_h";
+  SignalFactor f;
+  f.signal = "t_h";
+  c.factors = {f};
+  return c;
+}
+
+}  // namespace
+
+TEST(EffectSelection, PerLegTermsOfAFrameDriftGiveWayToTheFrameAndTheLibraryEffectReadInsideThem) {
+  // The instrument's frame drifts along y (20 um per hour) and leg 2's screw grows with the
+  // temperature: a per-leg drift in time on every leg reads both. One frame reading with the
+  // library thermal growth on leg 2 beside it predicts the held-out stops as well or better with
+  // fewer parameters and takes their place.
+  SelectionCase run({{"thermal_growth", {1}, 0.004}}, 45, 600,
+                    {drift_in_time(SynthesisSite::measurement, "frame_y_mm", {}, 0.02)});
+  const DiscoveredLegDrift per_leg;
+  const DiscoveredFrameDrift frame;
+  SelectionResult r = kept_on_legs(run, {{&per_leg, 0}, {&per_leg, 1}, {&per_leg, 2}, {&per_leg, 3}, {&per_leg, 4}, {&per_leg, 5}});
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&per_leg);
+  candidates.push_back(&frame);
+  const std::vector<RivalReading> decided =
+      decide_leg_terms_as_one_reading(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  ASSERT_FALSE(decided.empty());
+  std::set<std::pair<std::string, int>> terms;
+  for (const EffectTerm& t : r.terms) terms.insert({t.effect->name(), t.leg});
+  const std::set<std::pair<std::string, int>> expected = {{"frame_drift_in_time", -1}, {"thermal_growth", 1}};
+  EXPECT_EQ(terms, expected) << decided[0].evidence;
+  for (const RivalReading& d : decided) EXPECT_NE(d.runner_up.find("leg_drift_in_time on legs 1,2,3,4,5,6"), std::string::npos);
+}
+
+TEST(EffectSelection, PerLegTermsThatNoSharedReadingExplainsStay) {
+  // Legs 1 and 4 drift in time on their own: no shared reading predicts the held-out stops as
+  // well, and the per-leg terms stay.
+  SelectionCase run({}, 45, 600,
+                    {drift_in_time(SynthesisSite::leg, "joint_mm", {0}, 0.02), drift_in_time(SynthesisSite::leg, "joint_mm", {3}, -0.015)});
+  const DiscoveredLegDrift per_leg;
+  const DiscoveredFrameDrift frame;
+  SelectionResult r = kept_on_legs(run, {{&per_leg, 0}, {&per_leg, 3}});
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&per_leg);
+  candidates.push_back(&frame);
+  const std::vector<RivalReading> decided =
+      decide_leg_terms_as_one_reading(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  EXPECT_TRUE(decided.empty());
+  ASSERT_EQ(r.terms.size(), 2u);
+  EXPECT_EQ(r.terms[0].effect, &per_leg);
+  EXPECT_EQ(r.terms[1].effect, &per_leg);
+}
