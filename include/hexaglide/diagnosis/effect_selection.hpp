@@ -129,7 +129,8 @@ void prune_selection(CalibrationProblem& problem, SelectionResult& selection, co
 //    signal of that leg correlated with it (leg_signal_readings: the leg's accumulated travel, time,
 //    temperature, load, each linear from the first stop, one coefficient). These are decided on the
 //    held-out stops as the site decision decides (signal_told): the reading better by
-//    rival_min_heldout_z paired standard errors and 0.5 % of the RMS takes the finding (a discovered reading: the library effect its runner-up); a
+//    rival_min_heldout_z paired standard errors and 0.5 % of the RMS, and not worse on the
+//    training stops by min_bic_decrease, takes the finding (a discovered reading: the library effect its runner-up); a
 //    library reading that is not beaten and does not beat the best such reading is a tie, reported
 //    as one in the evidence ("a tie between signals", that reading the runner-up): the library name
 //    stays, not proven. The parameter count does not decide between signals (the label tie below
@@ -184,11 +185,15 @@ struct SiteDecision {
 double heldout_paired_z(const std::vector<double>& before, const std::vector<double>& after);
 // Between a library reading and a reading of the same leg along another signal (equal counts):
 // decide_site on the two, +1 when `other` predicts the held-out stops better, -1 when the library
-// reading does, 0 for a tie (neither better by rival_min_heldout_z paired standard errors and by
-// more than 0.5 % of the RMS). The RMS margin matters here: two readings along signals that grow
-// together differ little at every stop, and their paired z then scatters over about +-4 where
-// neither is true (measured on synthesized recordings; docs/diagnosis.md, round 9).
-int signal_told(const ModelEvaluation& library, const ModelEvaluation& other, const SelectionOptions& options);
+// reading does, 0 for a tie: neither better by rival_min_heldout_z paired standard errors and by
+// more than 0.5 % of the RMS, or the one the held-out stops prefer has a training information
+// criterion higher by min_bic_decrease (the training stops say the opposite: a lagged temperature
+// that fits the training stops far better than a line in time, which extrapolates better). The RMS
+// margin matters: two readings along signals that grow together differ little at every stop, and
+// their paired z then scatters over about +-4 where neither is true (measured on synthesized
+// recordings; docs/diagnosis.md, round 9).
+int signal_told(const ModelEvaluation& library, double library_training_bic, const ModelEvaluation& other,
+                double other_training_bic, const SelectionOptions& options);
 SiteDecision decide_site(const std::vector<ReadingScore>& readings, double min_z, double min_relative);
 std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, SelectionResult& selection,
                                                 const std::vector<const PhysicsEffect*>& candidates,

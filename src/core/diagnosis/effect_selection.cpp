@@ -367,13 +367,19 @@ bool earns_its_place(const ModelEvaluation& without, const ModelEvaluation& with
 
 }  // namespace
 
-int signal_told(const ModelEvaluation& library, const ModelEvaluation& other, const SelectionOptions& options) {
+int signal_told(const ModelEvaluation& library, double library_training_bic, const ModelEvaluation& other,
+                double other_training_bic, const SelectionOptions& options) {
   // The site decision's rule between two readings of equal counts: a tie unless one is better by
   // rival_min_heldout_z on the paired errors and by more than kSignalTieRelative of the RMS.
   constexpr double kSignalTieRelative = 0.005;
   const SiteDecision d = decide_site({{judged_errors(library), 1, ModelSite::leg, 0.0}, {judged_errors(other), 1, ModelSite::leg, 0.0}},
                                      options.rival_min_heldout_z, kSignalTieRelative);
   if (d.tie || d.winner < 0) return 0;
+  // The training stops must not say the opposite: a winner whose training criterion is higher by
+  // min_bic_decrease is a conflict of the evidence, a tie.
+  const double winner_bic = d.winner == 1 ? other_training_bic : library_training_bic;
+  const double loser_bic = d.winner == 1 ? library_training_bic : other_training_bic;
+  if (winner_bic > loser_bic + options.min_bic_decrease) return 0;
   return d.winner == 1 ? 1 : -1;
 }
 
@@ -806,7 +812,8 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       // uncertainty (signal_told) takes the finding, whichever it is.
       if (winner == library_reading) {
         for (const Reading& r : readings) {
-          if (r.signal_reading && signal_told(library_reading->heldout, r.heldout, options) > 0 &&
+          if (r.signal_reading && signal_told(library_reading->heldout, library_reading->fit.information_criterion, r.heldout,
+                                             r.fit.information_criterion, options) > 0 &&
               judged_rms(r.heldout) < judged_rms(winner->heldout)) {
             winner = &r;
           }
@@ -862,7 +869,8 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
     const Reading* signal_tie = nullptr;
     if (winner->effect->library()) {
       for (const Reading& r : readings) {
-        if (r.signal_reading && signal_told(winner->heldout, r.heldout, options) == 0 &&
+        if (r.signal_reading && signal_told(winner->heldout, winner->fit.information_criterion, r.heldout, r.fit.information_criterion,
+                                             options) == 0 &&
             (!signal_tie || judged_rms(r.heldout) < judged_rms(signal_tie->heldout))) {
           signal_tie = &r;
         }
@@ -884,6 +892,11 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
                   "well with no more parameters (" + std::to_string(parameters(*winner)) + " against " +
                   std::to_string(parameters(*runner)) + ", coefficients and constants), so the library label is not "
                   "claimed";
+    } else if (effect->library() && winner != &own && winner->signal_reading) {
+      evidence += "; the library effect is the runner-up: this reading along another signal of the leg (" +
+                  winner->effect->signal_name(*problem.signals) + " against " + effect->signal_name(*problem.signals) +
+                  ") predicts the held-out stops better by more than " + format_number("%.1f", options.rival_min_heldout_z) +
+                  " paired standard errors and 0.5 % of the RMS, and the training stops agree";
     } else if (effect->library() && winner != &own && !winner->effect->library()) {
       evidence += "; the library effect is the runner-up: this discovered reading (a richer form of the same "
                   "physics, or another site) predicts the held-out stops significantly better";
@@ -903,9 +916,13 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
     }
     if (signal_tie) {
       evidence += "; a tie between signals: " + candidate_text(signal_tie->effect, signal_tie->legs) + " (" +
-                  signal_tie->effect->signal_name(*problem.signals) + ") predicts the held-out stops as well (paired z = " +
-                  format_number("%.2f", z) + "; neither better by " + format_number("%.1f", options.rival_min_heldout_z) +
-                  " paired standard errors and 0.5 % of the RMS), so this recording cannot tell " +
+                  signal_tie->effect->signal_name(*problem.signals) + ") is not told apart from this reading (held-out paired z = " +
+                  format_number("%.2f", z) + ", RMS " + format_number("%.3f um", 1000.0 * judged_rms(signal_tie->heldout)) +
+                  "; training BIC " + format_number("%.1f", signal_tie->fit.information_criterion) + " against " +
+                  format_number("%.1f", winner->fit.information_criterion) + "; told apart only by " +
+                  format_number("%.1f", options.rival_min_heldout_z) +
+                  " paired standard errors and 0.5 % of the RMS, the training stops agreeing within " +
+                  format_number("%.0f", options.min_bic_decrease) + "), so this recording cannot tell " +
                   winner->effect->signal_name(*problem.signals) + " from " +
                   signal_tie->effect->signal_name(*problem.signals) + " on this leg; the library reading is named, "
                   "not proven";

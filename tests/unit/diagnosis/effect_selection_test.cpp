@@ -579,14 +579,19 @@ TEST(EffectSelection, SignalToldIsThePairedDecisionBetweenTwoSignals) {
     tied[k] = library[k] + (k % 2 ? 0.05 : -0.05);  // better at half the stops, worse at the others
   }
   const SelectionOptions o;
-  EXPECT_EQ(signal_told(errors(library), errors(better), o), 1);
-  EXPECT_EQ(signal_told(errors(better), errors(library), o), -1);
-  EXPECT_EQ(signal_told(errors(library), errors(tied), o), 0);
+  EXPECT_EQ(signal_told(errors(library), 0.0, errors(better), 0.0, o), 1);
+  EXPECT_EQ(signal_told(errors(better), 0.0, errors(library), 0.0, o), -1);
+  EXPECT_EQ(signal_told(errors(library), 0.0, errors(tied), 0.0, o), 0);
   // Better at every stop, by 0.2 % of the RMS only: a tie however large its paired z.
   std::vector<double> slightly(100);
   for (int k = 0; k < 100; ++k) slightly[k] = library[k] * 0.996;
   EXPECT_GT(heldout_paired_z(library, slightly), 10.0);
-  EXPECT_EQ(signal_told(errors(library), errors(slightly), o), 0);
+  EXPECT_EQ(signal_told(errors(library), 0.0, errors(slightly), 0.0, o), 0);
+  // Better on the held-out stops, worse on the training stops by more than min_bic_decrease: the
+  // evidence conflicts, a tie; within it, the held-out stops decide.
+  EXPECT_EQ(signal_told(errors(library), -100.0, errors(better), -100.0 + o.min_bic_decrease + 1.0, o), 0);
+  EXPECT_EQ(signal_told(errors(library), -100.0, errors(better), -100.0 + o.min_bic_decrease - 1.0, o), 1);
+  EXPECT_EQ(signal_told(errors(better), -100.0 + o.min_bic_decrease + 1.0, errors(library), -100.0, o), 0);
 }
 
 TEST(EffectSelection, AReadingAlongTheLegsUsageTakesTheFindingFromALibraryTimeDrift) {
