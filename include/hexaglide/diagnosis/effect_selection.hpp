@@ -221,7 +221,8 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
 // library effect on one of those legs is then read inside them). The model without all of them is
 // refitted, the three best screened candidates of a shared site (all legs in common, the geometry,
 // the platform, the measurement) are fitted in their place, each also with the best library
-// per-leg effect screened beside it (its legs as the screening picks them). The per-leg terms stay
+// per-leg effect screened beside it (its legs as the screening picks them) where that effect earns
+// its place against the shared reading alone (rival_min_heldout_z and min_heldout_improvement). The per-leg terms stay
 // unless such a reading predicts the held-out stops significantly better (rival_min_heldout_z and
 // min_heldout_improvement) or as well (decide_site's tie) with fewer parameters (coefficients,
 // and each effect's constants once); among those the lowest held-out RMS wins, ties (0.5 %) going

@@ -495,13 +495,14 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     // A term read at another site can leave the terms kept beside it redundant.
     if (distinct_effects(selection.terms) != before_sites) prune_selection(problem, selection, training, heldout, selection_options);
     // A library effect on most legs with alike coefficients against shared readings.
-    for (const RivalReading& r :
-         decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {
-      rival_notes[r.kept] = r;
-    }
-    // Discovered per-leg terms on several legs against one shared reading and a library effect.
+    // Discovered per-leg terms on several legs against one shared reading and a library effect
+    // (before the shared readings: a library effect it brings in on most legs is weighed there).
     for (const RivalReading& r :
          decide_leg_terms_as_one_reading(problem, selection, candidates, training, heldout, selection_options)) {
+      rival_notes[r.kept] = r;
+    }
+    for (const RivalReading& r :
+         decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
     }
     if (terms_of() != before_terms) drop_labels();

@@ -1289,8 +1289,11 @@ std::vector<RivalReading> decide_leg_terms_as_one_reading(CalibrationProblem& pr
       b.fit = fit_calibration(problem, b.terms, training, a.fit.model);
       b.heldout = evaluate_model(problem, b.fit.model, heldout);
       b.coefficients = parameters_of(b.terms, base);
+      // The library effect comes in only where it earns its place beside the shared reading.
+      const bool earns = earns_its_place(a.heldout, b.heldout, options);
       readings.push_back(std::move(a));
-      readings.push_back(std::move(b));
+      if (earns) readings.push_back(std::move(b));
+      else if (b.owned) selection.owned.push_back(b.owned);
       continue;
     }
     readings.push_back(std::move(a));
