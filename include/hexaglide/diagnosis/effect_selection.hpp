@@ -125,6 +125,17 @@ void prune_selection(CalibrationProblem& problem, SelectionResult& selection, co
 //    phase). A discovered reading of the library effect's own family (the same physics in another
 //    form), or at another site with as many parameters (the site question), must be significantly
 //    better;
+//  - a library effect kept on one leg is also weighed against its response read along every other
+//    signal of that leg correlated with it (leg_signal_readings: the leg's accumulated travel, time,
+//    temperature, load, each linear from the first stop, one coefficient). These are decided on the
+//    held-out stops as the site decision decides (signal_told): the reading better by
+//    rival_min_heldout_z paired standard errors and 0.5 % of the RMS, and not worse on the
+//    training stops by min_bic_decrease, takes the finding (a discovered reading: the library effect its runner-up); a
+//    library reading that is not beaten and does not beat the best such reading is a tie, reported
+//    as one in the evidence ("a tie between signals", that reading the runner-up): the library name
+//    stays, not proven. The parameter count does not decide between signals (the label tie below
+//    does not apply to them): a library response and a linear one along another signal have equal
+//    coefficients;
 //  - a kept discovered term is also weighed against every candidate of its signal family at
 //    another site, against its fitted response read at the other sites (site_readings) and, for
 //    a pose term, against its signal read at the bars (signal_site_readings); then the general
@@ -172,6 +183,17 @@ struct SiteDecision {
   bool sites_distinguishable = true;
 };
 double heldout_paired_z(const std::vector<double>& before, const std::vector<double>& after);
+// Between a library reading and a reading of the same leg along another signal (equal counts):
+// decide_site on the two, +1 when `other` predicts the held-out stops better, -1 when the library
+// reading does, 0 for a tie: neither better by rival_min_heldout_z paired standard errors and by
+// more than 0.5 % of the RMS, or the one the held-out stops prefer has a training information
+// criterion higher by min_bic_decrease (the training stops say the opposite: a lagged temperature
+// that fits the training stops far better than a line in time, which extrapolates better). The RMS
+// margin matters: two readings along signals that grow together differ little at every stop, and
+// their paired z then scatters over about +-4 where neither is true (measured on synthesized
+// recordings; docs/diagnosis.md, round 9).
+int signal_told(const ModelEvaluation& library, double library_training_bic, const ModelEvaluation& other,
+                double other_training_bic, const SelectionOptions& options);
 SiteDecision decide_site(const std::vector<ReadingScore>& readings, double min_z, double min_relative);
 std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, SelectionResult& selection,
                                                 const std::vector<const PhysicsEffect*>& candidates,
@@ -192,6 +214,24 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
                                                  const std::vector<const PhysicsEffect*>& candidates,
                                                  const std::vector<int>& training, const std::vector<int>& heldout,
                                                  const SelectionOptions& options);
+
+// The discovered per-leg terms of the model, when they act on two legs or more, are one reading
+// leg by leg of what may be a single shared effect (a step of the instrument's frame reaches every
+// leg at once through the geometry, and per-leg steps at its onset on several legs mimic it; a
+// library effect on one of those legs is then read inside them). The model without all of them is
+// refitted, the three best screened candidates of a shared site (all legs in common, the geometry,
+// the platform, the measurement) are fitted in their place, each also with the best library
+// per-leg effect screened beside it (its legs as the screening picks them) where that effect earns
+// its place against the shared reading alone (rival_min_heldout_z and min_heldout_improvement). The per-leg terms stay
+// unless such a reading predicts the held-out stops significantly better (rival_min_heldout_z and
+// min_heldout_improvement) or as well (decide_site's tie) with fewer parameters (coefficients,
+// and each effect's constants once); among those the lowest held-out RMS wins, ties (0.5 %) going
+// to fewer parameters. The per-leg terms are the runner-up of every effect the winner brings in.
+std::vector<RivalReading> decide_leg_terms_as_one_reading(CalibrationProblem& problem, SelectionResult& selection,
+                                                           const std::vector<const PhysicsEffect*>& candidates,
+                                                           const std::vector<int>& training,
+                                                           const std::vector<int>& heldout,
+                                                           const SelectionOptions& options);
 
 // A library per-leg effect on a leg where a discovered term of the model already acts is a label
 // on that term's residual unless it earns its place ("earns": the model with it predicts the

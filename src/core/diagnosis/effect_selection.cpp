@@ -365,6 +365,26 @@ bool earns_its_place(const ModelEvaluation& without, const ModelEvaluation& with
          1.0 - judged_rms(with) / std::max(1e-300, judged_rms(without)) >= options.min_heldout_improvement;
 }
 
+}  // namespace
+
+int signal_told(const ModelEvaluation& library, double library_training_bic, const ModelEvaluation& other,
+                double other_training_bic, const SelectionOptions& options) {
+  // The site decision's rule between two readings of equal counts: a tie unless one is better by
+  // rival_min_heldout_z on the paired errors and by more than kSignalTieRelative of the RMS.
+  constexpr double kSignalTieRelative = 0.005;
+  const SiteDecision d = decide_site({{judged_errors(library), 1, ModelSite::leg, 0.0}, {judged_errors(other), 1, ModelSite::leg, 0.0}},
+                                     options.rival_min_heldout_z, kSignalTieRelative);
+  if (d.tie || d.winner < 0) return 0;
+  // The training stops must not say the opposite: a winner whose training criterion is higher by
+  // min_bic_decrease is a conflict of the evidence, a tie.
+  const double winner_bic = d.winner == 1 ? other_training_bic : library_training_bic;
+  const double loser_bic = d.winner == 1 ? library_training_bic : other_training_bic;
+  if (winner_bic > loser_bic + options.min_bic_decrease) return 0;
+  return d.winner == 1 ? 1 : -1;
+}
+
+namespace {
+
 double rms_of(const std::vector<double>& squared_error) {
   if (squared_error.empty()) return std::numeric_limits<double>::infinity();
   double sum = 0.0;
@@ -554,6 +574,10 @@ struct Reading {
   // apart, never take the finding (on vertical axes a translation read at the legs, the platform or
   // the instrument is one field, and a series fitted to the source is no evidence of a site).
   bool witness = false;
+  // A lone library effect's response read along another signal of its leg (leg_signal_readings):
+  // it takes the finding only by predicting the held-out stops significantly better; a tie is
+  // reported as a tie, never decided by the parameter count.
+  bool signal_reading = false;
 };
 
 bool same_family(const PhysicsEffect* a, const PhysicsEffect* b) {
@@ -692,6 +716,24 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       r.departure = r.fit.model.geometry_delta.squaredNorm();
       readings.push_back(std::move(r));
     }
+    // A library effect on one leg: its response read along every other signal of that leg that
+    // is correlated with it (the leg's usage against running time), refitted in its place.
+    if (effect->library() && per_leg && own.legs.size() == 1) {
+      for (const std::shared_ptr<const PhysicsEffect>& e : leg_signal_readings(*effect, own.legs[0], *problem.signals)) {
+        Reading r;
+        r.effect = e.get();
+        r.owned = e;
+        r.terms = base;
+        r.terms.push_back({e.get(), own.legs[0]});
+        r.legs = own.legs;
+        r.coefficients = e->parameters_per_leg();
+        r.signal_reading = true;
+        r.fit = fit_calibration(problem, r.terms, training, base_fit.model);
+        r.heldout = evaluate_model(problem, r.fit.model, heldout);
+        r.departure = r.fit.model.geometry_delta.squaredNorm();
+        readings.push_back(std::move(r));
+      }
+    }
     // A discovered term's fitted response read at the other sites (site_readings): the same
     // series at the legs, the instrument and the bars, as witnesses (Reading::witness). Its
     // coefficient count includes the source's, which shaped the series.
@@ -757,13 +799,24 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
       }
       const Reading* library_reading = winner;
       for (const Reading& r : readings) {
-        if (r.effect->library()) continue;
+        if (r.effect->library() || r.signal_reading) continue;
         const double z = heldout_improvement_z(library_reading->heldout, r.heldout);
         const double improvement = 1.0 - judged_rms(r.heldout) / std::max(1e-300, judged_rms(library_reading->heldout));
         if (z >= options.rival_min_heldout_z && improvement >= options.min_heldout_improvement &&
             judged_rms(r.heldout) < judged_rms(winner->heldout)) {
           winner = &r;
           label_tie = false;
+        }
+      }
+      // Along another signal of the leg (leg_signal_readings): the better by more than the paired
+      // uncertainty (signal_told) takes the finding, whichever it is.
+      if (winner == library_reading) {
+        for (const Reading& r : readings) {
+          if (r.signal_reading && signal_told(library_reading->heldout, library_reading->fit.information_criterion, r.heldout,
+                                             r.fit.information_criterion, options) > 0 &&
+              judged_rms(r.heldout) < judged_rms(winner->heldout)) {
+            winner = &r;
+          }
         }
       }
       if (winner == library_reading) {
@@ -774,7 +827,7 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
         // lagged temperature and a time response alike: the library name stays.)
         const std::string family = effect->signal_family(*problem.signals);
         for (const Reading& r : readings) {
-          if (r.effect->library() || r.effect->signal_family(*problem.signals) == family) continue;
+          if (r.effect->library() || r.signal_reading || r.effect->signal_family(*problem.signals) == family) continue;
           const bool same_site = r.effect->site() == effect->site();
           const bool fewer = same_site ? parameters(r) <= parameters(*library_reading)
                                        : parameters(r) < parameters(*library_reading);
@@ -811,6 +864,19 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
     }
     // The runner-up: the kept one when it lost, else the rival that predicts best.
     const Reading* runner = runner_up_of(readings, own, winner, options);
+    // The library label kept while a reading along another signal of its leg is not predicted
+    // significantly worse: the signal is not told, and that reading is the runner-up.
+    const Reading* signal_tie = nullptr;
+    if (winner->effect->library()) {
+      for (const Reading& r : readings) {
+        if (r.signal_reading && signal_told(winner->heldout, winner->fit.information_criterion, r.heldout, r.fit.information_criterion,
+                                             options) == 0 &&
+            (!signal_tie || judged_rms(r.heldout) < judged_rms(signal_tie->heldout))) {
+          signal_tie = &r;
+        }
+      }
+      if (signal_tie) runner = signal_tie;
+    }
     const double z = heldout_improvement_z(runner->heldout, winner->heldout);
     std::string evidence =
         "refitted in each other's place (" + (!group.empty() ? group : per_leg ? std::string("leg set") : std::string("site")) +
@@ -826,6 +892,11 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
                   "well with no more parameters (" + std::to_string(parameters(*winner)) + " against " +
                   std::to_string(parameters(*runner)) + ", coefficients and constants), so the library label is not "
                   "claimed";
+    } else if (effect->library() && winner != &own && winner->signal_reading) {
+      evidence += "; the library effect is the runner-up: this reading along another signal of the leg (" +
+                  winner->effect->signal_name(*problem.signals) + " against " + effect->signal_name(*problem.signals) +
+                  ") predicts the held-out stops better by more than " + format_number("%.1f", options.rival_min_heldout_z) +
+                  " paired standard errors and 0.5 % of the RMS, and the training stops agree";
     } else if (effect->library() && winner != &own && !winner->effect->library()) {
       evidence += "; the library effect is the runner-up: this discovered reading (a richer form of the same "
                   "physics, or another site) predicts the held-out stops significantly better";
@@ -842,6 +913,19 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
                   " is kept (RMS of the calibrated geometry's deviations " +
                   format_number("%.4f", std::sqrt(winner->departure / param::count)) + " against " +
                   format_number("%.4f", std::sqrt(runner->departure / param::count)) + ", mm and rad)";
+    }
+    if (signal_tie) {
+      evidence += "; a tie between signals: " + candidate_text(signal_tie->effect, signal_tie->legs) + " (" +
+                  signal_tie->effect->signal_name(*problem.signals) + ") is not told apart from this reading (held-out paired z = " +
+                  format_number("%.2f", z) + ", RMS " + format_number("%.3f um", 1000.0 * judged_rms(signal_tie->heldout)) +
+                  "; training BIC " + format_number("%.1f", signal_tie->fit.information_criterion) + " against " +
+                  format_number("%.1f", winner->fit.information_criterion) + "; told apart only by " +
+                  format_number("%.1f", options.rival_min_heldout_z) +
+                  " paired standard errors and 0.5 % of the RMS, the training stops agreeing within " +
+                  format_number("%.0f", options.min_bic_decrease) + "), so this recording cannot tell " +
+                  winner->effect->signal_name(*problem.signals) + " from " +
+                  signal_tie->effect->signal_name(*problem.signals) + " on this leg; the library reading is named, "
+                  "not proven";
     }
     const bool distinguishable =
         !(winner_not_better(*winner, *runner, options) && winner->effect->site() != runner->effect->site());
@@ -1088,6 +1172,175 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
       out.push_back({effect, runner_text, evidence + "; the library effect is kept on these legs", distinguishable,
                      runner->effect->site()});
     }
+  }
+  return out;
+}
+
+namespace {
+
+// The library per-leg effect (not in `base`) that screens best at `fit`, lowering the BIC by
+// min_bic_decrease; none: an empty Screening.
+Screening best_library_leg_effect(const CalibrationProblem& problem, const CalibrationFit& fit, const Linearization& l,
+                                  const std::vector<const PhysicsEffect*>& candidates, const std::vector<EffectTerm>& base,
+                                  const SelectionOptions& options) {
+  Screening best;
+  for (const PhysicsEffect* c : candidates) {
+    if (!c->library() || c->site() != ModelSite::leg) continue;
+    bool in_model = false;
+    for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
+    if (in_model) continue;
+    Screening lib = screen_family(problem, fit, l, c, options.min_bic_decrease);
+    if (lib.effect && !lib.legs.empty() && lib.bic_change <= -options.min_bic_decrease && lib.bic_change < best.bic_change) {
+      best = std::move(lib);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<RivalReading> decide_leg_terms_as_one_reading(CalibrationProblem& problem, SelectionResult& selection,
+                                                           const std::vector<const PhysicsEffect*>& candidates,
+                                                           const std::vector<int>& training, const std::vector<int>& heldout,
+                                                           const SelectionOptions& options) {
+  std::vector<RivalReading> out;
+  // The discovered per-leg terms of the model and the legs they act on.
+  std::vector<const PhysicsEffect*> leg_terms;
+  std::vector<int> legs;
+  std::vector<EffectTerm> base;
+  for (const EffectTerm& t : selection.terms) {
+    if (t.effect->library() || t.effect->site() != ModelSite::leg || t.leg < 0) {
+      base.push_back(t);
+      continue;
+    }
+    if (std::find(leg_terms.begin(), leg_terms.end(), t.effect) == leg_terms.end()) leg_terms.push_back(t.effect);
+    if (std::find(legs.begin(), legs.end(), t.leg) == legs.end()) legs.push_back(t.leg);
+  }
+  if (leg_terms.empty() || legs.size() < 2) return out;
+  std::sort(legs.begin(), legs.end());
+  // Parameters of a set of terms: each term's coefficients, each effect's constants once.
+  auto parameters_of = [](const std::vector<EffectTerm>& terms, const std::vector<EffectTerm>& without) {
+    int n = 0;
+    std::vector<const PhysicsEffect*> seen;
+    for (const EffectTerm& t : terms) {
+      bool in_without = false;
+      for (const EffectTerm& w : without) in_without = in_without || (w.effect == t.effect && w.leg == t.leg);
+      if (in_without) continue;
+      n += t.effect->parameters_per_leg();
+      if (std::find(seen.begin(), seen.end(), t.effect) == seen.end()) {
+        seen.push_back(t.effect);
+        n += t.effect->constant_count();
+      }
+    }
+    return n;
+  };
+  Reading own;
+  own.effect = leg_terms.front();
+  own.legs = legs;
+  own.terms = selection.terms;
+  own.fit = selection.fit;
+  own.heldout = selection.heldout;
+  own.coefficients = parameters_of(own.terms, base);
+  const CalibrationFit base_fit = fit_calibration(problem, base, training, selection.fit.model);
+  const Linearization l = linearize(problem, base_fit);
+  std::vector<Screening> shared;
+  for (const PhysicsEffect* c : candidates) {
+    if (c->site() == ModelSite::leg) continue;
+    bool in_model = false;
+    for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
+    if (in_model) continue;
+    Screening sc = screen_family(problem, base_fit, l, c, options.min_bic_decrease);
+    if (sc.effect && sc.bic_change <= -options.min_bic_decrease) shared.push_back(std::move(sc));
+  }
+  // The three best of distinct forms (one per name: a family's centres and widths are one form).
+  constexpr size_t kMaxShared = 3;
+  std::sort(shared.begin(), shared.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });
+  {
+    std::vector<Screening> distinct;
+    for (Screening& sc : shared) {
+      bool named = false;
+      for (const Screening& d : distinct) named = named || std::string(d.effect->name()) == sc.effect->name();
+      if (!named && distinct.size() < kMaxShared) distinct.push_back(std::move(sc));
+    }
+    shared = std::move(distinct);
+  }
+  std::vector<Reading> readings;
+  readings.reserve(2 * shared.size());
+  for (const Screening& sc : shared) {
+    Reading a;
+    a.effect = sc.effect;
+    a.owned = sc.owned;
+    a.terms = base;
+    a.terms.push_back({sc.effect, -1});
+    a.fit = fit_calibration(problem, a.terms, training, base_fit.model);
+    a.heldout = evaluate_model(problem, a.fit.model, heldout);
+    a.coefficients = parameters_of(a.terms, base);
+    // A library per-leg effect screened beside the shared reading (the leg terms may have read a
+    // library effect on their legs together with the shared one).
+    const Linearization la = linearize(problem, a.fit);
+    Screening best_library = best_library_leg_effect(problem, a.fit, la, candidates, base, options);
+    if (best_library.effect) {
+      Reading b;
+      b.effect = best_library.effect;
+      b.owned = best_library.owned;
+      b.legs = best_library.legs;
+      b.terms = a.terms;
+      for (int leg : best_library.legs) b.terms.push_back({best_library.effect, leg});
+      b.fit = fit_calibration(problem, b.terms, training, a.fit.model);
+      b.heldout = evaluate_model(problem, b.fit.model, heldout);
+      b.coefficients = parameters_of(b.terms, base);
+      // The library effect comes in only where it earns its place beside the shared reading.
+      const bool earns = earns_its_place(a.heldout, b.heldout, options);
+      readings.push_back(std::move(a));
+      if (earns) readings.push_back(std::move(b));
+      else if (b.owned) selection.owned.push_back(b.owned);
+      continue;
+    }
+    readings.push_back(std::move(a));
+  }
+  if (readings.empty()) return out;
+  // The leg terms stay unless a shared reading (with or without a library effect beside it)
+  // predicts the held-out stops significantly better, or as well (decide_site's tie) with fewer
+  // parameters.
+  const Reading* winner = &own;
+  for (const Reading& r : readings) {
+    const bool better = earns_its_place(own.heldout, r.heldout, options);
+    const bool as_well_fewer = tied_readings(r, own, options) && r.coefficients < own.coefficients;
+    if (!(better || as_well_fewer)) continue;
+    const double rms = judged_rms(r.heldout), w = judged_rms(winner->heldout);
+    if (winner == &own || rms < w / (1.0 + kTieRelative) || (rms <= (1.0 + kTieRelative) * w && r.coefficients < winner->coefficients)) {
+      winner = &r;
+    }
+  }
+  for (const Reading& r : readings) {
+    if (r.owned) selection.owned.push_back(r.owned);
+  }
+  if (winner == &own) return out;
+  std::string own_text;
+  for (const PhysicsEffect* e : leg_terms) {
+    std::vector<int> on;
+    for (const EffectTerm& t : selection.terms) {
+      if (t.effect == e) on.push_back(t.leg);
+    }
+    own_text += (own_text.empty() ? "" : " + ") + candidate_text(e, on);
+  }
+  const double z = heldout_improvement_z(own.heldout, winner->heldout);
+  const std::string evidence =
+      "the discovered per-leg terms " + own_text + " (on " + std::to_string(legs.size()) +
+      " legs) weighed against one shared reading with a library effect screened beside it, refitted on the training "
+      "stops: held-out RMS " + format_number("%.3f um", 1000.0 * judged_rms(winner->heldout)) + " with this reading against " +
+      format_number("%.3f um", 1000.0 * judged_rms(own.heldout)) + " with the per-leg terms (paired z = " +
+      format_number("%.2f", z) + "), " + std::to_string(winner->coefficients) + " against " +
+      std::to_string(own.coefficients) + " parameters (coefficients and constants)";
+  selection.terms = winner->terms;
+  selection.fit = winner->fit;
+  selection.heldout = winner->heldout;
+  for (const EffectTerm& t : winner->terms) {
+    bool in_base = false;
+    for (const EffectTerm& b : base) in_base = in_base || b.effect == t.effect;
+    bool noted = false;
+    for (const RivalReading& o : out) noted = noted || o.kept == t.effect;
+    if (!in_base && !noted) out.push_back({t.effect, own_text, evidence, true, ModelSite::leg});
   }
   return out;
 }

@@ -23,12 +23,15 @@ struct SelectionCase {
   CalibrationFit geometry;
   ModelEvaluation geometry_heldout;
 
-  SelectionCase(std::vector<HiddenEffect> effects, std::uint64_t seed, int stops = 600) {
+  SelectionCase(std::vector<HiddenEffect> effects, std::uint64_t seed, int stops = 600,
+                std::vector<ConcealedEffect> concealed = {}, bool record_temperature = true) {
     SynthesisOptions o;
     o.stops = stops;
     o.seed = seed;
     o.geometric_errors = paper_tolerances(StudySource::combined);
     o.effects = std::move(effects);
+    o.concealed = std::move(concealed);
+    o.record_temperature = record_temperature;
     synthesized = synthesize_recording(nominal, o);
     for (const RecordedStop& s : synthesized.recording.stops) poses.push_back(*forward_kinematics(nominal, s.q_mm).pose);
     signals = effect_signals(synthesized.recording, nominal, poses, 10.0);
@@ -529,4 +532,211 @@ TEST(EffectSelection, ACandidatesConstantReadsAsAQuantityWithItsUnit) {
   EXPECT_EQ(quantity_text("centre_mm", 26.4812), "centre 26.48 mm");
   EXPECT_EQ(quantity_text("phase_deg", 43.3), "phase 43.3°");
   EXPECT_EQ(quantity_text("order", 3.0), "order 3");
+}
+
+namespace {
+
+// One leg's joint drifting in proportion to `signal` (a synthesis signal: "accumulated_travel_mm",
+// "t_h"), `size` per unit of it, on a recording without temp_C.
+SelectionCase drifting_leg(const std::string& signal, double size, int leg, std::uint64_t seed) {
+  ConcealedEffect c;
+  c.effect = "joint_drift";
+  c.site = SynthesisSite::leg;
+  c.target = "joint_mm";
+  c.legs = {leg};
+  c.size = size;
+  c.size_unit = "mm_per_unit";
+  SignalFactor f;
+  f.signal = signal;
+  c.factors = {f};
+  return SelectionCase({}, seed, 600, {c}, false);
+}
+
+// The kept model: the library's linear thermal growth in time on one leg.
+SelectionResult kept_time_drift(SelectionCase& run, int leg) {
+  const PhysicsEffect* growth = find_physics_effect("thermal_growth");
+  SelectionResult r;
+  r.terms = {{growth, leg}};
+  r.fit = fit_calibration(run.problem, r.terms, run.training, run.geometry.model);
+  r.heldout = evaluate_model(run.problem, r.fit.model, run.heldout);
+  SelectionStep step;
+  step.effect = growth;
+  step.legs = {leg};
+  step.accepted = true;
+  r.steps.push_back(step);
+  return r;
+}
+
+}  // namespace
+
+TEST(EffectSelection, SignalToldIsThePairedDecisionBetweenTwoSignals) {
+  // Readings along two signals of one leg: the better by rival_min_heldout_z paired standard
+  // errors and 0.5 % of the RMS wins either way, anything less is a tie.
+  std::vector<double> library(100), better(100), tied(100);
+  for (int k = 0; k < 100; ++k) {
+    library[k] = 1.0 + 0.1 * (k % 7);
+    better[k] = library[k] - 0.2 - 0.01 * (k % 3);     // better at every stop
+    tied[k] = library[k] + (k % 2 ? 0.05 : -0.05);  // better at half the stops, worse at the others
+  }
+  const SelectionOptions o;
+  EXPECT_EQ(signal_told(errors(library), 0.0, errors(better), 0.0, o), 1);
+  EXPECT_EQ(signal_told(errors(better), 0.0, errors(library), 0.0, o), -1);
+  EXPECT_EQ(signal_told(errors(library), 0.0, errors(tied), 0.0, o), 0);
+  // Better at every stop, by 0.2 % of the RMS only: a tie however large its paired z.
+  std::vector<double> slightly(100);
+  for (int k = 0; k < 100; ++k) slightly[k] = library[k] * 0.996;
+  EXPECT_GT(heldout_paired_z(library, slightly), 10.0);
+  EXPECT_EQ(signal_told(errors(library), 0.0, errors(slightly), 0.0, o), 0);
+  // Better on the held-out stops, worse on the training stops by more than min_bic_decrease: the
+  // evidence conflicts, a tie; within it, the held-out stops decide.
+  EXPECT_EQ(signal_told(errors(library), -100.0, errors(better), -100.0 + o.min_bic_decrease + 1.0, o), 0);
+  EXPECT_EQ(signal_told(errors(library), -100.0, errors(better), -100.0 + o.min_bic_decrease - 1.0, o), 1);
+  EXPECT_EQ(signal_told(errors(better), -100.0 + o.min_bic_decrease + 1.0, errors(library), -100.0, o), 0);
+}
+
+TEST(EffectSelection, AReadingAlongTheLegsUsageTakesTheFindingFromALibraryTimeDrift) {
+  // The joint of leg 3 drifts with its accumulated travel (20 um per metre run), read by the
+  // library's linear thermal growth in time: the reading along the accumulated travel predicts the
+  // held-out stops better by more than the paired uncertainty and takes the finding.
+  SelectionCase run = drifting_leg("accumulated_travel_mm", -2e-5, 2, 71);
+  SelectionResult r = kept_time_drift(run, 2);
+  const std::vector<RivalReading> decided =
+      decide_rival_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(std::string(decided[0].kept->name()), "leg_drift_with_accumulated_travel_mm") << decided[0].evidence;
+  EXPECT_FALSE(decided[0].kept->library());
+  EXPECT_EQ(decided[0].runner_up, "thermal_growth on leg 3");
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect, decided[0].kept);
+  EXPECT_EQ(r.terms[0].leg, 2);
+}
+
+TEST(EffectSelection, ALibraryTimeDriftThatEarnsItsPlaceAgainstTheLegsUsageStays) {
+  // The joint of leg 3 drifts with time (the library's thermal growth without temp_C): time
+  // predicts the held-out stops better than the leg's accumulated travel, the label stays and no
+  // tie is reported.
+  SelectionCase run = drifting_leg("t_h", 0.02, 2, 72);
+  SelectionResult r = kept_time_drift(run, 2);
+  const std::vector<RivalReading> decided =
+      decide_rival_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(decided[0].kept, find_physics_effect("thermal_growth")) << decided[0].evidence;
+  EXPECT_EQ(decided[0].evidence.find("tie between signals"), std::string::npos) << decided[0].evidence;
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect, find_physics_effect("thermal_growth"));
+}
+
+TEST(EffectSelection, ALibraryTimeDriftTheLegsUsageReadsAsWellIsCalledATie) {
+  // A small drift of leg 3 in time: the reading along the accumulated travel predicts the held-out
+  // stops better by 3.2 paired standard errors but by 0.1 % of the RMS (at this seed), which the
+  // stops of a drift too small to tell do by chance. The library name stays, and the evidence says
+  // that the signals are not told apart, the reading along the accumulated travel its runner-up.
+  SelectionCase run = drifting_leg("t_h", 0.002, 2, 71);
+  SelectionResult r = kept_time_drift(run, 2);
+  const std::vector<RivalReading> decided =
+      decide_rival_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(decided[0].kept, find_physics_effect("thermal_growth"));
+  EXPECT_NE(decided[0].evidence.find("tie between signals"), std::string::npos) << decided[0].evidence;
+  EXPECT_EQ(decided[0].runner_up, "leg_drift_with_accumulated_travel_mm on leg 3");
+}
+
+
+namespace {
+
+// A discovered per-leg reading of a drift in time: dq_i = c_i * t (h).
+class DiscoveredLegDrift final : public PhysicsEffect {
+ public:
+  const char* name() const override { return "leg_drift_in_time"; }
+  bool library() const override { return false; }
+  int parameters_per_leg() const override { return 1; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals& s, int stop, int, double* b) const override { b[0] = (s.time_s[stop] - s.time_s[0]) / 3600.0; }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override { return {"drift_mm_per_h"}; }
+  std::string signal_name(const EffectSignals&) const override { return "t_s"; }
+  double signal(const EffectSignals& s, int stop, int) const override { return s.time_s[stop]; }
+  std::string signal_family(const EffectSignals&) const override { return "time"; }
+  std::string physics(const EffectSignals&) const override { return "a leg drifting in time"; }
+  std::string evidence_phrase(const EffectSignals&, int) const override { return "drifts in time"; }
+};
+
+// A discovered reading of the instrument's frame drifting in time: d(x, y, z) = (a, b, c) * t (h).
+class DiscoveredFrameDrift final : public PhysicsEffect {
+ public:
+  const char* name() const override { return "frame_drift_in_time"; }
+  bool library() const override { return false; }
+  ModelSite site() const override { return ModelSite::measurement; }
+  int parameters_per_leg() const override { return 3; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals&, int, int, double* b) const override { b[0] = b[1] = b[2] = 0.0; }
+  void pose_basis(const EffectSignals& s, int stop, const ParameterJacobian&, double* a) const override {
+    for (int k = 0; k < 18; ++k) a[k] = 0.0;
+    for (int c = 0; c < 3; ++c) a[6 * c + c] = (s.time_s[stop] - s.time_s[0]) / 3600.0;
+  }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override {
+    return {"frame_x_mm_per_h", "frame_y_mm_per_h", "frame_z_mm_per_h"};
+  }
+  std::string signal_name(const EffectSignals&) const override { return "t_s"; }
+  double signal(const EffectSignals& s, int stop, int) const override { return s.time_s[stop]; }
+  std::string signal_family(const EffectSignals&) const override { return "time"; }
+  std::string physics(const EffectSignals&) const override { return "the instrument's frame drifting in time"; }
+  std::string evidence_phrase(const EffectSignals&, int) const override { return "the frame drifts in time"; }
+};
+
+ConcealedEffect drift_in_time(SynthesisSite site, const std::string& target, std::vector<int> legs, double size) {
+  ConcealedEffect c;
+  c.effect = "drift";
+  c.site = site;
+  c.target = target;
+  c.legs = std::move(legs);
+  c.size = size;
+  c.size_unit = "mm_per_h";
+  SignalFactor f;
+  f.signal = "t_h";
+  c.factors = {f};
+  return c;
+}
+
+}  // namespace
+
+TEST(EffectSelection, PerLegTermsOfAFrameDriftGiveWayToTheFrameAndTheLibraryEffectReadInsideThem) {
+  // The instrument's frame drifts along y (20 um per hour) and leg 2's screw grows with the
+  // temperature: a per-leg drift in time on every leg reads both. One frame reading with the
+  // library thermal growth on leg 2 beside it predicts the held-out stops as well or better with
+  // fewer parameters and takes their place.
+  SelectionCase run({{"thermal_growth", {1}, 0.004}}, 45, 600,
+                    {drift_in_time(SynthesisSite::measurement, "frame_y_mm", {}, 0.02)});
+  const DiscoveredLegDrift per_leg;
+  const DiscoveredFrameDrift frame;
+  SelectionResult r = kept_on_legs(run, {{&per_leg, 0}, {&per_leg, 1}, {&per_leg, 2}, {&per_leg, 3}, {&per_leg, 4}, {&per_leg, 5}});
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&per_leg);
+  candidates.push_back(&frame);
+  const std::vector<RivalReading> decided =
+      decide_leg_terms_as_one_reading(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  ASSERT_FALSE(decided.empty());
+  std::set<std::pair<std::string, int>> terms;
+  for (const EffectTerm& t : r.terms) terms.insert({t.effect->name(), t.leg});
+  const std::set<std::pair<std::string, int>> expected = {{"frame_drift_in_time", -1}, {"thermal_growth", 1}};
+  EXPECT_EQ(terms, expected) << decided[0].evidence;
+  for (const RivalReading& d : decided) EXPECT_NE(d.runner_up.find("leg_drift_in_time on legs 1,2,3,4,5,6"), std::string::npos);
+}
+
+TEST(EffectSelection, PerLegTermsThatNoSharedReadingExplainsStay) {
+  // Legs 1 and 4 drift in time on their own: no shared reading predicts the held-out stops as
+  // well, and the per-leg terms stay.
+  SelectionCase run({}, 45, 600,
+                    {drift_in_time(SynthesisSite::leg, "joint_mm", {0}, 0.02), drift_in_time(SynthesisSite::leg, "joint_mm", {3}, -0.015)});
+  const DiscoveredLegDrift per_leg;
+  const DiscoveredFrameDrift frame;
+  SelectionResult r = kept_on_legs(run, {{&per_leg, 0}, {&per_leg, 3}});
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&per_leg);
+  candidates.push_back(&frame);
+  const std::vector<RivalReading> decided =
+      decide_leg_terms_as_one_reading(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  EXPECT_TRUE(decided.empty());
+  ASSERT_EQ(r.terms.size(), 2u);
+  EXPECT_EQ(r.terms[0].effect, &per_leg);
+  EXPECT_EQ(r.terms[1].effect, &per_leg);
 }
