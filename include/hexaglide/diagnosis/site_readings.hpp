@@ -32,6 +32,18 @@ std::vector<std::shared_ptr<const PhysicsEffect>> site_readings(const PhysicsEff
 // Empty unless the source reads the pose (signal family "pose") at a site other than the geometry.
 std::vector<std::shared_ptr<const PhysicsEffect>> signal_site_readings(const PhysicsEffect& source, const EffectSignals& signals);
 
+// The readings of a per-leg effect's own basis series at the shared sites (all legs, the
+// measurement, the geometry; as site_readings reads a response there), when it is one series on
+// every leg of `legs` (a one-coefficient effect whose basis does not depend on the leg, such as a
+// screw's thermal growth along the temperature or time): the same signal read at one shared site
+// instead of leg by leg. The series is normalised to max |g| = 1 and shaped by the source's
+// constants only (its constant count; the coefficients are the reading's own). Empty for a source
+// not at the leg site, with more than one coefficient per leg, on fewer than two legs, or whose
+// basis differs between the legs (a backlash follows each leg's own direction of travel).
+std::vector<std::shared_ptr<const PhysicsEffect>> leg_response_site_readings(const PhysicsEffect& source,
+                                                                             const std::vector<int>& legs,
+                                                                             const EffectSignals& signals);
+
 // The readings of a per-leg effect's response on one leg along the other signals of that leg: the
 // joint of leg `leg` (0-based) drifting in proportion to one signal from its value at the first
 // stop, dq = c * (x(stop) - x(first stop)), one coefficient, no constant. The signals: the leg's

@@ -1013,6 +1013,9 @@ std::vector<int> coefficient_offsets(const std::vector<EffectTerm>& terms) {
 // mean's magnitude.
 constexpr double kSharedMaxSpread = 0.5;
 constexpr int kSharedMinLegs = 4;
+// A library per-leg effect on this many legs or more is also weighed against the shared readings
+// of its signal family (decide_shared_readings' family rule).
+constexpr int kLabelMinLegs = 2;
 
 bool alike_on_legs(const CalibrationFit& fit, const PhysicsEffect* effect) {
   const std::vector<EffectTerm>& terms = fit.model.terms;
@@ -1050,7 +1053,19 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
   const std::vector<const PhysicsEffect*> kept = distinct_effects(selection.terms);
   for (const PhysicsEffect* effect : kept) {
     if (!effect->library() || effect->site() != ModelSite::leg) continue;
-    if (!alike_on_legs(selection.fit, effect)) continue;
+    // Alike coefficients on most legs: every shared reading competes (fewer coefficients win a
+    // tie). Otherwise, on two legs or more: the shared readings of the effect's own signal family
+    // (the same signal read at one shared site) compete by the site decision's rule.
+    const bool alike = alike_on_legs(selection.fit, effect);
+    int on_legs = 0;
+    for (const EffectTerm& t : selection.terms) on_legs += t.effect == effect ? 1 : 0;
+    if (!alike && on_legs < kLabelMinLegs) continue;
+    const std::string own_family = effect->signal_family(*problem.signals);
+    // The parameters a reading counts beyond the base: coefficients (the alike rule), plus each
+    // effect's constants once (the family rule, as the site decision counts them).
+    auto extra_parameters = [&](const PhysicsEffect* e, int terms) {
+      return e->parameters_per_leg() * terms + (alike ? 0 : e->constant_count());
+    };
     Reading own;
     own.effect = effect;
     std::vector<EffectTerm> base;
@@ -1061,6 +1076,7 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
         own.coefficients += effect->parameters_per_leg();
       }
     }
+    if (!alike) own.coefficients += effect->constant_count();
     own.terms = selection.terms;
     own.fit = selection.fit;
     own.heldout = selection.heldout;
@@ -1079,12 +1095,24 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
       bool in_model = false;
       for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
       if (in_model) continue;
+      if (!alike && c->signal_family(*problem.signals) != own_family) continue;
       Screening s = screen_family(problem, base_fit, l, c, options.min_bic_decrease);
       if (s.effect && s.bic_change <= -options.min_bic_decrease) shared.push_back(std::move(s));
     }
     constexpr size_t kMaxShared = 3;
     std::sort(shared.begin(), shared.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });
     if (shared.size() > kMaxShared) shared.resize(kMaxShared);
+    if (!alike) {
+      // The family rule: the library effect's own series read at the shared sites, beside the
+      // dictionary's shared candidates of its family.
+      for (const std::shared_ptr<const PhysicsEffect>& e : leg_response_site_readings(*effect, own.legs, *problem.signals)) {
+        Screening s = screen_effect(problem, base_fit, l, e.get(), options.min_bic_decrease);
+        if (!s.effect || !(s.bic_change <= -options.min_bic_decrease)) continue;
+        s.effect = e.get();
+        s.owned = e;
+        shared.push_back(std::move(s));
+      }
+    }
     std::vector<Reading> readings;
     readings.reserve(2 * shared.size());
     for (const Screening& s : shared) {
@@ -1093,7 +1121,7 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
       a.owned = s.owned;
       a.terms = base;
       a.terms.push_back({s.effect, -1});
-      a.coefficients = s.effect->parameters_per_leg();
+      a.coefficients = extra_parameters(s.effect, 1);
       a.fit = fit_calibration(problem, a.terms, training, base_fit.model);
       a.heldout = evaluate_model(problem, a.fit.model, heldout);
       // The library effect screened again with the shared reading in the model: one leg's
@@ -1109,10 +1137,25 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
           b.legs = own_again.legs;
           b.terms = a.terms;
           for (int leg : own_again.legs) b.terms.push_back({own_again.effect, leg});
-          b.coefficients = a.coefficients + own_again.effect->parameters_per_leg() * static_cast<int>(own_again.legs.size());
+          b.coefficients = a.coefficients + extra_parameters(own_again.effect, static_cast<int>(own_again.legs.size()));
           b.fit = fit_calibration(problem, b.terms, training, a.fit.model);
           b.heldout = evaluate_model(problem, b.fit.model, heldout);
           b.departure = b.fit.model.geometry_delta.squaredNorm();
+          if (!alike) {
+            // The family rule: the library effect on its fewer legs must earn its place beside the
+            // shared reading, and the shared reading beside it (the library effect on those legs
+            // alone, refitted): else the pair is no reading of one shared signal.
+            std::vector<EffectTerm> alone = base;
+            for (int leg : own_again.legs) alone.push_back({own_again.effect, leg});
+            const CalibrationFit alone_fit = fit_calibration(problem, alone, training, base_fit.model);
+            const ModelEvaluation alone_heldout = evaluate_model(problem, alone_fit.model, heldout);
+            if (!earns_its_place(a.heldout, b.heldout, options) || !earns_its_place(alone_heldout, b.heldout, options)) {
+              if (b.owned) selection.owned.push_back(b.owned);
+              a.departure = a.fit.model.geometry_delta.squaredNorm();
+              readings.push_back(std::move(a));
+              continue;
+            }
+          }
           // Both readings compete (their owned effects go into selection.owned below).
           readings.push_back(std::move(a));
           readings.back().departure = readings.back().fit.model.geometry_delta.squaredNorm();
@@ -1128,7 +1171,19 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     // significantly better, or as well (within 0.5 %) with fewer coefficients: alike coefficients
     // on every leg are one shared effect unless the held-out stops say otherwise.
     const Reading* winner = &own;
+    bool family_tie = false;
+    if (!alike) {
+      // The family rule: the site decision among the library reading and its rivals (the lowest
+      // held-out RMS; among readings tied with it the fewer parameters, then the lower training
+      // criterion) picks the reading; a tie with its runner-up is reported as a tie.
+      std::vector<ReadingScore> scores{score_of(own)};
+      for (const Reading& r : readings) scores.push_back(score_of(r));
+      const SiteDecision d = decide_site(scores, options.rival_min_heldout_z, kTieRelative);
+      if (d.winner > 0) winner = &readings[static_cast<size_t>(d.winner - 1)];
+      family_tie = d.tie;
+    }
     for (const Reading& r : readings) {
+      if (!alike) break;
       const double rms = judged_rms(r.heldout);
       const bool better = earns_its_place(own.heldout, r.heldout, options);
       // As well: not significantly worse on the paired held-out errors (a tie is a tie).
@@ -1140,13 +1195,21 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     const Reading* runner = runner_up_of(readings, own, winner, options);
     const double z = heldout_improvement_z(runner->heldout, winner->heldout);
     std::string evidence =
-        "alike coefficients of " + candidate_text(effect, own.legs) +
-        " weighed against shared readings (common, geometric, platform, measurement) and one leg's library effect "
-        "with a shared reading, refitted on the training stops: held-out RMS " +
+        (alike ? "alike coefficients of " + candidate_text(effect, own.legs) +
+                     " weighed against shared readings (common, geometric, platform, measurement) and one leg's library effect "
+                     "with a shared reading"
+               : candidate_text(effect, own.legs) + " weighed against the shared readings of its signal family (" + own_family +
+                     ") and the library effect on fewer legs with a shared reading") +
+        ", refitted on the training stops: held-out RMS " +
         format_number("%.3f um", 1000.0 * judged_rms(winner->heldout)) + " with this reading against " +
         format_number("%.3f um", 1000.0 * judged_rms(runner->heldout)) + " with the runner-up (paired z = " +
         format_number("%.2f", z) + "), " + std::to_string(winner->coefficients) + " against " +
-        std::to_string(runner->coefficients) + " coefficients";
+        std::to_string(runner->coefficients) + (alike ? " coefficients" : " parameters (coefficients and constants)");
+    if (family_tie) {
+      evidence += winner == &own ? "; a tie with the shared reading: the library name stays, not proven"
+                                 : "; a tie with the library reading, decided by the site decision's rule (parameters, then "
+                                   "the training information criterion)";
+    }
     const bool distinguishable = !(tied_readings(*winner, *runner, options) && winner->effect->site() != runner->effect->site());
     if (!distinguishable) evidence += "; " + indistinguishable_sites_text(winner->effect->site(), runner->effect->site());
     for (const Reading& r : readings) {
@@ -1168,7 +1231,9 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
         for (const RivalReading& o : out) noted = noted || o.kept == t.effect;
         if (!in_base && !noted) out.push_back({t.effect, runner_text, evidence, distinguishable, runner->effect->site()});
       }
-    } else {
+    } else if (alike || family_tie) {
+      // (The family rule notes only a tie: a library effect its family's shared readings do not
+      // approach keeps the note of its earlier decisions.)
       out.push_back({effect, runner_text, evidence + "; the library effect is kept on these legs", distinguishable,
                      runner->effect->site()});
     }

@@ -20,6 +20,9 @@ class SiteReading final : public PhysicsEffect {
       : source_(&source), site_(site), g_(std::move(g)), pose_name_(pose_name), pose_index_(pose_index) {
     name_ = pose_name.empty() ? std::string(source.name()) + "_at_" + to_string(site) : "bar_length_with_pose_" + pose_name;
     source_parameters_ = pose_name.empty() ? source.parameters_per_leg() + source.constant_count() : 0;
+    // A per-leg source's own basis (leg_response_site_readings): the series was shaped by its
+    // constants only, not by its coefficients.
+    if (pose_name.empty() && source.site() == ModelSite::leg) source_parameters_ = source.constant_count();
     source_formula_ = pose_name.empty() ? source.formula(signals) : "(" + pose_name + " - its mean over the stops)";
     signal_name_ = pose_name.empty() ? source.signal_name(signals) : pose_name;
     family_ = source.signal_family(signals);
@@ -213,6 +216,32 @@ std::vector<std::shared_ptr<const PhysicsEffect>> signal_site_readings(const Phy
     if (!(largest > 0.0)) continue;
     for (double& v : g) v /= largest;
     out.push_back(std::make_shared<SiteReading>(source, ModelSite::geometry, std::move(g), signals, kNames[c], c));
+  }
+  return out;
+}
+
+std::vector<std::shared_ptr<const PhysicsEffect>> leg_response_site_readings(const PhysicsEffect& source,
+                                                                             const std::vector<int>& legs,
+                                                                             const EffectSignals& signals) {
+  const int n = signals.stop_count();
+  if (source.site() != ModelSite::leg || source.parameters_per_leg() != 1 || legs.size() < 2 || n < 2) return {};
+  std::vector<double> g(n, 0.0);
+  double largest = 0.0, spread = 0.0;
+  for (int stop = 0; stop < n; ++stop) {
+    double b = 0.0;
+    for (size_t i = 0; i < legs.size(); ++i) {
+      if (legs[i] < 0 || legs[i] >= kLegCount) return {};
+      source.basis(signals, stop, legs[i], &b);
+      if (i == 0) g[stop] = b;
+      spread = std::max(spread, std::abs(b - g[stop]));
+    }
+    largest = std::max(largest, std::abs(g[stop]));
+  }
+  if (!(largest > 0.0) || spread > 1e-6 * largest) return {};  // not one series on its legs
+  for (double& v : g) v /= largest;
+  std::vector<std::shared_ptr<const PhysicsEffect>> out;
+  for (ModelSite target : {ModelSite::all_legs, ModelSite::measurement, ModelSite::geometry}) {
+    out.push_back(std::make_shared<SiteReading>(source, target, g, signals));
   }
   return out;
 }
