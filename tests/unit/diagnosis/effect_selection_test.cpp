@@ -8,6 +8,7 @@
 #include "hexaglide/number_text.hpp"
 #include "hexaglide/study/paper_reference.hpp"
 #include "hexaglide/diagnosis/recording_synthesis.hpp"
+#include "hexaglide/diagnosis/site_readings.hpp"
 
 using namespace hexaglide;
 
@@ -739,4 +740,68 @@ TEST(EffectSelection, PerLegTermsThatNoSharedReadingExplainsStay) {
   ASSERT_EQ(r.terms.size(), 2u);
   EXPECT_EQ(r.terms[0].effect, &per_leg);
   EXPECT_EQ(r.terms[1].effect, &per_leg);
+}
+
+namespace {
+
+// The instrument's frame moving along x in proportion to the temperature rise (the floor under
+// tracker and machine growing with the hall): d x_measured = size * (T - 20 C).
+ConcealedEffect frame_with_temperature(double size_mm_per_K) {
+  ConcealedEffect c;
+  c.effect = "frame_with_temperature";
+  c.site = SynthesisSite::measurement;
+  c.target = "frame_x_mm";
+  c.size = size_mm_per_K;
+  c.size_unit = "mm_per_K";
+  SignalFactor f;
+  f.signal = "temperature_rise_K";
+  c.factors = {f};
+  return c;
+}
+
+}  // namespace
+
+TEST(EffectSelection, ALibraryEffectOnSeveralLegsGivesWayToTheSharedReadingOfItsSignal) {
+  // The frame moves along x with the temperature; the selection read it as thermal_growth on legs
+  // 2, 5 and 6. The same series read at the instrument (the family rule of decide_shared_readings)
+  // predicts the held-out stops better and takes the finding; the library effect is its runner-up.
+  SelectionCase run({}, 46, 600, {frame_with_temperature(0.010)});
+  const PhysicsEffect* thermal = find_physics_effect("thermal_growth");
+  ASSERT_NE(thermal, nullptr);
+  SelectionResult r = kept_on_legs(run, {{thermal, 1}, {thermal, 4}, {thermal, 5}});
+  const std::vector<RivalReading> decided =
+      decide_shared_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(std::string(decided[0].kept->name()), "thermal_growth_at_measurement") << decided[0].evidence;
+  EXPECT_EQ(decided[0].runner_up, "thermal_growth on legs 2,5,6");
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect->site(), ModelSite::measurement);
+  EXPECT_FALSE(r.terms[0].effect->library());
+}
+
+TEST(EffectSelection, ATrueLibraryEffectOnTwoLegsKeepsItsLabelAgainstTheSharedReadings) {
+  // Legs 1 and 4 grow with the temperature: the shared readings of the temperature (the series at
+  // the instrument, every leg, the bars) predict the held-out stops worse, and the label stays.
+  SelectionCase run({{"thermal_growth", {0, 3}, 0.004}}, 47);
+  const PhysicsEffect* thermal = find_physics_effect("thermal_growth");
+  SelectionResult r = kept_on_legs(run, {{thermal, 0}, {thermal, 3}});
+  const std::vector<RivalReading> decided =
+      decide_shared_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  for (const RivalReading& d : decided) EXPECT_EQ(d.kept, thermal) << d.evidence;
+  ASSERT_EQ(r.terms.size(), 2u);
+  EXPECT_EQ(r.terms[0].effect, thermal);
+  EXPECT_EQ(r.terms[1].effect, thermal);
+}
+
+TEST(EffectSelection, ALibraryBacklashOnTwoLegsHasNoSharedSeriesAndStays) {
+  // Backlash follows each leg's own direction of travel: no one series to read at a shared site,
+  // and no shared candidate of its family in the library: nothing is decided.
+  SelectionCase run({{"backlash", {1, 4}, 0.006}}, 48);
+  const PhysicsEffect* backlash = find_physics_effect("backlash");
+  SelectionResult r = kept_on_legs(run, {{backlash, 1}, {backlash, 4}});
+  EXPECT_TRUE(leg_response_site_readings(*backlash, {1, 4}, run.signals).empty());
+  const std::vector<RivalReading> decided =
+      decide_shared_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  EXPECT_TRUE(decided.empty());
+  EXPECT_EQ(r.terms.size(), 2u);
 }

@@ -182,3 +182,34 @@ TEST(SiteReadings, OnlySignalsCorrelatedWithTheResponseAreRead) {
   const Source shared(ModelSite::all_legs, "time");
   EXPECT_TRUE(leg_signal_readings(shared, 0, s).empty());
 }
+
+TEST(SiteReadings, APerLegSeriesAlikeOnItsLegsIsReadAtTheSharedSites) {
+  // c·t on every leg: one series, read at every leg together, the instrument and the bars, each
+  // counting the source's constants only (none here); its value at a stop is g = t / max t.
+  const EffectSignals s = signals_of(11);
+  const Source source(ModelSite::leg, "time");
+  const auto readings = leg_response_site_readings(source, {1, 4}, s);
+  ASSERT_EQ(readings.size(), 3u);
+  EXPECT_EQ(readings[0]->site(), ModelSite::all_legs);
+  EXPECT_EQ(readings[1]->site(), ModelSite::measurement);
+  EXPECT_EQ(readings[2]->site(), ModelSite::geometry);
+  for (const auto& r : readings) {
+    EXPECT_EQ(r->constant_count(), 0);
+    EXPECT_EQ(r->signal_family(s), "time");
+  }
+  double b = 0.0;
+  readings[0]->basis(s, 5, 2, &b);
+  EXPECT_NEAR(b, 0.5, 1e-12);
+  std::vector<double> a(18, 0.0);
+  readings[1]->pose_basis(s, 10, ParameterJacobian::Zero(), a.data());
+  EXPECT_NEAR(a[0], 1.0, 1e-12);
+  EXPECT_NEAR(a[7], 1.0, 1e-12);
+  EXPECT_NEAR(a[14], 1.0, 1e-12);
+}
+
+TEST(SiteReadings, APerLegSeriesThatDiffersByLegOrActsOnOneLegIsNotReadElsewhere) {
+  const EffectSignals s = signals_of(11);
+  EXPECT_TRUE(leg_response_site_readings(Source(ModelSite::leg, "time", true), {1, 4}, s).empty());
+  EXPECT_TRUE(leg_response_site_readings(Source(ModelSite::leg, "time"), {3}, s).empty());
+  EXPECT_TRUE(leg_response_site_readings(Source(ModelSite::measurement, "time"), {1, 4}, s).empty());
+}
