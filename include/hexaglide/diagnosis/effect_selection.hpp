@@ -209,7 +209,15 @@ std::vector<RivalReading> decide_rival_readings(CalibrationProblem& problem, Sel
 // unless a rival predicts the held-out stops significantly better (rival_min_heldout_z and
 // min_heldout_improvement) or as well (not significantly worse: decide_site's tie) with fewer coefficients; among
 // those the lowest held-out RMS wins, ties (0.5 %) going to fewer coefficients. The loser is the
-// runner-up. `selection` is updated in place as by decide_rival_readings.
+// runner-up.
+// The family rule: a library per-leg effect on two legs or more (coefficients not alike on four)
+// is weighed against the shared readings of its own signal family: the dictionary's candidates of
+// that family at a shared site and its own basis series read at the shared sites
+// (leg_response_site_readings), each fitted in its place and also with the library effect screened
+// again beside it on fewer legs (that pair only where each of the two earns its place beside the
+// other, earns_its_place). decide_site picks among the library reading and its rivals (parameters:
+// coefficients plus each effect's constants once); a tie between the winner and its runner-up is
+// said in the evidence. `selection` is updated in place as by decide_rival_readings.
 std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, SelectionResult& selection,
                                                  const std::vector<const PhysicsEffect*>& candidates,
                                                  const std::vector<int>& training, const std::vector<int>& heldout,
