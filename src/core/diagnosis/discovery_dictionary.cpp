@@ -1,6 +1,7 @@
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
 #include "hexaglide/diagnosis/local_bases.hpp"
 #include "hexaglide/diagnosis/measurement_lag_families.hpp"
+#include "hexaglide/diagnosis/geometry_signal_families.hpp"
 #include "hexaglide/diagnosis/rotation_families.hpp"
 #include "hexaglide/diagnosis/signal_families.hpp"
 #include "hexaglide/diagnosis/time_onset_families.hpp"
@@ -1636,6 +1637,8 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
   add_measurement_lag_families(s, out);
   // The rotation, of the platform or the instrument's frame, along every signal (rotation_families.hpp).
   add_rotation_families(s, nominal.home.components(), out);
+  // One leg's geometric dimension moving with one of its signals (geometry_signal_families.hpp).
+  add_geometry_signal_families(s, nominal, out);
   return out;
 }
 
