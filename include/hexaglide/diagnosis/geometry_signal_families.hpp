@@ -40,13 +40,16 @@ struct GeometryCandidate {
 };
 
 // The pre-scan. For every leg, dimension and signal the recording has (reversal_travel at
-// s0 = 1, 3 and 10 mm, the best kept): a_k = c_k·(x_k − x̄), c_k the position part of the nominal
-// geometry's J_x_params at stop k times the dimension's direction in the parameter space, x̄ the
-// mean over the stops whose geometry-calibrated position residual r_k is finite (c_k·x̄ is a
-// static deviation, which the calibration has already taken); T = (Σ a_k·r_k)² / (σ² Σ |a_k|²),
-// σ² the residual's variance per component. Kept: T above 30 (χ²₁ tail 4e-8, a false alarm
-// below 2e-5 over the ≈ 300 tests), the `count` strongest, strongest first. Empty with fewer than
-// 50 such stops or no residual.
+// s0 = 1, 3 and 10 mm, the best kept): c_k the position part of the nominal geometry's J_x_params
+// at stop k times the dimension's direction in the parameter space, j_k that of the leg's joint
+// zero offset (the leg's joint moving along its axis), x_k the signal less its mean over the stops
+// whose geometry-calibrated position residual r_k is finite (the mean is a static deviation, which
+// the calibration has already taken); a_k = (c_k − α·j_k)·x_k, α the least-squares share of
+// j_k·x_k in c_k·x_k, so that what a joint-site reading of the same leg and signal (a backlash, a
+// lost motion, a thermal growth, a compliance) explains does not count; T = (Σ a_k·r_k)² /
+// (σ² Σ |a_k|²), σ² the residual's variance per component. Kept: T above 30 (χ²₁ tail 4e-8, a
+// false alarm below 2e-5 over the ≈ 300 tests), the `count` strongest, strongest first. Empty
+// with fewer than 50 such stops or no residual.
 std::vector<GeometryCandidate> geometry_signal_candidates(const EffectSignals& signals, const Geometry& nominal,
                                                           int count = 3);
 

@@ -293,6 +293,8 @@ std::vector<GeometryCandidate> geometry_signal_candidates(const EffectSignals& s
 
   // Position columns c_k of every leg's dimensions at every used stop: cols[(leg*7 + d)*m + i].
   std::vector<Vector3> cols(static_cast<size_t>(kLegCount) * kDimensions * m, Vector3::Zero());
+  // The leg's own joint moving along its axis (its zero offset's column): the joint-site reading.
+  std::vector<Vector3> joint_cols(static_cast<size_t>(kLegCount) * m, Vector3::Zero());
   std::vector<ParameterVector> dirs(kLegCount * kDimensions);
   for (int leg = 0; leg < kLegCount; ++leg) {
     for (int d = 0; d < kDimensions; ++d) dirs[leg * kDimensions + d] = dimension_direction(g, leg, kAllDimensions[d]);
@@ -302,6 +304,7 @@ std::vector<GeometryCandidate> geometry_signal_candidates(const EffectSignals& s
     const int k = stops[i];
     if (!jacobian_x_params(g, s.nominal_poses[k], s.q_mm[k], J)) continue;
     for (int j = 0; j < kLegCount * kDimensions; ++j) cols[static_cast<size_t>(j) * m + i] = (J * dirs[j]).head<3>();
+    for (int leg = 0; leg < kLegCount; ++leg) joint_cols[static_cast<size_t>(leg) * m + i] = J.col(param::joint_offset + leg).head<3>();
   }
   const std::vector<JointVector> usage_m = accumulated_travel_m(s);
 
@@ -330,14 +333,24 @@ std::vector<GeometryCandidate> geometry_signal_candidates(const EffectSignals& s
         }
         if (!(spread > 1e-18 * m)) continue;
         for (int d = 0; d < kDimensions; ++d) {
+          // The part of a_k that the same signal along the leg's own joint axis (a joint-site
+          // reading: a backlash, a lost motion, a thermal growth, a compliance of that leg) cannot
+          // give: a_k = (c_k − α·j_k)·x_k, α the least-squares share of j_k·x_k in c_k·x_k.
           const Vector3* c = &cols[static_cast<size_t>(leg * kDimensions + d) * m];
-          double h = 0.0, G = 0.0;
+          const Vector3* jc = &joint_cols[static_cast<size_t>(leg) * m];
+          double hc = 0.0, hj = 0.0, cc = 0.0, cj = 0.0, jj = 0.0;
           for (int i = 0; i < m; ++i) {
-            const Vector3 a = c[i] * x[i];
-            h += a.dot(s.geometry_residual[stops[i]].head<3>() - mean);
-            G += a.squaredNorm();
+            const Vector3 r = s.geometry_residual[stops[i]].head<3>() - mean;
+            const double x2 = x[i] * x[i];
+            hc += x[i] * c[i].dot(r);
+            hj += x[i] * jc[i].dot(r);
+            cc += x2 * c[i].squaredNorm();
+            cj += x2 * c[i].dot(jc[i]);
+            jj += x2 * jc[i].squaredNorm();
           }
-          if (!(G > 0.0)) continue;
+          const double alpha = jj > 0.0 ? cj / jj : 0.0;
+          const double h = hc - alpha * hj, G = cc - 2.0 * alpha * cj + alpha * alpha * jj;
+          if (!(G > 1e-9 * cc)) continue;
           const double T = h * h / (G * var);
           if (T > per_dim[d].statistic) per_dim[d] = {leg, kAllDimensions[d], sig, constant, T};
         }
