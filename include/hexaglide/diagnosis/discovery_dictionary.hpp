@@ -62,6 +62,10 @@ namespace hexaglide {
 // The measurement lag whose part changes with a signal (the temperature and its lags, the load,
 // time, each covariate, a step from one stop on) is added by add_measurement_lag_families
 // (measurement_lag_families.hpp).
+// One leg's geometric dimension (base anchor radial or tangential, axis tilt, platform joint x, y,
+// z) moving with one of that leg's signals (its direction, the saturating travel since reversal,
+// the temperature, its axial force, time, its accumulated travel), for the strongest candidates of
+// a matched-filter pre-scan, is added by add_geometry_signal_families (geometry_signal_families.hpp).
 // Terms whose signals the recording lacks are not made.
 std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const EffectSignals& signals,
                                                                         const Geometry& nominal);
