@@ -11,6 +11,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
 
 #include "hexaglide/kinematics/jacobians.hpp"
