@@ -494,13 +494,14 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     }
     // A term read at another site can leave the terms kept beside it redundant.
     if (distinct_effects(selection.terms) != before_sites) prune_selection(problem, selection, training, heldout, selection_options);
-    // A library effect on most legs with alike coefficients against shared readings.
     // Discovered per-leg terms on several legs against one shared reading and a library effect
     // (before the shared readings: a library effect it brings in on most legs is weighed there).
     for (const RivalReading& r :
          decide_leg_terms_as_one_reading(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
     }
+    // A library effect on several legs (alike coefficients on most legs, or any on two or more)
+    // against the shared readings of its signal.
     for (const RivalReading& r :
          decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
