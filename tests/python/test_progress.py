@@ -101,10 +101,16 @@ def test_progress_from_a_worker_thread(prototype):
 
 
 def interrupted_after(seconds, call):
-    """Runs call() in the main thread with a simulated Ctrl-C after `seconds`; (raised, elapsed s)."""
+    """Runs call() in the main thread with a simulated Ctrl-C after `seconds`; (raised, elapsed s).
+
+    With Python's own SIGINT handler for the duration: an earlier test's event loop (the notebook
+    tests' nbclient adds an asyncio SIGINT handler, which does not raise) must not decide whether
+    Ctrl-C reaches the batch."""
     import _thread
+    import signal
     import time
 
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(seconds, _thread.interrupt_main)
     t0 = time.perf_counter()
     timer.start()
@@ -115,6 +121,7 @@ def interrupted_after(seconds, call):
         raised = True
     finally:
         timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     return raised, time.perf_counter() - t0
 
 
