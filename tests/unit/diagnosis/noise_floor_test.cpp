@@ -347,7 +347,9 @@ TEST(NoiseFloor, AFrictionGrowingWithTheLoadOnOneLegIsPairedOnDirectionAndLoad) 
     for (size_t k = 0; k < s.r.size(); ++k) s.r[k] += along * -1.2e-4 * s.signals.direction[k][2] * (load[k] - mean);
     const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
     for (const DifferenceCandidate& c : e.candidates) {
-      if (c.pairing != "all_signals") EXPECT_GT(c.sigma, 1.2 * 0.006) << c.pairing << " seed " << seed;
+      if (c.pairing != "all_signals") {
+        EXPECT_GT(c.sigma, 1.2 * 0.006) << c.pairing << " seed " << seed;
+      }
     }
     EXPECT_EQ(e.pairing, "all_signals") << "seed " << seed;
     EXPECT_LT(e.sigma, 1.2 * 0.006) << "seed " << seed;
