@@ -172,6 +172,11 @@ discovery_check_synthesis_test(sealed7)
 discovery_scores(discovery_sealed8_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed8_scores.cpp
   acceptance/discovery_sealed8_cases.cpp)
 discovery_check_synthesis_test(sealed8)
+# The ninth SEALED set (issue 12, round 11): as the eighth, built only when asked for; the coordinator
+# runs build/tests/discovery_sealed9_scores once, after the merge; ctest runs only its --check-synthesis.
+discovery_scores(discovery_sealed9_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed9_scores.cpp
+  acceptance/discovery_sealed9_cases.cpp)
+discovery_check_synthesis_test(sealed9)
 add_test(NAME example.synth_effect_spec COMMAND hexaglide synth --stops 200 --effect-spec
   ${PROJECT_SOURCE_DIR}/examples/recordings/concealed-effects.spec.json --out ${CMAKE_CURRENT_BINARY_DIR}/concealed.csv
   --truth ${CMAKE_CURRENT_BINARY_DIR}/concealed.truth.json)
