@@ -51,9 +51,9 @@ std::vector<DiscoveryCase> make_sealed9_cases() {
     // 700 random stops, 4.5 µm, no rotation columns.
     SynthesisOptions o = recording(seed, 700, 0.0045);
     o.record_rotation = false;
-    // One leg's double nut is preloaded by a disc spring of 150 N; a payload of more than about 150 N
-    // puts more than that on the nut, the spring gives and the halves part by the spring's free travel
-    // of 12 µm, the leg sinking by it: δq = −12 µm where load ≥ 150 N.
+    // One leg's double nut is preloaded by a disc spring; the nut's axial force grows with the payload
+    // and passes the spring's preload from about 150 N of payload on, the spring gives and the halves
+    // part by the spring's free travel of 12 µm, the leg sinking by it: δq = −12 µm where load ≥ 150 N.
     o.concealed = {concealed("disc_spring_preload_overcome_by_payload", SynthesisSite::leg, "joint_mm",
                              drawn_legs(seed, 901, 1), -0.012, "mm", "load",
                              {shaped("load_N", SignalForm::step, 150.0)}, {{"spring_preload_N", 150.0}})};
