@@ -266,6 +266,30 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
                                                                   const std::vector<int>& heldout,
                                                                   const SelectionOptions& options);
 
+// The final joint pass over the whole model, run once every other decision has settled its terms
+// (a library effect chosen before the discovered terms existed can keep legs, size or a label it
+// owes to an out-of-library effect beside it). Only when the model holds a discovered term; up to
+// three passes, each to a fixed point:
+//  1. every library effect's leg (a per-leg effect's coefficient on one leg; an effect at another
+//     site whole) must earn its place by the selection's own rule (select_effects: the training
+//     BIC lower by min_bic_decrease, the held-out error lower by min_heldout_z paired standard
+//     errors and its RMS by min_heldout_improvement) against the model without it, every other
+//     term present and refitted; where a discovered term acts on that leg, the model without it
+//     has that discovered term's family screened again (its constant and legs) when that lowers
+//     the training BIC. Of the units that do not earn their place the one whose removal raises the
+//     training BIC least is removed, and so on until every one earns it;
+//  2. every library per-leg effect's legs are screened again with every other term present (the
+//     selection's screening of 63 leg sets); a leg it adds is added only where the model with it
+//     earns it by the selection's rule;
+//  3. the discovered terms are eliminated by the same rule with the library effects final.
+// Each removal or addition appends a step saying why to selection.steps and is returned (the
+// step's runner_up/runner_up_legs: the effect on its former legs; for a library effect removed
+// whole, discovered_rival: the discovered term on that leg that takes its residual).
+std::vector<SelectionStep> final_joint_pass(CalibrationProblem& problem, SelectionResult& selection,
+                                            const std::vector<const PhysicsEffect*>& candidates,
+                                            const std::vector<int>& training, const std::vector<int>& heldout,
+                                            const SelectionOptions& options);
+
 // The paired z statistic of the per-stop squared error reduction from `before` to `after` (same
 // stops; the weighted position-and-rotation error where both evaluations have it, else the
 // position error): mean(d) / (sd(d)/sqrt(m)); 0 with fewer than two stops.

@@ -1654,4 +1654,266 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
   return dropped;
 }
 
+
+namespace {
+
+// One unit the final joint pass judges: an effect on one leg (a per-leg effect's coefficient on
+// that leg) or a whole effect at another site (leg -1).
+struct PassUnit {
+  const PhysicsEffect* effect = nullptr;
+  int leg = -1;
+};
+
+std::vector<EffectTerm> terms_without(const std::vector<EffectTerm>& terms, const PassUnit& u) {
+  std::vector<EffectTerm> out;
+  for (const EffectTerm& t : terms) {
+    if (!(t.effect == u.effect && (u.leg < 0 || t.leg == u.leg))) out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<int> legs_of_effect(const std::vector<EffectTerm>& terms, const PhysicsEffect* effect) {
+  std::vector<int> legs;
+  for (const EffectTerm& t : terms) {
+    if (t.effect == effect && t.leg >= 0) legs.push_back(t.leg);
+  }
+  std::sort(legs.begin(), legs.end());
+  return legs;
+}
+
+// The selection's own rule for a term (select_effects): `with` against `without`, the training
+// BIC lower by min_bic_decrease, the held-out error lower by min_heldout_z paired standard errors
+// and the held-out RMS by min_heldout_improvement.
+bool earns_by_selection_rule(const CalibrationFit& without_fit, const ModelEvaluation& without, const CalibrationFit& with_fit,
+                             const ModelEvaluation& with, const SelectionOptions& options) {
+  return with_fit.information_criterion - without_fit.information_criterion <= -options.min_bic_decrease &&
+         heldout_improvement_z(without, with) >= options.min_heldout_z &&
+         1.0 - judged_rms(with) / std::max(1e-300, judged_rms(without)) >= options.min_heldout_improvement;
+}
+
+bool acts_on_leg(const EffectTerm& t, int leg) {
+  if (t.leg == leg) return true;
+  const std::vector<int> acting = t.effect->acting_legs();
+  return std::find(acting.begin(), acting.end(), leg) != acting.end();
+}
+
+// A discovered term of `terms` acts on the leg.
+bool discovered_on_leg(const std::vector<EffectTerm>& terms, int leg) {
+  for (const EffectTerm& t : terms) {
+    if (!t.effect->library() && acts_on_leg(t, leg)) return true;
+  }
+  return false;
+}
+
+struct PassModel {
+  std::vector<EffectTerm> terms;
+  CalibrationFit fit;
+  ModelEvaluation heldout;
+  std::vector<std::shared_ptr<const PhysicsEffect>> owned;  // effects made at a fitted constant
+  const PhysicsEffect* rescreened = nullptr;  // a discovered term screened again (or a reading in the unit's place)
+};
+
+}  // namespace
+
+std::vector<SelectionStep> final_joint_pass(CalibrationProblem& problem, SelectionResult& selection,
+                                            const std::vector<const PhysicsEffect*>& candidates,
+                                            const std::vector<int>& training, const std::vector<int>& heldout,
+                                            const SelectionOptions& options) {
+  std::vector<SelectionStep> steps;
+  auto has_discovered = [&]() {
+    for (const EffectTerm& t : selection.terms) {
+      if (!t.effect->library()) return true;
+    }
+    return false;
+  };
+  if (!has_discovered()) return steps;
+  auto adopt = [&](PassModel&& m) {
+    for (auto& e : m.owned) selection.owned.push_back(std::move(e));
+    selection.terms = std::move(m.terms);
+    selection.fit = std::move(m.fit);
+    selection.heldout = std::move(m.heldout);
+  };
+  // The model without a unit. For a library effect's leg where a discovered term acts, that term
+  // is also screened again for its constant and legs in the model without the leg (its constant
+  // was chosen beside the library coefficient, or before it): the reading with the lower training
+  // BIC is the model without the unit.
+  auto model_without = [&](const PassUnit& u) {
+    PassModel m;
+    m.terms = terms_without(selection.terms, u);
+    m.fit = fit_calibration(problem, m.terms, training, selection.fit.model);
+    m.heldout = evaluate_model(problem, m.fit.model, heldout);
+    if (!u.effect->library() || u.leg < 0) return m;
+    for (const PhysicsEffect* d : distinct_effects(m.terms)) {
+      if (d->library() || d->constant_count() == 0) continue;
+      bool on_leg = false;
+      for (const EffectTerm& t : m.terms) on_leg = on_leg || (t.effect == d && acts_on_leg(t, u.leg));
+      if (!on_leg) continue;
+      const PhysicsEffect* family = nullptr;
+      for (const PhysicsEffect* c : candidates) {
+        if (!c->library() && same_family(c, d)) family = c;
+      }
+      if (!family) continue;
+      PassUnit whole{d, -1};
+      const std::vector<EffectTerm> base = terms_without(m.terms, whole);
+      const CalibrationFit base_fit = fit_calibration(problem, base, training, m.fit.model);
+      const Linearization l = linearize(problem, base_fit);
+      Screening s = screen_family(problem, base_fit, l, family, options.min_bic_decrease);
+      if (!s.effect || !(s.bic_change <= -options.min_bic_decrease)) continue;
+      std::vector<EffectTerm> terms = base;
+      if (s.effect->site() == ModelSite::leg) {
+        for (int leg : s.legs) terms.push_back({s.effect, leg});
+      } else {
+        terms.push_back({s.effect, -1});
+      }
+      CalibrationFit fit = fit_calibration(problem, terms, training, base_fit.model);
+      if (!(fit.information_criterion < m.fit.information_criterion)) continue;
+      m.heldout = evaluate_model(problem, fit.model, heldout);
+      m.terms = std::move(terms);
+      m.fit = std::move(fit);
+      if (s.owned) m.owned.push_back(s.owned);
+      m.rescreened = s.effect;
+    }
+    return m;
+  };
+  auto units_of = [&](bool library) {
+    std::vector<PassUnit> units;
+    for (const EffectTerm& t : selection.terms) {
+      if (t.effect->library() != library) continue;
+      if (t.effect->site() == ModelSite::leg) units.push_back({t.effect, t.leg});
+      else if (std::none_of(units.begin(), units.end(), [&](const PassUnit& u) { return u.effect == t.effect; })) {
+        units.push_back({t.effect, -1});
+      }
+    }
+    return units;
+  };
+  // Backward elimination over the units of one kind: the unit that earns least (the smallest rise
+  // of the training BIC without it) among those that do not earn their place is removed, until
+  // every one earns it. Returns whether anything was removed.
+  auto eliminate = [&](bool library) {
+    bool removed_any = false;
+    for (;;) {
+      const std::vector<PassUnit> units = units_of(library);
+      bool found = false;
+      PassUnit weakest;
+      PassModel weakest_model;
+      double weakest_rise = std::numeric_limits<double>::infinity();
+      for (const PassUnit& u : units) {
+        PassModel m = model_without(u);
+        if (earns_by_selection_rule(m.fit, m.heldout, selection.fit, selection.heldout, options)) {
+          // It earns its place against the model without it. On a leg a discovered term already
+          // acts on, the leg's residual is out of the library's reach in part: a discovered
+          // reading of that leg in its place takes it when the library coefficient does not earn
+          // its place against that reading by the same rule and the held-out stops prefer the
+          // reading (its RMS lower), the training stops not saying the opposite (its BIC not
+          // higher by min_bic_decrease).
+          if (!library || u.leg < 0 || !discovered_on_leg(m.terms, u.leg)) continue;
+          LabelRival r = discovered_rival_in_place(problem, candidates, m.terms, m.fit, {u.leg}, selection.heldout,
+                                                   std::numeric_limits<int>::max(), training, heldout, options);
+          if (!r.effect || earns_by_selection_rule(r.fit, r.heldout, selection.fit, selection.heldout, options) ||
+              !(judged_rms(r.heldout) < judged_rms(selection.heldout)) ||
+              r.fit.information_criterion > selection.fit.information_criterion + options.min_bic_decrease) {
+            continue;
+          }
+          m.terms = std::move(r.terms);
+          m.fit = std::move(r.fit);
+          m.heldout = std::move(r.heldout);
+          if (r.owned) m.owned.push_back(r.owned);
+          m.rescreened = r.effect;
+        }
+        const double rise = m.fit.information_criterion - selection.fit.information_criterion;
+        if (!found || rise < weakest_rise) {
+          found = true;
+          weakest = u;
+          weakest_rise = rise;
+          weakest_model = std::move(m);
+        }
+      }
+      if (!found) return removed_any;
+      const std::vector<int> former_legs = legs_of_effect(selection.terms, weakest.effect);
+      SelectionStep step = label_step(weakest.effect, weakest.leg >= 0 ? std::vector<int>{weakest.leg} : std::vector<int>{},
+                                      selection.fit, selection.heldout, weakest_model.fit, weakest_model.heldout);
+      step.runner_up = weakest.effect;
+      step.runner_up_legs = former_legs;
+      // The reading that takes the residual: the effect on its other legs, else a discovered term
+      // acting on the leg (the re-screened one first).
+      const bool effect_stays = std::any_of(weakest_model.terms.begin(), weakest_model.terms.end(),
+                                            [&](const EffectTerm& t) { return t.effect == weakest.effect; });
+      if (!effect_stays && library) {
+        step.discovered_rival = weakest_model.rescreened;
+        for (const EffectTerm& t : weakest_model.terms) {
+          if (!step.discovered_rival && !t.effect->library() && weakest.leg >= 0 && acts_on_leg(t, weakest.leg)) {
+            step.discovered_rival = t.effect;
+          }
+        }
+      }
+      const double z = heldout_improvement_z(weakest_model.heldout, selection.heldout);
+      step.reason = candidate_text(weakest.effect, former_legs) + ": " +
+                    (weakest.leg >= 0 && former_legs.size() > 1 ? "leg " + std::to_string(weakest.leg + 1) + " removed"
+                                                                 : std::string("removed")) +
+                    " in the final joint pass: with every other term of the final model present" +
+                    (weakest_model.rescreened ? " (" + candidate_text(weakest_model.rescreened, legs_of_effect(weakest_model.terms, weakest_model.rescreened)) +
+                                                    " screened again without it)"
+                                              : std::string()) +
+                    " it does not earn its place by the selection's rule (training BIC " +
+                    format_number("%+.1f", -weakest_rise) + " with it, held-out RMS " +
+                    format_number("%.3f", 1000.0 * judged_rms(selection.heldout)) + " against " +
+                    format_number("%.3f um", 1000.0 * judged_rms(weakest_model.heldout)) + " without, paired z = " +
+                    format_number("%.2f", z) + ")";
+      selection.steps.push_back(step);
+      steps.push_back(step);
+      adopt(std::move(weakest_model));
+      removed_any = true;
+    }
+  };
+  // A library per-leg effect's legs screened again with every other term present (the selection's
+  // screening, every leg needed by min_bic_decrease); a leg the screening adds is added only if
+  // the model with it earns it by the selection's rule, the best screened first.
+  auto extend = [&]() {
+    bool added_any = false;
+    for (const PhysicsEffect* e : distinct_effects(selection.terms)) {
+      if (!e->library() || e->site() != ModelSite::leg) continue;
+      const std::vector<int> legs = legs_of_effect(selection.terms, e);
+      const std::vector<EffectTerm> base = terms_without(selection.terms, {e, -1});
+      const CalibrationFit base_fit = fit_calibration(problem, base, training, selection.fit.model);
+      const Linearization l = linearize(problem, base_fit);
+      const Screening s = screen_effect(problem, base_fit, l, e, options.min_bic_decrease);
+      if (!(s.bic_change <= -options.min_bic_decrease)) continue;
+      for (int leg : s.legs) {
+        if (std::find(legs.begin(), legs.end(), leg) != legs.end()) continue;
+        std::vector<EffectTerm> terms = selection.terms;
+        terms.push_back({e, leg});
+        CalibrationFit fit = fit_calibration(problem, terms, training, selection.fit.model);
+        ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
+        if (!earns_by_selection_rule(selection.fit, selection.heldout, fit, ev, options)) continue;
+        SelectionStep step = label_step(e, {leg}, selection.fit, selection.heldout, fit, ev);
+        step.accepted = true;
+        step.runner_up = e;
+        step.runner_up_legs = legs_of_effect(selection.terms, e);
+        step.reason = candidate_text(e, step.runner_up_legs) + ": leg " + std::to_string(leg + 1) +
+                      " added in the final joint pass: screened again with every other term of the final model present, "
+                      "it earns its place by the selection's rule (training BIC " +
+                      format_number("%+.1f", step.bic_change) + ", held-out RMS " +
+                      format_number("%.3f", 1000.0 * judged_rms(selection.heldout)) + " -> " +
+                      format_number("%.3f um", 1000.0 * judged_rms(ev)) + ", paired z = " +
+                      format_number("%.2f", step.heldout_z) + ")";
+        selection.steps.push_back(step);
+        steps.push_back(step);
+        selection.terms = std::move(terms);
+        selection.fit = std::move(fit);
+        selection.heldout = std::move(ev);
+        added_any = true;
+      }
+    }
+    return added_any;
+  };
+  constexpr int kMaxPasses = 3;
+  for (int pass = 0; pass < kMaxPasses && has_discovered(); ++pass) {
+    bool changed = eliminate(true);
+    changed = extend() || changed;
+    changed = eliminate(false) || changed;
+    if (!changed) break;
+  }
+  return steps;
+}
+
 }  // namespace hexaglide
