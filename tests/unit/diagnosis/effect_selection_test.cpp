@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "hexaglide/number_text.hpp"
@@ -803,5 +804,117 @@ TEST(EffectSelection, ALibraryBacklashOnTwoLegsHasNoSharedSeriesAndStays) {
   const std::vector<RivalReading> decided =
       decide_shared_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
   EXPECT_TRUE(decided.empty());
+  EXPECT_EQ(r.terms.size(), 2u);
+}
+
+namespace {
+
+// A discovered reading of a leg's residual growing with the square of the time: c·(t/1 h)².
+class DiscoveredTimeSquare final : public PhysicsEffect {
+ public:
+  const char* name() const override { return "time_square"; }
+  bool library() const override { return false; }
+  int parameters_per_leg() const override { return 1; }
+  bool applicable(const EffectSignals& s, std::string* why) const override {
+    if (s.time_s.empty() && why) *why = "no t_s column";
+    return !s.time_s.empty();
+  }
+  void basis(const EffectSignals& s, int stop, int, double* b) const override {
+    const double t_h = s.time_s[stop] / 3600.0;
+    b[0] = t_h * t_h;
+  }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override { return {"c_mm_per_h2"}; }
+  std::string signal_name(const EffectSignals&) const override { return "t_s"; }
+  double signal(const EffectSignals& s, int stop, int) const override { return s.time_s[stop]; }
+  std::string physics(const EffectSignals&) const override { return "a growth with the square of the time"; }
+  std::string evidence_phrase(const EffectSignals&, int) const override { return "grows with the square of the time"; }
+};
+
+// The joint travel error on `leg`, c·(t/1 h)², hidden as an out-of-library effect.
+ConcealedEffect time_square_on(int leg, double size_mm) {
+  ConcealedEffect e;
+  e.effect = "time_square";
+  e.site = SynthesisSite::leg;
+  e.legs = {leg};
+  e.size = size_mm;
+  e.size_unit = "mm";
+  e.factors = {{"t_h", SignalForm::square}};
+  return e;
+}
+
+double mean_coefficient(const SelectionResult& r, const PhysicsEffect* effect) {
+  double sum = 0.0;
+  int count = 0;
+  for (size_t t = 0; t < r.terms.size(); ++t) {
+    if (r.terms[t].effect != effect) continue;
+    sum += r.fit.model.coefficients[r.fit.model.first_coefficient(t)];
+    ++count;
+  }
+  return count ? sum / count : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+TEST(EffectSelection, FinalJointPassDropsALegALibraryEffectOwesToADiscoveredTermAndCorrectsItsSize) {
+  // thermal_growth hidden on leg 1; on leg 6 a travel error (read by a discovered term) and a
+  // growth with the square of the time, which thermal_growth on leg 6 reads in part. Kept as
+  // thermal_growth on legs 1 and 6 beside the discovered travel term, the library effect's size
+  // (the mean over its legs) is far from the truth. The final pass reads leg 6's remaining
+  // residual with the discovered time-square form in thermal_growth's place, and thermal_growth
+  // is left on leg 1 with its size refitted.
+  constexpr double kGrowth = 0.004;
+  SelectionCase run({{"thermal_growth", {0}, kGrowth}, {"lead_scale", {5}, 4e-4}}, 50, 600, {time_square_on(5, 0.004)});
+  const PhysicsEffect* thermal = find_physics_effect("thermal_growth");
+  const DiscoveredTravelReading travel(0);
+  const DiscoveredTimeSquare square;
+  SelectionResult r = kept_on_legs(run, {{&travel, 5}, {thermal, 0}, {thermal, 5}});
+  const double size_before = mean_coefficient(r, thermal);
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&travel);
+  candidates.push_back(&square);
+  const std::vector<SelectionStep> steps =
+      final_joint_pass(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  ASSERT_FALSE(steps.empty());
+  EXPECT_EQ(steps[0].effect, thermal);
+  EXPECT_EQ(steps[0].legs, std::vector<int>({5}));
+  EXPECT_NE(steps[0].reason.find("leg 6 removed in the final joint pass"), std::string::npos) << steps[0].reason;
+  std::set<std::pair<std::string, int>> terms;
+  for (const EffectTerm& t : r.terms) terms.insert({t.effect->name(), t.leg});
+  EXPECT_EQ(terms, (std::set<std::pair<std::string, int>>{{"thermal_growth", 0}, {"travel_in_proportion", 5}, {"time_square", 5}}));
+  const double size_after = mean_coefficient(r, thermal);
+  EXPECT_GT(std::abs(size_before - kGrowth), 0.2 * kGrowth) << size_before;
+  EXPECT_LT(std::abs(size_after - kGrowth), 0.1 * kGrowth) << size_after;
+}
+
+TEST(EffectSelection, FinalJointPassKeepsATrueTwoLegLibraryEffectBesideADiscoveredTerm) {
+  // thermal_growth hidden on legs 1 and 6 and a travel error on leg 6 read by a discovered term:
+  // both of the library effect's legs earn their place by the selection's rule, and no discovered
+  // reading of leg 6 (the time-square form among the candidates) predicts the held-out stops
+  // better in its place: the model is left as it is.
+  constexpr double kGrowth = 0.004;
+  SelectionCase run({{"thermal_growth", {0, 5}, kGrowth}, {"lead_scale", {5}, 4e-4}}, 51);
+  const PhysicsEffect* thermal = find_physics_effect("thermal_growth");
+  const DiscoveredTravelReading travel(0);
+  const DiscoveredTimeSquare square;
+  SelectionResult r = kept_on_legs(run, {{&travel, 5}, {thermal, 0}, {thermal, 5}});
+  std::vector<const PhysicsEffect*> candidates = physics_effect_library();
+  candidates.push_back(&travel);
+  candidates.push_back(&square);
+  const std::vector<SelectionStep> steps =
+      final_joint_pass(run.problem, r, candidates, run.training, run.heldout, SelectionOptions{});
+  EXPECT_TRUE(steps.empty()) << (steps.empty() ? "" : steps[0].reason);
+  ASSERT_EQ(r.terms.size(), 3u);
+  EXPECT_LT(std::abs(mean_coefficient(r, thermal) - kGrowth), 0.1 * kGrowth);
+}
+
+TEST(EffectSelection, FinalJointPassLeavesAModelWithoutDiscoveredTermsAlone) {
+  // Only library effects: the selection decided their legs with every term it knew of; the pass
+  // does not run (not even for a leg that would not earn its place).
+  SelectionCase run({{"thermal_growth", {0}, 0.004}}, 52);
+  const PhysicsEffect* thermal = find_physics_effect("thermal_growth");
+  SelectionResult r = kept_on_legs(run, {{thermal, 0}, {thermal, 3}});
+  const std::vector<SelectionStep> steps =
+      final_joint_pass(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  EXPECT_TRUE(steps.empty());
   EXPECT_EQ(r.terms.size(), 2u);
 }
