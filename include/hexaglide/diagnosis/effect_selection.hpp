@@ -283,8 +283,9 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
 //     earns it by the selection's rule;
 //  3. the discovered terms are eliminated by the same rule with the library effects final.
 // Each removal or addition appends a step saying why to selection.steps and is returned (the
-// step's runner_up/runner_up_legs: the effect on its former legs; for a library effect removed
-// whole, discovered_rival: the discovered term on that leg that takes its residual).
+// step's runner_up/runner_up_legs: the effect on its former legs; for a library unit,
+// discovered_rival: the discovered reading that takes its leg's residual, made in its place or
+// screened again without it, or for an effect removed whole the discovered term on that leg).
 std::vector<SelectionStep> final_joint_pass(CalibrationProblem& problem, SelectionResult& selection,
                                             const std::vector<const PhysicsEffect*>& candidates,
                                             const std::vector<int>& training, const std::vector<int>& heldout,

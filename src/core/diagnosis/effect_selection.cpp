@@ -1834,13 +1834,14 @@ std::vector<SelectionStep> final_joint_pass(CalibrationProblem& problem, Selecti
                                       selection.fit, selection.heldout, weakest_model.fit, weakest_model.heldout);
       step.runner_up = weakest.effect;
       step.runner_up_legs = former_legs;
-      // The reading that takes the residual: the effect on its other legs, else a discovered term
-      // acting on the leg (the re-screened one first).
+      // The reading that takes the leg's residual (discovered_rival): a discovered reading made in
+      // its place or screened again without it; else, for an effect removed whole, a discovered
+      // term acting on the leg. None: the effect on its other legs keeps it.
       const bool effect_stays = std::any_of(weakest_model.terms.begin(), weakest_model.terms.end(),
                                             [&](const EffectTerm& t) { return t.effect == weakest.effect; });
-      if (!effect_stays && library) {
+      if (library) {
         step.discovered_rival = weakest_model.rescreened;
-        for (const EffectTerm& t : weakest_model.terms) {
+        for (const EffectTerm& t : effect_stays ? std::vector<EffectTerm>{} : weakest_model.terms) {
           if (!step.discovered_rival && !t.effect->library() && weakest.leg >= 0 && acts_on_leg(t, weakest.leg)) {
             step.discovered_rival = t.effect;
           }
