@@ -510,7 +510,7 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     // Every kept term re-earns its place and its legs in the final model (a library effect chosen
     // before the discovered terms existed can keep a leg it owes to one of them).
     for (const SelectionStep& s : final_joint_pass(problem, selection, candidates, training, heldout, selection_options)) {
-      if (!s.runner_up || !s.runner_up->library() || s.accepted) continue;
+      if (!s.runner_up || !s.runner_up->library()) continue;
       const PhysicsEffect* stays = s.discovered_rival ? s.discovered_rival : s.runner_up;
       rival_notes[stays] = {stays, candidate_text(s.runner_up, s.runner_up_legs), s.reason, true, ModelSite::leg};
     }

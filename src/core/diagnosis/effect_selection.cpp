@@ -1886,8 +1886,9 @@ std::vector<SelectionStep> final_joint_pass(CalibrationProblem& problem, Selecti
         CalibrationFit fit = fit_calibration(problem, terms, training, selection.fit.model);
         ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
         if (!earns_by_selection_rule(selection.fit, selection.heldout, fit, ev, options)) continue;
+        // A step after the selection (accepted stays false, as for the pruning's): the finding's
+        // runner-up from its selection round is not replaced by this one's.
         SelectionStep step = label_step(e, {leg}, selection.fit, selection.heldout, fit, ev);
-        step.accepted = true;
         step.runner_up = e;
         step.runner_up_legs = legs_of_effect(selection.terms, e);
         step.reason = candidate_text(e, step.runner_up_legs) + ": leg " + std::to_string(leg + 1) +
