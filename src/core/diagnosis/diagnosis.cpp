@@ -509,10 +509,19 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     if (terms_of() != before_terms) drop_labels();
     // Every kept term re-earns its place and its legs in the final model (a library effect chosen
     // before the discovered terms existed can keep a leg it owes to one of them).
+    // The reading that takes a library leg, and the library effect on its other legs, name its
+    // former reading as their runner-up.
     for (const SelectionStep& s : final_joint_pass(problem, selection, candidates, training, heldout, selection_options)) {
       if (!s.runner_up || !s.runner_up->library()) continue;
-      const PhysicsEffect* stays = s.discovered_rival ? s.discovered_rival : s.runner_up;
-      rival_notes[stays] = {stays, candidate_text(s.runner_up, s.runner_up_legs), s.reason, true, ModelSite::leg};
+      const RivalReading former{nullptr, candidate_text(s.runner_up, s.runner_up_legs), s.reason, true, ModelSite::leg};
+      if (s.discovered_rival) {
+        rival_notes[s.discovered_rival] = former;
+        rival_notes[s.discovered_rival].kept = s.discovered_rival;
+      }
+      if (std::any_of(selection.terms.begin(), selection.terms.end(), [&](const EffectTerm& t) { return t.effect == s.runner_up; })) {
+        rival_notes[s.runner_up] = former;
+        rival_notes[s.runner_up].kept = s.runner_up;
+      }
     }
   }
   d.selection = selection.steps;

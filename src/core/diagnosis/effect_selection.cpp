@@ -1710,7 +1710,8 @@ struct PassModel {
   CalibrationFit fit;
   ModelEvaluation heldout;
   std::vector<std::shared_ptr<const PhysicsEffect>> owned;  // effects made at a fitted constant
-  const PhysicsEffect* rescreened = nullptr;  // a discovered term screened again (or a reading in the unit's place)
+  const PhysicsEffect* rescreened = nullptr;  // a discovered term screened again, or a reading in the unit's place
+  bool in_place = false;                       // rescreened is a reading made in the unit's place
 };
 
 }  // namespace
@@ -1819,6 +1820,7 @@ std::vector<SelectionStep> final_joint_pass(CalibrationProblem& problem, Selecti
           m.heldout = std::move(r.heldout);
           if (r.owned) m.owned.push_back(r.owned);
           m.rescreened = r.effect;
+          m.in_place = true;
         }
         const double rise = m.fit.information_criterion - selection.fit.information_criterion;
         if (!found || rise < weakest_rise) {
@@ -1852,9 +1854,11 @@ std::vector<SelectionStep> final_joint_pass(CalibrationProblem& problem, Selecti
                     (weakest.leg >= 0 && former_legs.size() > 1 ? "leg " + std::to_string(weakest.leg + 1) + " removed"
                                                                  : std::string("removed")) +
                     " in the final joint pass: with every other term of the final model present" +
-                    (weakest_model.rescreened ? " (" + candidate_text(weakest_model.rescreened, legs_of_effect(weakest_model.terms, weakest_model.rescreened)) +
-                                                    " screened again without it)"
-                                              : std::string()) +
+                    (weakest_model.rescreened
+                         ? " (" + candidate_text(weakest_model.rescreened, legs_of_effect(weakest_model.terms, weakest_model.rescreened)) +
+                               (weakest_model.in_place ? " read in its place, a discovered reading of that leg the held-out stops prefer)"
+                                                       : " screened again without it)")
+                         : std::string()) +
                     " it does not earn its place by the selection's rule (training BIC " +
                     format_number("%+.1f", -weakest_rise) + " with it, held-out RMS " +
                     format_number("%.3f", 1000.0 * judged_rms(selection.heldout)) + " against " +
