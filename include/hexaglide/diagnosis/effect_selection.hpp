@@ -276,8 +276,13 @@ std::vector<SelectionStep> drop_library_effects_behind_discovered(CalibrationPro
 //     errors and its RMS by min_heldout_improvement) against the model without it, every other
 //     term present and refitted; where a discovered term acts on that leg, the model without it
 //     has that discovered term's family screened again (its constant and legs) when that lowers
-//     the training BIC. Of the units that do not earn their place the one whose removal raises the
-//     training BIC least is removed, and so on until every one earns it;
+//     the training BIC, and a library leg that earns its place against that model is weighed
+//     against the discovered readings of that leg alone in its place (discovered_rival_in_place's
+//     four best screened, any parameter count): the best takes the leg when the library
+//     coefficient does not earn its place against it by the same rule, the held-out RMS is lower
+//     with it and its training BIC is not higher by min_bic_decrease. Of the units that do not
+//     earn their place the one whose removal raises the training BIC least is removed, and so on
+//     until every one earns it;
 //  2. every library per-leg effect's legs are screened again with every other term present (the
 //     selection's screening of 63 leg sets); a leg it adds is added only where the model with it
 //     earns it by the selection's rule;
