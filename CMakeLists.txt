@@ -61,6 +61,7 @@ add_library(hexaglide_core
   src/core/diagnosis/discovery_lag_families.cpp
   src/core/diagnosis/discovery_rotation_families.cpp
   src/core/diagnosis/discovery_geometry_families.cpp
+  src/core/diagnosis/discovery_grid_families.cpp
   src/core/diagnosis/signal_families.cpp
   src/core/diagnosis/synthesis_effects.cpp
   src/core/diagnosis/recording_synthesis.cpp

@@ -53,6 +53,7 @@ foreach(path
     unit/diagnosis/measurement_lag_test
     unit/diagnosis/rotation_families_test
     unit/diagnosis/geometry_signal_families_test
+    unit/diagnosis/grid_families_test
     unit/diagnosis/row_alignment_test
     unit/io/recording_csv_test
     unit/io/diagnosis_json_test

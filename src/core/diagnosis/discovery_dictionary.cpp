@@ -1,4 +1,5 @@
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
+#include "hexaglide/diagnosis/grid_families.hpp"
 #include "hexaglide/diagnosis/local_bases.hpp"
 #include "hexaglide/diagnosis/measurement_lag_families.hpp"
 #include "hexaglide/diagnosis/geometry_signal_families.hpp"
@@ -1639,6 +1640,8 @@ std::vector<std::shared_ptr<const PhysicsEffect>> discovery_dictionary(const Eff
   add_rotation_families(s, nominal.home.components(), out);
   // One leg's geometric dimension moving with one of its signals (geometry_signal_families.hpp).
   add_geometry_signal_families(s, nominal, out);
+  // Every (target, signal, shape) cell no family above spans, by one generic pre-scan (grid_families.hpp).
+  add_grid_families(s, nominal, out);
   return out;
 }
 

@@ -1,0 +1,999 @@
+// The open grid of the discovery dictionary (grid_families.hpp): the coverage audit, the generic
+// matched-filter pre-scan over every gap cell and the term of a cell.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hexaglide/diagnosis/grid_families.hpp"
+#include "hexaglide/diagnosis/signal_families.hpp"
+#include "hexaglide/kinematics/jacobians.hpp"
+#include "hexaglide/number_text.hpp"
+
+namespace hexaglide {
+
+const char* to_string(GridTargetKind t) {
+  switch (t) {
+    case GridTargetKind::joint: return "joint";
+    case GridTargetKind::joint_all: return "all_joints";
+    case GridTargetKind::dimension: return "dimension";
+    case GridTargetKind::dimension_all: return "all_legs_dimension";
+    case GridTargetKind::translation: return "translation";
+    case GridTargetKind::platform_rotation: return "platform_rotation";
+    case GridTargetKind::instrument_rotation: return "instrument_rotation";
+  }
+  return "joint";
+}
+
+const char* to_string(GridDimension d) {
+  switch (d) {
+    case GridDimension::base_radial: return "base_radial";
+    case GridDimension::base_tangential: return "base_tangential";
+    case GridDimension::axis_tilt_1: return "axis_tilt_t1";
+    case GridDimension::axis_tilt_2: return "axis_tilt_t2";
+    case GridDimension::platform_x: return "platform_joint_x";
+    case GridDimension::platform_y: return "platform_joint_y";
+    case GridDimension::platform_z: return "platform_joint_z";
+    case GridDimension::bar_length: return "bar_length";
+  }
+  return "base_radial";
+}
+
+const char* to_string(GridSignal s) {
+  switch (s) {
+    case GridSignal::time: return "time";
+    case GridSignal::stop: return "stop_index";
+    case GridSignal::temperature: return "temperature";
+    case GridSignal::load: return "load";
+    case GridSignal::pose: return "pose";
+    case GridSignal::move_sign: return "move_sign";
+    case GridSignal::move_size: return "move";
+    case GridSignal::leg_force: return "leg_force";
+    case GridSignal::direction: return "direction";
+    case GridSignal::reversal_travel: return "reversal_travel";
+    case GridSignal::travel: return "travel";
+    case GridSignal::usage: return "usage";
+  }
+  return "time";
+}
+
+const char* to_string(GridShape s) {
+  switch (s) {
+    case GridShape::linear: return "linear";
+    case GridShape::quadratic: return "quadratic";
+    case GridShape::sine: return "sine";
+    case GridShape::step: return "step";
+    case GridShape::ramp: return "ramp";
+    case GridShape::bump: return "bump";
+    case GridShape::saturating: return "saturating";
+  }
+  return "linear";
+}
+
+namespace {
+
+using S = GridShape;
+using G = GridSignal;
+
+bool one_of(S s, std::initializer_list<S> list) { return std::find(list.begin(), list.end(), s) != list.end(); }
+
+// The coverage of one leg's joint (discovery_dictionary.hpp, local_bases.hpp, time_onset_families.hpp,
+// the library): `all` for the all-legs (common_) forms.
+bool joint_covered(bool all, G signal, S shape) {
+  switch (signal) {
+    case G::travel: return one_of(shape, {S::linear, S::quadratic, S::step, S::ramp, S::bump}) || (!all && shape == S::sine);
+    case G::direction: return true;  // backlash, common_dead_band
+    case G::reversal_travel: return one_of(shape, {S::saturating, S::step, S::ramp, S::bump});
+    case G::usage: return one_of(shape, {S::saturating, S::step, S::ramp, S::bump});
+    case G::leg_force: return shape == S::linear;  // compliance, common_compliance
+    case G::load: return one_of(shape, {S::linear, S::step, S::ramp, S::bump, S::saturating});
+    case G::temperature: return one_of(shape, {S::linear, S::step, S::ramp, S::bump});
+    case G::time: return one_of(shape, {S::linear, S::saturating, S::step, S::ramp, S::bump});
+    case G::stop: return shape == S::step && !all;  // leg_step_in_order
+    case G::pose: return one_of(shape, {S::step, S::ramp, S::bump});
+    case G::move_sign:
+    case G::move_size: return false;
+  }
+  return false;
+}
+
+// A leg's geometric dimension (geometry_signal_families.hpp, dimension_along_travel, single_bar_growth).
+bool dimension_covered(bool all, GridDimension d, G signal, S shape) {
+  const bool bar = d == GridDimension::bar_length;
+  if (signal == G::travel) {
+    if (bar) return one_of(shape, {S::linear, S::quadratic});
+    if (d == GridDimension::base_radial || d == GridDimension::base_tangential) return shape == S::quadratic;
+    return false;
+  }
+  if (all) {
+    // bar_growth, base_radius_growth, platform_radius_growth (temperature, time), bar onsets in time
+    const bool grows = bar || d == GridDimension::base_radial || d == GridDimension::platform_x || d == GridDimension::platform_y;
+    if (signal == G::temperature) return grows && shape == S::linear;
+    if (signal == G::time) return (grows && one_of(shape, {S::linear, S::saturating})) || (bar && one_of(shape, {S::step, S::ramp}));
+    return false;
+  }
+  if (bar) return (signal == G::temperature || signal == G::time) && shape == S::linear;  // single_bar_growth
+  switch (signal) {
+    case G::direction: return true;
+    case G::reversal_travel: return shape == S::saturating;
+    case G::temperature:
+    case G::leg_force:
+    case G::time:
+    case G::usage: return shape == S::linear;
+    default: return false;
+  }
+}
+
+// The measured position along one axis: the platform's or the instrument's zero (the pose sites
+// of discovery_dictionary.hpp, local_bases.hpp, time_onset_families.hpp).
+bool translation_covered(G signal, S shape) {
+  switch (signal) {
+    case G::time: return true;  // drift, periodic_in_time, bump_in_time, onsets, local shapes
+    case G::stop: return shape == S::step;  // instrument_frame_step
+    case G::temperature: return one_of(shape, {S::step, S::ramp, S::bump});
+    case G::load: return one_of(shape, {S::linear, S::step, S::ramp, S::bump, S::saturating});
+    case G::pose: return one_of(shape, {S::linear, S::quadratic, S::sine, S::step, S::ramp, S::bump});
+    case G::move_sign: return true;   // platform_play_with_move_direction
+    case G::move_size: return shape == S::linear;  // measurement_lag
+    default: return false;
+  }
+}
+
+// The platform's or the instrument frame's rotation (rotation_families.hpp, local_bases.hpp).
+bool rotation_covered(bool platform, G signal, S shape) {
+  switch (signal) {
+    case G::time: return one_of(shape, {S::linear, S::saturating, S::sine, S::step, S::ramp}) || (platform && shape == S::bump);
+    case G::temperature: return shape == S::linear || (platform && one_of(shape, {S::step, S::ramp, S::bump}));
+    case G::load:
+    case G::pose: return one_of(shape, {S::linear, S::step}) || (platform && one_of(shape, {S::ramp, S::bump}));
+    case G::move_sign: return true;
+    case G::move_size: return one_of(shape, {S::linear, S::step});
+    default: return false;
+  }
+}
+
+}  // namespace
+
+bool grid_cell_covered(GridTargetKind target, int index, GridSignal signal, int, GridShape shape) {
+  switch (target) {
+    case GridTargetKind::joint: return joint_covered(false, signal, shape);
+    case GridTargetKind::joint_all: return joint_covered(true, signal, shape);
+    case GridTargetKind::dimension: return dimension_covered(false, static_cast<GridDimension>(index), signal, shape);
+    case GridTargetKind::dimension_all: return dimension_covered(true, static_cast<GridDimension>(index), signal, shape);
+    case GridTargetKind::translation: return translation_covered(signal, shape);
+    case GridTargetKind::platform_rotation: return rotation_covered(true, signal, shape);
+    case GridTargetKind::instrument_rotation: return rotation_covered(false, signal, shape);
+  }
+  return false;
+}
+
+namespace {
+
+constexpr int kMinStops = 50;
+constexpr double kGate = 40.0;
+constexpr int kCoveredKept = 3;   // the strongest covered readings a gap cell must add to
+constexpr int kGapsJudged = 300;  // the strongest gap cells judged beyond them
+constexpr int kDimensionCount = 8;
+const char* const kAxis[6] = {"x", "y", "z", "rx", "ry", "rz"};
+
+bool per_leg(G s) {
+  return s == G::leg_force || s == G::direction || s == G::reversal_travel || s == G::travel || s == G::usage;
+}
+
+// The dimension's direction in the parameter space (geometric_parameters.hpp).
+ParameterVector dimension_direction(const Geometry& g, int leg, GridDimension d) {
+  ParameterVector v = ParameterVector::Zero();
+  Vector3 r = g.legs[leg].base_anchor_B_mm;
+  r.z() = 0.0;
+  if (r.norm() > 0.0) r /= r.norm();
+  switch (d) {
+    case GridDimension::base_radial:
+    case GridDimension::base_tangential: {
+      const Vector3 u = d == GridDimension::base_radial ? r : Vector3(Vector3::UnitZ().cross(r));
+      for (int c = 0; c < 3; ++c) v[param::base_anchor + 3 * leg + c] = u[c];
+      break;
+    }
+    case GridDimension::axis_tilt_1: v[param::axis_tilt + 2 * leg] = 1.0; break;
+    case GridDimension::axis_tilt_2: v[param::axis_tilt + 2 * leg + 1] = 1.0; break;
+    case GridDimension::platform_x: v[param::platform_joint + 3 * leg] = 1.0; break;
+    case GridDimension::platform_y: v[param::platform_joint + 3 * leg + 1] = 1.0; break;
+    case GridDimension::platform_z: v[param::platform_joint + 3 * leg + 2] = 1.0; break;
+    case GridDimension::bar_length: v[param::bar_length + leg] = 1.0; break;
+  }
+  return v;
+}
+
+// A signal's value at every stop (the leg's for a per-leg signal); empty where the recording lacks it.
+std::vector<double> signal_series(const EffectSignals& s, G sig, int index, double lag_s, int leg, const Vector6& home) {
+  const int n = s.stop_count();
+  std::vector<double> x;
+  const bool has_time = static_cast<int>(s.time_s.size()) == n;
+  switch (sig) {
+    case G::time:
+      if (has_time) for (int k = 0; k < n; ++k) x.push_back((s.time_s[k] - s.time_s[0]) / 3600.0);
+      break;
+    case G::stop:
+      for (int k = 0; k < n; ++k) x.push_back(k);
+      break;
+    case G::temperature:
+      if (static_cast<int>(s.temperature_C.size()) == n && n > 0) {
+        x = lag_s > 0.0 && has_time ? first_order_lag(s.temperature_C, s.time_s, lag_s) : s.temperature_C;
+        const double x0 = x[0];
+        for (double& v : x) v -= x0;
+      }
+      break;
+    case G::load:
+      if (static_cast<int>(s.load_N.size()) == n) x = s.load_N;
+      break;
+    case G::pose:
+    case G::move_sign:
+    case G::move_size:
+      if (static_cast<int>(s.nominal_poses.size()) == n) {
+        for (int k = 0; k < n; ++k) {
+          const double now = s.nominal_poses[k].components()[index];
+          if (sig == G::pose) {
+            x.push_back(now);
+            continue;
+          }
+          const double d = now - (k > 0 ? s.nominal_poses[k - 1].components()[index] : home[index]);
+          x.push_back(sig == G::move_size ? d : (d > 1e-9 ? 1.0 : (d < -1e-9 ? -1.0 : 0.0)));
+        }
+      }
+      break;
+    case G::leg_force:
+      if (static_cast<int>(s.load_N.size()) == n && static_cast<int>(s.force_per_load.size()) == n) {
+        for (int k = 0; k < n; ++k) x.push_back(s.force_per_load[k][leg] * s.load_N[k]);
+      }
+      break;
+    case G::direction:
+      if (static_cast<int>(s.history.direction.size()) == n) for (int k = 0; k < n; ++k) x.push_back(s.history.direction[k][leg]);
+      break;
+    case G::reversal_travel:
+      if (static_cast<int>(s.history.travel_since_reversal_mm.size()) == n) {
+        for (int k = 0; k < n; ++k) x.push_back(s.history.travel_since_reversal_mm[k][leg]);
+      }
+      break;
+    case G::travel:
+      for (int k = 0; k < n; ++k) x.push_back(s.q_mm[k][leg]);
+      break;
+    case G::usage: {
+      double a = 0.0;
+      for (int k = 0; k < n; ++k) {
+        if (k > 0) a += std::abs(s.q_mm[k][leg] - s.q_mm[k - 1][leg]);
+        x.push_back(a);
+      }
+      break;
+    }
+  }
+  return x;
+}
+
+double shape_value(S shape, double x, double lo, double hi, double c, double w, bool cosine = false) {
+  switch (shape) {
+    case S::linear: return x;
+    case S::quadratic: {
+      const double u = 2.0 * (x - lo) / (hi - lo) - 1.0;
+      return u * u;
+    }
+    case S::sine: {
+      const double phase = 2.0 * M_PI * (x - lo) / c;
+      return cosine ? std::cos(phase) : std::sin(phase);
+    }
+    case S::step: {
+      const double z = (x - c) / w;
+      const double t = 1.0 - 2.0 / (std::exp(2.0 * std::abs(z)) + 1.0);
+      return z < 0.0 ? -t : t;
+    }
+    case S::ramp: {
+      const double z = (x - c) / w;
+      return w * (z > 0.0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z)));
+    }
+    case S::bump: {
+      const double z = (x - c) / w;
+      return std::exp(-z * z);
+    }
+    case S::saturating: return 1.0 - std::exp(-(x - lo) / c);
+  }
+  return x;
+}
+
+struct ShapeSpec {
+  S shape;
+  double c, w;
+  int constants;
+};
+
+// The shapes scanned along a signal spanning lo..hi (a sign: the linear shape only).
+std::vector<ShapeSpec> shape_grid(double lo, double hi, bool sign_like) {
+  std::vector<ShapeSpec> out = {{S::linear, 0.0, 0.0, 0}};
+  const double range = hi - lo;
+  if (sign_like || !(range > 0.0)) return out;
+  out.push_back({S::quadratic, 0.0, 0.0, 0});
+  for (double cycles : {1.0, 2.0, 3.0, 4.0, 6.0, 8.0}) out.push_back({S::sine, range / cycles, 0.0, 1});
+  for (double w : {0.03, 0.12}) {
+    for (int j = 0; j < 7; ++j) {
+      const double c = lo + range * (0.125 + 0.125 * j);
+      out.push_back({S::step, c, w * range, 2});
+      out.push_back({S::ramp, c, w * range, 2});
+    }
+  }
+  for (double w : {0.04, 0.1}) {
+    for (int j = 0; j < 9; ++j) out.push_back({S::bump, lo + range * (0.1 + 0.1 * j), w * range, 2});
+  }
+  for (double f : {0.05, 0.15, 0.5, 1.5}) out.push_back({S::saturating, f * range, 0.0, 1});
+  return out;
+}
+
+struct Target {
+  GridTargetKind kind;
+  int leg;    // joint, dimension; −1 otherwise
+  int index;  // dimension, axis
+};
+
+// The target's column in the measured pose at one stop (the all-legs targets: every leg's, summed).
+Vector6 target_column(const Target& t, const ParameterJacobian& J, const std::vector<ParameterVector>& dirs,
+                      const Vector3& lever_mm) {
+  Vector6 a = Vector6::Zero();
+  switch (t.kind) {
+    case GridTargetKind::joint: a = J.col(param::joint_offset + t.leg); break;
+    case GridTargetKind::joint_all:
+      for (int i = 0; i < kLegCount; ++i) a += J.col(param::joint_offset + i);
+      break;
+    case GridTargetKind::dimension: a = J * dirs[t.leg * kDimensionCount + t.index]; break;
+    case GridTargetKind::dimension_all:
+      for (int i = 0; i < kLegCount; ++i) a += J * dirs[i * kDimensionCount + t.index];
+      break;
+    case GridTargetKind::translation: a[t.index] = 1.0; break;
+    case GridTargetKind::platform_rotation: a[3 + t.index] = 1.0; break;
+    case GridTargetKind::instrument_rotation: {
+      const Vector3 dp = Vector3::Unit(t.index).cross(lever_mm);
+      for (int c = 0; c < 3; ++c) a[c] = dp[c];
+      a[3 + t.index] = 1.0;
+      break;
+    }
+  }
+  return a;
+}
+
+// One scanned series: the signal, its leg (−1: recording-wide) and its values at the scanned stops.
+struct Series {
+  G signal;
+  int index;
+  double lag_s;
+  int leg;
+  std::vector<double> x;
+};
+
+// One column of the scan: its series, its shape and whether it is a sine's cosine half.
+struct Column {
+  int series;
+  ShapeSpec spec;
+  bool cosine;
+  double lo, hi;
+};
+
+}  // namespace
+
+std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g, int count) {
+  const int n = s.stop_count();
+  if (count <= 0 || static_cast<int>(s.geometry_residual.size()) != n || static_cast<int>(s.nominal_poses.size()) != n) return {};
+  std::vector<int> stops;
+  for (int k = 0; k < n; ++k) {
+    if (s.geometry_residual[k].head<3>().allFinite()) stops.push_back(k);
+  }
+  const int m = static_cast<int>(stops.size());
+  if (m < kMinStops) return {};
+  // The residual's scale per kind (position, rotation): its variance about the mean.
+  Vector6 mean = Vector6::Zero();
+  Eigen::Matrix<double, 6, 1> seen = Eigen::Matrix<double, 6, 1>::Zero();
+  for (int k : stops) {
+    for (int c = 0; c < 6; ++c) {
+      if (std::isfinite(s.geometry_residual[k][c])) {
+        mean[c] += s.geometry_residual[k][c];
+        seen[c] += 1.0;
+      }
+    }
+  }
+  for (int c = 0; c < 6; ++c) mean[c] = seen[c] > 0 ? mean[c] / seen[c] : 0.0;
+  double var_p = 0.0, var_r = 0.0, n_r = 0.0;
+  for (int k : stops) {
+    for (int c = 0; c < 6; ++c) {
+      const double r = s.geometry_residual[k][c];
+      if (!std::isfinite(r)) continue;
+      (c < 3 ? var_p : var_r) += (r - mean[c]) * (r - mean[c]);
+      if (c >= 3) n_r += 1.0;
+    }
+  }
+  var_p /= 3.0 * m;
+  const bool rotations = n_r >= 3.0 * kMinStops;
+  var_r = rotations ? var_r / n_r : 0.0;
+  if (!(var_p > 0.0)) return {};
+
+  // The targets.
+  std::vector<Target> targets;
+  for (int i = 0; i < kLegCount; ++i) targets.push_back({GridTargetKind::joint, i, 0});
+  targets.push_back({GridTargetKind::joint_all, -1, 0});
+  for (int i = 0; i < kLegCount; ++i) {
+    for (int d = 0; d < kDimensionCount; ++d) targets.push_back({GridTargetKind::dimension, i, d});
+  }
+  for (int d = 0; d < kDimensionCount; ++d) targets.push_back({GridTargetKind::dimension_all, -1, d});
+  for (int c = 0; c < 3; ++c) targets.push_back({GridTargetKind::translation, -1, c});
+  if (rotations) {
+    for (int c = 0; c < 3; ++c) targets.push_back({GridTargetKind::platform_rotation, -1, c});
+  }
+  for (int c = 0; c < 3; ++c) targets.push_back({GridTargetKind::instrument_rotation, -1, c});
+  const int nt = static_cast<int>(targets.size());
+  std::vector<ParameterVector> dirs(kLegCount * kDimensionCount);
+  for (int i = 0; i < kLegCount; ++i) {
+    for (int d = 0; d < kDimensionCount; ++d) dirs[i * kDimensionCount + d] = dimension_direction(g, i, static_cast<GridDimension>(d));
+  }
+  // The whitened residual R (per stop, per component: unit noise per kind, 0 where not measured)
+  // and each target's whitened column A; P(i, t) = a·r and W(i, t) = |a|².
+  std::vector<float> R(static_cast<size_t>(m) * 6, 0.0f), A(static_cast<size_t>(m) * nt * 6, 0.0f);
+  std::vector<float> Jw(static_cast<size_t>(m) * nt * 6, 0.0f);
+  std::vector<double> aj(nt, 0.0), jj(nt, 0.0);
+  Eigen::MatrixXf P(m, nt), W(m, nt);
+  const Vector3 home_p = g.home.position_B_mm;
+  ParameterJacobian J;
+  for (int i = 0; i < m; ++i) {
+    const int k = stops[i];
+    const bool ok = jacobian_x_params(g, s.nominal_poses[k], s.q_mm[k], J);
+    const Vector3 lever = s.nominal_poses[k].position_B_mm - home_p;
+    Vector6 scale = Vector6::Zero(), r = Vector6::Zero();
+    for (int c = 0; c < 6; ++c) {
+      const double v = s.geometry_residual[k][c];
+      if (!std::isfinite(v) || (c >= 3 && !rotations)) continue;
+      scale[c] = 1.0 / std::sqrt(c < 3 ? var_p : var_r);
+      r[c] = (v - mean[c]) * scale[c];
+      R[static_cast<size_t>(i) * 6 + c] = static_cast<float>(r[c]);
+    }
+    std::vector<Vector6> joint_w(kLegCount + 1, Vector6::Zero());
+    if (ok) {
+      for (int leg = 0; leg < kLegCount; ++leg) {
+        joint_w[leg] = J.col(param::joint_offset + leg).cwiseProduct(scale);
+        joint_w[kLegCount] += joint_w[leg];
+      }
+    }
+    for (int t = 0; t < nt; ++t) {
+      const GridTargetKind kind = targets[t].kind;
+      const bool needs_j = kind == GridTargetKind::joint || kind == GridTargetKind::joint_all ||
+                           kind == GridTargetKind::dimension || kind == GridTargetKind::dimension_all;
+      Vector6 a = Vector6::Zero();
+      if (ok || !needs_j) a = target_column(targets[t], J, dirs, lever).cwiseProduct(scale);
+      if (kind == GridTargetKind::dimension || kind == GridTargetKind::dimension_all) {
+        const Vector6& j = joint_w[kind == GridTargetKind::dimension ? targets[t].leg : kLegCount];
+        aj[t] += a.dot(j);
+        jj[t] += j.squaredNorm();
+        for (int c = 0; c < 6; ++c) Jw[(static_cast<size_t>(i) * nt + t) * 6 + c] = static_cast<float>(j[c]);
+      }
+      for (int c = 0; c < 6; ++c) A[(static_cast<size_t>(i) * nt + t) * 6 + c] = static_cast<float>(a[c]);
+    }
+  }
+  // A dimension's column less its least-squares share α of its leg's joint column (all legs: of
+  // the joints' sum), over the recording: what the joint moving gives is the joint's reading.
+  for (int t = 0; t < nt; ++t) {
+    const double alpha = jj[t] > 0.0 ? aj[t] / jj[t] : 0.0;
+    for (int i = 0; i < m; ++i) {
+      double p = 0.0, w = 0.0;
+      for (int c = 0; c < 6; ++c) {
+        const size_t q = (static_cast<size_t>(i) * nt + t) * 6 + c;
+        A[q] -= static_cast<float>(alpha) * Jw[q];
+        p += static_cast<double>(A[q]) * R[static_cast<size_t>(i) * 6 + c];
+        w += static_cast<double>(A[q]) * A[q];
+      }
+      P(i, t) = static_cast<float>(p);
+      W(i, t) = static_cast<float>(w);
+    }
+  }
+
+  // The series.
+  const Vector6 home = g.home.components();
+  std::vector<Series> series;
+  auto add_series = [&](G sig, int index, double lag_s, int leg) {
+    std::vector<double> full = signal_series(s, sig, index, lag_s, leg, home);
+    if (static_cast<int>(full.size()) != n) return;
+    Series ser{sig, index, lag_s, leg, std::vector<double>(m)};
+    for (int i = 0; i < m; ++i) ser.x[i] = full[stops[i]];
+    series.push_back(std::move(ser));
+  };
+  add_series(G::time, 0, 0.0, -1);
+  add_series(G::stop, 0, 0.0, -1);
+  const double span_s = static_cast<int>(s.time_s.size()) == n && n > 1 ? s.time_s[n - 1] - s.time_s[0] : 0.0;
+  add_series(G::temperature, 0, 0.0, -1);
+  if (span_s > 0.0) {
+    add_series(G::temperature, 0, 0.06 * span_s, -1);
+    add_series(G::temperature, 0, 0.25 * span_s, -1);
+  }
+  add_series(G::load, 0, 0.0, -1);
+  for (int c = 0; c < 6; ++c) {
+    add_series(G::pose, c, 0.0, -1);
+    add_series(G::move_sign, c, 0.0, -1);
+    add_series(G::move_size, c, 0.0, -1);
+  }
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    for (G sig : {G::leg_force, G::direction, G::reversal_travel, G::travel, G::usage}) add_series(sig, 0, 0.0, leg);
+  }
+
+  // The columns, one matrix for the recording-wide series and one per leg.
+  struct Block {
+    std::vector<Column> columns;
+    std::vector<int> targets;  // indices into `targets`
+  };
+  std::vector<Block> blocks(1 + kLegCount);
+  for (int t = 0; t < nt; ++t) blocks[0].targets.push_back(t);
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    for (int t = 0; t < nt; ++t) {
+      if (targets[t].leg == leg) blocks[1 + leg].targets.push_back(t);
+    }
+  }
+  for (int si = 0; si < static_cast<int>(series.size()); ++si) {
+    const std::vector<double>& x = series[si].x;
+    const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
+    const double lo = *lo_it, hi = *hi_it;
+    if (!(hi - lo > 1e-12 * std::max(1.0, std::abs(hi)))) continue;
+    std::vector<double> distinct;
+    for (double v : x) {
+      if (std::find(distinct.begin(), distinct.end(), v) == distinct.end()) distinct.push_back(v);
+      if (distinct.size() > 3) break;
+    }
+    Block& b = blocks[series[si].leg < 0 ? 0 : 1 + series[si].leg];
+    for (const ShapeSpec& spec : shape_grid(lo, hi, distinct.size() <= 3)) {
+      b.columns.push_back({si, spec, false, lo, hi});
+      if (spec.shape == S::sine) b.columns.push_back({si, spec, true, lo, hi});
+    }
+  }
+
+  // Scores per (block, column, target) and the covered references per target.
+  struct Scored {
+    int block, column, target;
+    double T;
+  };
+  std::vector<Scored> gaps, covered;
+  std::vector<Eigen::MatrixXf> shapes(blocks.size());
+  std::vector<double> reference(nt, 0.0);
+  for (int bi = 0; bi < static_cast<int>(blocks.size()); ++bi) {
+    const Block& b = blocks[bi];
+    const int nc = static_cast<int>(b.columns.size()), nb = static_cast<int>(b.targets.size());
+    if (nc == 0 || nb == 0) continue;
+    Eigen::MatrixXf& X = shapes[bi];
+    X.resize(m, nc);
+    for (int j = 0; j < nc; ++j) {
+      const Column& col = b.columns[j];
+      const std::vector<double>& x = series[col.series].x;
+      double sum = 0.0;
+      for (int i = 0; i < m; ++i) {
+        const double v = shape_value(col.spec.shape, x[i], col.lo, col.hi, col.spec.c, col.spec.w, col.cosine);
+        X(i, j) = static_cast<float>(v);
+        sum += v;
+      }
+      X.col(j).array() -= static_cast<float>(sum / m);
+    }
+    Eigen::MatrixXf Pb(m, nb), Wb(m, nb);
+    for (int t = 0; t < nb; ++t) {
+      Pb.col(t) = P.col(b.targets[t]);
+      Wb.col(t) = W.col(b.targets[t]);
+    }
+    const Eigen::MatrixXf H = X.transpose() * Pb;
+    const Eigen::MatrixXf Gm = X.array().square().matrix().transpose() * Wb;
+    for (int j = 0; j < nc; ++j) {
+      const Column& col = b.columns[j];
+      if (col.cosine) continue;  // scored with its sine
+      const Series& ser = series[col.series];
+      for (int t = 0; t < nb; ++t) {
+        auto score = [&](int jj) {
+          const double gg = Gm(jj, t);
+          return gg > 1e-20 ? static_cast<double>(H(jj, t)) * H(jj, t) / gg : 0.0;
+        };
+        double T = score(j);
+        if (col.spec.shape == S::sine) T += score(j + 1);
+        const int target = b.targets[t];
+        const Target& tg = targets[target];
+        if (grid_cell_covered(tg.kind, tg.index, ser.signal, ser.index, col.spec.shape)) {
+          reference[target] = std::max(reference[target], T);
+          covered.push_back({bi, j, target, T});
+        } else if (T > kGate) {
+          gaps.push_back({bi, j, target, T});
+        }
+      }
+    }
+  }
+  // What a gap cell adds beyond the strongest covered readings (anywhere: a joint's backlash is
+  // read through the poses' moves at the other legs too): its column made orthogonal to those of
+  // the kCoveredKept strongest covered cells (distinct targets and signals) that score more than
+  // it does, T of what is left (a gap cell that reads the residual better than every covered one
+  // keeps its T: the covered readings are then its shadow).
+  std::sort(covered.begin(), covered.end(), [](const Scored& a, const Scored& b) { return a.T > b.T; });
+  std::vector<std::vector<float>> basis;  // orthonormal, m × 6 each
+  auto cell_column = [&](int block, int column, int target) {
+    std::vector<float> v(static_cast<size_t>(m) * 6);
+    const Eigen::MatrixXf& X = shapes[block];
+    for (int i = 0; i < m; ++i) {
+      const float x = X(i, column);
+      for (int c = 0; c < 6; ++c) v[static_cast<size_t>(i) * 6 + c] = x * A[(static_cast<size_t>(i) * nt + target) * 6 + c];
+    }
+    return v;
+  };
+  std::vector<double> basis_T;  // the covered cell's T of each basis vector
+  auto orthogonalise = [&](std::vector<float>& v, double above_T) {
+    for (size_t b = 0; b < basis.size(); ++b) {
+      if (!(basis_T[b] > above_T)) break;
+      const std::vector<float>& e = basis[b];
+      double d = 0.0;
+      for (size_t q = 0; q < v.size(); ++q) d += static_cast<double>(v[q]) * e[q];
+      for (size_t q = 0; q < v.size(); ++q) v[q] -= static_cast<float>(d) * e[q];
+    }
+  };
+  auto power = [&](const std::vector<float>& v) {
+    double h = 0.0, gg = 0.0;
+    for (size_t q = 0; q < v.size(); ++q) {
+      h += static_cast<double>(v[q]) * R[q];
+      gg += static_cast<double>(v[q]) * v[q];
+    }
+    return gg > 1e-20 ? h * h / gg : 0.0;
+  };
+  {
+    std::vector<std::pair<int, int>> taken;  // (target, series)
+    for (const Scored& sc : covered) {
+      if (static_cast<int>(basis.size()) >= kCoveredKept || !(sc.T > kGate)) break;
+      const std::pair<int, int> key{sc.target, blocks[sc.block].columns[sc.column].series};
+      if (std::find(taken.begin(), taken.end(), key) != taken.end()) continue;
+      taken.push_back(key);
+      const bool sine = blocks[sc.block].columns[sc.column].spec.shape == S::sine;
+      for (int half = 0; half < (sine ? 2 : 1); ++half) {
+        std::vector<float> v = cell_column(sc.block, sc.column + half, sc.target);
+        orthogonalise(v, -1.0);
+        double nn = 0.0;
+        for (float f : v) nn += static_cast<double>(f) * f;
+        if (!(nn > 1e-12)) continue;
+        for (float& f : v) f = static_cast<float>(f / std::sqrt(nn));
+        basis.push_back(std::move(v));
+        basis_T.push_back(sc.T);
+      }
+    }
+  }
+  std::sort(gaps.begin(), gaps.end(), [](const Scored& a, const Scored& b) { return a.T > b.T; });
+  if (static_cast<int>(gaps.size()) > kGapsJudged) gaps.resize(kGapsJudged);
+  for (Scored& sc : gaps) {
+    if (!(sc.T > reference[sc.target])) {
+      sc.T = 0.0;
+      continue;
+    }
+    const bool sine = blocks[sc.block].columns[sc.column].spec.shape == S::sine;
+    double T = 0.0;
+    for (int half = 0; half < (sine ? 2 : 1); ++half) {
+      std::vector<float> v = cell_column(sc.block, sc.column + half, sc.target);
+      orthogonalise(v, sc.T);
+      T += power(v);
+    }
+    sc.T = T;
+  }
+  std::vector<GridCell> cells;
+  for (const Scored& sc : gaps) {
+    if (!(sc.T > kGate)) continue;
+    const Column& col = blocks[sc.block].columns[sc.column];
+    const Series& ser = series[col.series];
+    const Target& tg = targets[sc.target];
+    GridCell c;
+    c.target = tg.kind;
+    c.leg = tg.leg >= 0 ? tg.leg : ser.leg;
+    c.index = tg.index;
+    c.signal = ser.signal;
+    c.signal_index = ser.index;
+    c.lag_s = ser.lag_s;
+    c.shape = col.spec.shape;
+    c.centre = col.spec.c;
+    c.width = col.spec.w;
+    c.lo = col.lo;
+    c.hi = col.hi;
+    c.statistic = sc.T;
+    c.constants = col.spec.constants + (ser.lag_s > 0.0 ? 1 : 0);
+    // The best cell per (target, signal).
+    bool replaced = false, worse = false;
+    for (GridCell& o : cells) {
+      if (o.target == c.target && o.leg == c.leg && o.index == c.index && o.signal == c.signal &&
+          o.signal_index == c.signal_index) {
+        if (c.statistic > o.statistic) o = c, replaced = true;
+        else worse = true;
+        break;
+      }
+    }
+    if (!replaced && !worse) cells.push_back(c);
+  }
+  std::sort(cells.begin(), cells.end(), [](const GridCell& a, const GridCell& b) { return a.statistic > b.statistic; });
+  if (static_cast<int>(cells.size()) > count) cells.resize(count);
+  return cells;
+}
+
+namespace {
+
+std::string signal_label(const GridCell& c) {
+  switch (c.signal) {
+    case G::time: return "running time";
+    case G::stop: return "the stop order";
+    case G::temperature: return c.lag_s > 0.0 ? "the temperature, lagged by " + format_number("%.3g", c.lag_s) + " s" : "the temperature";
+    case G::load: return "the load";
+    case G::pose: return std::string("the commanded pose's ") + kAxis[c.signal_index];
+    case G::move_sign: return std::string("the direction of the last move in ") + kAxis[c.signal_index];
+    case G::move_size: return std::string("the size of the last move in ") + kAxis[c.signal_index];
+    case G::leg_force: return "leg " + std::to_string(c.leg + 1) + "'s axial force";
+    case G::direction: return "leg " + std::to_string(c.leg + 1) + "'s direction of travel";
+    case G::reversal_travel: return "leg " + std::to_string(c.leg + 1) + "'s travel since its last reversal";
+    case G::travel: return "leg " + std::to_string(c.leg + 1) + "'s travel";
+    case G::usage: return "leg " + std::to_string(c.leg + 1) + "'s accumulated travel";
+  }
+  return "";
+}
+
+bool environment_signal(G s) { return s == G::time || s == G::stop || s == G::temperature; }
+
+std::string target_label(const GridCell& c) {
+  const std::string i = std::to_string(c.leg + 1);
+  switch (c.target) {
+    case GridTargetKind::joint: return "leg " + i + "'s joint travel";
+    case GridTargetKind::joint_all: return "every leg's joint travel alike";
+    case GridTargetKind::dimension: return "leg " + i + "'s " + to_string(static_cast<GridDimension>(c.index));
+    case GridTargetKind::dimension_all: return std::string("every leg's ") + to_string(static_cast<GridDimension>(c.index));
+    case GridTargetKind::translation:
+      return std::string(environment_signal(c.signal) ? "the instrument's zero (or the platform)" : "the platform") +
+             " along " + kAxis[c.index];
+    case GridTargetKind::platform_rotation: return std::string("the platform's rotation about ") + kAxis[c.index];
+    case GridTargetKind::instrument_rotation: return std::string("the instrument's frame, turning about ") + kAxis[c.index];
+  }
+  return "";
+}
+
+std::string shape_reading(const GridCell& c) {
+  switch (c.shape) {
+    case S::linear: return "in proportion to";
+    case S::quadratic: return "with the square of";
+    case S::sine: return "periodically with";
+    case S::step: return "with a step along";
+    case S::ramp: return "with a ramp (a change of slope) along";
+    case S::bump: return "with a bump (a change that comes and goes) along";
+    case S::saturating: return "with a saturating response to";
+  }
+  return "with";
+}
+
+std::string shape_physics(const GridCell& c) {
+  switch (c.shape) {
+    case S::linear: return "a part that yields or grows in proportion";
+    case S::quadratic: return "a part that bends or grows with the square";
+    case S::sine: return "a cyclic error (a bearing, a screw, a scale repeating)";
+    case S::step: return "a part that slips or switches over from one state to another";
+    case S::ramp: return "a part that starts to yield or drift from some point on";
+    case S::bump: return "a local disturbance (a defect, a passing draught) that comes and goes";
+    case S::saturating:
+      return environment_signal(c.signal) ? "a part warming or settling toward a steady state"
+                                          : "a part taking up a preload or a play and then holding";
+  }
+  return "";
+}
+
+std::string x_text(const GridCell& c) {
+  switch (c.signal) {
+    case G::time: return "(t - t0)/h";
+    case G::stop: return "stop";
+    case G::temperature: return c.lag_s > 0.0 ? "lag(temp_C, " + format_number("%.4g", c.lag_s) + " s) - temp_C_0" : "(temp_C - temp_C_0)";
+    case G::load: return "load_N";
+    case G::pose: return std::string("pose_") + kAxis[c.signal_index];
+    case G::move_sign: return std::string("sign(move_") + kAxis[c.signal_index] + ")";
+    case G::move_size: return std::string("move_") + kAxis[c.signal_index];
+    case G::leg_force: return "tau_i";
+    case G::direction: return "direction_i";
+    case G::reversal_travel: return "s_i";
+    case G::travel: return "q_i";
+    case G::usage: return "A_i";
+  }
+  return "x";
+}
+
+std::string shape_text(const GridCell& c) {
+  const std::string x = x_text(c);
+  const auto f = [](double v) { return format_number("%.4g", v); };
+  switch (c.shape) {
+    case S::linear: return x;
+    case S::quadratic: return "u^2, u = 2*(" + x + " - " + f(c.lo) + ")/" + f(c.hi - c.lo) + " - 1";
+    case S::sine: return "(a*sin, b*cos)(2*pi*(" + x + " - " + f(c.lo) + ")/" + f(c.centre) + ")";
+    case S::step: return "tanh((" + x + " - " + f(c.centre) + ")/" + f(c.width) + ")";
+    case S::ramp: return f(c.width) + "*ln(1 + exp((" + x + " - " + f(c.centre) + ")/" + f(c.width) + "))";
+    case S::bump: return "exp(-((" + x + " - " + f(c.centre) + ")/" + f(c.width) + ")^2)";
+    case S::saturating: return "(1 - exp(-(" + x + " - " + f(c.lo) + ")/" + f(c.centre) + "))";
+  }
+  return x;
+}
+
+class GridEffect final : public PhysicsEffect {
+ public:
+  GridEffect(const EffectSignals& s, const Geometry& g, const GridCell& c) : c_(c), home_(g.home.components()) {
+    name_ = std::string("grid_") + to_string(c.target);
+    if (c.target == GridTargetKind::dimension || c.target == GridTargetKind::dimension_all) {
+      name_ += std::string("_") + to_string(static_cast<GridDimension>(c.index));
+    } else if (c.target != GridTargetKind::joint && c.target != GridTargetKind::joint_all) {
+      name_ += std::string("_") + kAxis[c.index];
+    }
+    name_ += std::string("_with_") + to_string(c.signal);
+    if (c.signal == G::pose || c.signal == G::move_sign || c.signal == G::move_size) name_ += std::string("_") + kAxis[c.signal_index];
+    name_ += std::string("_") + to_string(c.shape);
+    for (int i = 0; i < kLegCount; ++i) dirs_.push_back(dimension_direction(g, i, static_cast<GridDimension>(c.index)));
+    // The series, per leg for a per-leg signal (precomputed: the shapes read them at any stop).
+    const int legs = per_leg(c.signal) ? kLegCount : 1;
+    for (int leg = 0; leg < legs; ++leg) x_.push_back(signal_series(s, c.signal, c.signal_index, c.lag_s, leg, home_));
+  }
+  const char* name() const override { return name_.c_str(); }
+  bool library() const override { return false; }
+  ModelSite site() const override {
+    switch (c_.target) {
+      case GridTargetKind::joint: return ModelSite::leg;
+      case GridTargetKind::joint_all: return ModelSite::all_legs;
+      case GridTargetKind::dimension:
+      case GridTargetKind::dimension_all: return ModelSite::geometry;
+      case GridTargetKind::translation: return environment_signal(c_.signal) ? ModelSite::measurement : ModelSite::platform;
+      case GridTargetKind::platform_rotation: return ModelSite::platform;
+      case GridTargetKind::instrument_rotation: return ModelSite::measurement;
+    }
+    return ModelSite::platform;
+  }
+  int parameters_per_leg() const override { return c_.shape == S::sine ? 2 : 1; }
+  bool applicable(const EffectSignals& s, std::string* why_not) const override {
+    for (const std::vector<double>& x : x_) {
+      if (static_cast<int>(x.size()) != s.stop_count()) {
+        if (why_not) *why_not = std::string("the recording lacks the signal ") + to_string(c_.signal);
+        return false;
+      }
+    }
+    return true;
+  }
+  void basis(const EffectSignals&, int stop, int leg, double* b) const override {
+    const bool joint = c_.target == GridTargetKind::joint || c_.target == GridTargetKind::joint_all;
+    const int legs = parameters_per_leg();
+    if (!joint) {
+      for (int k = 0; k < legs; ++k) b[k] = 0.0;
+      return;
+    }
+    value(stop, leg, b);
+  }
+  void pose_basis(const EffectSignals&, int stop, const ParameterJacobian& J, double* a) const override {
+    const int p = parameters_per_leg();
+    for (int k = 0; k < 6 * p; ++k) a[k] = 0.0;
+    switch (c_.target) {
+      case GridTargetKind::joint:
+      case GridTargetKind::joint_all: return;
+      case GridTargetKind::dimension:
+      case GridTargetKind::dimension_all: {
+        for (int i = 0; i < kLegCount; ++i) {
+          if (c_.target == GridTargetKind::dimension && i != c_.leg) continue;
+          double v[2];
+          value(stop, i, v);
+          const Vector6 col = J * dirs_[i];
+          for (int k = 0; k < p; ++k) {
+            for (int r = 0; r < 6; ++r) a[6 * k + r] += col[r] * v[k];
+          }
+        }
+        return;
+      }
+      default: break;
+    }
+    double v[2];
+    value(stop, c_.leg, v);
+    Vector6 col = Vector6::Zero();
+    if (c_.target == GridTargetKind::translation) col[c_.index] = 1.0;
+    if (c_.target == GridTargetKind::platform_rotation) col[3 + c_.index] = 1.0;
+    if (c_.target == GridTargetKind::instrument_rotation) {
+      // The lever arm from home, as instrument_rotation_drift (the commanded pose: the signals'
+      // nominal poses, fixed for the recording).
+      const Vector3 dp = Vector3::Unit(c_.index).cross(lever_[stop]);
+      for (int r = 0; r < 3; ++r) col[r] = dp[r];
+      col[3 + c_.index] = 1.0;
+    }
+    for (int k = 0; k < p; ++k) {
+      for (int r = 0; r < 6; ++r) a[6 * k + r] = col[r] * v[k];
+    }
+  }
+  bool reads_leg_forces() const override { return false; }  // the forces are fixed at the scan's statics
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override {
+    std::string unit = "mm";
+    if (c_.target == GridTargetKind::platform_rotation || c_.target == GridTargetKind::instrument_rotation) unit = "rad";
+    if ((c_.target == GridTargetKind::dimension || c_.target == GridTargetKind::dimension_all) &&
+        (c_.index == static_cast<int>(GridDimension::axis_tilt_1) || c_.index == static_cast<int>(GridDimension::axis_tilt_2))) {
+      unit = "rad";
+    }
+    if (c_.shape == S::sine) return {"sine_amplitude_" + unit, "cosine_amplitude_" + unit};
+    return {std::string(to_string(c_.shape)) + "_coefficient_" + unit};
+  }
+  std::string signal_name(const EffectSignals&) const override {
+    switch (c_.signal) {
+      case G::time: return "t_s";
+      case G::stop: return "stop_index";
+      case G::temperature: return "temp_C";
+      case G::load: return "load_N";
+      case G::pose: return std::string("pose_") + kAxis[c_.signal_index] + (c_.signal_index < 3 ? "_mm" : "_rad");
+      case G::move_sign: return std::string("pose_move_sign_") + kAxis[c_.signal_index];
+      case G::move_size: return std::string("pose_move_") + kAxis[c_.signal_index];
+      case G::leg_force: return "leg_force_N";
+      case G::direction: return "direction";
+      case G::reversal_travel: return "reversal_travel_mm";
+      case G::travel: return "q_mm";
+      case G::usage: return "accumulated_travel_mm";
+    }
+    return "t_s";
+  }
+  double signal(const EffectSignals&, int stop, int leg) const override {
+    const std::vector<double>& x = x_[per_leg(c_.signal) ? std::clamp(leg < 0 ? c_.leg : leg, 0, kLegCount - 1) : 0];
+    return x[stop];
+  }
+  std::string signal_family(const EffectSignals& s) const override { return hexaglide::signal_family(signal_name(s)); }
+  std::string physics(const EffectSignals&) const override { return grid_cell_reading(c_) + "."; }
+  std::string evidence_phrase(const EffectSignals&, int) const override {
+    return "the residual follows " + signal_label(c_) + " (" + to_string(c_.shape) + ") along " + target_label(c_);
+  }
+  std::string formula(const EffectSignals&) const override {
+    std::string lhs;
+    switch (c_.target) {
+      case GridTargetKind::joint: lhs = "dq_i = c * "; break;
+      case GridTargetKind::joint_all: lhs = "dq_i = c * (every leg) "; break;
+      case GridTargetKind::dimension:
+        lhs = std::string("d") + to_string(static_cast<GridDimension>(c_.index)) + "_" + std::to_string(c_.leg + 1) + " = c * ";
+        break;
+      case GridTargetKind::dimension_all: lhs = std::string("d") + to_string(static_cast<GridDimension>(c_.index)) + "_i = c * "; break;
+      case GridTargetKind::translation: lhs = std::string("d") + kAxis[c_.index] + "_measured = c * "; break;
+      case GridTargetKind::platform_rotation: lhs = std::string("d") + kAxis[3 + c_.index] + " = c * "; break;
+      case GridTargetKind::instrument_rotation:
+        lhs = std::string("pose_measured turned about the instrument's ") + kAxis[c_.index] + " at home by w = c * ";
+        break;
+    }
+    std::string f = lhs + shape_text(c_);
+    if (per_leg(c_.signal)) f += " (i = " + std::to_string(c_.leg + 1) + ")";
+    if (c_.target == GridTargetKind::dimension || c_.target == GridTargetKind::dimension_all) f += " (d(pose) = J_x_params * d(dimension))";
+    return f;
+  }
+  int constant_count() const override { return c_.constants; }
+  std::vector<int> acting_legs() const override {
+    if (c_.target == GridTargetKind::dimension) return {c_.leg};
+    return {};
+  }
+
+  void set_levers(const EffectSignals& s, const Geometry& g) {
+    for (const Pose& X : s.nominal_poses) lever_.push_back(X.position_B_mm - g.home.position_B_mm);
+  }
+
+ private:
+  // The shape's value(s) at one stop for one leg's signal (a recording-wide one for any leg).
+  void value(int stop, int leg, double* v) const {
+    const std::vector<double>& x = x_[per_leg(c_.signal) ? std::clamp(leg, 0, kLegCount - 1) : 0];
+    v[0] = shape_value(c_.shape, x[stop], c_.lo, c_.hi, c_.centre, c_.width, false);
+    if (c_.shape == S::sine) v[1] = shape_value(c_.shape, x[stop], c_.lo, c_.hi, c_.centre, c_.width, true);
+  }
+
+  GridCell c_;
+  Vector6 home_;
+  std::string name_;
+  std::vector<ParameterVector> dirs_;
+  std::vector<std::vector<double>> x_;
+  std::vector<Vector3> lever_;
+};
+
+}  // namespace
+
+std::string grid_cell_reading(const GridCell& c) {
+  std::string verb = " moves";
+  if (c.target == GridTargetKind::platform_rotation || c.target == GridTargetKind::instrument_rotation) verb = " turns";
+  if (c.target == GridTargetKind::joint || c.target == GridTargetKind::joint_all) verb = " is off";
+  if (c.target == GridTargetKind::dimension || c.target == GridTargetKind::dimension_all) verb = " changes";
+  return target_label(c) + verb + " " + shape_reading(c) + " " + signal_label(c) + ": " + shape_physics(c);
+}
+
+std::shared_ptr<const PhysicsEffect> grid_effect(const EffectSignals& s, const Geometry& g, const GridCell& c) {
+  auto e = std::make_shared<GridEffect>(s, g, c);
+  e->set_levers(s, g);
+  return e;
+}
+
+void add_grid_families(const EffectSignals& s, const Geometry& g, std::vector<std::shared_ptr<const PhysicsEffect>>& out) {
+  for (const GridCell& c : grid_candidates(s, g)) out.push_back(grid_effect(s, g, c));
+}
+
+}  // namespace hexaglide
