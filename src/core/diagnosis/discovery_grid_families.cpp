@@ -174,6 +174,7 @@ namespace {
 
 constexpr int kMinStops = 50;
 constexpr double kGate = 40.0;
+constexpr double kCollinear = 0.995;  // |Pearson r| of time and stop order above which the order is not scanned
 constexpr int kCoveredKept = 3;   // the strongest covered readings a gap cell must add to
 constexpr int kGapsJudged = 300;  // the strongest gap cells judged beyond them
 constexpr int kDimensionCount = 8;
@@ -501,6 +502,17 @@ std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g,
   };
   add_series(G::time, 0, 0.0, -1);
   add_series(G::stop, 0, 0.0, -1);
+  // The stop order read where the running time is not (stops at an even pace: the two are one
+  // signal, and the time's cells are the covered ones).
+  if (series.size() == 2) {
+    const std::vector<double>& a = series[0].x;
+    const std::vector<double>& b = series[1].x;
+    double ma = 0.0, mb = 0.0;
+    for (int i = 0; i < m; ++i) ma += a[i] / m, mb += b[i] / m;
+    double ab = 0.0, aa = 0.0, bb = 0.0;
+    for (int i = 0; i < m; ++i) ab += (a[i] - ma) * (b[i] - mb), aa += (a[i] - ma) * (a[i] - ma), bb += (b[i] - mb) * (b[i] - mb);
+    if (aa > 0.0 && bb > 0.0 && ab * ab > kCollinear * kCollinear * aa * bb) series.pop_back();
+  }
   const double span_s = static_cast<int>(s.time_s.size()) == n && n > 1 ? s.time_s[n - 1] - s.time_s[0] : 0.0;
   add_series(G::temperature, 0, 0.0, -1);
   if (span_s > 0.0) {
