@@ -343,9 +343,16 @@ Vector6 target_column(const Target& t, const ParameterJacobian& J, const std::ve
     case GridTargetKind::joint_all:
       for (int i = 0; i < kLegCount; ++i) a += J.col(param::joint_offset + i);
       break;
-    case GridTargetKind::dimension: a = J * dirs[t.leg * kDimensionCount + t.index]; break;
+    case GridTargetKind::dimension:
     case GridTargetKind::dimension_all:
-      for (int i = 0; i < kLegCount; ++i) a += J * dirs[i * kDimensionCount + t.index];
+      // The directions are sparse (one to three parameters): J's columns weighted.
+      for (int i = 0; i < kLegCount; ++i) {
+        if (t.kind == GridTargetKind::dimension && i != t.leg) continue;
+        const ParameterVector& d = dirs[i * kDimensionCount + t.index];
+        for (int p = 0; p < param::count; ++p) {
+          if (d[p] != 0.0) a += J.col(p) * d[p];
+        }
+      }
       break;
     case GridTargetKind::translation: a[t.index] = 1.0; break;
     case GridTargetKind::platform_rotation: a[3 + t.index] = 1.0; break;
@@ -572,16 +579,38 @@ std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g,
     if (nc == 0 || nb == 0) continue;
     Eigen::MatrixXf& X = shapes[bi];
     X.resize(m, nc);
+    // The shape columns in single precision with Eigen's vectorised functions (the term's own
+    // basis is shape_value, in double: the same shapes).
+    std::vector<Eigen::ArrayXf> xs(series.size());
     for (int j = 0; j < nc; ++j) {
       const Column& col = b.columns[j];
-      const std::vector<double>& x = series[col.series].x;
-      double sum = 0.0;
-      for (int i = 0; i < m; ++i) {
-        const double v = shape_value(col.spec.shape, x[i], col.lo, col.hi, col.spec.c, col.spec.w, col.cosine);
-        X(i, j) = static_cast<float>(v);
-        sum += v;
+      Eigen::ArrayXf& x = xs[col.series];
+      if (x.size() != m) {
+        x.resize(m);
+        for (int i = 0; i < m; ++i) x[i] = static_cast<float>(series[col.series].x[i] - col.lo);
       }
-      X.col(j).array() -= static_cast<float>(sum / m);
+      const float c = static_cast<float>(col.spec.c - (col.spec.shape == S::sine || col.spec.shape == S::saturating ? 0.0 : col.lo));
+      const float w = static_cast<float>(col.spec.w);
+      auto out = X.col(j).array();
+      switch (col.spec.shape) {
+        case S::linear: out = x; break;
+        case S::quadratic: out = (2.0f * x / static_cast<float>(col.hi - col.lo) - 1.0f).square(); break;
+        case S::sine: {
+          const Eigen::ArrayXf phase = x * static_cast<float>(2.0 * M_PI / col.spec.c);
+          if (col.cosine) out = phase.cos();
+          else out = phase.sin();
+          break;
+        }
+        case S::step: out = ((x - c) / w).tanh(); break;
+        case S::ramp: {
+          const Eigen::ArrayXf z = (x - c) / w;
+          out = w * (z.max(0.0f) + (1.0f + (-z.abs()).exp()).log());
+          break;
+        }
+        case S::bump: out = (-((x - c) / w).square()).exp(); break;
+        case S::saturating: out = 1.0f - (-x / c).exp(); break;
+      }
+      out -= out.mean();
     }
     Eigen::MatrixXf Pb(m, nb), Wb(m, nb);
     for (int t = 0; t < nb; ++t) {
