@@ -72,15 +72,18 @@ struct GridCell {
 
 // The pre-scan. The residual r_k (x, y, z mm and rx, ry, rz rad where finite) is scaled to unit
 // variance per kind (position, rotation); for each target its column a_k at every stop (from
-// J_x_params of the nominal geometry at the commanded pose) likewise; for each cell the shape
-// column x_k (de-meaned over the scanned stops) gives T = (Σ x_k·a_k·r_k)² / Σ x_k²·|a_k|² (a χ²₁
-// under noise; a sine: the sum of its sine's and cosine's). Every (target, signal, shape,
-// constant) is scored — a per-leg signal at that leg's targets, a recording-wide one at every
-// target — by two matrix products (shapes × stops by stops × targets). A gap cell passes when its
-// T exceeds the gate (40: a χ²₁ tail of 2.5e-10, below 1e-4 over the ≈ 1e5 cells of a recording)
-// and every covered cell's T at its target, its leg's joint and its all-legs target (so what a
-// family of the dictionary reads is left to that family). The best cell per (target, signal),
-// the `count` strongest. Empty with fewer than 50 scanned stops or no residual.
+// J_x_params of the nominal geometry at the commanded pose; a dimension's column less its
+// least-squares share of its leg's joint column, all legs: of the joints' sum) likewise; for each
+// cell the shape column x_k (de-meaned over the scanned stops) gives T = (Σ x_k·a_k·r_k)² /
+// Σ x_k²·|a_k|² (a χ²₁ under noise; a sine: the sum of its sine's and cosine's). Every (target,
+// signal, shape, constant) is scored — a per-leg signal at that leg's targets, a recording-wide one
+// at every target — by two matrix products (shapes × stops by stops × targets). The stop order is
+// left out where it is one signal with the running time (|r| > 0.995). A gap cell passes when its
+// T exceeds the gate (40: a χ²₁ tail of 2.5e-10, below 1e-4 over the ≈ 1e5 cells of a recording),
+// exceeds every covered cell's T at its own target, and still exceeds the gate once its column is
+// made orthogonal to those of the three strongest covered cells (distinct target and signal) that
+// score more than it (what a family of the dictionary reads is left to that family). The best cell
+// per (target, signal), the `count` strongest. Empty with fewer than 50 scanned stops or no residual.
 std::vector<GridCell> grid_candidates(const EffectSignals& signals, const Geometry& nominal, int count = 3);
 
 // The term of one cell: one coefficient (a sine: two) along the target's column; its formula,
