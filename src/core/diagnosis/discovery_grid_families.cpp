@@ -907,7 +907,7 @@ class GridEffect final : public PhysicsEffect {
       case GridTargetKind::dimension_all: {
         for (int i = 0; i < kLegCount; ++i) {
           if (c_.target == GridTargetKind::dimension && i != c_.leg) continue;
-          double v[2];
+          double v[2] = {0.0, 0.0};
           value(stop, i, v);
           const Vector6 col = J * dirs_[i];
           for (int k = 0; k < p; ++k) {
@@ -918,7 +918,7 @@ class GridEffect final : public PhysicsEffect {
       }
       default: break;
     }
-    double v[2];
+    double v[2] = {0.0, 0.0};
     value(stop, c_.leg, v);
     Vector6 col = Vector6::Zero();
     if (c_.target == GridTargetKind::translation) col[c_.index] = 1.0;

@@ -102,7 +102,9 @@ void expect_found(const Bench& b, GridTargetKind target, int leg, int index, Gri
   std::string all;
   for (const GridCell& o : c) all += grid_cell_reading(o) + " T " + std::to_string(o.statistic) + "\n";
   EXPECT_EQ(c[0].target, target) << all;
-  if (leg >= 0) EXPECT_EQ(c[0].leg, leg);
+  if (leg >= 0) {
+    EXPECT_EQ(c[0].leg, leg);
+  }
   EXPECT_EQ(c[0].index, index);
   EXPECT_EQ(c[0].signal, signal) << grid_cell_reading(c[0]);
   EXPECT_EQ(c[0].signal_index, signal_index);
