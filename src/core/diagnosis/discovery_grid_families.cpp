@@ -129,12 +129,13 @@ bool dimension_covered(bool all, GridDimension d, G signal, S shape) {
 
 // The measured position along one axis: the platform's or the instrument's zero (the pose sites
 // of discovery_dictionary.hpp, local_bases.hpp, time_onset_families.hpp).
-bool translation_covered(G signal, S shape) {
+bool translation_covered(int axis, G signal, S shape) {
   switch (signal) {
     case G::time: return true;  // drift, periodic_in_time, bump_in_time, onsets, local shapes
     case G::stop: return shape == S::step;  // instrument_frame_step
     case G::temperature: return one_of(shape, {S::step, S::ramp, S::bump});
-    case G::load: return one_of(shape, {S::linear, S::step, S::ramp, S::bump, S::saturating});
+    // platform_sag_under_load is along z only; the instrument's local shapes of the load on x, y, z
+    case G::load: return one_of(shape, {S::step, S::ramp, S::bump, S::saturating}) || (axis == 2 && shape == S::linear);
     case G::pose: return one_of(shape, {S::linear, S::quadratic, S::sine, S::step, S::ramp, S::bump});
     case G::move_sign: return true;   // platform_play_with_move_direction
     case G::move_size: return shape == S::linear;  // measurement_lag
@@ -163,7 +164,7 @@ bool grid_cell_covered(GridTargetKind target, int index, GridSignal signal, int,
     case GridTargetKind::joint_all: return joint_covered(true, signal, shape);
     case GridTargetKind::dimension: return dimension_covered(false, static_cast<GridDimension>(index), signal, shape);
     case GridTargetKind::dimension_all: return dimension_covered(true, static_cast<GridDimension>(index), signal, shape);
-    case GridTargetKind::translation: return translation_covered(signal, shape);
+    case GridTargetKind::translation: return translation_covered(index, signal, shape);
     case GridTargetKind::platform_rotation: return rotation_covered(true, signal, shape);
     case GridTargetKind::instrument_rotation: return rotation_covered(false, signal, shape);
   }
@@ -427,7 +428,13 @@ std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g,
   for (int i = 0; i < kLegCount; ++i) {
     for (int d = 0; d < kDimensionCount; ++d) targets.push_back({GridTargetKind::dimension, i, d});
   }
-  for (int d = 0; d < kDimensionCount; ++d) targets.push_back({GridTargetKind::dimension_all, -1, d});
+  // Every platform joint moving alike along one platform axis is the platform's own translation
+  // (at the small rotations of a recording): read at the translation row, not twice.
+  for (int d = 0; d < kDimensionCount; ++d) {
+    const GridDimension dim = static_cast<GridDimension>(d);
+    if (dim == GridDimension::platform_x || dim == GridDimension::platform_y || dim == GridDimension::platform_z) continue;
+    targets.push_back({GridTargetKind::dimension_all, -1, d});
+  }
   for (int c = 0; c < 3; ++c) targets.push_back({GridTargetKind::translation, -1, c});
   if (rotations) {
     for (int c = 0; c < 3; ++c) targets.push_back({GridTargetKind::platform_rotation, -1, c});
