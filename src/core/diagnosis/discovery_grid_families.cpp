@@ -176,6 +176,7 @@ namespace {
 constexpr int kMinStops = 50;
 constexpr double kGate = 40.0;
 constexpr double kCollinear = 0.995;  // |Pearson r| of time and stop order above which the order is not scanned
+constexpr double kSameColumn = 0.98;  // |cos| of two targets' columns above which they are one column
 constexpr int kCoveredKept = 3;   // the strongest covered readings a gap cell must add to
 constexpr int kGapsJudged = 300;  // the strongest gap cells judged beyond them
 constexpr int kDimensionCount = 8;
@@ -647,6 +648,32 @@ std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g,
         }
       }
     }
+  }
+  // Targets whose columns are one over the recording (|cos| > kSameColumn: on fixed vertical axes
+  // every joint alike is the platform's z translation) share their covered references, so the
+  // grid does not read again at one of them what a family reads at the other.
+  {
+    std::vector<double> shared = reference;
+    auto column_cos = [&](int a, int b) {
+      double ab = 0.0, aa = 0.0, bb = 0.0;
+      for (int i = 0; i < m; ++i) {
+        for (int c = 0; c < 6; ++c) {
+          const double x = A[(static_cast<size_t>(i) * nt + a) * 6 + c], y = A[(static_cast<size_t>(i) * nt + b) * 6 + c];
+          ab += x * y, aa += x * x, bb += y * y;
+        }
+      }
+      return aa > 0.0 && bb > 0.0 ? ab / std::sqrt(aa * bb) : 0.0;
+    };
+    for (int u = 0; u < nt; ++u) {
+      const GridTargetKind k = targets[u].kind;
+      if (k == GridTargetKind::joint || k == GridTargetKind::dimension) continue;  // one leg's: not a shared site
+      for (int v = 0; v < nt; ++v) {
+        if (v == u || std::abs(column_cos(u, v)) <= kSameColumn) continue;
+        shared[u] = std::max(shared[u], reference[v]);
+        shared[v] = std::max(shared[v], reference[u]);
+      }
+    }
+    reference = shared;
   }
   // What a gap cell adds beyond the strongest covered readings (anywhere: a joint's backlash is
   // read through the poses' moves at the other legs too): its column made orthogonal to those of

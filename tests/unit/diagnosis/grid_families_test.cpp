@@ -127,7 +127,24 @@ TEST(GridFamilies, JointRowQuadraticInAPoseCoordinate) {
   expect_found(b, GridTargetKind::joint, leg, 0, GridSignal::pose, 2, GridShape::quadratic);
 }
 
-TEST(GridFamilies, AllJointsRowWithTheLastMove) {
+TEST(GridFamilies, AllJointsRowQuadraticInTheTemperature) {
+  // Every joint alike is, on fixed vertical axes, the platform's z translation: a cell of this row
+  // is a gap only where it is one at the translation's z too (the square of the temperature).
+  Bench b = make_bench(600, 102);
+  double lo = 1e9, hi = -1e9;
+  for (double t : b.s.temperature_C) lo = std::min(lo, t), hi = std::max(hi, t);
+  add_effect(b, [&](int k) -> Vector6 {
+               Vector6 a = Vector6::Zero();
+               for (int i = 0; i < kLegCount; ++i) a += b.J[k].col(param::joint_offset + i);
+               return a;
+             },
+             [&](int k) { const double u = 2.0 * (b.s.temperature_C[k] - lo) / (hi - lo) - 1.0; return 0.02 * u * u; });
+  expect_found(b, GridTargetKind::joint_all, -1, 0, GridSignal::temperature, 0, GridShape::quadratic);
+}
+
+TEST(GridFamilies, AllJointsWithTheLastMoveIsTheCoveredReadingOfTheTranslation) {
+  // The same column as the measurement read early by the last move along z (measurement_lag): no
+  // grid term.
   Bench b = make_bench(600, 102);
   add_effect(b, [&](int k) -> Vector6 {
                Vector6 a = Vector6::Zero();
@@ -135,7 +152,8 @@ TEST(GridFamilies, AllJointsRowWithTheLastMove) {
                return a;
              },
              [&](int k) { return 5e-4 * move_of(b, k, 2); });
-  expect_found(b, GridTargetKind::joint_all, -1, 0, GridSignal::move_size, 2, GridShape::linear);
+  const std::vector<GridCell> c = grid_candidates(b.s, b.g);
+  EXPECT_TRUE(c.empty()) << grid_cell_reading(c[0]);
 }
 
 TEST(GridFamilies, DimensionRowBumpAlongAPoseCoordinate) {
