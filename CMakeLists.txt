@@ -51,6 +51,7 @@ add_library(hexaglide_core
   src/core/diagnosis/residual_analysis.cpp
   src/core/diagnosis/effect_selection.cpp
   src/core/diagnosis/site_readings.cpp
+  src/core/diagnosis/finding_sites.cpp
   src/core/diagnosis/diagnosis.cpp
   src/core/diagnosis/noise_floor.cpp
   src/core/diagnosis/residual_structure.cpp

@@ -44,6 +44,7 @@ foreach(path
     unit/diagnosis/residual_analysis_test
     unit/diagnosis/effect_selection_test
     unit/diagnosis/site_readings_test
+    unit/diagnosis/finding_sites_test
     unit/diagnosis/diagnosis_test
     unit/diagnosis/recording_synthesis_test
     unit/diagnosis/noise_floor_test

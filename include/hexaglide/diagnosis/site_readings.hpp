@@ -56,4 +56,32 @@ std::vector<std::shared_ptr<const PhysicsEffect>> leg_signal_readings(const Phys
                                                                       const EffectSignals& signals,
                                                                       double min_abs_correlation = 0.5);
 
+// The scalar response of a kept term, the series every site reading below is refitted with: the
+// term's correction at every stop with its fitted coefficients (beta: one pointer per entry of
+// `legs` for a leg-site term, else one), reduced to one series: at the joints the correction of
+// the leg it is largest on (all legs: leg 1's, the same on every leg); at the platform or the
+// instrument the position correction along the direction it moves most (as site_readings). The
+// series is normalised to max |g| = 1; empty for a geometry term (its response needs the pose
+// Jacobian), a term with no correction, or mismatched inputs.
+std::vector<double> term_response_series(const PhysicsEffect& source, const std::vector<int>& legs,
+                                         const std::vector<const double*>& beta, const EffectSignals& signals);
+
+// The same series g read at every site that can carry it, one coefficient each:
+//  - leg i (i = 1..6): dq_i = c * g on that leg alone;
+//  - all legs: dq_i = c * g on every leg;
+//  - platform axis x, y, z: the platform displaced by c * g along its own axis (R_BP's column at the
+//    commanded pose, as a platform error acts); rx, ry, rz: turned by c * g about that axis;
+//  - instrument frame x, y, z: the reading offset by c * g along the base axis;
+//  - geometry: for the source's legs (`legs`, or its acting_legs()), each leg's bar length and its
+//    platform joint's x, y, z (in the platform frame) changing by c * g; for a term on no legs, each
+//    of those dimensions changing alike on every leg.
+// The source's own reading is left out where it is the same field (its own single leg, all legs
+// for an all-legs source). `shaped_parameters`: how many of the source's parameters shaped g (its
+// constants, and its coefficients beyond one when g is their fitted combination): counted as
+// each reading's constants (PhysicsEffect::constant_count), so a reading's parameters are its one
+// coefficient plus these.
+std::vector<std::shared_ptr<const PhysicsEffect>> every_site_readings(const PhysicsEffect& source, const std::vector<int>& legs,
+                                                                      const std::vector<double>& g, int shaped_parameters,
+                                                                      const EffectSignals& signals);
+
 }  // namespace hexaglide

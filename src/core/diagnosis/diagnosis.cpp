@@ -8,6 +8,7 @@
 #include <set>
 
 #include "hexaglide/diagnosis/discovery_dictionary.hpp"
+#include "hexaglide/diagnosis/finding_sites.hpp"
 #include "hexaglide/diagnosis/local_bases.hpp"
 #include "hexaglide/diagnosis/row_alignment.hpp"
 #include "hexaglide/number_text.hpp"
@@ -504,6 +505,10 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     // against the shared readings of its signal.
     for (const RivalReading& r :
          decide_shared_readings(problem, selection, candidates, training, heldout, selection_options)) {
+      rival_notes[r.kept] = r;
+    }
+    // Every discovered finding's response refitted at every other site (decide_finding_sites).
+    for (const RivalReading& r : decide_finding_sites(problem, selection, training, heldout, selection_options)) {
       rival_notes[r.kept] = r;
     }
     if (terms_of() != before_terms) drop_labels();

@@ -96,6 +96,77 @@ class SiteReading final : public PhysicsEffect {
   int source_parameters_ = 0;
 };
 
+// A kept term's scalar response read at one site (every_site_readings): one coefficient.
+class ScalarSiteReading final : public PhysicsEffect {
+ public:
+  // leg: the leg of a leg-site reading; axis: the platform's (0..5) or the instrument frame's (0..2)
+  // axis; dimensions: the geometric parameters (geometric_parameters.hpp) a geometry reading changes.
+  ScalarSiteReading(const PhysicsEffect& source, ModelSite site, std::string where, std::vector<double> g, int shaped,
+                    const EffectSignals& signals, int leg, int axis, std::vector<int> dimensions, std::vector<int> legs)
+      : source_(&source), site_(site), where_(std::move(where)), g_(std::move(g)), shaped_(shaped), leg_(leg), axis_(axis),
+        dimensions_(std::move(dimensions)), legs_(std::move(legs)) {
+    name_ = std::string(source.name()) + "_read_at_" + where_;
+    source_formula_ = source.formula(signals);
+    signal_name_ = source.signal_name(signals);
+    family_ = source.signal_family(signals);
+  }
+  const char* name() const override { return name_.c_str(); }
+  bool library() const override { return false; }
+  ModelSite site() const override { return site_; }
+  int parameters_per_leg() const override { return 1; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals&, int stop, int leg, double* b) const override {
+    b[0] = site_ == ModelSite::all_legs || (site_ == ModelSite::leg && leg == leg_) ? g_[stop] : 0.0;
+  }
+  void pose_basis(const EffectSignals& s, int stop, const ParameterJacobian& J, double* a) const override {
+    for (int k = 0; k < 6; ++k) a[k] = 0.0;
+    if (site_ == ModelSite::platform) {
+      if (axis_ < 3) {
+        const Vector3 along = s.nominal_poses[stop].R_BP.col(axis_) * g_[stop];
+        for (int k = 0; k < 3; ++k) a[k] = along[k];
+      } else {
+        a[axis_] = g_[stop];
+      }
+    } else if (site_ == ModelSite::measurement) {
+      a[axis_] = g_[stop];
+    } else if (site_ == ModelSite::geometry) {
+      Eigen::Map<Vector6> col(a);
+      for (int p : dimensions_) col += J.col(p) * g_[stop];
+    }
+  }
+  bool reads_leg_forces() const override { return source_->reads_leg_forces(); }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override {
+    if (site_ == ModelSite::platform && axis_ >= 3) return {where_ + "_rad"};
+    return {site_ == ModelSite::leg || site_ == ModelSite::all_legs ? "joint_offset_mm" : where_ + "_mm"};
+  }
+  std::string signal_name(const EffectSignals&) const override { return signal_name_; }
+  double signal(const EffectSignals& s, int stop, int leg) const override { return source_->signal(s, stop, leg); }
+  std::string signal_family(const EffectSignals&) const override { return family_; }
+  std::string physics(const EffectSignals&) const override {
+    return "The response of " + std::string(source_->name()) + " acts at the " + where_ +
+           " (the same function of the same signal, read at another site of the chain).";
+  }
+  std::string evidence_phrase(const EffectSignals&, int leg) const override {
+    return (leg >= 0 ? "leg " + std::to_string(leg + 1) + "'s joint residual " : std::string("the residual ")) +
+           "follows the response of " + source_->name() + " read at the " + where_;
+  }
+  std::string formula(const EffectSignals&) const override {
+    return "d(" + where_ + ") = c * g; g, the response of [" + source_formula_ + "] normalised to max |g| = 1";
+  }
+  int constant_count() const override { return shaped_; }
+  std::vector<int> acting_legs() const override { return site_ == ModelSite::geometry ? legs_ : std::vector<int>{}; }
+
+ private:
+  const PhysicsEffect* source_;
+  ModelSite site_;
+  std::string where_;
+  std::vector<double> g_;
+  int shaped_ = 0;
+  int leg_ = -1, axis_ = -1;
+  std::vector<int> dimensions_, legs_;
+  std::string name_, source_formula_, signal_name_, family_;
+};
+
 // One leg's joint drifting in proportion to one signal: dq_leg = c * x(stop), x the signal from its
 // value at the first stop (scaled by `unit` to the coefficient's unit).
 class LegSignalReading final : public PhysicsEffect {
@@ -294,6 +365,102 @@ std::vector<std::shared_ptr<const PhysicsEffect>> site_readings(const PhysicsEff
   std::vector<std::shared_ptr<const PhysicsEffect>> out;
   for (ModelSite target : {ModelSite::all_legs, ModelSite::measurement, ModelSite::geometry}) {
     if (target != site) out.push_back(std::make_shared<SiteReading>(source, target, g, signals));
+  }
+  return out;
+}
+
+std::vector<double> term_response_series(const PhysicsEffect& source, const std::vector<int>& legs,
+                                         const std::vector<const double*>& beta, const EffectSignals& signals) {
+  const ModelSite site = source.site();
+  const int n = signals.stop_count();
+  const int k = source.parameters_per_leg();
+  if (site == ModelSite::geometry || n < 2 || k < 1) return {};
+  std::vector<double> g(n, 0.0), b(k);
+  if (site == ModelSite::leg || site == ModelSite::all_legs) {
+    const std::vector<int> on = site == ModelSite::leg ? legs : std::vector<int>{0};
+    if (on.empty() || beta.size() != on.size()) return {};
+    double best = -1.0;
+    for (size_t i = 0; i < on.size(); ++i) {
+      if (on[i] < 0 || on[i] >= kLegCount || !beta[i]) return {};
+      std::vector<double> r(n, 0.0);
+      double norm = 0.0;
+      for (int stop = 0; stop < n; ++stop) {
+        source.basis(signals, stop, on[i], b.data());
+        for (int q = 0; q < k; ++q) r[stop] += beta[i][q] * b[q];
+        norm += r[stop] * r[stop];
+      }
+      if (norm > best) {
+        best = norm;
+        g = std::move(r);
+      }
+    }
+  } else {
+    if (beta.size() != 1 || !beta[0]) return {};
+    const ParameterJacobian J = ParameterJacobian::Zero();
+    std::vector<Vector3> p(n);
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    std::vector<double> a(6 * k);
+    for (int stop = 0; stop < n; ++stop) {
+      source.pose_basis(signals, stop, J, a.data());
+      Vector6 d = Vector6::Zero();
+      for (int q = 0; q < k; ++q) d += Eigen::Map<const Vector6>(a.data() + 6 * q) * beta[0][q];
+      p[stop] = d.head<3>();
+      M += p[stop] * p[stop].transpose();
+    }
+    if (!(M.trace() > 0.0)) return {};
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
+    const Vector3 u = eig.eigenvectors().col(2);
+    for (int stop = 0; stop < n; ++stop) g[stop] = u.dot(p[stop]);
+  }
+  double largest = 0.0;
+  for (double v : g) largest = std::max(largest, std::abs(v));
+  if (!(largest > 0.0) || !std::isfinite(largest)) return {};
+  for (double& v : g) v /= largest;
+  return g;
+}
+
+std::vector<std::shared_ptr<const PhysicsEffect>> every_site_readings(const PhysicsEffect& source, const std::vector<int>& legs,
+                                                                      const std::vector<double>& g, int shaped_parameters,
+                                                                      const EffectSignals& signals) {
+  const int n = signals.stop_count();
+  if (static_cast<int>(g.size()) != n || n < 2 || static_cast<int>(signals.nominal_poses.size()) != n) return {};
+  const ModelSite site = source.site();
+  std::vector<std::shared_ptr<const PhysicsEffect>> out;
+  auto add = [&](ModelSite target, const std::string& where, int leg, int axis, std::vector<int> dimensions,
+                 std::vector<int> on_legs) {
+    out.push_back(std::make_shared<ScalarSiteReading>(source, target, where, g, shaped_parameters, signals, leg, axis,
+                                                      std::move(dimensions), std::move(on_legs)));
+  };
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    if (site == ModelSite::leg && legs.size() == 1 && legs[0] == leg) continue;
+    add(ModelSite::leg, "leg_" + std::to_string(leg + 1), leg, -1, {}, {});
+  }
+  if (site != ModelSite::all_legs) add(ModelSite::all_legs, "all_legs", -1, -1, {}, {});
+  static const char* const kPlatform[6] = {"platform_x", "platform_y", "platform_z", "platform_rx", "platform_ry", "platform_rz"};
+  for (int a = 0; a < 6; ++a) add(ModelSite::platform, kPlatform[a], -1, a, {}, {});
+  static const char* const kFrame[3] = {"instrument_frame_x", "instrument_frame_y", "instrument_frame_z"};
+  for (int a = 0; a < 3; ++a) add(ModelSite::measurement, kFrame[a], -1, a, {}, {});
+  const std::vector<int> own_legs = !legs.empty() ? legs : source.acting_legs();
+  static const char* const kJoint[3] = {"x", "y", "z"};
+  if (own_legs.empty()) {
+    std::vector<int> bars, every{0, 1, 2, 3, 4, 5};
+    for (int i = 0; i < kLegCount; ++i) bars.push_back(param::bar_length + i);
+    add(ModelSite::geometry, "bar_lengths", -1, -1, bars, {});
+    for (int c = 0; c < 3; ++c) {
+      std::vector<int> joints;
+      for (int i = 0; i < kLegCount; ++i) joints.push_back(param::platform_joint + 3 * i + c);
+      add(ModelSite::geometry, std::string("platform_joints_") + kJoint[c], -1, -1, joints, {});
+    }
+  } else {
+    for (int leg : own_legs) {
+      if (leg < 0 || leg >= kLegCount) continue;
+      const std::string l = "_leg_" + std::to_string(leg + 1);
+      add(ModelSite::geometry, "bar_length" + l, -1, -1, {param::bar_length + leg}, {leg});
+      for (int c = 0; c < 3; ++c) {
+        add(ModelSite::geometry, std::string("platform_joint_") + kJoint[c] + l, -1, -1, {param::platform_joint + 3 * leg + c},
+            {leg});
+      }
+    }
   }
   return out;
 }
