@@ -137,6 +137,17 @@ std::vector<RivalReading> decide_finding_sites(CalibrationProblem& problem, Sele
              options.rival_min_heldout_z;
     };
     if (winner != 0 && tied(0, winner) && own_parameters <= scores[winner].parameters) winner = 0;
+    // Among readings tied with the winner at its parameter count, one at the kept term's own site
+    // (its leg read on one leg rather than that leg's platform joint along the axis, one field on
+    // vertical axes): the site was chosen first and the stops do not move it.
+    if (winner != 0 && scores[winner].site != effect->site()) {
+      int same_site = -1;
+      for (int i = 1; i < static_cast<int>(scores.size()); ++i) {
+        if (scores[i].site != effect->site() || scores[i].parameters != scores[winner].parameters || !tied(i, winner)) continue;
+        if (same_site < 0 || rms_of(candidates[i - 1].heldout) < rms_of(candidates[same_site - 1].heldout)) same_site = i;
+      }
+      if (same_site > 0) winner = same_site;
+    }
     auto text_of = [&](int i) {
       if (i == 0) return reading_text(effect, legs);
       return reading_text(candidates[i - 1].effect.get(), candidates[i - 1].leg >= 0 ? std::vector<int>{candidates[i - 1].leg}
