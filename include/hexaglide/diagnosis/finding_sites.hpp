@@ -16,7 +16,8 @@ namespace hexaglide {
 // held-out stops by the site decision's rule (decide_site: the lowest held-out RMS; a reading it
 // does not beat significantly, paired z below rival_min_heldout_z or within 0.5 % of its RMS, is
 // tied with it; among tied readings the fewer parameters, coefficients and the constants that
-// shaped the series; at equal parameters the kept term stays). A reading that wins replaces the
+// shaped the series; at equal parameters the kept term stays, and among readings tied with the
+// winner at its count one at the kept term's own site is preferred). A reading that wins replaces the
 // term in `selection` (its effect is kept in selection.owned). Returned, per decided term: a note
 // when the winner changed or when a reading at another site is tied with it (site_distinguishable
 // false, that site named as the runner-up, the evidence "indistinguishable on these stops"); the

@@ -73,8 +73,9 @@ std::vector<double> term_response_series(const PhysicsEffect& source, const std:
 //    commanded pose, as a platform error acts); rx, ry, rz: turned by c * g about that axis;
 //  - instrument frame x, y, z: the reading offset by c * g along the base axis;
 //  - geometry: for the source's legs (`legs`, or its acting_legs()), each leg's bar length and its
-//    platform joint's x, y, z (in the platform frame) changing by c * g; for a term on no legs, each
-//    of those dimensions changing alike on every leg.
+//    platform joint's x, y, z (in the platform frame) changing by c * g; for a term on no legs, every
+//    bar's length alike (every platform joint moved alike along a platform axis is the platform
+//    displaced along it, the same field to first order: the platform reading stands for it).
 // The source's own reading is left out where it is the same field (its own single leg, all legs
 // for an all-legs source). `shaped_parameters`: how many of the source's parameters shaped g (its
 // constants, and its coefficients beyond one when g is their fitted combination): counted as

@@ -443,14 +443,11 @@ std::vector<std::shared_ptr<const PhysicsEffect>> every_site_readings(const Phys
   const std::vector<int> own_legs = !legs.empty() ? legs : source.acting_legs();
   static const char* const kJoint[3] = {"x", "y", "z"};
   if (own_legs.empty()) {
-    std::vector<int> bars, every{0, 1, 2, 3, 4, 5};
+    // Every bar alike. (Every platform joint moved alike along a platform axis is the platform
+    // displaced along that axis, the same field to first order: read as the platform's.)
+    std::vector<int> bars;
     for (int i = 0; i < kLegCount; ++i) bars.push_back(param::bar_length + i);
     add(ModelSite::geometry, "bar_lengths", -1, -1, bars, {});
-    for (int c = 0; c < 3; ++c) {
-      std::vector<int> joints;
-      for (int i = 0; i < kLegCount; ++i) joints.push_back(param::platform_joint + 3 * i + c);
-      add(ModelSite::geometry, std::string("platform_joints_") + kJoint[c], -1, -1, joints, {});
-    }
   } else {
     for (int leg : own_legs) {
       if (leg < 0 || leg >= kLegCount) continue;

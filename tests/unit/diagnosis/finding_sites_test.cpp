@@ -87,11 +87,9 @@ TEST(FindingSites, ThePlatformReadingWinsOverTheInstrumentFrameWhenThePlatformTu
   const PhysicsEffect* kept = run.selection.terms[0].effect;
   EXPECT_NE(kept, &run.source);
   EXPECT_EQ(decided[0].kept, kept);
-  // A rigid shift of every platform joint along the platform's y is the same field as the
-  // platform's own y: either may take the finding, never the instrument.
-  EXPECT_NE(kept->site(), ModelSite::measurement) << decided[0].evidence;
-  const std::string name = kept->name();
-  EXPECT_TRUE(name.find("platform_y") != std::string::npos || name.find("platform_joints_y") != std::string::npos) << name;
+  EXPECT_EQ(kept->site(), ModelSite::platform) << decided[0].evidence;
+  EXPECT_EQ(std::string(kept->name()), "test_frame_y_with_load_read_at_platform_y") << decided[0].evidence;
+  EXPECT_TRUE(decided[0].site_distinguishable) << decided[0].evidence;
   EXPECT_NE(decided[0].evidence.find("test_frame_y_with_load"), std::string::npos) << decided[0].evidence;
   EXPECT_NE(decided[0].tied_site, ModelSite::measurement);
 }
@@ -119,9 +117,8 @@ TEST(FindingSites, AResponseIsReadAtEverySiteThatCanCarryIt) {
   const FrameYWithLoad source;
   const std::vector<double> g = {0.0, 0.25, 0.5, 0.75, 1.0};
   const auto readings = every_site_readings(source, {}, g, 0, s);
-  // 6 legs, all legs, 6 platform axes, 3 instrument frame axes, the bar lengths and the
-  // platform joints' x, y, z on every leg.
-  ASSERT_EQ(readings.size(), 6u + 1u + 6u + 3u + 4u);
+  // 6 legs, all legs, 6 platform axes, 3 instrument frame axes and every bar's length.
+  ASSERT_EQ(readings.size(), 6u + 1u + 6u + 3u + 1u);
   int leg = 0, platform = 0, measurement = 0, geometry = 0, all_legs = 0;
   for (const auto& r : readings) {
     EXPECT_EQ(r->parameters_per_leg(), 1);
@@ -138,7 +135,7 @@ TEST(FindingSites, AResponseIsReadAtEverySiteThatCanCarryIt) {
   EXPECT_EQ(all_legs, 1);
   EXPECT_EQ(platform, 6);
   EXPECT_EQ(measurement, 3);
-  EXPECT_EQ(geometry, 4);
+  EXPECT_EQ(geometry, 1);
   // A per-leg source on legs 2 and 5 is read at those legs' bar and platform joint, and its
   // shaping constants are counted.
   const auto on_legs = every_site_readings(source, {1, 4}, g, 2, s);
