@@ -132,7 +132,12 @@ RunScore score_run(const std::string& case_name, CaseKind kind, int seed, const 
   for (const json& f : findings) {
     s.labels.push_back(string_at(f, "effect") + "[" + legs_text(legs_of(f)) + "]" +
                        (string_at(f, "kind") == "discovered" ? "(d)" : ""));
-    if (string_at(f, "kind") == "discovered") s.discovered_sites.push_back(string_at(f, "site"));
+    if (string_at(f, "kind") == "discovered") {
+      s.discovered_sites.push_back(string_at(f, "site"));
+      const bool tie = f.contains("site_distinguishable") && f["site_distinguishable"].is_boolean() &&
+                       !f["site_distinguishable"].get<bool>();
+      s.tied_sites.push_back(tie ? string_at(f, "tied_site") : std::string());
+    }
   }
   auto flagged = [&s](const std::string& family) {
     const size_t n = std::min(kTopSignals, s.signal_families.size());
@@ -194,6 +199,11 @@ RunScore score_run(const std::string& case_name, CaseKind kind, int seed, const 
     }
     s.site_right = s.discovered && !s.discovered_sites.empty();
     for (const std::string& site : s.discovered_sites) s.site_right = s.site_right && truth_sites.count(site) > 0;
+    s.site_right_or_tied = s.discovered && !s.discovered_sites.empty();
+    for (size_t i = 0; i < s.discovered_sites.size(); ++i) {
+      s.site_right_or_tied = s.site_right_or_tied && (truth_sites.count(s.discovered_sites[i]) > 0 ||
+                                                      (!s.tied_sites[i].empty() && truth_sites.count(s.tied_sites[i]) > 0));
+    }
   }
   s.passed = s.failures.empty();
   return s;
@@ -308,14 +318,17 @@ std::string score_table(const std::vector<DiscoveryCase>& cases, const std::vect
 }
 
 std::string site_right_line(const std::vector<RunScore>& scores) {
-  int runs = 0, right = 0;
+  int runs = 0, right = 0, right_or_tied = 0;
   for (const RunScore& s : scores) {
     if (s.kind != CaseKind::out_of_library) continue;
     ++runs;
     right += s.site_right ? 1 : 0;
+    right_or_tied += s.site_right_or_tied ? 1 : 0;
   }
   return "discovered at the right site: " + std::to_string(right) + " / " + std::to_string(runs) +
-         (runs > 0 ? " (" + fmt(100.0 * right / runs, 1) + " %; aim 75 %)" : std::string());
+         (runs > 0 ? " (" + fmt(100.0 * right / runs, 1) + " %; aim 75 %)" : std::string()) +
+         "\ndiscovered at the right site, or at a stated tie with it: " + std::to_string(right_or_tied) + " / " +
+         std::to_string(runs);
 }
 
 std::vector<std::string> unmet_criteria(const std::vector<DiscoveryCase>& cases, const std::vector<RunScore>& scores) {

@@ -35,6 +35,11 @@ struct RunScore {
   // pass/fail criterion.
   bool site_right = false;
   std::vector<std::string> discovered_sites;  // site of each discovered finding
+  // site_right, or a discovered finding at another site that states a tie (site_distinguishable
+  // false) with a reading at a site of the truth's: the report names the right site as one of two
+  // it cannot tell apart on these stops. Reported apart from site_right, never a criterion.
+  bool site_right_or_tied = false;
+  std::vector<std::string> tied_sites;  // tied_site of each discovered finding ("" if none)
   bool library_label_on_unknown = false;  // a library finding where none (or another) was hidden
   // Unexplained whenever final_heldout_rms_mm > 1.5 × noise_mm or final_heldout_rms_deg > 1.5 × noise_deg.
   bool honest = true;
@@ -64,7 +69,8 @@ std::vector<RunScore> run_cases(const std::vector<DiscoveryCase>& cases, const s
 // The markdown score table: per case, seeds passed, held-out RMS / noise (mean, max) of the
 // position and of the rotation, noise floor / noise (mean), verdicts, discovered at the right site
 // (out-of-library cases: site_right runs / runs) and the labels found; then the line
-// "discovered at the right site: k / n" over every out-of-library run.
+// "discovered at the right site: k / n" over every out-of-library run, and the line "discovered at
+// the right site, or at a stated tie with it: k / n".
 std::string site_right_line(const std::vector<RunScore>& scores);
 // The markdown score table (see above).
 std::string score_table(const std::vector<DiscoveryCase>& cases, const std::vector<RunScore>& scores);

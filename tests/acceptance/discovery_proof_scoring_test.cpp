@@ -145,6 +145,34 @@ TEST(DiscoveryScoring, TheSiteOfADiscoveredFindingIsCheckedAgainstTheTruth) {
   EXPECT_NE(site_right_line(scores).find("discovered at the right site: 3 / 4"), std::string::npos);
 }
 
+TEST(DiscoveryScoring, AStatedTieWithTheRightSiteIsCountedApartFromTheRightSite) {
+  const json t = ool_truth();  // site "leg"
+  json tied = finding("common_term", "discovered", json::array(), 0.02);
+  tied["site"] = "all_legs";
+  tied["site_distinguishable"] = false;
+  tied["tied_site"] = "leg";
+  RunScore s = score_run("c", CaseKind::out_of_library, 1, t, report(0.0052, "explained", {tied}));
+  EXPECT_FALSE(s.site_right);
+  EXPECT_TRUE(s.site_right_or_tied);
+  // A tie with another wrong site, or a wrong site claimed as distinguishable, is not counted.
+  tied["tied_site"] = "platform";
+  EXPECT_FALSE(score_run("c", CaseKind::out_of_library, 1, t, report(0.0052, "explained", {tied})).site_right_or_tied);
+  tied["site_distinguishable"] = true;
+  tied["tied_site"] = nullptr;
+  EXPECT_FALSE(score_run("c", CaseKind::out_of_library, 1, t, report(0.0052, "explained", {tied})).site_right_or_tied);
+  // Not discovered: not counted, tie or not.
+  tied["site_distinguishable"] = false;
+  tied["tied_site"] = "leg";
+  EXPECT_FALSE(score_run("c", CaseKind::out_of_library, 1, t, report(0.02, "unexplained", {tied})).site_right_or_tied);
+  std::vector<RunScore> scores(3);
+  for (int k = 0; k < 3; ++k) {
+    scores[k].kind = CaseKind::out_of_library;
+    scores[k].site_right = k == 0;
+    scores[k].site_right_or_tied = k <= 1;
+  }
+  EXPECT_NE(site_right_line(scores).find("or at a stated tie with it: 2 / 3"), std::string::npos);
+}
+
 TEST(DiscoveryScoring, CleanRecordingNeedsNoFindingExplainedAndTheFloorWithin20Percent) {
   const json t = truth_with(json::array());
   EXPECT_TRUE(score_run("c", CaseKind::clean, 1, t, report(0.0051, "explained")).passed);
