@@ -44,6 +44,15 @@ std::vector<std::shared_ptr<const PhysicsEffect>> leg_response_site_readings(con
                                                                              const std::vector<int>& legs,
                                                                              const EffectSignals& signals);
 
+// The readings of a per-leg effect's basis with one set of coefficients shared by every leg, each
+// leg along its own signal (identical per-leg coefficients collapsed into one common effect):
+//  - all_legs: dq_i = sum_q c_q * b_q(stop, i) on every leg i (b the source's basis);
+//  - geometry: every bar i's length changes by sum_q c_q * b_q(stop, i) (the geometric explanation).
+// The source's constants shaped the basis (counted as each reading's constants). Empty for a
+// source not at the leg site.
+std::vector<std::shared_ptr<const PhysicsEffect>> leg_basis_shared_readings(const PhysicsEffect& source,
+                                                                            const EffectSignals& signals);
+
 // The readings of a per-leg effect's response on one leg along the other signals of that leg: the
 // joint of leg `leg` (0-based) drifting in proportion to one signal from its value at the first
 // stop, dq = c * (x(stop) - x(first stop)), one coefficient, no constant. The signals: the leg's

@@ -1052,11 +1052,16 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
   std::vector<RivalReading> out;
   const std::vector<const PhysicsEffect*> kept = distinct_effects(selection.terms);
   for (const PhysicsEffect* effect : kept) {
-    if (!effect->library() || effect->site() != ModelSite::leg) continue;
+    if (effect->site() != ModelSite::leg) continue;
     // Alike coefficients on most legs: every shared reading competes (fewer coefficients win a
     // tie). Otherwise, on two legs or more: the shared readings of the effect's own signal family
-    // (the same signal read at one shared site) compete by the site decision's rule.
+    // (the same signal read at one shared site) compete by the site decision's rule. A discovered
+    // per-leg term competes only by the alike rule, against its own basis with one set of
+    // coefficients shared by the legs (at every joint, or at every bar's length: the geometric
+    // explanation).
+    const bool discovered = !effect->library();
     const bool alike = alike_on_legs(selection.fit, effect);
+    if (discovered && !alike) continue;
     int on_legs = 0;
     for (const EffectTerm& t : selection.terms) on_legs += t.effect == effect ? 1 : 0;
     if (!alike && on_legs < kLabelMinLegs) continue;
@@ -1083,7 +1088,7 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     // The library form to put back on one leg: the candidate of the kept effect's family.
     const PhysicsEffect* family = nullptr;
     for (const PhysicsEffect* c : candidates) {
-      if (same_family(c, effect)) family = c;
+      if (!discovered && same_family(c, effect)) family = c;
     }
     const CalibrationFit base_fit = fit_calibration(problem, base, training, selection.fit.model);
     const Linearization l = linearize(problem, base_fit);
@@ -1091,13 +1096,22 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     // kept effect's place.
     std::vector<Screening> shared;
     for (const PhysicsEffect* c : candidates) {
-      if (c->site() == ModelSite::leg) continue;
+      if (discovered || c->site() == ModelSite::leg) continue;
       bool in_model = false;
       for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
       if (in_model) continue;
       if (!alike && c->signal_family(*problem.signals) != own_family) continue;
       Screening s = screen_family(problem, base_fit, l, c, options.min_bic_decrease);
       if (s.effect && s.bic_change <= -options.min_bic_decrease) shared.push_back(std::move(s));
+    }
+    if (discovered) {
+      for (const std::shared_ptr<const PhysicsEffect>& e : leg_basis_shared_readings(*effect, *problem.signals)) {
+        Screening s = screen_effect(problem, base_fit, l, e.get(), options.min_bic_decrease);
+        if (!s.effect || !(s.bic_change <= -options.min_bic_decrease)) continue;
+        s.effect = e.get();
+        s.owned = e;
+        shared.push_back(std::move(s));
+      }
     }
     constexpr size_t kMaxShared = 3;
     std::sort(shared.begin(), shared.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });

@@ -96,6 +96,74 @@ class SiteReading final : public PhysicsEffect {
   int source_parameters_ = 0;
 };
 
+// A per-leg source's own basis, each leg reading its own signal, with one set of coefficients
+// shared by the legs (leg_basis_shared_readings): at the joints of every leg, or at every bar's
+// length.
+class LegBasisSharedReading final : public PhysicsEffect {
+ public:
+  LegBasisSharedReading(const PhysicsEffect& source, ModelSite site, const EffectSignals& signals)
+      : source_(&source), site_(site) {
+    name_ = std::string(site == ModelSite::all_legs ? "common_" : "") + source.name() +
+            (site == ModelSite::geometry ? "_read_at_bar_lengths" : "");
+    source_formula_ = source.formula(signals);
+    signal_name_ = source.signal_name(signals);
+    family_ = source.signal_family(signals);
+  }
+  const char* name() const override { return name_.c_str(); }
+  bool library() const override { return false; }
+  ModelSite site() const override { return site_; }
+  int parameters_per_leg() const override { return source_->parameters_per_leg(); }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals& s, int stop, int leg, double* b) const override {
+    if (site_ == ModelSite::all_legs) {
+      source_->basis(s, stop, leg, b);
+    } else {
+      for (int k = 0; k < parameters_per_leg(); ++k) b[k] = 0.0;
+    }
+  }
+  void pose_basis(const EffectSignals& s, int stop, const ParameterJacobian& J, double* a) const override {
+    const int k = parameters_per_leg();
+    for (int q = 0; q < 6 * k; ++q) a[q] = 0.0;
+    if (site_ != ModelSite::geometry) return;
+    double b[8];
+    for (int i = 0; i < kLegCount; ++i) {
+      source_->basis(s, stop, i, b);
+      for (int q = 0; q < k; ++q) {
+        Eigen::Map<Vector6> col(a + 6 * q);
+        col += J.col(param::bar_length + i) * b[q];
+      }
+    }
+  }
+  bool reads_leg_forces() const override { return source_->reads_leg_forces(); }
+  std::vector<std::string> coefficient_names(const EffectSignals& s) const override { return source_->coefficient_names(s); }
+  std::string signal_name(const EffectSignals&) const override { return signal_name_; }
+  double signal(const EffectSignals& s, int stop, int leg) const override { return source_->signal(s, stop, leg); }
+  std::string signal_family(const EffectSignals&) const override { return family_; }
+  std::string physics(const EffectSignals& s) const override {
+    if (site_ == ModelSite::all_legs) {
+      return "Every leg follows the same law with the same coefficients, each along its own signal: one cause shared "
+             "by the six drives (one parameter set, one supply, one design), not six separate faults. " +
+             source_->physics(s);
+    }
+    return "Every bar's effective length changes by the same law with the same coefficients, each along its own leg's "
+           "signal, which moves the platform differently at every pose.";
+  }
+  std::string evidence_phrase(const EffectSignals& s, int leg) const override {
+    return source_->evidence_phrase(s, leg) + ", with the same coefficients on every leg";
+  }
+  std::string formula(const EffectSignals&) const override {
+    return std::string(site_ == ModelSite::all_legs ? "joint" : "bar length") + " correction of every leg i: [" +
+           source_formula_ + "] with one set of coefficients shared by the legs";
+  }
+  // The source's constants shaped the basis.
+  int constant_count() const override { return source_->constant_count(); }
+
+ private:
+  const PhysicsEffect* source_;
+  ModelSite site_;
+  std::string name_, source_formula_, signal_name_, family_;
+};
+
 // A kept term's scalar response read at one site (every_site_readings): one coefficient.
 class ScalarSiteReading final : public PhysicsEffect {
  public:
@@ -315,6 +383,16 @@ std::vector<std::shared_ptr<const PhysicsEffect>> leg_response_site_readings(con
     out.push_back(std::make_shared<SiteReading>(source, target, g, signals));
   }
   return out;
+}
+
+std::vector<std::shared_ptr<const PhysicsEffect>> leg_basis_shared_readings(const PhysicsEffect& source,
+                                                                            const EffectSignals& signals) {
+  if (source.site() != ModelSite::leg || source.parameters_per_leg() < 1 || source.parameters_per_leg() > 8 ||
+      signals.stop_count() < 2) {
+    return {};
+  }
+  return {std::make_shared<LegBasisSharedReading>(source, ModelSite::all_legs, signals),
+          std::make_shared<LegBasisSharedReading>(source, ModelSite::geometry, signals)};
 }
 
 std::vector<std::shared_ptr<const PhysicsEffect>> site_readings(const PhysicsEffect& source, const double* beta,
