@@ -1043,6 +1043,23 @@ bool alike_on_legs(const CalibrationFit& fit, const PhysicsEffect* effect) {
   return true;
 }
 
+// The physical implausibility of a reading's own terms (those whose effect is not among `base`'s),
+// PhysicsEffect::implausibility of each at its fitted coefficients; empty when every one is plausible.
+std::string reading_implausibility(const CalibrationProblem& problem, const Reading& r, const std::vector<EffectTerm>& base) {
+  const std::vector<EffectTerm>& terms = r.fit.model.terms;
+  const std::vector<int> offsets = coefficient_offsets(terms);
+  for (size_t i = 0; i < terms.size(); ++i) {
+    bool in_base = false;
+    for (const EffectTerm& b : base) in_base = in_base || b.effect == terms[i].effect;
+    if (in_base) continue;
+    const int k = terms[i].effect->parameters_per_leg();
+    if (offsets[i] + k > static_cast<int>(r.fit.model.coefficients.size())) continue;
+    const std::string why = terms[i].effect->implausibility(*problem.signals, r.fit.model.coefficients.data() + offsets[i]);
+    if (!why.empty()) return why + (terms[i].leg >= 0 ? " on leg " + std::to_string(terms[i].leg + 1) : "");
+  }
+  return "";
+}
+
 }  // namespace
 
 std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, SelectionResult& selection,
@@ -1186,6 +1203,7 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     // on every leg are one shared effect unless the held-out stops say otherwise.
     const Reading* winner = &own;
     bool family_tie = false;
+    std::string implausible_own;
     if (!alike) {
       // The family rule: the site decision among the library reading and its rivals (the lowest
       // held-out RMS; among readings tied with it the fewer parameters, then the lower training
@@ -1195,6 +1213,19 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
       const SiteDecision d = decide_site(scores, options.rival_min_heldout_z, kTieRelative);
       if (d.winner > 0) winner = &readings[static_cast<size_t>(d.winner - 1)];
       family_tie = d.tie;
+      // A library reading physically implausible at its fitted coefficients (a screw shrinking as
+      // it warms) does not keep its name by the tie rule: the plausible rival with the lowest
+      // held-out RMS among those tied with it, or better, takes the finding.
+      if (winner == &own) {
+        implausible_own = reading_implausibility(problem, own, base);
+        if (!implausible_own.empty()) {
+          for (const Reading& r : readings) {
+            if (!(tied_readings(r, own, options) || earns_its_place(own.heldout, r.heldout, options))) continue;
+            if (!reading_implausibility(problem, r, base).empty()) continue;
+            if (winner == &own || judged_rms(r.heldout) < judged_rms(winner->heldout)) winner = &r;
+          }
+        }
+      }
     }
     for (const Reading& r : readings) {
       if (!alike) break;
@@ -1219,7 +1250,10 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
         format_number("%.3f um", 1000.0 * judged_rms(runner->heldout)) + " with the runner-up (paired z = " +
         format_number("%.2f", z) + "), " + std::to_string(winner->coefficients) + " against " +
         std::to_string(runner->coefficients) + (alike ? " coefficients" : " parameters (coefficients and constants)");
-    if (family_tie) {
+    if (family_tie && winner != &own && !implausible_own.empty()) {
+      evidence += "; a tie with the library reading, whose fitted coefficients are implausible (" + implausible_own +
+                  "): the plausible shared reading takes the finding";
+    } else if (family_tie) {
       evidence += winner == &own ? "; a tie with the shared reading: the library name stays, not proven"
                                  : "; a tie with the library reading, decided by the site decision's rule (parameters, then "
                                    "the training information criterion)";
