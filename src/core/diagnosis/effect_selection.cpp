@@ -1204,19 +1204,22 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     const Reading* winner = &own;
     bool family_tie = false;
     std::string implausible_own;
-    if (!alike) {
-      // The family rule: the site decision among the library reading and its rivals (the lowest
-      // held-out RMS; among readings tied with it the fewer parameters, then the lower training
-      // criterion) picks the reading; a tie with its runner-up is reported as a tie.
+    int site_runner = -1;  // the site decision's runner-up (0: the kept reading), for a discovered term
+    if (!alike || discovered) {
+      // The family rule (and a discovered term's shared readings): the site decision among the
+      // kept reading and its rivals (the lowest held-out RMS; among readings tied with it the fewer
+      // parameters, then the lower training criterion) picks the reading; a tie with its runner-up
+      // is reported as a tie.
       std::vector<ReadingScore> scores{score_of(own)};
       for (const Reading& r : readings) scores.push_back(score_of(r));
       const SiteDecision d = decide_site(scores, options.rival_min_heldout_z, kTieRelative);
       if (d.winner > 0) winner = &readings[static_cast<size_t>(d.winner - 1)];
       family_tie = d.tie;
+      if (discovered) site_runner = d.runner_up;
       // A library reading physically implausible at its fitted coefficients (a screw shrinking as
       // it warms) does not keep its name by the tie rule: the plausible rival with the lowest
       // held-out RMS among those tied with it, or better, takes the finding.
-      if (winner == &own) {
+      if (winner == &own && !discovered) {
         implausible_own = reading_implausibility(problem, own, base);
         if (!implausible_own.empty()) {
           for (const Reading& r : readings) {
@@ -1228,7 +1231,7 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
       }
     }
     for (const Reading& r : readings) {
-      if (!alike) break;
+      if (!alike || discovered) break;
       const double rms = judged_rms(r.heldout);
       const bool better = earns_its_place(own.heldout, r.heldout, options);
       // As well: not significantly worse on the paired held-out errors (a tie is a tie).
@@ -1238,9 +1241,13 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
       if (winner == &own || rms < w / 1.005 || (rms <= 1.005 * w && r.coefficients < winner->coefficients)) winner = &r;
     }
     const Reading* runner = runner_up_of(readings, own, winner, options);
+    if (site_runner >= 0) runner = site_runner == 0 ? &own : &readings[static_cast<size_t>(site_runner - 1)];
     const double z = heldout_improvement_z(runner->heldout, winner->heldout);
     std::string evidence =
-        (alike ? "alike coefficients of " + candidate_text(effect, own.legs) +
+        (discovered ? "alike coefficients of " + candidate_text(effect, own.legs) +
+                          " weighed against its basis with one set of coefficients shared by the legs, at every joint and at every "
+                          "bar's length (the geometric explanation)"
+         : alike ? "alike coefficients of " + candidate_text(effect, own.legs) +
                      " weighed against shared readings (common, geometric, platform, measurement) and one leg's library effect "
                      "with a shared reading"
                : candidate_text(effect, own.legs) + " weighed against the shared readings of its signal family (" + own_family +
@@ -1253,6 +1260,10 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     if (family_tie && winner != &own && !implausible_own.empty()) {
       evidence += "; a tie with the library reading, whose fitted coefficients are implausible (" + implausible_own +
                   "): the plausible shared reading takes the finding";
+    } else if (family_tie && discovered) {
+      evidence += winner == &own ? "; a tie with the shared reading: the per-leg terms stay, not proven"
+                                 : "; a tie with the runner-up, decided by the site decision's rule (parameters, then the "
+                                   "training information criterion)";
     } else if (family_tie) {
       evidence += winner == &own ? "; a tie with the shared reading: the library name stays, not proven"
                                  : "; a tie with the library reading, decided by the site decision's rule (parameters, then "
@@ -1282,7 +1293,9 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     } else if (alike || family_tie) {
       // (The family rule notes only a tie: a library effect its family's shared readings do not
       // approach keeps the note of its earlier decisions.)
-      out.push_back({effect, runner_text, evidence + "; the library effect is kept on these legs", distinguishable,
+      out.push_back({effect, runner_text,
+                     evidence + (discovered ? "; the per-leg terms are kept" : "; the library effect is kept on these legs"),
+                     distinguishable,
                      runner->effect->site()});
     }
   }

@@ -918,3 +918,58 @@ TEST(EffectSelection, FinalJointPassLeavesAModelWithoutDiscoveredTermsAlone) {
   EXPECT_TRUE(steps.empty());
   EXPECT_EQ(r.terms.size(), 2u);
 }
+
+namespace {
+
+// A discovered per-leg reading of c_i·q_i (one coefficient on each leg, each leg its own travel).
+class DiscoveredLegTravel final : public PhysicsEffect {
+ public:
+  const char* name() const override { return "leg_travel_in_proportion"; }
+  bool library() const override { return false; }
+  int parameters_per_leg() const override { return 1; }
+  bool applicable(const EffectSignals&, std::string*) const override { return true; }
+  void basis(const EffectSignals& s, int stop, int leg, double* b) const override { b[0] = s.q_mm[stop][leg]; }
+  std::vector<std::string> coefficient_names(const EffectSignals&) const override { return {"scale_mm_per_mm"}; }
+  std::string signal_name(const EffectSignals&) const override { return "q_mm"; }
+  double signal(const EffectSignals& s, int stop, int leg) const override { return s.q_mm[stop][leg]; }
+  std::string physics(const EffectSignals&) const override { return "a travel error of one leg"; }
+  std::string evidence_phrase(const EffectSignals&, int) const override { return "grows with the leg's travel"; }
+};
+
+}  // namespace
+
+TEST(EffectSelection, ADiscoveredPerLegTermWithAlikeCoefficientsOnEveryLegCollapsesIntoOneCommonEffect) {
+  // The same c·q_i on all six legs, kept as a discovered per-leg term on legs 1-6: its basis with
+  // one coefficient shared by the legs predicts the held-out stops as well with 1 coefficient
+  // instead of 6 and takes the finding. On vertical axes the joints' c·q_i and the bars' lengths
+  // changing by c·q_i (the geometric explanation) are nearly one field: this recording does not
+  // tell them apart, and the finding says so, naming the other as its runner-up.
+  SelectionCase run({{"lead_scale", {0, 1, 2, 3, 4, 5}, 4e-4}}, 44);
+  const DiscoveredLegTravel per_leg;
+  SelectionResult r = kept_on_legs(run, {{&per_leg, 0}, {&per_leg, 1}, {&per_leg, 2}, {&per_leg, 3}, {&per_leg, 4}, {&per_leg, 5}});
+  const std::vector<RivalReading> decided =
+      decide_shared_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  const std::set<std::string> shared{"common_leg_travel_in_proportion", "leg_travel_in_proportion_read_at_bar_lengths"};
+  EXPECT_EQ(shared.count(decided[0].kept->name()), 1u) << decided[0].evidence;
+  EXPECT_NE(decided[0].runner_up.find(decided[0].kept->site() == ModelSite::all_legs ? "read_at_bar_lengths" : "common_"),
+            std::string::npos)
+      << decided[0].runner_up;
+  EXPECT_FALSE(decided[0].site_distinguishable);
+  EXPECT_NE(decided[0].evidence.find("1 against 1 coefficients"), std::string::npos) << decided[0].evidence;
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].leg, -1);
+  EXPECT_NE(r.terms[0].effect->site(), ModelSite::leg);
+}
+
+TEST(EffectSelection, ADiscoveredPerLegTermWithUnlikeCoefficientsIsNotCollapsed) {
+  // c·q hidden on legs 1 and 2 only, the discovered term kept on legs 1-4: not alike, nothing is
+  // decided (a discovered term is weighed only by the alike rule).
+  SelectionCase run({{"lead_scale", {0, 1}, 4e-4}}, 45);
+  const DiscoveredLegTravel per_leg;
+  SelectionResult r = kept_on_legs(run, {{&per_leg, 0}, {&per_leg, 1}, {&per_leg, 2}, {&per_leg, 3}});
+  const std::vector<RivalReading> decided =
+      decide_shared_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  EXPECT_TRUE(decided.empty());
+  EXPECT_EQ(r.terms.size(), 4u);
+}

@@ -213,3 +213,47 @@ TEST(SiteReadings, APerLegSeriesThatDiffersByLegOrActsOnOneLegIsNotReadElsewhere
   EXPECT_TRUE(leg_response_site_readings(Source(ModelSite::leg, "time"), {3}, s).empty());
   EXPECT_TRUE(leg_response_site_readings(Source(ModelSite::measurement, "time"), {1, 4}, s).empty());
 }
+
+TEST(SiteReadings, APerLegBasisIsReadWithOneSetOfCoefficientsAtEveryJointAndEveryBar) {
+  // c·(t + leg): a basis that differs by leg. The all-legs reading keeps each leg's own basis at
+  // the joints; the geometry reading changes every bar i's length by c·(t + i); both count the
+  // source's constants (none here) and keep its family.
+  const EffectSignals s = signals_of(11);
+  const Source source(ModelSite::leg, "time", true);
+  const auto readings = leg_basis_shared_readings(source, s);
+  ASSERT_EQ(readings.size(), 2u);
+  EXPECT_EQ(readings[0]->site(), ModelSite::all_legs);
+  EXPECT_EQ(readings[1]->site(), ModelSite::geometry);
+  EXPECT_EQ(std::string(readings[0]->name()), "common_test_source");
+  EXPECT_EQ(std::string(readings[1]->name()), "test_source_read_at_bar_lengths");
+  for (const auto& r : readings) {
+    EXPECT_EQ(r->parameters_per_leg(), 1);
+    EXPECT_EQ(r->constant_count(), 0);
+    EXPECT_EQ(r->signal_family(s), "time");
+    EXPECT_FALSE(r->library());
+  }
+  for (int leg = 0; leg < kLegCount; ++leg) {
+    double b = -1.0, g = -1.0;
+    readings[0]->basis(s, 5, leg, &b);
+    EXPECT_DOUBLE_EQ(b, 50.0 + leg);
+    readings[1]->basis(s, 5, leg, &g);
+    EXPECT_DOUBLE_EQ(g, 0.0);
+  }
+  ParameterJacobian J = ParameterJacobian::Zero();
+  for (int i = 0; i < kLegCount; ++i) J(2, param::bar_length + i) = 1.0 + i;  // bar i moves z by (1 + i) per mm
+  std::vector<double> a(6, 0.0);
+  readings[1]->pose_basis(s, 5, J, a.data());
+  double z = 0.0;
+  for (int i = 0; i < kLegCount; ++i) z += (1.0 + i) * (50.0 + i);
+  EXPECT_NEAR(a[2], z, 1e-9);
+  EXPECT_NEAR(a[0], 0.0, 1e-12);
+  readings[0]->pose_basis(s, 5, J, a.data());
+  EXPECT_NEAR(a[2], 0.0, 1e-12);
+}
+
+TEST(SiteReadings, OnlyAPerLegSourceIsReadWithSharedCoefficients) {
+  const EffectSignals s = signals_of(11);
+  EXPECT_TRUE(leg_basis_shared_readings(Source(ModelSite::measurement, "time"), s).empty());
+  EXPECT_TRUE(leg_basis_shared_readings(Source(ModelSite::all_legs, "time"), s).empty());
+  EXPECT_TRUE(leg_basis_shared_readings(Source(ModelSite::leg, "time"), signals_of(1)).empty());
+}
