@@ -973,3 +973,26 @@ TEST(EffectSelection, ADiscoveredPerLegTermWithUnlikeCoefficientsIsNotCollapsed)
   EXPECT_TRUE(decided.empty());
   EXPECT_EQ(r.terms.size(), 4u);
 }
+
+TEST(EffectSelection, AnImplausibleLibraryReadingDoesNotKeepItsNameByTheTieRule) {
+  // The frame moves along x with the temperature (2 um/K), kept as thermal_growth on legs 1 and 6:
+  // leg 1's screw would shrink as it warms. The frame's reading ties with it on the held-out stops
+  // with one parameter more, which the tie rule alone would give to the library effect; an
+  // implausible library reading does not keep its name that way, and the plausible shared reading
+  // takes the finding, the library effect its runner-up.
+  SelectionCase run({}, 46, 600, {frame_with_temperature(0.002)});
+  const PhysicsEffect* thermal = find_physics_effect("thermal_growth");
+  SelectionResult r = kept_on_legs(run, {{thermal, 0}, {thermal, 5}});
+  ASSERT_LT(r.fit.model.coefficients[0], 0.0);
+  ASSERT_FALSE(thermal->implausibility(run.signals, r.fit.model.coefficients.data()).empty());
+  const std::vector<RivalReading> decided =
+      decide_shared_readings(run.problem, r, physics_effect_library(), run.training, run.heldout, SelectionOptions{});
+  ASSERT_EQ(decided.size(), 1u);
+  EXPECT_EQ(std::string(decided[0].kept->name()), "thermal_growth_at_measurement") << decided[0].evidence;
+  EXPECT_EQ(decided[0].runner_up, "thermal_growth on legs 1,6");
+  EXPECT_NE(decided[0].evidence.find("a tie with the library reading, whose fitted coefficients are implausible"),
+            std::string::npos)
+      << decided[0].evidence;
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms[0].effect->site(), ModelSite::measurement);
+}
