@@ -49,7 +49,8 @@ std::vector<std::shared_ptr<const PhysicsEffect>> leg_response_site_readings(con
 //  - all_legs: dq_i = sum_q c_q * b_q(stop, i) on every leg i (b the source's basis);
 //  - geometry: every bar i's length changes by sum_q c_q * b_q(stop, i) (the geometric explanation).
 // The source's constants shaped the basis (counted as each reading's constants). Empty for a
-// source not at the leg site.
+// source not at the leg site, with more than eight coefficients per leg, or for fewer than two
+// stops. The readings keep a pointer to the source: it must outlive them.
 std::vector<std::shared_ptr<const PhysicsEffect>> leg_basis_shared_readings(const PhysicsEffect& source,
                                                                             const EffectSignals& signals);
 
