@@ -1043,6 +1043,23 @@ bool alike_on_legs(const CalibrationFit& fit, const PhysicsEffect* effect) {
   return true;
 }
 
+// The physical implausibility of a reading's own terms (those whose effect is not among `base`'s),
+// PhysicsEffect::implausibility of each at its fitted coefficients; empty when every one is plausible.
+std::string reading_implausibility(const CalibrationProblem& problem, const Reading& r, const std::vector<EffectTerm>& base) {
+  const std::vector<EffectTerm>& terms = r.fit.model.terms;
+  const std::vector<int> offsets = coefficient_offsets(terms);
+  for (size_t i = 0; i < terms.size(); ++i) {
+    bool in_base = false;
+    for (const EffectTerm& b : base) in_base = in_base || b.effect == terms[i].effect;
+    if (in_base) continue;
+    const int k = terms[i].effect->parameters_per_leg();
+    if (offsets[i] + k > static_cast<int>(r.fit.model.coefficients.size())) continue;
+    const std::string why = terms[i].effect->implausibility(*problem.signals, r.fit.model.coefficients.data() + offsets[i]);
+    if (!why.empty()) return why + (terms[i].leg >= 0 ? " on leg " + std::to_string(terms[i].leg + 1) : "");
+  }
+  return "";
+}
+
 }  // namespace
 
 std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, SelectionResult& selection,
@@ -1052,11 +1069,16 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
   std::vector<RivalReading> out;
   const std::vector<const PhysicsEffect*> kept = distinct_effects(selection.terms);
   for (const PhysicsEffect* effect : kept) {
-    if (!effect->library() || effect->site() != ModelSite::leg) continue;
+    if (effect->site() != ModelSite::leg) continue;
     // Alike coefficients on most legs: every shared reading competes (fewer coefficients win a
     // tie). Otherwise, on two legs or more: the shared readings of the effect's own signal family
-    // (the same signal read at one shared site) compete by the site decision's rule.
+    // (the same signal read at one shared site) compete by the site decision's rule. A discovered
+    // per-leg term competes only by the alike rule, against its own basis with one set of
+    // coefficients shared by the legs (at every joint, or at every bar's length: the geometric
+    // explanation).
+    const bool discovered = !effect->library();
     const bool alike = alike_on_legs(selection.fit, effect);
+    if (discovered && !alike) continue;
     int on_legs = 0;
     for (const EffectTerm& t : selection.terms) on_legs += t.effect == effect ? 1 : 0;
     if (!alike && on_legs < kLabelMinLegs) continue;
@@ -1083,7 +1105,7 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     // The library form to put back on one leg: the candidate of the kept effect's family.
     const PhysicsEffect* family = nullptr;
     for (const PhysicsEffect* c : candidates) {
-      if (same_family(c, effect)) family = c;
+      if (!discovered && same_family(c, effect)) family = c;
     }
     const CalibrationFit base_fit = fit_calibration(problem, base, training, selection.fit.model);
     const Linearization l = linearize(problem, base_fit);
@@ -1091,13 +1113,22 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     // kept effect's place.
     std::vector<Screening> shared;
     for (const PhysicsEffect* c : candidates) {
-      if (c->site() == ModelSite::leg) continue;
+      if (discovered || c->site() == ModelSite::leg) continue;
       bool in_model = false;
       for (const EffectTerm& t : base) in_model = in_model || same_family(t.effect, c);
       if (in_model) continue;
       if (!alike && c->signal_family(*problem.signals) != own_family) continue;
       Screening s = screen_family(problem, base_fit, l, c, options.min_bic_decrease);
       if (s.effect && s.bic_change <= -options.min_bic_decrease) shared.push_back(std::move(s));
+    }
+    if (discovered) {
+      for (const std::shared_ptr<const PhysicsEffect>& e : leg_basis_shared_readings(*effect, *problem.signals)) {
+        Screening s = screen_effect(problem, base_fit, l, e.get(), options.min_bic_decrease);
+        if (!s.effect || !(s.bic_change <= -options.min_bic_decrease)) continue;
+        s.effect = e.get();
+        s.owned = e;
+        shared.push_back(std::move(s));
+      }
     }
     constexpr size_t kMaxShared = 3;
     std::sort(shared.begin(), shared.end(), [](const Screening& a, const Screening& b) { return a.bic_change < b.bic_change; });
@@ -1172,18 +1203,35 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     // on every leg are one shared effect unless the held-out stops say otherwise.
     const Reading* winner = &own;
     bool family_tie = false;
-    if (!alike) {
-      // The family rule: the site decision among the library reading and its rivals (the lowest
-      // held-out RMS; among readings tied with it the fewer parameters, then the lower training
-      // criterion) picks the reading; a tie with its runner-up is reported as a tie.
+    std::string implausible_own;
+    int site_runner = -1;  // the site decision's runner-up (0: the kept reading), for a discovered term
+    if (!alike || discovered) {
+      // The family rule (and a discovered term's shared readings): the site decision among the
+      // kept reading and its rivals (the lowest held-out RMS; among readings tied with it the fewer
+      // parameters, then the lower training criterion) picks the reading; a tie with its runner-up
+      // is reported as a tie.
       std::vector<ReadingScore> scores{score_of(own)};
       for (const Reading& r : readings) scores.push_back(score_of(r));
       const SiteDecision d = decide_site(scores, options.rival_min_heldout_z, kTieRelative);
       if (d.winner > 0) winner = &readings[static_cast<size_t>(d.winner - 1)];
       family_tie = d.tie;
+      if (discovered) site_runner = d.runner_up;
+      // A library reading physically implausible at its fitted coefficients (a screw shrinking as
+      // it warms) does not keep its name by the tie rule: the plausible rival with the lowest
+      // held-out RMS among those tied with it, or better, takes the finding.
+      if (winner == &own && !discovered) {
+        implausible_own = reading_implausibility(problem, own, base);
+        if (!implausible_own.empty()) {
+          for (const Reading& r : readings) {
+            if (!(tied_readings(r, own, options) || earns_its_place(own.heldout, r.heldout, options))) continue;
+            if (!reading_implausibility(problem, r, base).empty()) continue;
+            if (winner == &own || judged_rms(r.heldout) < judged_rms(winner->heldout)) winner = &r;
+          }
+        }
+      }
     }
     for (const Reading& r : readings) {
-      if (!alike) break;
+      if (!alike || discovered) break;
       const double rms = judged_rms(r.heldout);
       const bool better = earns_its_place(own.heldout, r.heldout, options);
       // As well: not significantly worse on the paired held-out errors (a tie is a tie).
@@ -1193,9 +1241,13 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
       if (winner == &own || rms < w / 1.005 || (rms <= 1.005 * w && r.coefficients < winner->coefficients)) winner = &r;
     }
     const Reading* runner = runner_up_of(readings, own, winner, options);
+    if (site_runner >= 0) runner = site_runner == 0 ? &own : &readings[static_cast<size_t>(site_runner - 1)];
     const double z = heldout_improvement_z(runner->heldout, winner->heldout);
     std::string evidence =
-        (alike ? "alike coefficients of " + candidate_text(effect, own.legs) +
+        (discovered ? "alike coefficients of " + candidate_text(effect, own.legs) +
+                          " weighed against its basis with one set of coefficients shared by the legs, at every joint and at every "
+                          "bar's length (the geometric explanation)"
+         : alike ? "alike coefficients of " + candidate_text(effect, own.legs) +
                      " weighed against shared readings (common, geometric, platform, measurement) and one leg's library effect "
                      "with a shared reading"
                : candidate_text(effect, own.legs) + " weighed against the shared readings of its signal family (" + own_family +
@@ -1205,7 +1257,14 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
         format_number("%.3f um", 1000.0 * judged_rms(runner->heldout)) + " with the runner-up (paired z = " +
         format_number("%.2f", z) + "), " + std::to_string(winner->coefficients) + " against " +
         std::to_string(runner->coefficients) + (alike ? " coefficients" : " parameters (coefficients and constants)");
-    if (family_tie) {
+    if (family_tie && winner != &own && !implausible_own.empty()) {
+      evidence += "; a tie with the library reading, whose fitted coefficients are implausible (" + implausible_own +
+                  "): the plausible shared reading takes the finding";
+    } else if (family_tie && discovered) {
+      evidence += winner == &own ? "; a tie with the shared reading: the per-leg terms stay, not proven"
+                                 : "; a tie with the runner-up, decided by the site decision's rule (parameters, then the "
+                                   "training information criterion)";
+    } else if (family_tie) {
       evidence += winner == &own ? "; a tie with the shared reading: the library name stays, not proven"
                                  : "; a tie with the library reading, decided by the site decision's rule (parameters, then "
                                    "the training information criterion)";
@@ -1234,7 +1293,9 @@ std::vector<RivalReading> decide_shared_readings(CalibrationProblem& problem, Se
     } else if (alike || family_tie) {
       // (The family rule notes only a tie: a library effect its family's shared readings do not
       // approach keeps the note of its earlier decisions.)
-      out.push_back({effect, runner_text, evidence + "; the library effect is kept on these legs", distinguishable,
+      out.push_back({effect, runner_text,
+                     evidence + (discovered ? "; the per-leg terms are kept" : "; the library effect is kept on these legs"),
+                     distinguishable,
                      runner->effect->site()});
     }
   }
