@@ -20,6 +20,9 @@ struct DifferenceSignals {
   std::vector<Vector6> pose_move_sign;
   // The commanded pose's components per stop (x, y, z mm, rx, ry, rz rad); empty: unknown.
   std::vector<Vector6> pose;
+  // The commanded pose's last move into each stop, pose(k − 1) − pose(k) (0 for the first stop);
+  // empty: unknown.
+  std::vector<Vector6> last_move;
   // Every covariate column (load_N, temp_C, ...), each with a value per stop.
   std::vector<Covariate> covariates;
 };
@@ -43,7 +46,12 @@ struct DifferenceCandidate {
   // robust_difference_noise_estimate), "pose_<c>" (with the stops before and after it in the
   // commanded pose component c: structure of that component alone cancels, however fast it
   // varies along the others — a cyclic error of the instrument's distance meter along x),
-  // "covariate_<name>" (likewise along one covariate).
+  // "covariate_<name>" (likewise along one covariate), "last_move" (each stop against a local
+  // least-squares fit over its neighbours in time — in stop order without time — on a constant,
+  // the commanded last move's components and each of them times the time from the stop, the fit's
+  // residual at the stop scaled by 1/sqrt(1 − h), h its leverage: a reading that keeps a part of
+  // the last move, even one that changes smoothly with time, cancels; pairs near in joint space
+  // and time still differ in their last move, so every other pairing keeps it).
   std::string pairing;
   double sigma = std::numeric_limits<double>::quiet_NaN();  // 1σ per component, the residual's units
   double standard_error = std::numeric_limits<double>::quiet_NaN();
@@ -60,8 +68,9 @@ struct DifferenceCandidate {
   // apart; what it can see is whether its estimate grows with the spacing. The orderings (time,
   // leg travel, pose, covariate): the same pseudo-residuals with the second neighbours either side
   // (twice the spacing; under noise the same σ, under a smooth effect the interpolation error
-  // grows 16-fold) and spacing_z = (that σ − sigma)/hypot of their standard errors. The
-  // all-signal pairing: spacing_z = bias_bound / standard_error. NaN for the other pairings.
+  // grows 16-fold) and spacing_z = (that σ − sigma)/hypot of their standard errors. The last-move
+  // pairing likewise with twice the window. The all-signal pairing: spacing_z = bias_bound /
+  // standard_error. NaN for the other pairings.
   double sigma_double_spacing = std::numeric_limits<double>::quiet_NaN();
   double spacing_z = std::numeric_limits<double>::quiet_NaN();
 };
@@ -113,7 +122,7 @@ struct NoiseFloorOptions {
 // and a standard error 0.80·σ·sqrt(2/(3N)) (the trimmed mean's asymptotic variance, doubled for the
 // overlap of neighbouring pseudo-residuals). Structure that a pairing does not cancel can only
 // inflate its estimate, so the floor is the smallest well-determined one (on a recording without
-// structure the smallest of up to eighteen correlated estimates: a few per cent low). Under a smooth effect
+// structure the smallest of up to nineteen correlated estimates: a few per cent low). Under a smooth effect
 // f of the pairing's signal, a three-point pseudo-residual keeps (h₋·h₊/2)·f''/sqrt(a² + b² + 1) of
 // it (h: the spacings to the two neighbours), so σ² grows by about the mean square of that.
 // The general principle behind the pairings: an effect that is a function f of the recorded

@@ -376,6 +376,55 @@ DifferenceCandidate all_signal_pairing(const DifferenceSignals& s, const std::ve
   return c;
 }
 
+// The last-move pairing (DifferenceCandidate "last_move"): the stops sorted by x (time, else stop
+// order); each stop j against the least-squares fit over the `window` stops around it in that
+// order of r on [1, d_c, u·d_c] (d_c the last move's components that vary over the recording, u
+// the offset from stop j in x over the window's span), e_j = (r_j − fit_j)/sqrt(1 − h_jj): unit
+// variance under pure noise for any fit, and a reading that keeps c(t)·d of the last move, c
+// smooth over the window, leaves only its curvature.
+SquaredPseudoResiduals last_move_regression(const DifferenceSignals& s, const std::vector<Vector3>& r,
+                                            const std::vector<int>& sorted, const std::vector<double>& x,
+                                            const std::vector<int>& components, int window) {
+  SquaredPseudoResiduals out;
+  const int n = static_cast<int>(sorted.size());
+  const int p = 1 + 4 * static_cast<int>(components.size());
+  if (components.empty() || n < window || window < p + 5) return out;
+  Eigen::MatrixXd a(window, p), y(window, 3);
+  for (int j = 0; j < n; ++j) {
+    const int lo = std::clamp(j - window / 2, 0, n - window);
+    const int kj = sorted[j];
+    const double span = std::max(x[sorted[lo + window - 1]] - x[sorted[lo]], 1e-12);
+    for (int i = 0; i < window; ++i) {
+      const int k = sorted[lo + i];
+      const double u = (x[k] - x[kj]) / span;
+      a(i, 0) = 1.0;
+      for (size_t c = 0; c < components.size(); ++c) {
+        a(i, 1 + 4 * c) = s.last_move[k][components[c]];
+        a(i, 2 + 4 * c) = u * s.last_move[k][components[c]];
+        a(i, 3 + 4 * c) = s.pose[k][components[c]];
+        a(i, 4 + 4 * c) = u * s.pose[k][components[c]];
+      }
+      y.row(i) = r[k].transpose();
+    }
+    // Columns scaled to unit norm for the conditioning of the normal equations.
+    Eigen::VectorXd scale(p);
+    for (int c = 0; c < p; ++c) {
+      const double norm = a.col(c).norm();
+      scale[c] = norm > 0.0 ? 1.0 / norm : 0.0;
+    }
+    const Eigen::MatrixXd as = a * scale.asDiagonal();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(as.transpose() * as + 1e-10 * Eigen::MatrixXd::Identity(p, p));
+    if (ldlt.info() != Eigen::Success) continue;
+    const Eigen::VectorXd aj = as.row(j - lo).transpose();
+    const double h = aj.dot(ldlt.solve(aj));
+    if (!(h < 0.95)) continue;
+    const Eigen::MatrixXd beta = ldlt.solve(as.transpose() * y);
+    const Eigen::Vector3d fit = (aj.transpose() * beta).transpose();
+    out.add((r[kj] - fit) / std::sqrt(1.0 - h));
+  }
+  return out;
+}
+
 std::vector<int> valid_stops(const std::vector<bool>& valid, size_t n) {
   std::vector<int> stops;
   for (size_t k = 0; k < n; ++k) {
@@ -415,8 +464,10 @@ DifferenceSignals difference_signals(const Recording& recording, const MotionHis
   if (poses.size() == n) {
     s.pose = poses;
     s.pose_move_sign.assign(n, Vector6::Zero());
+    s.last_move.assign(n, Vector6::Zero());
     for (size_t k = 1; k < n; ++k) {
       const Vector6 d = poses[k] - poses[k - 1];
+      s.last_move[k] = -d;
       for (int c = 0; c < 6; ++c) s.pose_move_sign[k][c] = d[c] > 1e-9 ? 1.0 : (d[c] < -1e-9 ? -1.0 : 0.0);
     }
   }
@@ -495,6 +546,27 @@ DifferenceEstimate robust_difference_noise_estimate(const DifferenceSignals& s, 
     if (finite) along("covariate_" + c.name, c.values);
   }
   out.candidates.push_back(candidate_from("joint_and_time", nearest_mean(s, r, stops, 4)));
+  if (s.last_move.size() == n && s.pose.size() == n) {
+    // The last move's components that vary over the valid stops (a recording without rotations
+    // has none in rx, ry, rz).
+    std::vector<int> components;
+    for (int c = 0; c < 6; ++c) {
+      double lo = s.last_move[stops[0]][c], hi = lo;
+      for (int k : stops) {
+        lo = std::min(lo, s.last_move[k][c]);
+        hi = std::max(hi, s.last_move[k][c]);
+      }
+      if (hi - lo > 1e-9) components.push_back(c);
+    }
+    std::vector<double> x(n);
+    for (size_t k = 0; k < n; ++k) x[k] = s.time_s.size() == n ? s.time_s[k] : static_cast<double>(k);
+    std::vector<int> sorted = stops;
+    std::stable_sort(sorted.begin(), sorted.end(), [&](int a, int b) { return x[a] < x[b]; });
+    const int window = 3 * (1 + 4 * static_cast<int>(components.size())) + 10;
+    out.candidates.push_back(
+        with_double_spacing(candidate_from("last_move", last_move_regression(s, r, sorted, x, components, window)),
+                            last_move_regression(s, r, sorted, x, components, 2 * window)));
+  }
   out.candidates.push_back(all_signal_pairing(s, r, stops));
   for (const DifferenceCandidate& c : out.candidates) {
     if (c.pairing == "all_signals") out.bias_bound = c.bias_bound;

@@ -476,3 +476,70 @@ TEST(NoiseFloor, AFloorWhosePairingGrowsWithItsSpacingIsFlaggedAsPossiblyInflate
     EXPECT_GT(pairing(e, "time").sigma_double_spacing, e.sigma) << seed;
   }
 }
+
+namespace {
+
+// random_stops_with_poses with the commanded last move into each stop (pose(k − 1) − pose(k)).
+Stops random_stops_with_last_moves(int n, double sigma, unsigned seed) {
+  Stops s = random_stops_with_poses(n, sigma, seed);
+  s.signals.last_move.assign(n, Vector6::Zero());
+  for (int k = 1; k < n; ++k) s.signals.last_move[k] = s.signals.pose[k - 1] - s.signals.pose[k];
+  return s;
+}
+
+}  // namespace
+
+// The last-move pairing is a fit's residual scaled by its leverage: unbiased on pure noise, and the
+// floor with it no lower than without it by more than a few per cent.
+TEST(NoiseFloor, TheLastMovePairingEstimatesPureNoise) {
+  double sum = 0.0;
+  const int seeds = 10;
+  for (unsigned seed = 1; seed <= seeds; ++seed) {
+    const Stops s = random_stops_with_last_moves(500, 0.005, 700 + seed);
+    const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+    ASSERT_EQ(e.candidates.size(), 19u);  // the eighteen of before and the last move
+    const DifferenceCandidate& c = pairing(e, "last_move");
+    EXPECT_EQ(c.pseudo_residuals, 500);
+    EXPECT_NEAR(c.sigma, 0.005, 4.0 * c.standard_error) << "seed " << seed;
+    sum += e.sigma / 0.005;
+  }
+  EXPECT_GT(sum / seeds, 0.9);
+  EXPECT_LT(sum / seeds, 1.0);
+}
+
+// A reading taken before the machine settled: it keeps 0.12 % of the last move, the part decaying
+// with the running time (τ = 1800 s over a run of 5000 s). Pairs near in joints, time or any signal
+// still differ in their last move by tens of mm (60 µm of reading at the start): every other pairing
+// keeps it; fitted on the last move around each stop in time, it cancels.
+TEST(NoiseFloor, AReadingThatKeepsAPartOfTheLastMoveIsCancelledByTheLastMovePairing) {
+  for (unsigned seed : {61u, 62u, 63u}) {
+    Stops s = random_stops_with_last_moves(500, 0.003, seed);
+    for (size_t k = 0; k < s.r.size(); ++k) {
+      s.r[k] += 1.2e-3 * std::exp(-s.signals.time_s[k] / 1800.0) * s.signals.last_move[k].head<3>();
+    }
+    const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+    for (const DifferenceCandidate& c : e.candidates) {
+      if (c.pairing != "last_move") EXPECT_GT(c.sigma, 1.3 * 0.003) << c.pairing << " seed " << seed;
+    }
+    EXPECT_EQ(e.pairing, "last_move") << seed;
+    EXPECT_LT(e.sigma, 1.1 * 0.003) << seed;
+    EXPECT_GT(e.sigma, 0.9 * 0.003) << seed;
+    EXPECT_FALSE(e.may_be_inflated) << seed << " z " << e.spacing_z;
+  }
+}
+
+// Where the part of the last move turns within the fit's window (a cycle of 200 stops; the window
+// 85 stops), no pairing cancels it: the last-move fit keeps more of it over twice the window, and the floor is
+// flagged as possibly inflated.
+TEST(NoiseFloor, ALastMoveReadingThatTurnsWithinTheWindowFlagsTheFloor) {
+  for (unsigned seed : {71u, 72u, 73u}) {
+    Stops s = random_stops_with_last_moves(500, 0.003, seed);
+    for (size_t k = 0; k < s.r.size(); ++k) {
+      const double gain = 1.2e-3 * (1.0 + std::sin(2.0 * kPi * s.signals.time_s[k] / 2000.0));
+      s.r[k] += gain * s.signals.last_move[k].head<3>();
+    }
+    const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
+    EXPECT_GT(e.sigma, 1.3 * 0.003) << seed;
+    EXPECT_TRUE(e.may_be_inflated) << seed << " " << e.pairing << " z " << e.spacing_z;
+  }
+}
