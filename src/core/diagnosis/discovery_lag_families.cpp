@@ -1,7 +1,9 @@
 #include "hexaglide/diagnosis/measurement_lag_families.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -12,13 +14,14 @@
 namespace hexaglide {
 namespace {
 
-enum class Modulation { temperature, load, time, order, covariate, step };
+enum class Modulation { temperature, load, time, order, covariate, step, time_shape };
 
 struct LagForm {
   Modulation kind = Modulation::time;
   std::string signal_name, family, unit, shape_text, grows_with;
   int covariate = -1;   // index into EffectSignals::covariates
-  double constant = 0.0, constant_std = 0.0;  // τ (s) for temperature, b (stop) for a step
+  double constant = 0.0, constant_std = 0.0;  // τ (s) for temperature and a time shape, b (stop) for a step
+  LagTimeShape shape = LagTimeShape::decay;   // time_shape only
   std::vector<double> grid;
   std::string cache_name;  // the series cache's name of m(k) (with the constant, its key)
 };
@@ -53,6 +56,11 @@ const std::vector<double>& modulation(const EffectSignals& s, const LagForm& f) 
       case Modulation::step:
         for (size_t k = 0; k < n; ++k) m[k] = static_cast<double>(k) >= f.constant ? 1.0 : 0.0;
         break;
+      case Modulation::time_shape: {
+        const std::vector<double> x = lag_shape_abscissa(s);
+        for (size_t k = 0; k < n; ++k) m[k] = lag_time_shape(f.shape, x[k], f.constant);
+        break;
+      }
     }
     return m;
   });
@@ -75,6 +83,9 @@ class ModulatedLag final : public PhysicsEffect {
     for (int c = 0; c < 6; ++c) a[c] = m * d[c];
   }
   std::vector<std::string> coefficient_names(const EffectSignals&) const override {
+    if (f_.kind == Modulation::time_shape) {
+      return {f_.shape == LagTimeShape::decay ? "fraction_of_previous_stop_at_start" : "fraction_of_previous_stop_risen_to"};
+    }
     return {f_.kind == Modulation::step ? std::string("fraction_of_previous_stop_after_change")
                                         : "fraction_of_previous_stop" + f_.unit};
   }
@@ -84,6 +95,7 @@ class ModulatedLag final : public PhysicsEffect {
       case Modulation::temperature: return s.temperature_C[stop];
       case Modulation::load: return s.load_N[stop];
       case Modulation::time: return s.time_s[stop];
+      case Modulation::time_shape: return s.time_s.empty() ? static_cast<double>(stop) : s.time_s[stop];
       case Modulation::covariate: return s.covariates[f_.covariate].values[stop];
       default: return static_cast<double>(stop);
     }
@@ -102,12 +114,15 @@ class ModulatedLag final : public PhysicsEffect {
   }
   std::string constant_name() const override {
     if (f_.kind == Modulation::temperature) return "time_constant_s";
+    if (f_.kind == Modulation::time_shape) return f_.family == "time" ? "time_constant_s" : "time_constant_stops";
     if (f_.kind == Modulation::step) return "changed_at_stop";
     return "";
   }
   double constant() const override { return f_.constant; }
   double constant_uncertainty() const override { return f_.constant_std; }
-  bool constant_log_scale() const override { return f_.kind == Modulation::temperature; }
+  bool constant_log_scale() const override {
+    return f_.kind == Modulation::temperature || f_.kind == Modulation::time_shape;
+  }
   bool constant_discrete() const override { return f_.kind == Modulation::step; }
   std::vector<double> constant_grid(const EffectSignals&) const override { return f_.grid; }
   double nominal_constant(const EffectSignals&) const override {
@@ -131,6 +146,16 @@ class ModulatedLag final : public PhysicsEffect {
                                         : "(temp_C - temp_C_0)";
         f.grows_with = f.constant > 0.0 ? "grows with the temperature, lagged by the time constant" : "grows with the temperature";
         break;
+      case Modulation::time_shape: {
+        const std::string x = f.family == "time" ? "(t - t0)" : "k";
+        const std::string tau = format_number("%.4g", f.constant) + (f.family == "time" ? " s" : " stops");
+        f.shape_text = f.shape == LagTimeShape::decay ? "exp(-" + x + " / " + tau + ")"
+                                                      : "(1 - exp(-" + x + " / " + tau + "))";
+        f.grows_with = f.shape == LagTimeShape::decay
+                           ? "is largest at the start and dies away with the running time (the machine warming in)"
+                           : "rises from nothing with the running time to a level";
+        break;
+      }
       case Modulation::step:
         f.shape_text = "[k >= " + format_number("%.0f", f.constant) + "]";
         f.grows_with = "appears (or changes) from stop index " + format_number("%.0f", f.constant) +
@@ -148,6 +173,8 @@ class ModulatedLag final : public PhysicsEffect {
       case Modulation::time: return "with_t_s";
       case Modulation::order: return "with_stop_index";
       case Modulation::covariate: return "with_" + f_.signal_name;
+      case Modulation::time_shape:
+        return std::string(f_.shape == LagTimeShape::decay ? "decaying_with_" : "rising_with_") + f_.signal_name;
       default: return "step_in_order";
     }
   }
@@ -162,6 +189,72 @@ bool all_finite(const std::vector<double>& v, size_t n) {
 }
 
 }  // namespace
+
+std::vector<double> lag_shape_abscissa(const EffectSignals& s) {
+  const size_t n = s.q_mm.size();
+  std::vector<double> x(n);
+  const bool timed = s.time_s.size() == n && n > 0;
+  for (size_t k = 0; k < n; ++k) x[k] = timed ? s.time_s[k] - s.time_s[0] : static_cast<double>(k);
+  return x;
+}
+
+double lag_time_shape(LagTimeShape shape, double x, double tau) {
+  const double e = std::exp(-std::max(0.0, x) / std::max(tau, 1e-12));
+  return shape == LagTimeShape::decay ? e : 1.0 - e;
+}
+
+LagShapeCandidate lag_time_shape_candidate(const EffectSignals& s) {
+  LagShapeCandidate best;
+  const int n = s.stop_count();
+  if (n < 50 || static_cast<int>(s.nominal_poses.size()) != n || static_cast<int>(s.geometry_residual.size()) != n) {
+    return best;
+  }
+  const std::vector<double> x = lag_shape_abscissa(s);
+  const double span = x.back() - x.front();
+  if (!(span > 0.0)) return best;
+  // The last move (translation) and the residual at the stops where both are known.
+  std::vector<int> used;
+  std::vector<Vector3> d(n, Vector3::Zero());
+  for (int k = 1; k < n; ++k) {
+    d[k] = s.nominal_poses[k - 1].position_B_mm - s.nominal_poses[k].position_B_mm;
+    if (s.geometry_residual[k].head<3>().allFinite() && d[k].allFinite()) used.push_back(k);
+  }
+  if (used.size() < 50) return best;
+  // σ̂²: half the mean squared difference of successive used stops (only grows with structure).
+  double ss = 0.0;
+  for (size_t j = 1; j < used.size(); ++j) {
+    ss += (s.geometry_residual[used[j]].head<3>() - s.geometry_residual[used[j - 1]].head<3>()).squaredNorm();
+  }
+  const double sigma2 = ss / (2.0 * 3.0 * (used.size() - 1));
+  if (!(sigma2 > 0.0)) return best;
+  auto score = [&](const std::function<double(double)>& m) {
+    double num = 0.0, den = 0.0;
+    for (int k : used) {
+      const Vector3 b = m(x[k]) * d[k];
+      num += b.dot(s.geometry_residual[k].head<3>());
+      den += b.squaredNorm();
+    }
+    return den > 0.0 ? num * num / (den * sigma2) : 0.0;
+  };
+  const double reference = std::max(score([](double) { return 1.0; }), score([](double v) { return v; }));
+  static const double kFractions[] = {0.02, 0.04, 0.08, 0.15, 0.3, 0.6, 1.2};
+  const double penalty = std::log(3.0 * std::size(kFractions));
+  best.reference_score = reference;
+  for (LagTimeShape shape : {LagTimeShape::decay, LagTimeShape::rise}) {
+    for (double fraction : kFractions) {
+      const double tau = fraction * span;
+      const double t = score([&](double v) { return lag_time_shape(shape, v, tau); });
+      if (t > best.score) {
+        best.score = t;
+        best.shape = shape;
+        best.time_constant = tau;
+      }
+    }
+  }
+  best.excess = best.score - reference - penalty;
+  best.found = best.score >= 25.0 && best.excess > 0.0;
+  return best;
+}
 
 std::vector<int> lag_change_points(const EffectSignals& s, int count) {
   const int n = s.stop_count();
@@ -236,6 +329,18 @@ void add_measurement_lag_families(const EffectSignals& s, std::vector<std::share
     f.unit = "_per_unit_of_" + cov.name;
     f.shape_text = "(" + cov.name + " - its first value)";
     f.grows_with = "grows with " + cov.name;
+    add(f);
+  }
+  const LagShapeCandidate shaped = lag_time_shape_candidate(s);
+  if (shaped.found) {
+    LagForm f;
+    f.kind = Modulation::time_shape;
+    f.shape = shaped.shape;
+    f.signal_name = all_finite(s.time_s, un) ? "t_s" : "stop_index";
+    f.family = all_finite(s.time_s, un) ? "time" : "order";
+    f.unit = "";
+    f.constant = shaped.time_constant;
+    for (double r : {0.4, 0.55, 0.75, 1.0, 1.35, 1.8, 2.5}) f.grid.push_back(r * shaped.time_constant);
     add(f);
   }
   const std::vector<int> breaks = lag_change_points(s, 1);
