@@ -3,6 +3,7 @@
 // and constants, and nothing of them on noise or on a lag that does not change.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -104,6 +105,29 @@ TEST(MeasurementLag, APartOfTheLastMoveFromOneStopOnIsFoundWithThatStop) {
   EXPECT_EQ(f->constants[0].name, "changed_at_stop");
   EXPECT_LE(std::abs(f->constants[0].value - 300.0), f->constants[0].uncertainty)
       << f->constants[0].value << " ± " << f->constants[0].uncertainty;
+}
+
+// The part read is largest at the start and dies away as the machine warms in (1.2e-3·exp(−t/2000 s)
+// of the last move), or grows to a level (1.2e-3·(1 − exp(−t/2000 s))): the time-shaped lag,
+// pre-scanned and found with its time constant.
+TEST(MeasurementLag, APartOfTheLastMoveDecayingOrRisingWithTimeIsFoundWithItsTimeConstant) {
+  struct Shape {
+    SignalForm form;
+    const char* name;
+  };
+  for (const Shape& shape : {Shape{SignalForm::decay, "measurement_lag_decaying_with_t_s"},
+                             Shape{SignalForm::saturating, "measurement_lag_rising_with_t_s"}}) {
+    SignalFactor time = factor("t_s", shape.form);
+    time.time_constant = 2000.0;
+    const Diagnosis d = diagnose_concealed({timing_lag(1.2e-3, {time})}, 88);
+    const EffectFinding* f = expect_found(d, shape.name, 1.2e-3);
+    if (!f) continue;
+    EXPECT_EQ(f->signal_family, "time");
+    ASSERT_EQ(f->constants.size(), 1u);
+    EXPECT_EQ(f->constants[0].name, "time_constant_s");
+    EXPECT_LE(std::abs(f->constants[0].value - 2000.0), std::max(3.0 * f->constants[0].uncertainty, 300.0))
+        << shape.name << " " << f->constants[0].value << " ± " << f->constants[0].uncertainty;
+  }
 }
 
 TEST(MeasurementLag, NoModulatedLagOnNoiseNorOnALagThatDoesNotChange) {
