@@ -377,11 +377,13 @@ DifferenceCandidate all_signal_pairing(const DifferenceSignals& s, const std::ve
 }
 
 // The last-move pairing (DifferenceCandidate "last_move"): the stops sorted by x (time, else stop
-// order); each stop j against the least-squares fit over the `window` stops around it in that
-// order of r on [1, d_c, u·d_c] (d_c the last move's components that vary over the recording, u
-// the offset from stop j in x over the window's span), e_j = (r_j − fit_j)/sqrt(1 − h_jj): unit
-// variance under pure noise for any fit, and a reading that keeps c(t)·d of the last move, c
-// smooth over the window, leaves only its curvature.
+// order), taken in consecutive blocks of window/4 stops; each block's stops j against the
+// least-squares fit, over the `window` stops centred on the block, of r on [1, d_c, u·d_c, p_c,
+// u·p_c] (d_c the last move's and p_c the commanded pose's components that vary over the
+// recording, u the offset from the window's centre in x over its span: a gain linear in x),
+// e_j = (r_j − fit_j)/sqrt(1 − h_jj): unit variance under pure noise for any fit chosen without r,
+// and a reading that keeps c(t)·d of the last move, c smooth over the window, leaves only its
+// curvature. One fit per block keeps the cost at about 4n/window fits.
 SquaredPseudoResiduals last_move_regression(const DifferenceSignals& s, const std::vector<Vector3>& r,
                                             const std::vector<int>& sorted, const std::vector<double>& x,
                                             const std::vector<int>& components, int window) {
@@ -389,14 +391,16 @@ SquaredPseudoResiduals last_move_regression(const DifferenceSignals& s, const st
   const int n = static_cast<int>(sorted.size());
   const int p = 1 + 4 * static_cast<int>(components.size());
   if (components.empty() || n < window || window < p + 5) return out;
+  const int block = std::max(1, window / 4);
   Eigen::MatrixXd a(window, p), y(window, 3);
-  for (int j = 0; j < n; ++j) {
-    const int lo = std::clamp(j - window / 2, 0, n - window);
-    const int kj = sorted[j];
+  for (int first = 0; first < n; first += block) {
+    const int last = std::min(n, first + block);
+    const int lo = std::clamp((first + last) / 2 - window / 2, 0, n - window);
+    const double centre = 0.5 * (x[sorted[lo]] + x[sorted[lo + window - 1]]);
     const double span = std::max(x[sorted[lo + window - 1]] - x[sorted[lo]], 1e-12);
     for (int i = 0; i < window; ++i) {
       const int k = sorted[lo + i];
-      const double u = (x[k] - x[kj]) / span;
+      const double u = (x[k] - centre) / span;
       a(i, 0) = 1.0;
       for (size_t c = 0; c < components.size(); ++c) {
         a(i, 1 + 4 * c) = s.last_move[k][components[c]];
@@ -407,20 +411,20 @@ SquaredPseudoResiduals last_move_regression(const DifferenceSignals& s, const st
       y.row(i) = r[k].transpose();
     }
     // Columns scaled to unit norm for the conditioning of the normal equations.
-    Eigen::VectorXd scale(p);
     for (int c = 0; c < p; ++c) {
       const double norm = a.col(c).norm();
-      scale[c] = norm > 0.0 ? 1.0 / norm : 0.0;
+      a.col(c) *= norm > 0.0 ? 1.0 / norm : 0.0;
     }
-    const Eigen::MatrixXd as = a * scale.asDiagonal();
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(as.transpose() * as + 1e-10 * Eigen::MatrixXd::Identity(p, p));
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(a.transpose() * a + 1e-10 * Eigen::MatrixXd::Identity(p, p));
     if (ldlt.info() != Eigen::Success) continue;
-    const Eigen::VectorXd aj = as.row(j - lo).transpose();
-    const double h = aj.dot(ldlt.solve(aj));
-    if (!(h < 0.95)) continue;
-    const Eigen::MatrixXd beta = ldlt.solve(as.transpose() * y);
-    const Eigen::Vector3d fit = (aj.transpose() * beta).transpose();
-    out.add((r[kj] - fit) / std::sqrt(1.0 - h));
+    const Eigen::MatrixXd beta = ldlt.solve(a.transpose() * y);
+    for (int j = first; j < last; ++j) {
+      const Eigen::VectorXd aj = a.row(j - lo).transpose();
+      const double h = aj.dot(ldlt.solve(aj));
+      if (!(h < 0.95)) continue;
+      const Eigen::Vector3d fit = (aj.transpose() * beta).transpose();
+      out.add((r[sorted[j]] - fit) / std::sqrt(1.0 - h));
+    }
   }
   return out;
 }

@@ -519,7 +519,9 @@ TEST(NoiseFloor, AReadingThatKeepsAPartOfTheLastMoveIsCancelledByTheLastMovePair
     }
     const DifferenceEstimate e = robust_difference_noise_estimate(s.signals, s.r, s.valid);
     for (const DifferenceCandidate& c : e.candidates) {
-      if (c.pairing != "last_move") EXPECT_GT(c.sigma, 1.3 * 0.003) << c.pairing << " seed " << seed;
+      if (c.pairing != "last_move") {
+        EXPECT_GT(c.sigma, 1.3 * 0.003) << c.pairing << " seed " << seed;
+      }
     }
     EXPECT_EQ(e.pairing, "last_move") << seed;
     EXPECT_LT(e.sigma, 1.1 * 0.003) << seed;
