@@ -32,7 +32,7 @@ void add_measurement_lag_families(const EffectSignals& signals, std::vector<std:
 // in; rise: growing to a level), their value at x ≥ 0 with time constant τ (x's unit).
 enum class LagTimeShape { decay, rise };
 double lag_time_shape(LagTimeShape shape, double x, double tau);
-// x per stop: t − t0 where the recording has t_s, else the stop index.
+// x per stop: t − t0 where the recording has a finite t_s at every stop, else the stop index.
 std::vector<double> lag_shape_abscissa(const EffectSignals& signals);
 
 // The pre-scan (no fit) of the time shapes: the matched-filter statistic

@@ -95,7 +95,7 @@ class ModulatedLag final : public PhysicsEffect {
       case Modulation::temperature: return s.temperature_C[stop];
       case Modulation::load: return s.load_N[stop];
       case Modulation::time: return s.time_s[stop];
-      case Modulation::time_shape: return s.time_s.empty() ? static_cast<double>(stop) : s.time_s[stop];
+      case Modulation::time_shape: return f_.family == "time" ? s.time_s[stop] : static_cast<double>(stop);
       case Modulation::covariate: return s.covariates[f_.covariate].values[stop];
       default: return static_cast<double>(stop);
     }
@@ -193,7 +193,8 @@ bool all_finite(const std::vector<double>& v, size_t n) {
 std::vector<double> lag_shape_abscissa(const EffectSignals& s) {
   const size_t n = s.q_mm.size();
   std::vector<double> x(n);
-  const bool timed = s.time_s.size() == n && n > 0;
+  bool timed = s.time_s.size() == n && n > 0;
+  for (size_t k = 0; timed && k < n; ++k) timed = std::isfinite(s.time_s[k]);
   for (size_t k = 0; k < n; ++k) x[k] = timed ? s.time_s[k] - s.time_s[0] : static_cast<double>(k);
   return x;
 }
