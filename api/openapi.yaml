@@ -5001,7 +5001,7 @@ components:
         difference_stops: {type: integer, minimum: 0}
         difference_pairing:
           type: string
-          description: 'The pairing of neighbouring stops whose differences gave the difference estimate (the smallest well-determined one): "time", "leg<i>_travel", "leg_directions", "pose_move_signs", "joint_and_time" or "all_signals"; empty if none could be formed.'
+          description: 'The pairing of neighbouring stops whose differences gave the difference estimate (the smallest well-determined one): "time", "leg<i>_travel", "leg_directions", "pose_move_signs", "pose_<x|y|z|rx|ry|rz>", "covariate_<name>", "joint_and_time", "all_signals" or "last_move"; empty if none could be formed.'
         difference_standard_error_mm:
           type: [number, 'null']
           minimum: 0

@@ -2435,7 +2435,7 @@ export interface components {
             repeated_groups: number;
             repeated_dof: number;
             difference_stops: number;
-            /** @description The pairing of neighbouring stops whose differences gave the difference estimate (the smallest well-determined one): "time", "leg<i>_travel", "leg_directions", "pose_move_signs", "joint_and_time" or "all_signals"; empty if none could be formed. */
+            /** @description The pairing of neighbouring stops whose differences gave the difference estimate (the smallest well-determined one): "time", "leg<i>_travel", "leg_directions", "pose_move_signs", "pose_<x|y|z|rx|ry|rz>", "covariate_<name>", "joint_and_time", "all_signals" or "last_move"; empty if none could be formed. */
             difference_pairing?: string;
             /** @description 1σ uncertainty of the difference estimate. */
             difference_standard_error_mm?: number | null;
