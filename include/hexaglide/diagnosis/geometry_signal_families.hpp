@@ -20,6 +20,10 @@ namespace hexaglide {
 // and the held-out stops cannot tell the two apart (discovery_dictionary.cpp, round 3).
 enum class GeometryDimension { base_radial, base_tangential, axis_tilt_1, axis_tilt_2, platform_x, platform_y, platform_z };
 const char* to_string(GeometryDimension dimension);
+// The dimension's direction in the geometric parameter space θ (geometric_parameters.hpp): the
+// base anchor's unit radial or tangential vector in the base plane, one axis-tilt angle, or one
+// platform-joint coordinate of the leg.
+ParameterVector geometry_dimension_direction(const Geometry& geometry, int leg, GeometryDimension dimension);
 
 // The leg's signal x it follows:
 //  direction        the sign of the leg's last move (±1, 0 before it first moves);

@@ -35,19 +35,7 @@ const char* to_string(GeometrySignal s) {
   return "direction";
 }
 
-namespace {
-
-constexpr int kDimensions = 7;
-constexpr GeometryDimension kAllDimensions[kDimensions] = {
-    GeometryDimension::base_radial, GeometryDimension::base_tangential, GeometryDimension::axis_tilt_1,
-    GeometryDimension::axis_tilt_2, GeometryDimension::platform_x,     GeometryDimension::platform_y,
-    GeometryDimension::platform_z};
-constexpr double kGate = 30.0;
-constexpr int kMinStops = 50;
-const std::vector<double> kWindupGrid_mm = {0.3, 1.0, 3.0, 10.0, 30.0};
-
-// The dimension's direction in the parameter space θ (geometric_parameters.hpp).
-ParameterVector dimension_direction(const Geometry& g, int leg, GeometryDimension d) {
+ParameterVector geometry_dimension_direction(const Geometry& g, int leg, GeometryDimension d) {
   ParameterVector v = ParameterVector::Zero();
   Vector3 r = g.legs[leg].base_anchor_B_mm;
   r.z() = 0.0;
@@ -67,6 +55,18 @@ ParameterVector dimension_direction(const Geometry& g, int leg, GeometryDimensio
   }
   return v;
 }
+
+namespace {
+
+constexpr int kDimensions = 7;
+constexpr GeometryDimension kAllDimensions[kDimensions] = {
+    GeometryDimension::base_radial, GeometryDimension::base_tangential, GeometryDimension::axis_tilt_1,
+    GeometryDimension::axis_tilt_2, GeometryDimension::platform_x,     GeometryDimension::platform_y,
+    GeometryDimension::platform_z};
+constexpr double kGate = 30.0;
+constexpr int kMinStops = 50;
+const std::vector<double> kWindupGrid_mm = {0.3, 1.0, 3.0, 10.0, 30.0};
+
 
 bool is_tilt(GeometryDimension d) { return d == GeometryDimension::axis_tilt_1 || d == GeometryDimension::axis_tilt_2; }
 
@@ -163,7 +163,7 @@ std::string coefficient_unit(GeometryDimension d, GeometrySignal sig) {
 class GeometrySignalEffect final : public PhysicsEffect {
  public:
   GeometrySignalEffect(const EffectSignals& s, const Geometry& g, GeometryCandidate c, double uncertainty = 0.0)
-      : c_(c), uncertainty_(uncertainty), direction_(dimension_direction(g, c.leg, c.dimension)), geometry_(g) {
+      : c_(c), uncertainty_(uncertainty), direction_(geometry_dimension_direction(g, c.leg, c.dimension)), geometry_(g) {
     name_ = std::string(to_string(c_.dimension)) + "_with_" + to_string(c_.signal);
     if (c_.signal == GeometrySignal::usage) usage_m_ = accumulated_travel_m(s);
   }
@@ -297,7 +297,7 @@ std::vector<GeometryCandidate> geometry_signal_candidates(const EffectSignals& s
   std::vector<Vector3> joint_cols(static_cast<size_t>(kLegCount) * m, Vector3::Zero());
   std::vector<ParameterVector> dirs(kLegCount * kDimensions);
   for (int leg = 0; leg < kLegCount; ++leg) {
-    for (int d = 0; d < kDimensions; ++d) dirs[leg * kDimensions + d] = dimension_direction(g, leg, kAllDimensions[d]);
+    for (int d = 0; d < kDimensions; ++d) dirs[leg * kDimensions + d] = geometry_dimension_direction(g, leg, kAllDimensions[d]);
   }
   ParameterJacobian J;
   for (int i = 0; i < m; ++i) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hexaglide/diagnosis/geometry_signal_families.hpp"
 #include "hexaglide/diagnosis/grid_families.hpp"
 #include "hexaglide/diagnosis/signal_families.hpp"
 #include "hexaglide/kinematics/jacobians.hpp"
@@ -186,26 +187,21 @@ bool per_leg(G s) {
   return s == G::leg_force || s == G::direction || s == G::reversal_travel || s == G::travel || s == G::usage;
 }
 
-// The dimension's direction in the parameter space (geometric_parameters.hpp).
+// The dimension's direction in the parameter space (geometric_parameters.hpp): the geometry
+// family's (geometry_dimension_direction), and the bar's length.
 ParameterVector dimension_direction(const Geometry& g, int leg, GridDimension d) {
-  ParameterVector v = ParameterVector::Zero();
-  Vector3 r = g.legs[leg].base_anchor_B_mm;
-  r.z() = 0.0;
-  if (r.norm() > 0.0) r /= r.norm();
   switch (d) {
-    case GridDimension::base_radial:
-    case GridDimension::base_tangential: {
-      const Vector3 u = d == GridDimension::base_radial ? r : Vector3(Vector3::UnitZ().cross(r));
-      for (int c = 0; c < 3; ++c) v[param::base_anchor + 3 * leg + c] = u[c];
-      break;
-    }
-    case GridDimension::axis_tilt_1: v[param::axis_tilt + 2 * leg] = 1.0; break;
-    case GridDimension::axis_tilt_2: v[param::axis_tilt + 2 * leg + 1] = 1.0; break;
-    case GridDimension::platform_x: v[param::platform_joint + 3 * leg] = 1.0; break;
-    case GridDimension::platform_y: v[param::platform_joint + 3 * leg + 1] = 1.0; break;
-    case GridDimension::platform_z: v[param::platform_joint + 3 * leg + 2] = 1.0; break;
-    case GridDimension::bar_length: v[param::bar_length + leg] = 1.0; break;
+    case GridDimension::base_radial: return geometry_dimension_direction(g, leg, GeometryDimension::base_radial);
+    case GridDimension::base_tangential: return geometry_dimension_direction(g, leg, GeometryDimension::base_tangential);
+    case GridDimension::axis_tilt_1: return geometry_dimension_direction(g, leg, GeometryDimension::axis_tilt_1);
+    case GridDimension::axis_tilt_2: return geometry_dimension_direction(g, leg, GeometryDimension::axis_tilt_2);
+    case GridDimension::platform_x: return geometry_dimension_direction(g, leg, GeometryDimension::platform_x);
+    case GridDimension::platform_y: return geometry_dimension_direction(g, leg, GeometryDimension::platform_y);
+    case GridDimension::platform_z: return geometry_dimension_direction(g, leg, GeometryDimension::platform_z);
+    case GridDimension::bar_length: break;
   }
+  ParameterVector v = ParameterVector::Zero();
+  v[param::bar_length + leg] = 1.0;
   return v;
 }
 

@@ -292,6 +292,30 @@ double pearson(const std::vector<double>& a, const std::vector<double>& b) {
   return saa > 0.0 && sbb > 0.0 ? sab / std::sqrt(saa * sbb) : 0.0;
 }
 
+// A pose-site effect's fitted position response at each stop (its pose columns at coefficients
+// beta), projected on the direction it varies most along; empty when it has none.
+std::vector<double> pose_response_series(const PhysicsEffect& source, const double* beta, const EffectSignals& signals) {
+  const int n = signals.stop_count();
+  const int k = source.parameters_per_leg();
+  const ParameterJacobian J = ParameterJacobian::Zero();
+  std::vector<Vector3> p(n);
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  std::vector<double> a(6 * k);
+  for (int stop = 0; stop < n; ++stop) {
+    source.pose_basis(signals, stop, J, a.data());
+    Vector6 d = Vector6::Zero();
+    for (int q = 0; q < k; ++q) d += Eigen::Map<const Vector6>(a.data() + 6 * q) * beta[q];
+    p[stop] = d.head<3>();
+    M += p[stop] * p[stop].transpose();
+  }
+  if (!(M.trace() > 0.0)) return {};
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
+  const Vector3 u = eig.eigenvectors().col(2);
+  std::vector<double> g(n);
+  for (int stop = 0; stop < n; ++stop) g[stop] = u.dot(p[stop]);
+  return g;
+}
+
 }  // namespace
 
 std::vector<std::shared_ptr<const PhysicsEffect>> leg_signal_readings(const PhysicsEffect& source, int leg,
@@ -420,21 +444,8 @@ std::vector<std::shared_ptr<const PhysicsEffect>> site_readings(const PhysicsEff
     }
     if (!(largest > 0.0) || spread > 1e-6 * largest) return {};  // not one series for every leg
   } else {
-    const ParameterJacobian J = ParameterJacobian::Zero();
-    std::vector<Vector3> p(n);
-    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-    std::vector<double> a(6 * k);
-    for (int stop = 0; stop < n; ++stop) {
-      source.pose_basis(signals, stop, J, a.data());
-      Vector6 d = Vector6::Zero();
-      for (int q = 0; q < k; ++q) d += Eigen::Map<const Vector6>(a.data() + 6 * q) * beta[q];
-      p[stop] = d.head<3>();
-      M += p[stop] * p[stop].transpose();
-    }
-    if (!(M.trace() > 0.0)) return {};
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
-    const Vector3 u = eig.eigenvectors().col(2);
-    for (int stop = 0; stop < n; ++stop) g[stop] = u.dot(p[stop]);
+    g = pose_response_series(source, beta, signals);
+    if (g.empty()) return {};
   }
   double largest = 0.0;
   for (double v : g) largest = std::max(largest, std::abs(v));
@@ -474,21 +485,8 @@ std::vector<double> term_response_series(const PhysicsEffect& source, const std:
     }
   } else {
     if (beta.size() != 1 || !beta[0]) return {};
-    const ParameterJacobian J = ParameterJacobian::Zero();
-    std::vector<Vector3> p(n);
-    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-    std::vector<double> a(6 * k);
-    for (int stop = 0; stop < n; ++stop) {
-      source.pose_basis(signals, stop, J, a.data());
-      Vector6 d = Vector6::Zero();
-      for (int q = 0; q < k; ++q) d += Eigen::Map<const Vector6>(a.data() + 6 * q) * beta[0][q];
-      p[stop] = d.head<3>();
-      M += p[stop] * p[stop].transpose();
-    }
-    if (!(M.trace() > 0.0)) return {};
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
-    const Vector3 u = eig.eigenvectors().col(2);
-    for (int stop = 0; stop < n; ++stop) g[stop] = u.dot(p[stop]);
+    g = pose_response_series(source, beta[0], signals);
+    if (g.empty()) return {};
   }
   double largest = 0.0;
   for (double v : g) largest = std::max(largest, std::abs(v));
