@@ -157,6 +157,12 @@ class LegBasisSharedReading final : public PhysicsEffect {
   }
   // The source's constants shaped the basis.
   int constant_count() const override { return source_->constant_count(); }
+  // At every leg's joint the shared coefficients mean what the source's mean on one leg (a common
+  // negative dead band is as impossible as one leg's), so the source's rule applies as it is. At
+  // the bar lengths they move another dimension, whose sign the source's rule does not speak for.
+  std::string implausibility(const EffectSignals& s, const double* beta) const override {
+    return site_ == ModelSite::all_legs ? source_->implausibility(s, beta) : std::string();
+  }
 
  private:
   const PhysicsEffect* source_;

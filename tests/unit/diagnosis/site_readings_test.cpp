@@ -35,6 +35,9 @@ class Source final : public PhysicsEffect {
   std::string signal_family(const EffectSignals&) const override { return family_; }
   std::string physics(const EffectSignals&) const override { return "test"; }
   std::string evidence_phrase(const EffectSignals&, int) const override { return "test"; }
+  std::string implausibility(const EffectSignals&, const double* beta) const override {
+    return beta[0] < 0.0 ? "a negative c" : "";
+  }
 
  private:
   ModelSite site_;
@@ -249,6 +252,19 @@ TEST(SiteReadings, APerLegBasisIsReadWithOneSetOfCoefficientsAtEveryJointAndEver
   EXPECT_NEAR(a[0], 0.0, 1e-12);
   readings[0]->pose_basis(s, 5, J, a.data());
   EXPECT_NEAR(a[2], 0.0, 1e-12);
+}
+
+TEST(SiteReadings, TheSharedReadingAtEveryJointKeepsTheSourcesPlausibilityRule) {
+  // A coefficient the source's rule rejects on one leg is rejected when every leg shares it; at the
+  // bar lengths the coefficient moves another dimension and the source's rule does not apply.
+  const EffectSignals s = signals_of(11);
+  const Source source(ModelSite::leg, "time", true);
+  const auto readings = leg_basis_shared_readings(source, s);
+  ASSERT_EQ(readings.size(), 2u);
+  const double negative = -1.0, positive = 1.0;
+  EXPECT_EQ(readings[0]->implausibility(s, &negative), "a negative c");
+  EXPECT_EQ(readings[0]->implausibility(s, &positive), "");
+  EXPECT_EQ(readings[1]->implausibility(s, &negative), "");
 }
 
 TEST(SiteReadings, OnlyAPerLegSourceIsReadWithSharedCoefficients) {
