@@ -96,8 +96,8 @@ add_dependencies(commissioning_command_test hexaglide)
 # Issue 12 blind proof. Always: the synthesizer's concealed effects, the scorer and the case table.
 # The DEV blind criteria (ctest -L discovery_dev) are registered with -DHEXAGLIDE_DISCOVERY_DEV=ON
 # once the estimator's method is merged; the SEALED sets' diagnoses are never registered: the
-# coordinator runs build/tests/discovery_sealed{,2,3,4,5,6,7,8}_scores once each, at the end (ctest runs only
-# SEALED3's to SEALED8's --check-synthesis, which diagnose nothing).
+# coordinator runs build/tests/discovery_sealed{,2,3,4,5,6,7,8,9,10}_scores once each, at the end (ctest runs only
+# SEALED3's to SEALED10's --check-synthesis, which diagnose nothing).
 option(HEXAGLIDE_DISCOVERY_DEV "register the issue-12 DEV blind test (ctest label discovery_dev)" OFF)
 add_library(discovery_proof_support STATIC acceptance/discovery_cases.cpp acceptance/discovery_proof_scoring.cpp
   acceptance/discovery_synthesis_check.cpp acceptance/discovery_sealed_main.cpp)
@@ -179,6 +179,11 @@ discovery_check_synthesis_test(sealed8)
 discovery_scores(discovery_sealed9_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed9_scores.cpp
   acceptance/discovery_sealed9_cases.cpp)
 discovery_check_synthesis_test(sealed9)
+# The tenth SEALED set (issue 12, round 13): as the ninth, built only when asked for; the coordinator
+# runs build/tests/discovery_sealed10_scores once, after the merge; ctest runs only its --check-synthesis.
+discovery_scores(discovery_sealed10_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed10_scores.cpp
+  acceptance/discovery_sealed10_cases.cpp)
+discovery_check_synthesis_test(sealed10)
 add_test(NAME example.synth_effect_spec COMMAND hexaglide synth --stops 200 --effect-spec
   ${PROJECT_SOURCE_DIR}/examples/recordings/concealed-effects.spec.json --out ${CMAKE_CURRENT_BINARY_DIR}/concealed.csv
   --truth ${CMAKE_CURRENT_BINARY_DIR}/concealed.truth.json)

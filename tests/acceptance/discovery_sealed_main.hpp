@@ -1,4 +1,4 @@
-// The command line of a sealed set's scores executable (discovery_sealed{2,3,4,5,6,7,8,9}_scores):
+// The command line of a sealed set's scores executable (discovery_sealed{2,3,4,5,6,7,8,9,10}_scores):
 //   PROGRAM                    diagnose every case of the set with the CLI, print the table
 //                              (HEXAGLIDE_DISCOVERY_CASES=substr: only the cases whose name contains it)
 //   PROGRAM --check-synthesis  only check that each case's effects are in its recording (no diagnosis)
