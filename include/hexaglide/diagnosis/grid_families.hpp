@@ -45,7 +45,21 @@ enum class GridSignal { time, stop, temperature, load, pose, move_sign, move_siz
 // linear shape only (its sign).
 enum class GridShape { linear, quadratic, sine, step, ramp, bump, saturating };
 
+// The second order of the grid (issue 12, round 13): a cell's signal A (linear: its value less its
+// mean over the scanned stops; a sign-like one its sign) multiplied by a gain of a second signal B:
+//  sign_or_linear  B itself: a sign (a leg's direction; the sign of the last move of a pose
+//                  component) as it is, a covariate (load_N, the temperature rise) less its mean;
+//  quadratic       u_B² less its mean, u_B = 2(B − lo)/(hi − lo) − 1 (the load, the temperature);
+//  from_stop       1 from a change point on (stop index ≥ GridCell::change_stop: an effect that
+//                  begins there), the change point scanned at every stop of the middle 90 %;
+//  until_stop      1 before it (an effect that ends there).
+// A step in the stop order is one in time wherever the stops are in time order (every indicator
+// of "from this stop on" is one of "from this time on"): the change point is scanned once, in stop
+// order, and read in both. `none`: a first-order cell.
+enum class GridGain { none, sign_or_linear, quadratic, from_stop, until_stop };
+
 const char* to_string(GridTargetKind t);
+const char* to_string(GridGain g);
 const char* to_string(GridDimension d);
 const char* to_string(GridSignal s);
 const char* to_string(GridShape s);
@@ -54,6 +68,14 @@ const char* to_string(GridShape s);
 // audit, written once. index: the target's (dimension, axis); signal_index: the pose component of
 // pose/move_sign/move_size signals.
 bool grid_cell_covered(GridTargetKind target, int index, GridSignal signal, int signal_index, GridShape shape);
+
+// The product counterpart, written once: true where a family of the dictionary spans the product
+// of signal A (linear) and gain B at the target (the signal products of the leg site, direction,
+// load, time and travel pairwise, direction × usage, temperature × travel; the pose products with
+// the load and the temperature; the measurement lag's part with the load, the temperature and a
+// step from one stop on). The gain signals scanned: direction, move_sign, load, temperature
+// (sign_or_linear, quadratic) and stop (from_stop, until_stop).
+bool grid_product_covered(GridTargetKind target, int index, GridSignal a, int a_index, GridSignal b, int b_index, GridGain gain);
 
 struct GridCell {
   GridTargetKind target = GridTargetKind::joint;
@@ -68,6 +90,14 @@ struct GridCell {
   double lo = 0.0, hi = 0.0;  // the signal's range over the scanned stops
   double statistic = 0.0;     // the pre-scan's T
   int constants = 0;          // the scanned constants of the shape (each ln(n) in the BIC)
+  // The second order (gain != none; shape is then linear):
+  GridGain gain = GridGain::none;
+  GridSignal gain_signal = GridSignal::stop;
+  int gain_index = 0;          // move_sign: the pose component
+  int change_stop = -1;        // from_stop, until_stop: the first stop (recording's index) of the new level
+  double a_mean = 0.0;         // A's mean over the scanned stops (the product reads A − a_mean)
+  double gain_mean = 0.0;      // sign_or_linear (a covariate), quadratic: the gain's mean subtracted
+  double gain_lo = 0.0, gain_hi = 0.0;  // quadratic: B's range
 };
 
 // The pre-scan. The residual r_k (x, y, z mm and rx, ry, rz rad where finite) is scaled to unit
@@ -84,14 +114,27 @@ struct GridCell {
 // made orthogonal to those of the three strongest covered cells (distinct target and signal) that
 // score more than it (what a family of the dictionary reads is left to that family). The best cell
 // per (target, signal), the `count` strongest. Empty with fewer than 50 scanned stops or no residual.
-std::vector<GridCell> grid_candidates(const EffectSignals& signals, const Geometry& nominal, int count = 3);
+//
+// Then the second order, on the same precomputed columns (the product of A's column with a gain is
+// elementwise): every (target, A linear, gain) — a per-leg A or gain at that leg's targets only, A
+// and B not one signal, A not time or the stop order with a change point (that is a ramp, a first-
+// order shape) — scored by the same T; the change point by running sums over the stop order (every
+// stop of the middle 90 % in O(stops) per (target, A)). A product cell passes when it is not
+// covered (grid_product_covered), its T exceeds the gate, every covered cell's at its target and
+// its own factors' first-order T (A's linear cell and the gain's), and, made orthogonal to its two
+// factors' columns at its target, to the covered references that score more and to the first-order
+// cells kept that score more, still exceeds the gate (a product must beat its own factors). The
+// best per (target, A, gain signal), the `product_count` strongest, are appended after the
+// first-order cells.
+std::vector<GridCell> grid_candidates(const EffectSignals& signals, const Geometry& nominal, int count = 3,
+                                      int product_count = 2);
 
 // The term of one cell: one coefficient (a sine: two) along the target's column; its formula,
 // site and physics reading generated from the cell; constant_count() the shape's scanned
 // constants (the centre and width of a step, ramp or bump; a period; a saturating constant).
 std::shared_ptr<const PhysicsEffect> grid_effect(const EffectSignals& signals, const Geometry& nominal, const GridCell& cell);
 
-// The plain reading of a cell, e.g. "the platform moves along y with a saturating response to
+// The plain reading of a cell (a product's with its gain), e.g. "the platform moves along y with a saturating response to
 // running time: a part warming toward a steady state".
 std::string grid_cell_reading(const GridCell& cell);
 

@@ -74,6 +74,17 @@ const char* to_string(GridShape s) {
   return "linear";
 }
 
+const char* to_string(GridGain g) {
+  switch (g) {
+    case GridGain::none: return "none";
+    case GridGain::sign_or_linear: return "linear";
+    case GridGain::quadratic: return "quadratic";
+    case GridGain::from_stop: return "from_stop";
+    case GridGain::until_stop: return "until_stop";
+  }
+  return "none";
+}
+
 namespace {
 
 using S = GridShape;
@@ -172,6 +183,40 @@ bool grid_cell_covered(GridTargetKind target, int index, GridSignal signal, int,
   return false;
 }
 
+bool grid_product_covered(GridTargetKind target, int, GridSignal a, int a_index, GridSignal b, int, GridGain gain) {
+  const bool change = gain == GridGain::from_stop || gain == GridGain::until_stop;
+  const bool plain = gain == GridGain::sign_or_linear;
+  auto either = [&](G x, G y) { return plain && ((a == x && b == y) || (a == y && b == x)); };
+  switch (target) {
+    case GridTargetKind::joint:
+    case GridTargetKind::joint_all: {
+      // signal_product (direction, load, time, travel P1 pairwise), dead_band_along_travel
+      // (direction × travel), compliance_along_travel (force × travel), thermal_along_travel
+      // (temperature × travel), direction_times_usage (local_bases.hpp).
+      for (G x : {G::direction, G::load, G::time, G::travel}) {
+        for (G y : {G::direction, G::load, G::time, G::travel}) {
+          if (x != y && either(x, y)) return true;
+        }
+      }
+      return either(G::leg_force, G::travel) || either(G::temperature, G::travel) || either(G::direction, G::usage);
+    }
+    case GridTargetKind::translation:
+    case GridTargetKind::platform_rotation:
+    case GridTargetKind::instrument_rotation:
+      // The pose products (a pose component times the load or the temperature response).
+      if (a == G::pose && plain && (b == G::load || b == G::temperature)) return true;
+      // The measurement lag's part (measurement_lag_families.hpp): with the load, the temperature,
+      // and a step from one stop on, read along the last move of the same component.
+      if (target == GridTargetKind::translation && a == G::move_size && a_index >= 0 &&
+          ((plain && (b == G::load || b == G::temperature)) || (change && b == G::stop)))
+        return true;
+      return false;
+    case GridTargetKind::dimension:
+    case GridTargetKind::dimension_all: return false;
+  }
+  return false;
+}
+
 namespace {
 
 constexpr int kMinStops = 50;
@@ -180,6 +225,7 @@ constexpr double kCollinear = 0.995;  // |Pearson r| of time and stop order abov
 constexpr double kSameColumn = 0.98;  // |cos| of two targets' columns above which they are one column
 constexpr int kCoveredKept = 3;   // the strongest covered readings a gap cell must add to
 constexpr int kGapsJudged = 300;  // the strongest gap cells judged beyond them
+constexpr int kProductsJudged = 60;  // the strongest product cells judged beyond their factors
 constexpr int kDimensionCount = 8;
 const char* const kAxis[6] = {"x", "y", "z", "rx", "ry", "rz"};
 
@@ -383,7 +429,7 @@ struct Column {
 
 }  // namespace
 
-std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g, int count) {
+std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g, int count, int product_count) {
   const int n = s.stop_count();
   if (count <= 0 || static_cast<int>(s.geometry_residual.size()) != n || static_cast<int>(s.nominal_poses.size()) != n) return {};
   std::vector<int> stops;
@@ -577,6 +623,8 @@ std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g,
   std::vector<Scored> gaps, covered;
   std::vector<Eigen::MatrixXf> shapes(blocks.size());
   std::vector<double> reference(nt, 0.0);
+  // Each series' first-order linear and quadratic T at every target (a product's factors).
+  std::vector<double> first_linear(series.size() * nt, 0.0), first_quadratic(series.size() * nt, 0.0);
   for (int bi = 0; bi < static_cast<int>(blocks.size()); ++bi) {
     const Block& b = blocks[bi];
     const int nc = static_cast<int>(b.columns.size()), nb = static_cast<int>(b.targets.size());
@@ -636,6 +684,8 @@ std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g,
         if (col.spec.shape == S::sine) T += score(j + 1);
         const int target = b.targets[t];
         const Target& tg = targets[target];
+        if (col.spec.shape == S::linear) first_linear[col.series * nt + target] = T;
+        if (col.spec.shape == S::quadratic) first_quadratic[col.series * nt + target] = T;
         if (grid_cell_covered(tg.kind, tg.index, ser.signal, ser.index, col.spec.shape)) {
           reference[target] = std::max(reference[target], T);
           covered.push_back({bi, j, target, T});
@@ -742,6 +792,7 @@ std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g,
     sc.T = T;
   }
   std::vector<GridCell> cells;
+  std::vector<Scored> cell_sources;  // the (block, column, target) of each cell
   for (const Scored& sc : gaps) {
     if (!(sc.T > kGate)) continue;
     const Column& col = blocks[sc.block].columns[sc.column];
@@ -766,15 +817,307 @@ std::vector<GridCell> grid_candidates(const EffectSignals& s, const Geometry& g,
     for (GridCell& o : cells) {
       if (o.target == c.target && o.leg == c.leg && o.index == c.index && o.signal == c.signal &&
           o.signal_index == c.signal_index) {
+        if (c.statistic > o.statistic) o = c, cell_sources[&o - cells.data()] = sc, replaced = true;
+        else worse = true;
+        break;
+      }
+    }
+    if (!replaced && !worse) cells.push_back(c), cell_sources.push_back(sc);
+  }
+  {
+    std::vector<int> order(cells.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return cells[a].statistic > cells[b].statistic; });
+    if (static_cast<int>(order.size()) > count) order.resize(count);
+    std::vector<GridCell> kept;
+    std::vector<Scored> kept_sources;
+    for (int i : order) kept.push_back(cells[i]), kept_sources.push_back(cell_sources[i]);
+    cells = std::move(kept);
+    cell_sources = std::move(kept_sources);
+  }
+  if (product_count <= 0) return cells;
+
+  // ---- The second order: A (linear) × a gain of B, on the same precomputed columns. ----
+  // A's de-meaned values per series (its first-order linear column), and the gains.
+  std::vector<std::vector<float>> centred(series.size());
+  std::vector<double> centre_of(series.size(), 0.0);
+  std::vector<bool> varies(series.size(), false);
+  for (size_t si = 0; si < series.size(); ++si) {
+    const std::vector<double>& x = series[si].x;
+    double mu = 0.0;
+    for (double v : x) mu += v / m;
+    centre_of[si] = mu;
+    centred[si].resize(m);
+    double ss = 0.0;
+    for (int i = 0; i < m; ++i) centred[si][i] = static_cast<float>(x[i] - mu), ss += (x[i] - mu) * (x[i] - mu);
+    varies[si] = ss > 1e-20 * std::max(1.0, mu * mu) * m;
+  }
+  struct Gain {
+    int series;
+    GridGain kind;
+    std::vector<float> g;  // per scanned stop (a covariate's and a quadratic's less their mean)
+    double mean, lo, hi;
+  };
+  std::vector<Gain> gains;
+  for (size_t si = 0; si < series.size(); ++si) {
+    const Series& ser = series[si];
+    if (!varies[si]) continue;
+    const bool sign = ser.signal == G::move_sign || ser.signal == G::direction;
+    const bool covariate = ser.signal == G::load || (ser.signal == G::temperature && ser.lag_s == 0.0);
+    if (!sign && !covariate) continue;
+    const auto [lo_it, hi_it] = std::minmax_element(ser.x.begin(), ser.x.end());
+    const double lo = *lo_it, hi = *hi_it;
+    Gain gl{static_cast<int>(si), GridGain::sign_or_linear, std::vector<float>(m), sign ? 0.0 : centre_of[si], lo, hi};
+    for (int i = 0; i < m; ++i) gl.g[i] = static_cast<float>(ser.x[i] - gl.mean);
+    gains.push_back(std::move(gl));
+    if (covariate) {
+      Gain gq{static_cast<int>(si), GridGain::quadratic, std::vector<float>(m), 0.0, lo, hi};
+      double mu = 0.0;
+      for (int i = 0; i < m; ++i) {
+        const double u = 2.0 * (ser.x[i] - lo) / (hi - lo) - 1.0;
+        mu += u * u / m;
+      }
+      gq.mean = mu;
+      for (int i = 0; i < m; ++i) {
+        const double u = 2.0 * (ser.x[i] - lo) / (hi - lo) - 1.0;
+        gq.g[i] = static_cast<float>(u * u - mu);
+      }
+      gains.push_back(std::move(gq));
+    }
+  }
+  auto same_signal = [&](int a, int b) {
+    return series[a].signal == series[b].signal && series[a].index == series[b].index && series[a].leg == series[b].leg;
+  };
+  // The targets a pair reads: a per-leg A or gain at that leg's targets only (two legs' never).
+  auto pair_targets = [&](int a, int gain_series) -> const std::vector<int>* {
+    const int la = series[a].leg, lb = gain_series >= 0 ? series[gain_series].leg : -1;
+    if (la >= 0 && lb >= 0 && la != lb) return nullptr;
+    const int leg = std::max(la, lb);
+    return &blocks[leg < 0 ? 0 : 1 + leg].targets;
+  };
+  struct ProductScored {
+    int a_series, gain, target;  // gain: index into gains, −1 a change point
+    int change;                  // the change point (scanned index), until: before it
+    bool until;
+    double T;
+  };
+  std::vector<ProductScored> products;
+  auto passes_first = [&](const ProductScored& p) {
+    if (!(p.T > kGate) || !(p.T > reference[p.target])) return false;
+    if (!(p.T > first_linear[p.a_series * nt + p.target])) return false;
+    if (p.gain >= 0) {
+      const Gain& gn = gains[p.gain];
+      const double f = gn.kind == GridGain::quadratic ? first_quadratic[gn.series * nt + p.target] : first_linear[gn.series * nt + p.target];
+      if (!(p.T > f)) return false;
+    }
+    return true;
+  };
+  // The products with a sign or a covariate: one matrix product per block of targets.
+  for (int bi = 0; bi < static_cast<int>(blocks.size()); ++bi) {
+    std::vector<std::pair<int, int>> pairs;  // (A series, gain)
+    for (int a = 0; a < static_cast<int>(series.size()); ++a) {
+      if (!varies[a]) continue;
+      for (int gi = 0; gi < static_cast<int>(gains.size()); ++gi) {
+        const int b = gains[gi].series;
+        if (same_signal(a, b)) continue;
+        if (series[a].signal == G::temperature && series[b].signal == G::temperature) continue;  // its lags: one signal
+        const std::vector<int>* tl = pair_targets(a, b);
+        if (tl != &blocks[bi].targets) continue;
+        const GridGain kind = gains[gi].kind;
+        bool all_covered = true;
+        for (int t : *tl) {
+          if (!grid_product_covered(targets[t].kind, targets[t].index, series[a].signal, series[a].index, series[b].signal,
+                                    series[b].index, kind)) {
+            all_covered = false;
+            break;
+          }
+        }
+        if (!all_covered) pairs.emplace_back(a, gi);
+      }
+    }
+    const std::vector<int>& tl = blocks[bi].targets;
+    const int np = static_cast<int>(pairs.size()), nb = static_cast<int>(tl.size());
+    if (np == 0 || nb == 0) continue;
+    Eigen::MatrixXf X(m, np);
+    for (int j = 0; j < np; ++j) {
+      const std::vector<float>& xa = centred[pairs[j].first];
+      const std::vector<float>& g = gains[pairs[j].second].g;
+      float mu = 0.0f;
+      for (int i = 0; i < m; ++i) X(i, j) = xa[i] * g[i], mu += X(i, j);
+      X.col(j).array() -= mu / m;
+    }
+    Eigen::MatrixXf Pb(m, nb), Wb(m, nb);
+    for (int t = 0; t < nb; ++t) Pb.col(t) = P.col(tl[t]), Wb.col(t) = W.col(tl[t]);
+    const Eigen::MatrixXf H = X.transpose() * Pb;
+    const Eigen::MatrixXf Gm = X.array().square().matrix().transpose() * Wb;
+    for (int j = 0; j < np; ++j) {
+      const int a = pairs[j].first, gi = pairs[j].second;
+      const Series& sb = series[gains[gi].series];
+      for (int t = 0; t < nb; ++t) {
+        const double gg = Gm(j, t);
+        const double T = gg > 1e-20 ? static_cast<double>(H(j, t)) * H(j, t) / gg : 0.0;
+        const Target& tg = targets[tl[t]];
+        if (grid_product_covered(tg.kind, tg.index, series[a].signal, series[a].index, sb.signal, sb.index, gains[gi].kind)) continue;
+        const ProductScored p{a, gi, tl[t], -1, false, T};
+        if (passes_first(p)) products.push_back(p);
+      }
+    }
+  }
+  // The change points: for each (target, A) the product A·[stop ≥ c] (and A·[stop < c]) at every
+  // c of the middle 90 % by running sums: with v = A − Ā, u = v·1[k ≥ c], ū = Σ_{k≥c} v/m,
+  // H = Σ_{k≥c} v·P − ū·ΣP and G = Σ_{k≥c} v²·W − 2ū·Σ_{k≥c} v·W + ū²·ΣW (the same T as a column).
+  const int edge = std::max(10, m / 20);
+  if (m > 2 * edge + 2) {
+    std::vector<double> sv(m + 1), svp(m + 1), svw(m + 1), svvw(m + 1);
+    for (int a = 0; a < static_cast<int>(series.size()); ++a) {
+      if (!varies[a] || series[a].signal == G::time || series[a].signal == G::stop) continue;
+      const std::vector<int>* tl = pair_targets(a, -1);
+      const std::vector<float>& v = centred[a];
+      for (int t : *tl) {
+        const Target& tg = targets[t];
+        const bool covered_up = grid_product_covered(tg.kind, tg.index, series[a].signal, series[a].index, G::stop, 0, GridGain::from_stop);
+        const bool covered_down = grid_product_covered(tg.kind, tg.index, series[a].signal, series[a].index, G::stop, 0, GridGain::until_stop);
+        if (covered_up && covered_down) continue;
+        double total_p = 0.0, total_w = 0.0;
+        sv[m] = svp[m] = svw[m] = svvw[m] = 0.0;
+        for (int i = m - 1; i >= 0; --i) {
+          const double p = P(i, t), w = W(i, t), x = v[i];
+          total_p += p, total_w += w;
+          sv[i] = sv[i + 1] + x;
+          svp[i] = svp[i + 1] + x * p;
+          svw[i] = svw[i + 1] + x * w;
+          svvw[i] = svvw[i + 1] + x * x * w;
+        }
+        ProductScored best{a, -1, t, -1, false, 0.0};
+        for (int c = edge; c <= m - edge; ++c) {
+          for (int until = 0; until < 2; ++until) {
+            if (until ? covered_down : covered_up) continue;
+            // until: the prefix sums are the totals less the suffix ones.
+            const double s_v = until ? sv[0] - sv[c] : sv[c];
+            const double s_vp = until ? svp[0] - svp[c] : svp[c];
+            const double s_vw = until ? svw[0] - svw[c] : svw[c];
+            const double s_vvw = until ? svvw[0] - svvw[c] : svvw[c];
+            const double ub = s_v / m;
+            const double h = s_vp - ub * total_p;
+            const double gg = s_vvw - 2.0 * ub * s_vw + ub * ub * total_w;
+            const double T = gg > 1e-20 ? h * h / gg : 0.0;
+            if (T > best.T) best = {a, -1, t, c, until == 1, T};
+          }
+        }
+        if (best.change >= 0 && passes_first(best)) products.push_back(best);
+      }
+    }
+  }
+  // What each product adds beyond its factors, the covered references and the first-order cells
+  // kept that score more: its column made orthogonal to them, T of what is left.
+  auto gain_values = [&](const ProductScored& p) {
+    std::vector<float> g(m);
+    if (p.gain >= 0) return gains[p.gain].g;
+    for (int i = 0; i < m; ++i) g[i] = (i >= p.change) != p.until ? 1.0f : 0.0f;
+    return g;
+  };
+  auto times_target = [&](const std::vector<float>& x, int target) {
+    double mu = 0.0;
+    for (float f : x) mu += f;
+    mu /= m;
+    std::vector<float> out(static_cast<size_t>(m) * 6);
+    for (int i = 0; i < m; ++i) {
+      const float xi = static_cast<float>(x[i] - mu);
+      for (int c = 0; c < 6; ++c) out[static_cast<size_t>(i) * 6 + c] = xi * A[(static_cast<size_t>(i) * nt + target) * 6 + c];
+    }
+    return out;
+  };
+  auto remove = [](std::vector<float>& v, std::vector<float> e, std::vector<std::vector<float>>& local) {
+    for (const std::vector<float>& b : local) {
+      double d = 0.0;
+      for (size_t q = 0; q < e.size(); ++q) d += static_cast<double>(e[q]) * b[q];
+      for (size_t q = 0; q < e.size(); ++q) e[q] -= static_cast<float>(d) * b[q];
+    }
+    double nn = 0.0;
+    for (float f : e) nn += static_cast<double>(f) * f;
+    if (!(nn > 1e-12)) return;
+    for (float& f : e) f = static_cast<float>(f / std::sqrt(nn));
+    double d = 0.0;
+    for (size_t q = 0; q < e.size(); ++q) d += static_cast<double>(v[q]) * e[q];
+    for (size_t q = 0; q < e.size(); ++q) v[q] -= static_cast<float>(d) * e[q];
+    local.push_back(std::move(e));
+  };
+  std::sort(products.begin(), products.end(), [](const ProductScored& a, const ProductScored& b) { return a.T > b.T; });
+  if (static_cast<int>(products.size()) > kProductsJudged) products.resize(kProductsJudged);
+  std::vector<GridCell> second;
+  for (ProductScored& p : products) {
+    const std::vector<float> g = gain_values(p);
+    std::vector<float> x(m);
+    for (int i = 0; i < m; ++i) x[i] = centred[p.a_series][i] * g[i];
+    std::vector<float> v = times_target(x, p.target);
+    std::vector<std::vector<float>> local;
+    // The covered references that score more (orthonormal already), then the factors and the
+    // first-order cells kept that score more, each made orthogonal to what came before.
+    for (size_t b = 0; b < basis.size(); ++b) {
+      if (basis_T[b] > p.T) local.push_back(basis[b]);
+    }
+    for (std::vector<float>& e : local) {
+      double d = 0.0;
+      for (size_t q = 0; q < v.size(); ++q) d += static_cast<double>(v[q]) * e[q];
+      for (size_t q = 0; q < v.size(); ++q) v[q] -= static_cast<float>(d) * e[q];
+    }
+    remove(v, times_target(centred[p.a_series], p.target), local);
+    remove(v, times_target(g, p.target), local);
+    for (size_t k = 0; k < cells.size(); ++k) {
+      if (!(cells[k].statistic > p.T)) continue;
+      const Scored& sc = cell_sources[k];
+      const bool sine = blocks[sc.block].columns[sc.column].spec.shape == S::sine;
+      for (int half = 0; half < (sine ? 2 : 1); ++half) remove(v, cell_column(sc.block, sc.column + half, sc.target), local);
+    }
+    const double T = power(v);
+    if (!(T > kGate)) continue;
+    const Series& sa = series[p.a_series];
+    const Target& tg = targets[p.target];
+    GridCell c;
+    c.target = tg.kind;
+    c.leg = tg.leg;
+    c.index = tg.index;
+    c.signal = sa.signal;
+    c.signal_index = sa.index;
+    c.lag_s = sa.lag_s;
+    c.shape = S::linear;
+    const auto [lo_it, hi_it] = std::minmax_element(sa.x.begin(), sa.x.end());
+    c.lo = *lo_it;
+    c.hi = *hi_it;
+    c.statistic = T;
+    c.a_mean = centre_of[p.a_series];
+    c.constants = sa.lag_s > 0.0 ? 1 : 0;
+    if (p.gain >= 0) {
+      const Gain& gn = gains[p.gain];
+      const Series& sb = series[gn.series];
+      c.gain = gn.kind;
+      c.gain_signal = sb.signal;
+      c.gain_index = sb.index;
+      c.gain_mean = gn.mean;
+      c.gain_lo = gn.lo;
+      c.gain_hi = gn.hi;
+      if (c.leg < 0) c.leg = sb.leg;
+    } else {
+      c.gain = p.until ? GridGain::until_stop : GridGain::from_stop;
+      c.gain_signal = G::stop;
+      c.change_stop = stops[p.change];
+      c.constants += 1;
+    }
+    if (c.leg < 0) c.leg = sa.leg;
+    bool replaced = false, worse = false;
+    for (GridCell& o : second) {
+      if (o.target == c.target && o.leg == c.leg && o.index == c.index && o.signal == c.signal && o.signal_index == c.signal_index &&
+          o.lag_s == c.lag_s && o.gain_signal == c.gain_signal && o.gain_index == c.gain_index) {
         if (c.statistic > o.statistic) o = c, replaced = true;
         else worse = true;
         break;
       }
     }
-    if (!replaced && !worse) cells.push_back(c);
+    if (!replaced && !worse) second.push_back(c);
   }
-  std::sort(cells.begin(), cells.end(), [](const GridCell& a, const GridCell& b) { return a.statistic > b.statistic; });
-  if (static_cast<int>(cells.size()) > count) cells.resize(count);
+  std::sort(second.begin(), second.end(), [](const GridCell& a, const GridCell& b) { return a.statistic > b.statistic; });
+  if (static_cast<int>(second.size()) > product_count) second.resize(product_count);
+  cells.insert(cells.end(), second.begin(), second.end());
   return cells;
 }
 
@@ -862,6 +1205,26 @@ std::string x_text(const GridCell& c) {
   return "x";
 }
 
+// A product's factor text: (A − Ā) · gain.
+std::string product_text(const GridCell& c) {
+  const auto f = [](double v) { return format_number("%.4g", v); };
+  GridCell b = c;
+  b.signal = c.gain_signal;
+  b.signal_index = c.gain_index;
+  b.lag_s = 0.0;
+  const std::string a = "(" + x_text(c) + " - " + f(c.a_mean) + ")";
+  switch (c.gain) {
+    case GridGain::none: return a;
+    case GridGain::sign_or_linear:
+      return a + " * " + (c.gain_mean != 0.0 ? "(" + x_text(b) + " - " + f(c.gain_mean) + ")" : x_text(b));
+    case GridGain::quadratic:
+      return a + " * (u^2 - " + f(c.gain_mean) + "), u = 2*(" + x_text(b) + " - " + f(c.gain_lo) + ")/" + f(c.gain_hi - c.gain_lo) + " - 1";
+    case GridGain::from_stop: return a + " * [stop >= " + std::to_string(c.change_stop) + "]";
+    case GridGain::until_stop: return a + " * [stop < " + std::to_string(c.change_stop) + "]";
+  }
+  return a;
+}
+
 std::string shape_text(const GridCell& c) {
   const std::string x = x_text(c);
   const auto f = [](double v) { return format_number("%.4g", v); };
@@ -888,7 +1251,21 @@ class GridEffect final : public PhysicsEffect {
     }
     name_ += std::string("_with_") + to_string(c.signal);
     if (c.signal == G::pose || c.signal == G::move_sign || c.signal == G::move_size) name_ += std::string("_") + kAxis[c.signal_index];
-    name_ += std::string("_") + to_string(c.shape);
+    if (c.gain == GridGain::none) {
+      name_ += std::string("_") + to_string(c.shape);
+    } else {
+      name_ += std::string("_times_") + to_string(c.gain_signal);
+      if (c.gain_signal == G::move_sign) name_ += std::string("_") + kAxis[c.gain_index];
+      if (c.gain == GridGain::quadratic || c.gain == GridGain::from_stop || c.gain == GridGain::until_stop) {
+        name_ += std::string("_") + to_string(c.gain);
+      }
+      const int gain_legs = per_leg(c.gain_signal) ? kLegCount : 1;
+      for (int leg = 0; leg < gain_legs; ++leg) {
+        if (c.gain == GridGain::sign_or_linear || c.gain == GridGain::quadratic) {
+          gx_.push_back(signal_series(s, c.gain_signal, c.gain_index, 0.0, leg, home_));
+        }
+      }
+    }
     for (int i = 0; i < kLegCount; ++i) dirs_.push_back(dimension_direction(g, i, static_cast<GridDimension>(c.index)));
     // The series, per leg for a per-leg signal (precomputed: the shapes read them at any stop).
     const int legs = per_leg(c.signal) ? kLegCount : 1;
@@ -913,6 +1290,12 @@ class GridEffect final : public PhysicsEffect {
     for (const std::vector<double>& x : x_) {
       if (static_cast<int>(x.size()) != s.stop_count()) {
         if (why_not) *why_not = std::string("the recording lacks the signal ") + to_string(c_.signal);
+        return false;
+      }
+    }
+    for (const std::vector<double>& x : gx_) {
+      if (static_cast<int>(x.size()) != s.stop_count()) {
+        if (why_not) *why_not = std::string("the recording lacks the signal ") + to_string(c_.gain_signal);
         return false;
       }
     }
@@ -1016,7 +1399,7 @@ class GridEffect final : public PhysicsEffect {
         lhs = std::string("pose_measured turned about the instrument's ") + kAxis[c_.index] + " at home by w = c * ";
         break;
     }
-    std::string f = lhs + shape_text(c_);
+    std::string f = lhs + (c_.gain == GridGain::none ? shape_text(c_) : product_text(c_));
     if (per_leg(c_.signal)) f += " (i = " + std::to_string(c_.leg + 1) + ")";
     if (c_.target == GridTargetKind::dimension || c_.target == GridTargetKind::dimension_all) f += " (d(pose) = J_x_params * d(dimension))";
     return f;
@@ -1035,8 +1418,29 @@ class GridEffect final : public PhysicsEffect {
   // The shape's value(s) at one stop for one leg's signal (a recording-wide one for any leg).
   void value(int stop, int leg, double* v) const {
     const std::vector<double>& x = x_[per_leg(c_.signal) ? std::clamp(leg, 0, kLegCount - 1) : 0];
+    if (c_.gain != GridGain::none) {
+      v[0] = (x[stop] - c_.a_mean) * gain_value(stop, leg);
+      return;
+    }
     v[0] = shape_value(c_.shape, x[stop], c_.lo, c_.hi, c_.centre, c_.width, false);
     if (c_.shape == S::sine) v[1] = shape_value(c_.shape, x[stop], c_.lo, c_.hi, c_.centre, c_.width, true);
+  }
+
+  // The product's gain at one stop (grid_families.hpp, GridGain).
+  double gain_value(int stop, int leg) const {
+    switch (c_.gain) {
+      case GridGain::none: return 1.0;
+      case GridGain::from_stop: return stop >= c_.change_stop ? 1.0 : 0.0;
+      case GridGain::until_stop: return stop < c_.change_stop ? 1.0 : 0.0;
+      case GridGain::sign_or_linear:
+      case GridGain::quadratic: {
+        const double b = gx_[per_leg(c_.gain_signal) ? std::clamp(leg, 0, kLegCount - 1) : 0][stop];
+        if (c_.gain == GridGain::sign_or_linear) return b - c_.gain_mean;
+        const double u = 2.0 * (b - c_.gain_lo) / (c_.gain_hi - c_.gain_lo) - 1.0;
+        return u * u - c_.gain_mean;
+      }
+    }
+    return 1.0;
   }
 
   GridCell c_;
@@ -1044,6 +1448,7 @@ class GridEffect final : public PhysicsEffect {
   std::string name_;
   std::vector<ParameterVector> dirs_;
   std::vector<std::vector<double>> x_;
+  std::vector<std::vector<double>> gx_;  // the gain's series (per leg for a leg's direction)
   std::vector<Vector3> lever_;
 };
 
@@ -1054,7 +1459,32 @@ std::string grid_cell_reading(const GridCell& c) {
   if (c.target == GridTargetKind::platform_rotation || c.target == GridTargetKind::instrument_rotation) verb = " turns";
   if (c.target == GridTargetKind::joint || c.target == GridTargetKind::joint_all) verb = " is off";
   if (c.target == GridTargetKind::dimension || c.target == GridTargetKind::dimension_all) verb = " changes";
-  return target_label(c) + verb + " " + shape_reading(c) + " " + signal_label(c) + ": " + shape_physics(c);
+  if (c.gain == GridGain::none) return target_label(c) + verb + " " + shape_reading(c) + " " + signal_label(c) + ": " + shape_physics(c);
+  GridCell b = c;
+  b.signal = c.gain_signal;
+  b.signal_index = c.gain_index;
+  b.lag_s = 0.0;
+  std::string gain, physics;
+  switch (c.gain) {
+    case GridGain::none: break;
+    case GridGain::sign_or_linear:
+      gain = "times " + signal_label(b);
+      physics = "an effect whose size follows a second signal (a part loaded, warmed or reversed)";
+      break;
+    case GridGain::quadratic:
+      gain = "times the square of " + signal_label(b);
+      physics = "an effect whose size grows faster than in proportion to a second signal";
+      break;
+    case GridGain::from_stop:
+      gain = "from stop " + std::to_string(c.change_stop) + " on";
+      physics = "an effect that begins at one stop (a part that chips, slips or wears through)";
+      break;
+    case GridGain::until_stop:
+      gain = "until stop " + std::to_string(c.change_stop);
+      physics = "an effect that ends at one stop (a play taken up, a part that settles)";
+      break;
+  }
+  return target_label(c) + verb + " in proportion to " + signal_label(c) + ", " + gain + ": " + physics;
 }
 
 std::shared_ptr<const PhysicsEffect> grid_effect(const EffectSignals& s, const Geometry& g, const GridCell& c) {

@@ -235,13 +235,100 @@ TEST(GridFamilies, InstrumentRotationRowPeriodicInAPoseCoordinate) {
   expect_found(b, GridTargetKind::instrument_rotation, -1, 0, GridSignal::pose, 1, GridShape::sine);
 }
 
+// The second order: the cells that multiply a first-order signal by a gain (grid_families.hpp).
+std::vector<GridCell> products_of(const std::vector<GridCell>& c) {
+  std::vector<GridCell> out;
+  for (const GridCell& o : c) {
+    if (o.gain != GridGain::none) out.push_back(o);
+  }
+  return out;
+}
+
+std::string readings(const std::vector<GridCell>& c) {
+  std::string all;
+  for (const GridCell& o : c) all += grid_cell_reading(o) + " T " + std::to_string(o.statistic) + "\n";
+  return all;
+}
+
+TEST(GridFamilies, ProductOfALegsDirectionAndAChangePoint) {
+  // One leg's nut loses its preload at stop 350: it lags its direction of travel from then on.
+  // The backlash (the direction alone, covered) reads part of it; the product is the better reading.
+  for (unsigned seed : {111u, 112u}) {
+    Bench b = make_bench(600, seed);
+    const int leg = 2, from = 350;
+    add_effect(b, [&](int k) -> Vector6 { return b.J[k].col(param::joint_offset + leg); },
+               [&](int k) { return k >= from ? -0.009 * b.s.history.direction[k][leg] : 0.0; });
+    const std::vector<GridCell> all = grid_candidates(b.s, b.g);
+    const std::vector<GridCell> p = products_of(all);
+    ASSERT_FALSE(p.empty()) << readings(all);
+    EXPECT_EQ(p[0].target, GridTargetKind::joint) << readings(all);
+    EXPECT_EQ(p[0].leg, leg);
+    EXPECT_EQ(p[0].signal, GridSignal::direction) << readings(all);
+    EXPECT_EQ(p[0].gain, GridGain::from_stop) << readings(all);
+    EXPECT_NEAR(p[0].change_stop, from, 6);
+    EXPECT_FALSE(grid_product_covered(p[0].target, p[0].index, p[0].signal, p[0].signal_index, p[0].gain_signal, p[0].gain_index,
+                                      p[0].gain));
+    const auto e = grid_effect(b.s, b.g, p[0]);
+    EXPECT_NE(e->formula(b.s).find("[stop >= "), std::string::npos) << e->formula(b.s);
+    EXPECT_EQ(e->constant_count(), 1);
+    EXPECT_EQ(e->site(), ModelSite::leg);
+    // The term's basis is the product: zero before the change point, the direction after.
+    double before[2] = {1.0, 1.0}, after[2] = {0.0, 0.0};
+    e->basis(b.s, p[0].change_stop - 1, leg, before);
+    e->basis(b.s, p[0].change_stop + 1, leg, after);
+    EXPECT_EQ(before[0], 0.0);
+    EXPECT_NEAR(std::abs(after[0]), 1.0, 0.1);
+  }
+}
+
+TEST(GridFamilies, ProductOfTheMeasurementLagAndTheSquareOfTheLoad) {
+  // The reading taken early by a part of the last move, that part growing with the square of the
+  // payload (not in proportion: that the lag families hold).
+  Bench b = make_bench(800, 113);
+  double lo = 1e9, hi = -1e9;
+  for (double l : b.s.load_N) lo = std::min(lo, l), hi = std::max(hi, l);
+  add_effect(b, [&](int k) -> Vector6 {
+               Vector6 a = Vector6::Zero();
+               for (int c = 0; c < 3; ++c) a[c] = -move_of(b, k, c);
+               return a;
+             },
+             [&](int k) { const double u = 2.0 * (b.s.load_N[k] - lo) / (hi - lo) - 1.0; return 0.004 * u * u; });
+  const std::vector<GridCell> all = grid_candidates(b.s, b.g);
+  const std::vector<GridCell> p = products_of(all);
+  ASSERT_FALSE(p.empty()) << readings(all);
+  EXPECT_EQ(p[0].target, GridTargetKind::translation) << readings(all);
+  EXPECT_EQ(p[0].signal, GridSignal::move_size) << readings(all);
+  EXPECT_EQ(p[0].signal_index, p[0].index) << readings(all);
+  EXPECT_EQ(p[0].gain, GridGain::quadratic) << readings(all);
+  EXPECT_EQ(p[0].gain_signal, GridSignal::load) << readings(all);
+}
+
+TEST(GridFamilies, AFirstOrderEffectIsNotReadAsAProduct) {
+  // A first-order gap cell (a joint with the square of pose z) and a covered one (a step of one
+  // leg's joint from one stop on, leg_step_in_order) make no product: a product must beat its own
+  // factors.
+  for (unsigned seed : {121u, 122u, 123u}) {
+    Bench b = make_bench(600, seed);
+    const int leg = 1;
+    add_effect(b, [&](int k) -> Vector6 { return b.J[k].col(param::joint_offset + leg); },
+               [&](int k) { const double u = (pose_of(b, k, 2) - b.g.home.position_B_mm.z()) / 10.0; return 0.02 * u * u; });
+    EXPECT_TRUE(products_of(grid_candidates(b.s, b.g)).empty()) << "seed " << seed << ": " << readings(grid_candidates(b.s, b.g));
+    Bench c = make_bench(600, seed + 10);
+    add_effect(c, [&](int k) -> Vector6 { return c.J[k].col(param::joint_offset + leg); },
+               [&](int k) { return k >= 300 ? 0.02 : 0.0; });
+    EXPECT_TRUE(products_of(grid_candidates(c.s, c.g)).empty()) << "seed " << seed << ": " << readings(grid_candidates(c.s, c.g));
+  }
+}
+
 TEST(GridFamilies, NoCandidateOnNoiseAndTheFalseAlarmRate) {
-  int alarms = 0, recordings = 0;
+  // The first order's and the second order's (products_of) cells together: 0 on 40 recordings.
+  int alarms = 0, product_alarms = 0, recordings = 0;
   for (unsigned seed = 200; seed < 220; ++seed) {
     for (bool rotations : {false, true}) {
       Bench b = make_bench(seed % 2 ? 1000 : 400, seed, rotations);
       const std::vector<GridCell> c = grid_candidates(b.s, b.g);
       ++recordings;
+      if (!products_of(c).empty()) ++product_alarms;
       if (!c.empty()) {
         ++alarms;
         ADD_FAILURE() << "seed " << seed << ": " << grid_cell_reading(c[0]) << " T " << c[0].statistic;
@@ -249,8 +336,11 @@ TEST(GridFamilies, NoCandidateOnNoiseAndTheFalseAlarmRate) {
     }
   }
   RecordProperty("grid_false_alarms", alarms);
+  RecordProperty("grid_product_false_alarms", product_alarms);
   RecordProperty("grid_noise_recordings", recordings);
+  EXPECT_EQ(recordings, 40);
   EXPECT_EQ(alarms, 0);
+  EXPECT_EQ(product_alarms, 0);
 }
 
 TEST(GridFamilies, NoCandidateOnABacklash) {
@@ -282,6 +372,13 @@ TEST(GridFamilies, CoverageAuditAnswersAsTheTable) {
                                 GridShape::linear));
   EXPECT_FALSE(grid_cell_covered(GridTargetKind::dimension, static_cast<int>(GridDimension::bar_length), GridSignal::load, 0,
                                  GridShape::linear));
+  // The products: signal_product (direction × load), the pose products, the lag with a step.
+  EXPECT_TRUE(grid_product_covered(GridTargetKind::joint, 0, GridSignal::direction, 0, GridSignal::load, 0, GridGain::sign_or_linear));
+  EXPECT_TRUE(grid_product_covered(GridTargetKind::translation, 1, GridSignal::pose, 0, GridSignal::temperature, 0,
+                                   GridGain::sign_or_linear));
+  EXPECT_TRUE(grid_product_covered(GridTargetKind::translation, 0, GridSignal::move_size, 0, GridSignal::stop, 0, GridGain::from_stop));
+  EXPECT_FALSE(grid_product_covered(GridTargetKind::joint, 0, GridSignal::direction, 0, GridSignal::stop, 0, GridGain::from_stop));
+  EXPECT_FALSE(grid_product_covered(GridTargetKind::translation, 0, GridSignal::move_size, 0, GridSignal::load, 0, GridGain::quadratic));
 }
 
 }  // namespace
