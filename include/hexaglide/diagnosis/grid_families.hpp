@@ -76,6 +76,9 @@ bool grid_cell_covered(GridTargetKind target, int index, GridSignal signal, int 
 // step from one stop on). The gain signals scanned: direction, move_sign, load, temperature
 // (sign_or_linear, quadratic) and stop (from_stop, until_stop).
 bool grid_product_covered(GridTargetKind target, int index, GridSignal a, int a_index, GridSignal b, int b_index, GridGain gain);
+// The product audit as docs/diagnosis.md prints it (a markdown table read from
+// grid_product_covered: per target row and gain column, the A signals covered / scanned).
+std::string grid_product_coverage_table();
 
 struct GridCell {
   GridTargetKind target = GridTargetKind::joint;

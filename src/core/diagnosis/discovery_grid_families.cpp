@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -207,7 +208,7 @@ bool grid_product_covered(GridTargetKind target, int, GridSignal a, int a_index,
       if (a == G::pose && plain && (b == G::load || b == G::temperature)) return true;
       // The measurement lag's part (measurement_lag_families.hpp): with the load, the temperature,
       // and a step from one stop on, read along the last move of the same component.
-      if (target == GridTargetKind::translation && a == G::move_size && a_index >= 0 &&
+      if (target == GridTargetKind::translation && a == G::move_size && a_index < 3 &&
           ((plain && (b == G::load || b == G::temperature)) || (change && b == G::stop)))
         return true;
       return false;
@@ -215,6 +216,72 @@ bool grid_product_covered(GridTargetKind target, int, GridSignal a, int a_index,
     case GridTargetKind::dimension_all: return false;
   }
   return false;
+}
+
+namespace {
+
+bool per_leg(G s) {
+  return s == G::leg_force || s == G::direction || s == G::reversal_travel || s == G::travel || s == G::usage;
+}
+
+}  // namespace
+
+std::string grid_product_coverage_table() {
+  struct Row {
+    const char* name;
+    GridTargetKind kind;
+    int index;
+  };
+  const Row rows[] = {{"leg i joint", GridTargetKind::joint, 0},
+                      {"all joints", GridTargetKind::joint_all, 0},
+                      {"leg i dimension (each)", GridTargetKind::dimension, 0},
+                      {"all legs dimension (each)", GridTargetKind::dimension_all, 0},
+                      {"platform / instrument x, y, z", GridTargetKind::translation, 0},
+                      {"platform rx, ry, rz", GridTargetKind::platform_rotation, 0},
+                      {"instrument frame rx, ry, rz", GridTargetKind::instrument_rotation, 0}};
+  struct Column {
+    const char* name;
+    G signal;
+    GridGain gain;
+  };
+  const Column columns[] = {{"× direction (sign)", G::direction, GridGain::sign_or_linear},
+                            {"× sign of a move", G::move_sign, GridGain::sign_or_linear},
+                            {"× load", G::load, GridGain::sign_or_linear},
+                            {"× load²", G::load, GridGain::quadratic},
+                            {"× temperature", G::temperature, GridGain::sign_or_linear},
+                            {"× temperature²", G::temperature, GridGain::quadratic},
+                            {"from / until a change point", G::stop, GridGain::from_stop}};
+  const std::pair<G, char> signals[] = {{G::time, 't'},     {G::stop, 'o'},          {G::temperature, 'T'},
+                                        {G::load, 'L'},     {G::pose, 'p'},          {G::move_sign, 's'},
+                                        {G::move_size, 'm'}, {G::leg_force, 'f'},    {G::direction, 'd'},
+                                        {G::reversal_travel, 'r'}, {G::travel, 'q'}, {G::usage, 'u'}};
+  std::string out = "| target \\ gain B |";
+  for (const Column& c : columns) out += std::string(" ") + c.name + " |";
+  out += "\n|---|";
+  for (size_t k = 0; k < std::size(columns); ++k) out += "---|";
+  out += "\n";
+  for (const Row& r : rows) {
+    const bool leg_row = r.kind == GridTargetKind::joint || r.kind == GridTargetKind::dimension;
+    out += std::string("| ") + r.name + " |";
+    for (const Column& c : columns) {
+      if (per_leg(c.signal) && !leg_row) {
+        out += " — |";
+        continue;
+      }
+      std::string covered, scanned;
+      for (const auto& [a, letter] : signals) {
+        if (per_leg(a) && !leg_row) continue;
+        if (a == c.signal && a != G::move_sign) continue;  // one signal (the sign of another component's move is another)
+        if (c.signal == G::stop && (a == G::time || a == G::stop)) continue;
+        const bool cov = grid_product_covered(r.kind, r.index, a, 0, c.signal, 0, c.gain) &&
+                         (c.signal != G::stop || grid_product_covered(r.kind, r.index, a, 0, c.signal, 0, GridGain::until_stop));
+        (cov ? covered : scanned) += letter;
+      }
+      out += " " + (covered.empty() ? std::string("·") : covered) + " / **" + (scanned.empty() ? std::string("·") : scanned) + "** |";
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 namespace {
@@ -228,10 +295,6 @@ constexpr int kGapsJudged = 300;  // the strongest gap cells judged beyond them
 constexpr int kProductsJudged = 60;  // the strongest product cells judged beyond their factors
 constexpr int kDimensionCount = 8;
 const char* const kAxis[6] = {"x", "y", "z", "rx", "ry", "rz"};
-
-bool per_leg(G s) {
-  return s == G::leg_force || s == G::direction || s == G::reversal_travel || s == G::travel || s == G::usage;
-}
 
 // The dimension's direction in the parameter space (geometric_parameters.hpp): the geometry
 // family's (geometry_dimension_direction), and the bar's length.
@@ -1382,6 +1445,17 @@ class GridEffect final : public PhysicsEffect {
   std::string signal_family(const EffectSignals& s) const override { return hexaglide::signal_family(signal_name(s)); }
   std::string physics(const EffectSignals&) const override { return grid_cell_reading(c_) + "."; }
   std::string evidence_phrase(const EffectSignals&, int) const override {
+    if (c_.gain != GridGain::none) {
+      GridCell b = c_;
+      b.signal = c_.gain_signal;
+      b.signal_index = c_.gain_index;
+      b.lag_s = 0.0;
+      const std::string gain = c_.gain == GridGain::from_stop    ? "from stop " + std::to_string(c_.change_stop) + " on"
+                               : c_.gain == GridGain::until_stop ? "until stop " + std::to_string(c_.change_stop)
+                               : c_.gain == GridGain::quadratic  ? "times the square of " + signal_label(b)
+                                                                 : "times " + signal_label(b);
+      return "the residual follows " + signal_label(c_) + ", " + gain + ", along " + target_label(c_);
+    }
     return "the residual follows " + signal_label(c_) + " (" + to_string(c_.shape) + ") along " + target_label(c_);
   }
   std::string formula(const EffectSignals&) const override {

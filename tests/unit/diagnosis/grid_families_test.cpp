@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <random>
@@ -379,6 +380,14 @@ TEST(GridFamilies, CoverageAuditAnswersAsTheTable) {
   EXPECT_TRUE(grid_product_covered(GridTargetKind::translation, 0, GridSignal::move_size, 0, GridSignal::stop, 0, GridGain::from_stop));
   EXPECT_FALSE(grid_product_covered(GridTargetKind::joint, 0, GridSignal::direction, 0, GridSignal::stop, 0, GridGain::from_stop));
   EXPECT_FALSE(grid_product_covered(GridTargetKind::translation, 0, GridSignal::move_size, 0, GridSignal::load, 0, GridGain::quadratic));
+  // The docs' table is this function's output: the joint row's direction column holds time, the
+  // load, the travel and the usage as covered (signal_product, dead_band_along_travel,
+  // direction_times_usage), the change point column every A but time and the stop order, scanned.
+  const std::string table = grid_product_coverage_table();
+  EXPECT_NE(table.find("| leg i joint | tLqu / **oTpsmfr** |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| · / **TLpsmfdrqu** |\n| all joints |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| all joints | — |"), std::string::npos) << table;
+  std::printf("%s", table.c_str());
 }
 
 }  // namespace
