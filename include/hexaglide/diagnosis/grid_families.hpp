@@ -2,7 +2,8 @@
 // (target direction, signal, shape, scanned constant) cell that no family of the dictionary spans,
 // on the geometry-calibrated residual (no fit per cell), and a term for each of the best few cells.
 // The coverage of the other families (the audit of issue 12, round 11) is grid_cell_covered, the
-// one place it is written; docs/diagnosis.md carries the same table.
+// one place it is written; docs/diagnosis.md carries the same table. The second order (issue 12,
+// round 13): the same scan over a signal times a gain (GridGain), its audit grid_product_covered.
 #pragma once
 
 #include <memory>

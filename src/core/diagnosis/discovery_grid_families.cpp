@@ -1,5 +1,6 @@
 // The open grid of the discovery dictionary (grid_families.hpp): the coverage audit, the generic
-// matched-filter pre-scan over every gap cell and the term of a cell.
+// matched-filter pre-scan over every gap cell, its second order (a signal times a gain: a sign, a
+// covariate or its square, a change point in stop order) and the term of a cell.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
