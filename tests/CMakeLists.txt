@@ -179,6 +179,15 @@ discovery_check_synthesis_test(sealed8)
 discovery_scores(discovery_sealed9_scores EXCLUDE_FROM_ALL acceptance/discovery_sealed9_scores.cpp
   acceptance/discovery_sealed9_cases.cpp)
 discovery_check_synthesis_test(sealed9)
+# The combination STRESS set (issue 12, round 13; development data): 60 two- and three-effect cases
+# drawn from every out-of-library and library-untold case of DEV and SEALED..SEALED9. Built only when
+# asked for; ctest runs only its --check-synthesis.
+discovery_scores(discovery_combination_stress_scores EXCLUDE_FROM_ALL acceptance/discovery_combination_stress_scores.cpp
+  acceptance/discovery_combination_stress.cpp acceptance/discovery_sealed_cases.cpp acceptance/discovery_sealed2_cases.cpp
+  acceptance/discovery_sealed3_cases.cpp acceptance/discovery_sealed4_cases.cpp acceptance/discovery_sealed5_cases.cpp
+  acceptance/discovery_sealed6_cases.cpp acceptance/discovery_sealed7_cases.cpp acceptance/discovery_sealed8_cases.cpp
+  acceptance/discovery_sealed9_cases.cpp)
+discovery_check_synthesis_test(combination_stress)
 add_test(NAME example.synth_effect_spec COMMAND hexaglide synth --stops 200 --effect-spec
   ${PROJECT_SOURCE_DIR}/examples/recordings/concealed-effects.spec.json --out ${CMAKE_CURRENT_BINARY_DIR}/concealed.csv
   --truth ${CMAKE_CURRENT_BINARY_DIR}/concealed.truth.json)
