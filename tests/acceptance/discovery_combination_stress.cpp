@@ -127,6 +127,16 @@ std::vector<DiscoveryCase> make_stress_cases() {
 SynthesisOptions combined_recording(const std::vector<StressMember>& members) {
   if (members.empty()) throw std::invalid_argument("combined_recording: no member");
   SynthesisOptions o = members.front().source->machine(members.front().seed);
+  // A library-untold member is scored in its own recording's columns: the library's thermal_growth
+  // reads temp_C when there is one and the time otherwise, so a warm-up told without temp_C stays
+  // without it (its truth's size is in the time form's units); likewise the load.
+  bool keep_without_temperature = false, keep_without_load = false;
+  for (const StressMember& m : members) {
+    const SynthesisOptions own = m.source->machine(m.seed);
+    if (m.source->kind != CaseKind::library_untold) continue;
+    keep_without_temperature = keep_without_temperature || !own.record_temperature;
+    keep_without_load = keep_without_load || !own.record_load;
+  }
   for (size_t m = 1; m < members.size(); ++m) {
     const SynthesisOptions other = members[m].source->machine(members[m].seed);
     o.effects.insert(o.effects.end(), other.effects.begin(), other.effects.end());
@@ -135,6 +145,8 @@ SynthesisOptions combined_recording(const std::vector<StressMember>& members) {
     o.record_load = o.record_load || other.record_load;
     o.record_rotation = o.record_rotation || other.record_rotation;
   }
+  if (keep_without_temperature) o.record_temperature = false;
+  if (keep_without_load) o.record_load = false;
   return o;
 }
 

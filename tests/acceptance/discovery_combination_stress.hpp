@@ -23,7 +23,8 @@ struct StressMember {
 // The recording of several members at once: the first member's recording conditions (its seed's
 // stops, pattern, noise, geometric errors, ranges and random seed), with every other member's library
 // `effects` and `concealed` effects appended; temp_C, load_N and the rotation columns are recorded
-// when any member's own recording has them.
+// when any member's own recording has them, except that a column a library-untold member's own
+// recording lacks stays absent (the library form it is scored in depends on that column).
 SynthesisOptions combined_recording(const std::vector<StressMember>& members);
 
 // The pool: every (case, seed) of kind out_of_library or library_untold in `sets`, in order.
