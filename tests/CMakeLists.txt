@@ -188,6 +188,12 @@ discovery_scores(discovery_combination_stress_scores EXCLUDE_FROM_ALL acceptance
   acceptance/discovery_sealed6_cases.cpp acceptance/discovery_sealed7_cases.cpp acceptance/discovery_sealed8_cases.cpp
   acceptance/discovery_sealed9_cases.cpp)
 discovery_check_synthesis_test(combination_stress)
+hexaglide_unit_test(acceptance/discovery_combination_stress_test)
+target_sources(discovery_combination_stress_test PRIVATE acceptance/discovery_combination_stress.cpp
+  acceptance/discovery_sealed_cases.cpp acceptance/discovery_sealed2_cases.cpp acceptance/discovery_sealed3_cases.cpp
+  acceptance/discovery_sealed4_cases.cpp acceptance/discovery_sealed5_cases.cpp acceptance/discovery_sealed6_cases.cpp
+  acceptance/discovery_sealed7_cases.cpp acceptance/discovery_sealed8_cases.cpp acceptance/discovery_sealed9_cases.cpp)
+target_link_libraries(discovery_combination_stress_test PRIVATE discovery_proof_support)
 add_test(NAME example.synth_effect_spec COMMAND hexaglide synth --stops 200 --effect-spec
   ${PROJECT_SOURCE_DIR}/examples/recordings/concealed-effects.spec.json --out ${CMAKE_CURRENT_BINARY_DIR}/concealed.csv
   --truth ${CMAKE_CURRENT_BINARY_DIR}/concealed.truth.json)

@@ -96,6 +96,35 @@ SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit
                                const std::vector<int>& heldout, const SelectionOptions& options,
                                const SelectionProgress& progress = nullptr);
 
+// A kept effect with a fitted constant (a lead, a time constant, a lag, a break), decided again
+// once the other terms exist: its constant and legs were chosen on the residual of the model it
+// joined, where effects found later still sat (a lead scanned beside an unmodelled warm-up comes
+// out 6 % long and spreads over a second leg). Each such effect's family (the library's of its
+// name, else `dictionary`'s) is screened again (its constant and legs) on the model without it,
+// refitted in its place, and replaces it when the training BIC falls by min_bic_decrease and the
+// held-out RMS (position and rotation weighted) falls. `rescan` (may be empty) is called with the
+// model without it before its family is screened (the scans a library family reads, such as the
+// residual's periods along q, are then those of what the other terms leave, the effect itself
+// present), and with the final model at the end. Each replacement appends a step (its runner_up:
+// the former reading); returns the number replaced.
+using ResidualScan = std::function<void(const CalibratedModel&)>;
+int redecide_kept_constants(CalibrationProblem& problem, SelectionResult& selection,
+                            const std::vector<std::shared_ptr<const PhysicsEffect>>& dictionary,
+                            const std::vector<int>& training, const std::vector<int>& heldout,
+                            const SelectionOptions& options, const ResidualScan& rescan = nullptr);
+
+// The selection's rounds again from a settled model (every kept term present), over the library
+// and `dictionary` (a discovery dictionary built on that model's residual: its scanned periods,
+// change points and local shapes are those of what the kept terms leave, not of the geometry-only
+// residual, where the largest effect hides the others' constants). An effect whose name is already
+// in the model is not screened again (its legs and constant were decided by the passes after the
+// selection). Up to max_effects minus the effects kept rounds, each judged by select_effects' rule;
+// `selection` is updated in place; returns the number of effects added.
+int extend_selection(CalibrationProblem& problem, SelectionResult& selection,
+                     const std::vector<std::shared_ptr<const PhysicsEffect>>& dictionary,
+                     const std::vector<int>& training, const std::vector<int>& heldout,
+                     const SelectionOptions& options);
+
 // Backward pruning of a forward selection: every kept effect is refitted out of the model on the
 // training stops, the one that earns least first; it is removed (and a step saying why appended
 // to selection.steps) when the training BIC rises by less than min_bic_decrease without it or

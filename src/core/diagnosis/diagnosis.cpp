@@ -333,9 +333,55 @@ std::vector<double> residual_periods(const ResidualAnalysis& a, const Recording&
   return periods;
 }
 
+// The scans of one model's residual that the discovery dictionary reads (EffectSignals'
+// candidate periods along q and in time, change points, the training stops' pose residual and the
+// local shapes): of the geometry-only model before the selection, of the settled model for the
+// re-search (extend_selection).
+void scan_residual(EffectSignals& signals, const Recording& recording, const Geometry& nominal,
+                   const CalibratedModel& model, const ModelEvaluation& e, const std::vector<int>& training,
+                   const StructureOptions& structure, double floor_mm, bool discover) {
+  const int n = signals.stop_count();
+  std::vector<Vector3> r(n);
+  std::vector<bool> valid(n);
+  for (int k = 0; k < n; ++k) {
+    r[k] = e.residual[k].head<3>();
+    valid[k] = e.ok[k] && recording.stops[k].position_measured();
+  }
+  // The periods the joint residuals repeat with (lead_periodic scans them besides the declared lead).
+  const ResidualAnalysis analysed = analyse_residuals(recording, signals, nominal, model, e, 1);
+  signals.candidate_periods_mm = residual_periods(analysed, recording, signals, structure);
+  if (!signals.time_s.empty()) signals.candidate_periods_s = residual_time_periods(signals.time_s, r, valid);
+  signals.candidate_break_stops = residual_change_points(r, valid);
+  // The training stops' residual, for the dictionary's pose-site scans (the held-out stops judge them).
+  signals.geometry_residual.assign(n, Vector6::Constant(std::numeric_limits<double>::quiet_NaN()));
+  for (int k : training) {
+    for (int c = 0; c < 6; ++c) {
+      if (e.ok[k] && recording.stops[k].measured[c]) signals.geometry_residual[k][c] = e.residual[k][c];
+    }
+  }
+  if (discover) signals.candidate_local_bases = local_basis_candidates(signals, r, valid, floor_mm);
+}
+
 }  // namespace
 
 void validate_recording(const Recording& recording) { validate_recording_checks(recording); }
+
+namespace {
+
+// A model's held-out RMS within kExplainedRmsRatio of the floor (the verdict's rule), position and,
+// where measured, rotation.
+bool settled_consistent(const ModelEvaluation& heldout, const NoiseFloor& floor, bool rotation_measured) {
+  const double floor_mm = floor.position_mm;
+  if (!(floor_mm > 0.0) || heldout.position_rms_mm > kExplainedRmsRatio * floor_mm) return false;
+  const double floor_deg = floor.rotation_deg;
+  if (rotation_measured && std::isfinite(floor_deg) && floor_deg > 0.0 &&
+      kDegPerRad * heldout.rotation_rms_rad > kExplainedRmsRatio * floor_deg) {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const DiagnosisOptions& options,
                    const DiagnosisProgress& progress) {
@@ -429,19 +475,8 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
       const std::vector<Vector3> rot = rotation_residuals(e.residual, e.ok, recording, rotation_valid);
       estimate_rotation_noise_floor(d.noise_floor, recording, signals.history, rot, rotation_valid, nf, commanded_poses);
     }
-    // The periods the joint residuals repeat with (lead_periodic scans them besides the declared lead).
-    const ResidualAnalysis training_geometry = analyse_residuals(recording, signals, nominal, geometry_fit.model, e, 1);
-    signals.candidate_periods_mm = residual_periods(training_geometry, recording, signals, options.structure);
-    if (!signals.time_s.empty()) signals.candidate_periods_s = residual_time_periods(signals.time_s, r, valid);
-    signals.candidate_break_stops = residual_change_points(r, valid);
-    // The training stops' residual, for the dictionary's pose-site scans (the held-out stops judge them).
-    signals.geometry_residual.assign(n, Vector6::Constant(std::numeric_limits<double>::quiet_NaN()));
-    for (int k : training) {
-      for (int c = 0; c < 6; ++c) {
-        if (e.ok[k] && recording.stops[k].measured[c]) signals.geometry_residual[k][c] = e.residual[k][c];
-      }
-    }
-    if (options.discover) signals.candidate_local_bases = local_basis_candidates(signals, r, valid, d.noise_floor.position_mm);
+    scan_residual(signals, recording, nominal, geometry_fit.model, e, training, options.structure,
+                  d.noise_floor.position_mm, options.discover);
   }
   SelectionOptions selection_options = options.selection;
   if (options.discover) selection_options.discovered = discovery_dictionary(signals, nominal);
@@ -516,16 +551,69 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
     // before the discovered terms existed can keep a leg it owes to one of them).
     // The reading that takes a library leg, and the library effect on its other legs, name its
     // former reading as their runner-up.
-    for (const SelectionStep& s : final_joint_pass(problem, selection, candidates, training, heldout, selection_options)) {
-      if (!s.runner_up || !s.runner_up->library()) continue;
-      const RivalReading former{nullptr, candidate_text(s.runner_up, s.runner_up_legs), s.reason, true, ModelSite::leg};
-      if (s.discovered_rival) {
-        rival_notes[s.discovered_rival] = former;
-        rival_notes[s.discovered_rival].kept = s.discovered_rival;
+    auto joint_pass = [&]() {
+      for (const SelectionStep& s : final_joint_pass(problem, selection, candidates, training, heldout, selection_options)) {
+        if (!s.runner_up || !s.runner_up->library()) continue;
+        const RivalReading former{nullptr, candidate_text(s.runner_up, s.runner_up_legs), s.reason, true, ModelSite::leg};
+        if (s.discovered_rival) {
+          rival_notes[s.discovered_rival] = former;
+          rival_notes[s.discovered_rival].kept = s.discovered_rival;
+        }
+        if (std::any_of(selection.terms.begin(), selection.terms.end(), [&](const EffectTerm& t) { return t.effect == s.runner_up; })) {
+          rival_notes[s.runner_up] = former;
+          rival_notes[s.runner_up].kept = s.runner_up;
+        }
       }
-      if (std::any_of(selection.terms.begin(), selection.terms.end(), [&](const EffectTerm& t) { return t.effect == s.runner_up; })) {
-        rival_notes[s.runner_up] = former;
-        rival_notes[s.runner_up].kept = s.runner_up;
+    };
+    joint_pass();
+    // The re-search: where the settled model is not consistent with the floor (the verdict's
+    // kExplainedRmsRatio), the dictionary is built again on that model's residual, every kept
+    // term present (the scans of the geometry-only residual find the constants of its largest
+    // effect and miss those of the effects beside it); every kept effect with a fitted constant is
+    // decided again on it (redecide_kept_constants) and the selection's rounds go on from the
+    // settled model by the same rule; what they change is pruned, relabelled and passed as before.
+    // The floor it is judged against is refined on the settled model's residual, as the verdict's
+    // will be (an effect beside the pairs inflates the geometry-only difference estimate).
+    const ModelEvaluation settled = options.discover && !selection.terms.empty()
+                                        ? evaluate_model(problem, selection.fit.model, all)
+                                        : ModelEvaluation{};
+    NoiseFloor settled_floor = d.noise_floor;
+    if (options.discover && !selection.terms.empty()) {
+      std::vector<Vector3> r(n);
+      std::vector<bool> valid(n);
+      for (int k = 0; k < n; ++k) {
+        r[k] = settled.residual[k].head<3>();
+        valid[k] = settled.ok[k] && recording.stops[k].position_measured();
+      }
+      NoiseFloorOptions nf;
+      nf.declared_position_mm = options.measurement_noise_mm;
+      const std::vector<Vector6> commanded_poses = pose_components(signals.nominal_poses);
+      refine_noise_floor(settled_floor, recording, signals.history, r, valid, nf, commanded_poses);
+      if (d.rotation_measured) {
+        std::vector<bool> rotation_valid;
+        const std::vector<Vector3> rot = rotation_residuals(settled.residual, settled.ok, recording, rotation_valid);
+        refine_rotation_noise_floor(settled_floor, recording, signals.history, rot, rotation_valid, nf, commanded_poses);
+      }
+    }
+    if (options.discover && !selection.terms.empty() &&
+        !settled_consistent(selection.heldout, settled_floor, d.rotation_measured)) {
+      scan_residual(signals, recording, nominal, selection.fit.model, settled, training, options.structure,
+                    settled_floor.position_mm, options.discover);
+      const std::vector<std::shared_ptr<const PhysicsEffect>> dictionary = discovery_dictionary(signals, nominal);
+      for (const auto& e : dictionary) {
+        selection_options.discovered.push_back(e);
+        candidates.push_back(e.get());
+      }
+      const ResidualScan rescan = [&](const CalibratedModel& model) {
+        scan_residual(signals, recording, nominal, model, evaluate_model(problem, model, all), training, options.structure,
+                      settled_floor.position_mm, options.discover);
+      };
+      const int redecided =
+          redecide_kept_constants(problem, selection, dictionary, training, heldout, selection_options, rescan);
+      if (extend_selection(problem, selection, dictionary, training, heldout, selection_options) + redecided > 0) {
+        prune_selection(problem, selection, training, heldout, selection_options);
+        drop_labels();
+        joint_pass();
       }
     }
   }

@@ -433,29 +433,20 @@ SiteDecision decide_site(const std::vector<ReadingScore>& readings, double min_z
   return d;
 }
 
-SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit& start,
-                               const ModelEvaluation& start_heldout, const std::vector<int>& training,
-                               const std::vector<int>& heldout, const SelectionOptions& options,
-                               const SelectionProgress& progress) {
-  SelectionResult result;
-  result.fit = start;
-  result.heldout = start_heldout;
-  const std::vector<const PhysicsEffect*>& effects =
-      options.effects.empty() ? physics_effect_library() : options.effects;
-  std::vector<const PhysicsEffect*> usable;
-  for (const PhysicsEffect* e : effects) {
-    std::string why;
-    if (e->applicable(*problem.signals, &why)) usable.push_back(e);
-    else result.skipped.push_back(std::string(e->name()) + ": " + why);
-  }
-  for (const auto& e : options.discovered) {
-    if (e->applicable(*problem.signals)) usable.push_back(e.get());
-  }
-  std::vector<const PhysicsEffect*> taken;
-  for (int round = 0; round < options.max_effects; ++round) {
+namespace {
+
+// The selection's rounds (select_effects), from the model `result` holds, over `usable`; `taken`:
+// the families already in the model (never screened again). Returns the number of terms' effects
+// accepted.
+int selection_rounds(CalibrationProblem& problem, SelectionResult& result, const std::vector<const PhysicsEffect*>& usable,
+                     std::vector<const PhysicsEffect*> taken, const std::vector<int>& training,
+                     const std::vector<int>& heldout, const SelectionOptions& options, int rounds,
+                     const SelectionProgress& progress) {
+  int added = 0;
+  for (int round = 0; round < rounds; ++round) {
     if (progress && !progress(static_cast<double>(round) / options.max_effects, "selecting effects")) {
       result.cancelled = true;
-      return result;
+      return added;
     }
     const Linearization l = linearize(problem, result.fit);
     Screening best, best_library, best_discovered;
@@ -552,11 +543,120 @@ SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit
       result.heldout = evaluation;
       taken.push_back(tried.family);
       accepted = true;
+      ++added;
       break;
     }
     if (!accepted) break;
   }
+  return added;
+}
+
+}  // namespace
+
+SelectionResult select_effects(CalibrationProblem& problem, const CalibrationFit& start,
+                               const ModelEvaluation& start_heldout, const std::vector<int>& training,
+                               const std::vector<int>& heldout, const SelectionOptions& options,
+                               const SelectionProgress& progress) {
+  SelectionResult result;
+  result.fit = start;
+  result.heldout = start_heldout;
+  const std::vector<const PhysicsEffect*>& effects =
+      options.effects.empty() ? physics_effect_library() : options.effects;
+  std::vector<const PhysicsEffect*> usable;
+  for (const PhysicsEffect* e : effects) {
+    std::string why;
+    if (e->applicable(*problem.signals, &why)) usable.push_back(e);
+    else result.skipped.push_back(std::string(e->name()) + ": " + why);
+  }
+  for (const auto& e : options.discovered) {
+    if (e->applicable(*problem.signals)) usable.push_back(e.get());
+  }
+  selection_rounds(problem, result, usable, {}, training, heldout, options, options.max_effects, progress);
   return result;
+}
+
+int redecide_kept_constants(CalibrationProblem& problem, SelectionResult& selection,
+                            const std::vector<std::shared_ptr<const PhysicsEffect>>& dictionary,
+                            const std::vector<int>& training, const std::vector<int>& heldout,
+                            const SelectionOptions& options, const ResidualScan& rescan) {
+  int replaced = 0;
+  for (const PhysicsEffect* kept : distinct_effects(selection.terms)) {
+    if (kept->constant_count() == 0) continue;
+    // Its family: the library's effect of that name, else the new dictionary's candidate of it.
+    const PhysicsEffect* family = nullptr;
+    for (const PhysicsEffect* e : options.effects.empty() ? physics_effect_library() : options.effects) {
+      if (!family && std::string(e->name()) == kept->name()) family = e;
+    }
+    for (const auto& e : dictionary) {
+      if (!family && std::string(e->name()) == kept->name()) family = e.get();
+    }
+    if (!family || !family->applicable(*problem.signals)) continue;
+    std::vector<EffectTerm> without;
+    std::vector<int> former_legs;
+    for (const EffectTerm& t : selection.terms) {
+      if (t.effect != kept) without.push_back(t);
+      else if (t.leg >= 0) former_legs.push_back(t.leg);
+    }
+    const CalibrationFit base = fit_calibration(problem, without, training, selection.fit.model);
+    if (rescan) rescan(base.model);
+    const Screening screened = screen_family(problem, base, linearize(problem, base), family, options.min_bic_decrease);
+    if (!screened.effect) continue;
+    std::vector<EffectTerm> terms = without;
+    if (screened.effect->site() == ModelSite::leg) {
+      for (int leg : screened.legs) terms.push_back({screened.effect, leg});
+    } else {
+      terms.push_back({screened.effect, -1});
+    }
+    CalibrationFit fit = fit_calibration(problem, terms, training, selection.fit.model);
+    const ModelEvaluation evaluation = evaluate_model(problem, fit.model, heldout);
+    const double bic_change = fit.information_criterion - selection.fit.information_criterion;
+    if (!(bic_change <= -options.min_bic_decrease) || !(judged_rms(evaluation) < judged_rms(selection.heldout))) continue;
+    SelectionStep step;
+    step.effect = screened.effect;
+    step.legs = screened.legs;
+    step.screening_bic_change = screened.bic_change;
+    step.runner_up = kept;
+    step.runner_up_legs = former_legs;
+    step.runner_up_bic_change = std::numeric_limits<double>::quiet_NaN();
+    step.bic_change = bic_change;
+    step.heldout_rms_before_mm = selection.heldout.position_rms_mm;
+    step.heldout_rms_after_mm = evaluation.position_rms_mm;
+    step.heldout_z = heldout_improvement_z(selection.heldout, evaluation);
+    step.accepted = true;
+    step.reason = candidate_text(kept, former_legs) + ": decided again with the other terms in the model, " +
+                  candidate_text(screened.effect, screened.legs) + " (training BIC " + format_number("%+.1f", bic_change) +
+                  ", held-out RMS " + format_number("%.3f", 1000.0 * judged_rms(selection.heldout)) + " -> " +
+                  format_number("%.3f um", 1000.0 * judged_rms(evaluation)) + ", position and rotation weighted)";
+    if (screened.owned) selection.owned.push_back(screened.owned);
+    selection.steps.push_back(step);
+    selection.terms = std::move(terms);
+    selection.fit = std::move(fit);
+    selection.heldout = evaluation;
+    ++replaced;
+  }
+  if (rescan) rescan(selection.fit.model);
+  return replaced;
+}
+
+int extend_selection(CalibrationProblem& problem, SelectionResult& selection,
+                     const std::vector<std::shared_ptr<const PhysicsEffect>>& dictionary,
+                     const std::vector<int>& training, const std::vector<int>& heldout,
+                     const SelectionOptions& options) {
+  const int rounds = options.max_effects - static_cast<int>(distinct_effects(selection.terms).size());
+  if (rounds <= 0) return 0;
+  std::vector<std::string> kept_names;
+  for (const PhysicsEffect* e : distinct_effects(selection.terms)) kept_names.emplace_back(e->name());
+  auto kept = [&kept_names](const PhysicsEffect* e) {
+    return std::find(kept_names.begin(), kept_names.end(), std::string(e->name())) != kept_names.end();
+  };
+  std::vector<const PhysicsEffect*> usable;
+  for (const PhysicsEffect* e : options.effects.empty() ? physics_effect_library() : options.effects) {
+    if (!kept(e) && e->applicable(*problem.signals)) usable.push_back(e);
+  }
+  for (const auto& e : dictionary) {
+    if (!kept(e.get()) && e->applicable(*problem.signals)) usable.push_back(e.get());
+  }
+  return selection_rounds(problem, selection, usable, {}, training, heldout, options, rounds, nullptr);
 }
 
 namespace {

@@ -996,3 +996,71 @@ TEST(EffectSelection, AnImplausibleLibraryReadingDoesNotKeepItsNameByTheTieRule)
   ASSERT_EQ(r.terms.size(), 1u);
   EXPECT_EQ(r.terms[0].effect->site(), ModelSite::measurement);
 }
+
+// Round 13: the selection's rounds go on from a settled model (extend_selection).
+TEST(EffectSelection, ExtendingASettledModelAddsTheEffectItStillLacks) {
+  SelectionCase run({{"backlash", {0}, 0.02}, {"compliance", {3}, 4e-4}}, 5, 800);
+  SelectionOptions one;
+  one.max_effects = 1;
+  SelectionResult r = run.select(one);
+  ASSERT_EQ(distinct_effects(r.terms).size(), 1u);
+  const std::string first = distinct_effects(r.terms).front()->name();
+  const double before = r.heldout.position_rms_mm;
+  SelectionOptions two;
+  two.max_effects = 2;
+  EXPECT_EQ(extend_selection(run.problem, r, {}, run.training, run.heldout, two), 1);
+  const std::vector<const PhysicsEffect*> kept = distinct_effects(r.terms);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept.front()->name(), first);  // the kept effect is not screened again
+  std::set<std::string> names = {kept[0]->name(), kept[1]->name()};
+  EXPECT_EQ(names, (std::set<std::string>{"backlash", "compliance"}));
+  EXPECT_LT(r.heldout.position_rms_mm, 0.8 * before);
+  // No round left: nothing more is tried.
+  const size_t steps = r.steps.size();
+  EXPECT_EQ(extend_selection(run.problem, r, {}, run.training, run.heldout, two), 0);
+  EXPECT_EQ(r.steps.size(), steps);
+}
+
+// Round 13: a kept effect's constant is decided again once the others exist (redecide_kept_constants).
+SelectionResult kept_lead_at(SelectionCase& run, double lead_mm, std::vector<int> legs) {
+  const std::shared_ptr<const PhysicsEffect> lead = find_physics_effect("lead_periodic")->with_constant(lead_mm, 0.0);
+  SelectionResult r;
+  r.owned.push_back(lead);
+  for (int leg : legs) r.terms.push_back({lead.get(), leg});
+  r.fit = fit_calibration(run.problem, r.terms, run.training, run.geometry.model);
+  r.heldout = evaluate_model(run.problem, r.fit.model, run.heldout);
+  return r;
+}
+
+TEST(EffectSelection, AKeptConstantChosenWrongIsDecidedAgainOnItsLegs) {
+  SelectionCase run({{"lead_periodic", {2}, 0.008}}, 41, 700);
+  SelectionResult r = kept_lead_at(run, 10.6, {2, 4});  // 6 % long, on an extra leg
+  const double before = r.heldout.position_rms_mm;
+  int scans = 0;
+  EXPECT_EQ(redecide_kept_constants(run.problem, r, {}, run.training, run.heldout, SelectionOptions{},
+                                    [&scans](const CalibratedModel&) { ++scans; }),
+            1);
+  EXPECT_EQ(scans, 2);  // the model without it, then the final model
+  ASSERT_EQ(distinct_effects(r.terms).size(), 1u);
+  EXPECT_STREQ(r.terms.front().effect->name(), "lead_periodic");
+  // At the declared lead the library effect itself (its constant the nominal one) is the reading.
+  const PhysicsEffect* lead = r.terms.front().effect;
+  EXPECT_NEAR(lead->constant() > 0.0 ? lead->constant() : lead->nominal_constant(run.signals), 10.0, 0.1);
+  std::vector<int> legs;
+  for (const EffectTerm& t : r.terms) legs.push_back(t.leg);
+  EXPECT_EQ(legs, (std::vector<int>{2}));
+  EXPECT_LT(r.heldout.position_rms_mm, 0.8 * before);
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_TRUE(r.steps.back().accepted);
+  EXPECT_NE(r.steps.back().reason.find("decided again"), std::string::npos) << r.steps.back().reason;
+}
+
+TEST(EffectSelection, AKeptConstantChosenRightStays) {
+  SelectionCase run({{"lead_periodic", {2}, 0.008}}, 41, 700);
+  SelectionResult r = kept_lead_at(run, 10.0, {2});
+  const PhysicsEffect* kept = r.terms.front().effect;
+  EXPECT_EQ(redecide_kept_constants(run.problem, r, {}, run.training, run.heldout, SelectionOptions{}), 0);
+  ASSERT_EQ(r.terms.size(), 1u);
+  EXPECT_EQ(r.terms.front().effect, kept);
+  EXPECT_TRUE(r.steps.empty());
+}
