@@ -87,8 +87,11 @@ struct Identifiability {
   std::vector<ParameterCombination> unidentifiable;
 };
 
-// Everything a fit of one recording reads. warm_start holds, per stop, the last predicted pose
-// (the FK's initial guess); fits update it, so a problem is used by one thread at a time.
+// Everything a fit of one recording reads. warm_start holds, per stop, the FK's initial guess
+// (diagnose: the commanded pose). Fits never overwrite it with a model's solution: a trial model far
+// off (one LM rejects, a candidate screened) can have its FK solution on another assembly branch,
+// and every later model's FK seeded there converges to that branch, predicting the stop millimetres
+// off. Seeded at the commanded pose, FK finds the branch the machine is on.
 struct CalibrationProblem {
   const Geometry* nominal = nullptr;
   const Recording* recording = nullptr;

@@ -134,9 +134,6 @@ void linearize_all(CalibrationProblem& problem, const CalibratedModel& model, co
   detail::for_each_index(count, workers, 64, [&](int j, int) {
     linearize_stop(problem, mg, model, stops[j], with_jacobian, out[j]);
   });
-  for (int j = 0; j < count; ++j) {
-    if (out[j].ok) problem.warm_start[stops[j]] = out[j].pose;
-  }
 }
 
 const char* kParameterNames[] = {"bar_length_mm",       "base_anchor_x_mm",    "base_anchor_y_mm",

@@ -179,6 +179,27 @@ TEST(Calibration, FitJacobianMatchesFiniteDifferences) {
   EXPECT_TRUE(test::matches_finite_differences(fit.weighted_jacobian, prediction, 1e-4, 1e-8, 1e-6));
 }
 
+TEST(Calibration, AFitLeavesEveryStopsFkSeedWhereItWas) {
+  // The seeds are the FK's initial guesses; a fit (its trial models included) and an evaluation of
+  // a model far off leave them as they were, so that no model's FK starts from another model's
+  // solution (which can sit on another assembly branch).
+  SyntheticCase s(options(120, 7, 0.005));
+  const std::vector<Pose> seeds = s.problem.warm_start;
+  const CalibrationFit fit = fit_calibration(s.problem, {}, s.stops);
+  CalibratedModel far = fit.model;
+  for (int i = 0; i < kLegCount; ++i) far.geometry_delta[param::bar_length + i] += 20.0 * (i % 2 ? 1.0 : -1.0);
+  (void)evaluate_model(s.problem, far, s.stops);
+  ASSERT_EQ(s.problem.warm_start.size(), seeds.size());
+  for (size_t k = 0; k < seeds.size(); ++k) {
+    EXPECT_EQ(s.problem.warm_start[k].position_B_mm, seeds[k].position_B_mm) << "stop " << k;
+  }
+  // And the fit's evaluation is the same before and after the far model's.
+  const ModelEvaluation again = evaluate_model(s.problem, fit.model, s.stops);
+  SyntheticCase fresh(options(120, 7, 0.005));
+  const ModelEvaluation first = evaluate_model(fresh.problem, fit.model, fresh.stops);
+  EXPECT_NEAR(again.position_rms_mm, first.position_rms_mm, 1e-12);
+}
+
 TEST(Calibration, ResultsDoNotDependOnTheThreadCount) {
   SynthesisOptions o = options(300, 10, 0.005);
   o.effects.push_back({"compliance", {4}, 4e-4});
