@@ -52,14 +52,14 @@ void validate(const Recording& recording, const DiagnosisOptions& o) {
   validate_diagnosis_options(o);
 }
 
-std::vector<Vector3> position_residuals(const ResidualAnalysis& a, const Recording& recording,
-                                        std::vector<bool>& valid) {
-  const size_t n = a.pose_residual.size();
+std::vector<Vector3> position_residuals(const std::vector<Vector6>& pose_residual, const std::vector<bool>& ok,
+                                        const Recording& recording, std::vector<bool>& valid) {
+  const size_t n = pose_residual.size();
   std::vector<Vector3> r(n);
   valid.assign(n, false);
   for (size_t k = 0; k < n; ++k) {
-    r[k] = a.pose_residual[k].head<3>();
-    valid[k] = a.prediction_ok[k] && recording.stops[k].position_measured();
+    r[k] = pose_residual[k].head<3>();
+    valid[k] = ok[k] && recording.stops[k].position_measured();
   }
   return r;
 }
@@ -85,10 +85,28 @@ std::vector<Vector6> pose_components(const std::vector<Pose>& poses) {
   return c;
 }
 
+// The floor refined on one model's residual at every stop: the position's, and the rotation's
+// where it was measured.
+void refine_floor_on_residual(NoiseFloor& floor, const std::vector<Vector6>& pose_residual, const std::vector<bool>& ok,
+                              const Recording& recording, const EffectSignals& signals, double declared_position_mm,
+                              bool rotation_measured) {
+  std::vector<bool> valid;
+  const std::vector<Vector3> r = position_residuals(pose_residual, ok, recording, valid);
+  NoiseFloorOptions nf;
+  nf.declared_position_mm = declared_position_mm;
+  const std::vector<Vector6> commanded_poses = pose_components(signals.nominal_poses);
+  refine_noise_floor(floor, recording, signals.history, r, valid, nf, commanded_poses);
+  if (rotation_measured) {
+    std::vector<bool> rotation_valid;
+    const std::vector<Vector3> rot = rotation_residuals(pose_residual, ok, recording, rotation_valid);
+    refine_rotation_noise_floor(floor, recording, signals.history, rot, rotation_valid, nf, commanded_poses);
+  }
+}
+
 ResidualStructure structure_of(const ResidualAnalysis& a, const Recording& recording, const EffectSignals& signals,
                                const StructureOptions& options, bool rotation_measured) {
   std::vector<bool> valid, rotation_valid;
-  const std::vector<Vector3> r = position_residuals(a, recording, valid);
+  const std::vector<Vector3> r = position_residuals(a.pose_residual, a.prediction_ok, recording, valid);
   const std::vector<Vector3> rot = rotation_residuals(a.pose_residual, a.prediction_ok, recording, rotation_valid);
   return test_residual_structure(signals, r, valid, a.joint_residual_mm, a.joint_residual_valid, options,
                                  rotation_measured ? &rot : nullptr, rotation_measured ? &rotation_valid : nullptr);
@@ -341,12 +359,8 @@ void scan_residual(EffectSignals& signals, const Recording& recording, const Geo
                    const CalibratedModel& model, const ModelEvaluation& e, const std::vector<int>& training,
                    const StructureOptions& structure, double floor_mm, bool discover) {
   const int n = signals.stop_count();
-  std::vector<Vector3> r(n);
-  std::vector<bool> valid(n);
-  for (int k = 0; k < n; ++k) {
-    r[k] = e.residual[k].head<3>();
-    valid[k] = e.ok[k] && recording.stops[k].position_measured();
-  }
+  std::vector<bool> valid;
+  const std::vector<Vector3> r = position_residuals(e.residual, e.ok, recording, valid);
   // The periods the joint residuals repeat with (lead_periodic scans them besides the declared lead).
   const ResidualAnalysis analysed = analyse_residuals(recording, signals, nominal, model, e, 1);
   signals.candidate_periods_mm = residual_periods(analysed, recording, signals, structure);
@@ -460,12 +474,8 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
                       joint_travels(geometry_fit.model, signals));
     // The noise floor, from the geometry-only model's residual at every stop (not from the
     // model it will judge): declared, repeated stops, or neighbour differences.
-    std::vector<Vector3> r(n);
-    std::vector<bool> valid(n);
-    for (int k = 0; k < n; ++k) {
-      r[k] = e.residual[k].head<3>();
-      valid[k] = e.ok[k] && recording.stops[k].position_measured();
-    }
+    std::vector<bool> valid;
+    const std::vector<Vector3> r = position_residuals(e.residual, e.ok, recording, valid);
     NoiseFloorOptions nf;
     nf.declared_position_mm = options.measurement_noise_mm;
     const std::vector<Vector6> commanded_poses = pose_components(signals.nominal_poses);
@@ -579,21 +589,8 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
                                         : ModelEvaluation{};
     NoiseFloor settled_floor = d.noise_floor;
     if (options.discover && !selection.terms.empty()) {
-      std::vector<Vector3> r(n);
-      std::vector<bool> valid(n);
-      for (int k = 0; k < n; ++k) {
-        r[k] = settled.residual[k].head<3>();
-        valid[k] = settled.ok[k] && recording.stops[k].position_measured();
-      }
-      NoiseFloorOptions nf;
-      nf.declared_position_mm = options.measurement_noise_mm;
-      const std::vector<Vector6> commanded_poses = pose_components(signals.nominal_poses);
-      refine_noise_floor(settled_floor, recording, signals.history, r, valid, nf, commanded_poses);
-      if (d.rotation_measured) {
-        std::vector<bool> rotation_valid;
-        const std::vector<Vector3> rot = rotation_residuals(settled.residual, settled.ok, recording, rotation_valid);
-        refine_rotation_noise_floor(settled_floor, recording, signals.history, rot, rotation_valid, nf, commanded_poses);
-      }
+      refine_floor_on_residual(settled_floor, settled.residual, settled.ok, recording, signals,
+                               options.measurement_noise_mm, d.rotation_measured);
     }
     if (options.discover && !selection.terms.empty() &&
         !settled_consistent(selection.heldout, settled_floor, d.rotation_measured)) {
@@ -664,20 +661,8 @@ Diagnosis diagnose(const Recording& recorded, const Geometry& nominal, const Dia
                                  evaluate_model(problem, geometry_all.model, all), options.map_cells);
   d.final_model = analyse_residuals(recording, signals, nominal, final_fit.model,
                                     evaluate_model(problem, final_fit.model, all), options.map_cells);
-  {
-    std::vector<bool> valid;
-    const std::vector<Vector3> r = position_residuals(d.final_model, recording, valid);
-    NoiseFloorOptions nf;
-    nf.declared_position_mm = options.measurement_noise_mm;
-    const std::vector<Vector6> commanded_poses = pose_components(signals.nominal_poses);
-    refine_noise_floor(d.noise_floor, recording, signals.history, r, valid, nf, commanded_poses);
-    if (d.rotation_measured) {
-      std::vector<bool> rotation_valid;
-      const std::vector<Vector3> rot =
-          rotation_residuals(d.final_model.pose_residual, d.final_model.prediction_ok, recording, rotation_valid);
-      refine_rotation_noise_floor(d.noise_floor, recording, signals.history, rot, rotation_valid, nf, commanded_poses);
-    }
-  }
+  refine_floor_on_residual(d.noise_floor, d.final_model.pose_residual, d.final_model.prediction_ok, recording, signals,
+                           options.measurement_noise_mm, d.rotation_measured);
   d.baseline_structure = structure_of(d.baseline, recording, signals, options.structure, d.rotation_measured);
   d.geometry_structure = structure_of(d.geometry, recording, signals, options.structure, d.rotation_measured);
   d.final_structure = structure_of(d.final_model, recording, signals, options.structure, d.rotation_measured);

@@ -435,6 +435,16 @@ SiteDecision decide_site(const std::vector<ReadingScore>& readings, double min_z
 
 namespace {
 
+// An effect's terms appended to a model's: one per leg at the leg site, one for the whole effect
+// at every other site.
+void append_effect_terms(std::vector<EffectTerm>& terms, const PhysicsEffect* effect, const std::vector<int>& legs) {
+  if (effect->site() == ModelSite::leg) {
+    for (int leg : legs) terms.push_back({effect, leg});
+  } else {
+    terms.push_back({effect, -1});
+  }
+}
+
 // The selection's rounds (select_effects), from the model `result` holds, over `usable`; `taken`:
 // the families already in the model (never screened again). Returns the number of terms' effects
 // accepted.
@@ -509,11 +519,7 @@ int selection_rounds(CalibrationProblem& problem, SelectionResult& result, const
         break;
       }
       std::vector<EffectTerm> terms = result.terms;
-      if (tried.effect->site() == ModelSite::leg) {
-        for (int leg : tried.legs) terms.push_back({tried.effect, leg});
-      } else {
-        terms.push_back({tried.effect, -1});
-      }
+      append_effect_terms(terms, tried.effect, tried.legs);
       CalibrationFit fit = fit_calibration(problem, terms, training, result.fit.model);
       const ModelEvaluation evaluation = evaluate_model(problem, fit.model, heldout);
       step.bic_change = fit.information_criterion - result.fit.information_criterion;
@@ -602,11 +608,7 @@ int redecide_kept_constants(CalibrationProblem& problem, SelectionResult& select
     const Screening screened = screen_family(problem, base, linearize(problem, base), family, options.min_bic_decrease);
     if (!screened.effect) continue;
     std::vector<EffectTerm> terms = without;
-    if (screened.effect->site() == ModelSite::leg) {
-      for (int leg : screened.legs) terms.push_back({screened.effect, leg});
-    } else {
-      terms.push_back({screened.effect, -1});
-    }
+    append_effect_terms(terms, screened.effect, screened.legs);
     CalibrationFit fit = fit_calibration(problem, terms, training, selection.fit.model);
     const ModelEvaluation evaluation = evaluate_model(problem, fit.model, heldout);
     const double bic_change = fit.information_criterion - selection.fit.information_criterion;
@@ -1650,11 +1652,7 @@ LabelRival discovered_rival_in_place(CalibrationProblem& problem, const std::vec
   double best_rms = std::numeric_limits<double>::infinity();
   for (const Screening& s : rivals) {
     std::vector<EffectTerm> terms = base;
-    if (s.effect->site() == ModelSite::leg) {
-      for (int leg : s.legs) terms.push_back({s.effect, leg});
-    } else {
-      terms.push_back({s.effect, -1});
-    }
+    append_effect_terms(terms, s.effect, s.legs);
     const int rival_legs = s.effect->site() == ModelSite::leg ? static_cast<int>(s.legs.size()) : 1;
     CalibrationFit fit = fit_calibration(problem, terms, training, without_fit.model);
     ModelEvaluation ev = evaluate_model(problem, fit.model, heldout);
@@ -1922,11 +1920,7 @@ std::vector<SelectionStep> final_joint_pass(CalibrationProblem& problem, Selecti
       Screening s = screen_family(problem, base_fit, l, family, options.min_bic_decrease);
       if (!s.effect || !(s.bic_change <= -options.min_bic_decrease)) continue;
       std::vector<EffectTerm> terms = base;
-      if (s.effect->site() == ModelSite::leg) {
-        for (int leg : s.legs) terms.push_back({s.effect, leg});
-      } else {
-        terms.push_back({s.effect, -1});
-      }
+      append_effect_terms(terms, s.effect, s.legs);
       CalibrationFit fit = fit_calibration(problem, terms, training, base_fit.model);
       if (!(fit.information_criterion < m.fit.information_criterion)) continue;
       m.heldout = evaluate_model(problem, fit.model, heldout);
